@@ -1,0 +1,661 @@
+#include "dynamics/TransientSolver.h"
+
+#include "io/ModelError.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace catenary {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+IntegratorCoefficients coefficientsOf(const IntegratorSpec& spec) {
+    return {spec.alphaM, spec.alphaF, spec.beta, spec.gamma};
+}
+
+namespace {
+
+// A point on a wire: the vertical DOFs of the two nodes of its segment and their weights.
+struct WirePoint {
+    int dof1 = -1, dof2 = -1;
+    double w1 = 0.0, w2 = 0.0;
+    template <class V> double value(const V& u) const {
+        double s = 0.0;
+        if (dof1 >= 0) {
+            s += w1 * u[static_cast<std::size_t>(dof1)];
+        }
+        if (dof2 >= 0) {
+            s += w2 * u[static_cast<std::size_t>(dof2)];
+        }
+        return s;
+    }
+    void add(std::vector<double>& f, double force) const {
+        if (dof1 >= 0) {
+            f[static_cast<std::size_t>(dof1)] += w1 * force;
+        }
+        if (dof2 >= 0) {
+            f[static_cast<std::size_t>(dof2)] += w2 * force;
+        }
+    }
+};
+
+struct DynDropper {
+    int node1 = -1, node2 = -1;   // upper, lower
+    Vector3d direction;           // static direction, upper -> lower
+    double staticForce = 0.0;     // N
+    double axialStiffness = 0.0;  // N/m, EA / l0
+    Matrix3d block;               // tangent block at the static state
+    bool slack = false;
+    int lastToggleLayer = -1;     // layer whose step last changed the state
+};
+
+double hermite(double theta, double dt, double y0, double d0, double y1, double d1) {
+    const double t2 = theta * theta, t3 = t2 * theta;
+    return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + theta) * dt * d0 + (-2 * t3 + 3 * t2) * y1 +
+           (t3 - t2) * dt * d1;
+}
+
+} // namespace
+
+struct TransientSolver::Impl {
+    const Model& model;
+    const Mesh& mesh;
+    const StaticResult& statics;
+    IntegratorCoefficients c;
+    DofMap dofs;
+    int n = 0;
+    double dt = 0.0;
+    int steps = 0;
+    int layer = 0;
+    double alphaR = 0.0, betaR = 0.0; // Rayleigh coefficients (1/s, s)
+
+    BandMatrix M, K, S;        // mass, stiffness (current dropper states), effective matrix
+    std::vector<double> C;     // diagonal viscous damping, N s/m
+    BandCholesky Sfactor;
+    std::vector<DynDropper> droppers;
+    std::vector<double> g;     // internal force offset of slack droppers (static force released)
+
+    std::vector<double> U, V, A, P, R; // layer n: displacement, velocity, acceleration, M A, right-hand side
+    std::vector<double> Uprev, Vprev, Aprev;
+    std::vector<double> Uhat, Vhat, work, rhs, F;
+
+    struct MovingLoad {
+        int wire;
+        double x0, speed, t0, force;
+    };
+    struct ReleasedLoad {
+        WirePoint point;
+        double force, time;
+    };
+    struct ImpulseLoad {
+        WirePoint point;
+        double impulse, time;
+    };
+    std::vector<MovingLoad> moving;
+    std::vector<ReleasedLoad> released;
+    std::vector<ImpulseLoad> impulses;
+
+    int factorizations = 0;
+    int stateChanges = 0;
+    int unsettled = 0;
+    int heldSlack = 0;
+    int maxSlack = 0;
+
+    Impl(const Model& mo, const Mesh& me, const StaticResult& st) : model(mo), mesh(me), statics(st) {
+        const DynamicsSpec& spec = model.dynamics;
+        c = coefficientsOf(spec.integrator);
+        if (model.damping.model == DampingModel::Rayleigh) {
+            alphaR = model.damping.alpha;
+            betaR = model.damping.beta;
+        }
+        dofs = numberDofs(mesh, constraints());
+        n = dofs.count;
+        assemble();
+        chooseTimeStep();
+        setUpLoads();
+        initialState();
+        buildEffective();
+    }
+
+    // Supports in the dynamic analysis: fixed ones hold every direction; spring supports are
+    // visco-elastic vertically, held laterally, free along the track; truss supports are held
+    // by their linearized members. The vertical-plane option drops every lateral DOF.
+    std::vector<std::array<bool, 3>> constraints() const {
+        std::vector<std::array<bool, 3>> fixed(mesh.nodes.size(), {false, false, false});
+        for (const MeshSupport& s : mesh.supports) {
+            auto& f = fixed[static_cast<std::size_t>(s.node)];
+            if (s.spec.kind == SupportKind::Fixed) {
+                f = {true, true, true};
+            } else if (s.spec.kind == SupportKind::Spring) {
+                f[1] = true;
+            }
+        }
+        if (model.dynamics.plane == Plane::Vertical) {
+            for (auto& f : fixed) {
+                f[1] = true;
+            }
+        }
+        return fixed;
+    }
+
+    void addNodalDiagonal(BandMatrix& mat, int node, double value) const {
+        for (int k = 0; k < 3; ++k) {
+            const int d = dofs.dof(node, k);
+            if (d >= 0) {
+                mat.add(d, d, value);
+            }
+        }
+    }
+
+    void assemble() {
+        const bool lumped = model.discretization.mass == MassMatrix::Lumped;
+        M = BandMatrix(n, lumped ? 0 : dofs.bandwidth);
+        K = BandMatrix(n, dofs.bandwidth);
+        C.assign(static_cast<std::size_t>(n), 0.0);
+        const bool viscous = model.damping.model == DampingModel::Viscous;
+        for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+            addNodalDiagonal(M, static_cast<int>(i), mesh.nodes[i].lumpedMass);
+        }
+        const auto& x = statics.positions;
+        for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+            const MeshElement& e = mesh.elements[i];
+            const double mass = e.massPerLength * e.designLength; // kg
+            const LinkState s = linkState(x[static_cast<std::size_t>(e.node1)], secondEnd(e, x), e.restLength,
+                                          e.axialStiffness, e.tensionOnly);
+            const Matrix3d k = linkTangent(s, e.restLength, e.axialStiffness);
+            switch (e.kind) {
+            case ElementKind::WireSegment: {
+                if (lumped) {
+                    addNodalDiagonal(M, e.node1, 0.5 * mass);
+                    addNodalDiagonal(M, e.node2, 0.5 * mass);
+                } else {
+                    for (int comp = 0; comp < 3; ++comp) {
+                        const int d1 = dofs.dof(e.node1, comp), d2 = dofs.dof(e.node2, comp);
+                        if (d1 >= 0) {
+                            M.add(d1, d1, mass / 3.0);
+                        }
+                        if (d2 >= 0) {
+                            M.add(d2, d2, mass / 3.0);
+                        }
+                        if (d1 >= 0 && d2 >= 0) {
+                            M.add(d1, d2, mass / 6.0);
+                        }
+                    }
+                }
+                addLinkBlock(K, dofs, e.node1, e.node2, k);
+                if (viscous) {
+                    const double rate = mesh.wires[static_cast<std::size_t>(e.owner)].spec->viscousDamping; // 1/s
+                    for (int node : {e.node1, e.node2}) {
+                        for (int comp = 0; comp < 3; ++comp) {
+                            const int d = dofs.dof(node, comp);
+                            if (d >= 0) {
+                                C[static_cast<std::size_t>(d)] += rate * 0.5 * mass;
+                            }
+                        }
+                    }
+                }
+                break;
+            }
+            case ElementKind::Dropper: {
+                addNodalDiagonal(M, e.node1, 0.5 * mass);
+                addNodalDiagonal(M, e.node2, 0.5 * mass);
+                DynDropper d;
+                d.node1 = e.node1;
+                d.node2 = e.node2;
+                d.direction = s.direction;
+                d.staticForce = s.force;
+                d.axialStiffness = e.axialStiffness / e.restLength;
+                d.block = s.slack ? linkTangent(LinkState{s.length, s.direction, 0.0, false}, e.restLength,
+                                                e.axialStiffness)
+                                  : k;
+                d.slack = s.slack;
+                droppers.push_back(d);
+                if (!d.slack) {
+                    addLinkBlock(K, dofs, d.node1, d.node2, d.block);
+                }
+                break;
+            }
+            case ElementKind::TrussMember:
+                addNodalDiagonal(M, e.node1, 0.5 * mass);
+                addLinkBlock(K, dofs, e.node1, -1, k);
+                break;
+            }
+        }
+        for (const MeshSupport& s : mesh.supports) {
+            if (s.spec.kind == SupportKind::Spring) {
+                const int d = dofs.dof(s.node, 2);
+                if (d >= 0) {
+                    K.add(d, d, s.spec.stiffness);
+                    C[static_cast<std::size_t>(d)] += s.spec.damping;
+                }
+            }
+        }
+        g.assign(static_cast<std::size_t>(n), 0.0);
+        for (const DynDropper& d : droppers) {
+            if (d.slack) {
+                addSlackOffset(d, 1.0);
+            }
+        }
+    }
+
+    void addSlackOffset(const DynDropper& d, double sign) {
+        // A slack dropper no longer pulls: relative to the static state its internal force is
+        // +N e at the upper node and -N e at the lower one.
+        for (int comp = 0; comp < 3; ++comp) {
+            const double f = sign * d.staticForce * d.direction[comp];
+            const int d1 = dofs.dof(d.node1, comp), d2 = dofs.dof(d.node2, comp);
+            if (d1 >= 0) {
+                g[static_cast<std::size_t>(d1)] += f;
+            }
+            if (d2 >= 0) {
+                g[static_cast<std::size_t>(d2)] -= f;
+            }
+        }
+    }
+
+    void chooseTimeStep() {
+        const DynamicsSpec& spec = model.dynamics;
+        if (spec.timeStep) {
+            dt = *spec.timeStep;
+        } else {
+            // Courant number c dt / h with the fastest wave and the maximum element length.
+            double cmax = 0.0;
+            for (const MeshWire& w : mesh.wires) {
+                cmax = std::max(cmax, std::sqrt(w.spec->tension / w.spec->massPerLength));
+            }
+            dt = spec.courant.value_or(0.5) * model.discretization.maxElementLength / cmax;
+        }
+        steps = std::max(1, static_cast<int>(std::ceil(spec.duration / dt - 1e-9)));
+    }
+
+    WirePoint pointOn(int wire, double x) const {
+        WirePoint p;
+        int seg = 0;
+        double w2 = 0.0;
+        if (!mesh.locate(wire, x, seg, w2)) {
+            return p;
+        }
+        const MeshWire& w = mesh.wires[static_cast<std::size_t>(wire)];
+        p.dof1 = dofs.dof(w.nodes[static_cast<std::size_t>(seg)], 2);
+        p.dof2 = dofs.dof(w.nodes[static_cast<std::size_t>(seg) + 1], 2);
+        p.w1 = 1.0 - w2;
+        p.w2 = w2;
+        return p;
+    }
+
+    void setUpLoads() {
+        for (std::size_t i = 0; i < model.loads.size(); ++i) {
+            const LoadSpec& l = model.loads[i];
+            const int w = mesh.findWire(l.wire);
+            if (w < 0) {
+                throw ModelError("/loads/" + std::to_string(i) + "/wire", "unknown wire '" + l.wire + "'");
+            }
+            switch (l.kind) {
+            case LoadKind::StaticPoint: break; // part of the static state
+            case LoadKind::Released: released.push_back({pointOn(w, l.x), l.force, l.time}); break;
+            case LoadKind::Impulse: impulses.push_back({pointOn(w, l.x), l.impulse, l.time}); break;
+            case LoadKind::Moving: moving.push_back({w, l.x, l.speed, l.time, l.force}); break;
+            }
+        }
+    }
+
+    // External force vector at time t (impulses at t > 0 are spread over the step that ends at t).
+    void externalForce(double t, std::vector<double>& f) const {
+        std::fill(f.begin(), f.end(), 0.0);
+        for (const ReleasedLoad& r : released) {
+            if (t < r.time) {
+                r.point.add(f, r.force);
+            }
+        }
+        for (const MovingLoad& m : moving) {
+            if (t < m.t0) {
+                continue;
+            }
+            const double x = m.x0 + m.speed * (t - m.t0);
+            const MeshWire& w = mesh.wires[static_cast<std::size_t>(m.wire)];
+            if (x < w.xStart || x > w.xEnd) {
+                continue;
+            }
+            pointOn(m.wire, x).add(f, m.force);
+        }
+        for (const ImpulseLoad& im : impulses) {
+            if (im.time > 0.0 && im.time > t - dt && im.time <= t) {
+                im.point.add(f, im.impulse / dt);
+            }
+        }
+    }
+
+    void internalForce(const std::vector<double>& u, const std::vector<double>& v, std::vector<double>& out) {
+        // out = B v + K u + g, with B = alpha M + beta K + C
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            work[i] = u[i] + betaR * v[i];
+            out[i] = C[i] * v[i] + g[i];
+        }
+        K.multiplyAdd(1.0, work.data(), out.data());
+        if (alphaR != 0.0) {
+            M.multiplyAdd(alphaR, v.data(), out.data());
+        }
+    }
+
+    void initialState() {
+        const std::size_t sz = static_cast<std::size_t>(n);
+        U.assign(sz, 0.0);
+        V.assign(sz, 0.0);
+        A.assign(sz, 0.0);
+        P.assign(sz, 0.0);
+        R.assign(sz, 0.0);
+        work.assign(sz, 0.0);
+        rhs.assign(sz, 0.0);
+        F.assign(sz, 0.0);
+        Uhat.assign(sz, 0.0);
+        Vhat.assign(sz, 0.0);
+        // Held forces: the initial state is their (linear) static response.
+        std::vector<double> held(sz, 0.0);
+        bool anyHeld = false;
+        for (const ReleasedLoad& r : released) {
+            r.point.add(held, r.force);
+            anyHeld = true;
+        }
+        if (anyHeld) {
+            BandCholesky kf;
+            if (kf.factorize(K) != 0) {
+                throw Error("the stiffness matrix is singular: cannot apply the held (released) load");
+            }
+            U = held;
+            kf.solveInPlace(U.data());
+        }
+        BandCholesky mf;
+        if (mf.factorize(M) != 0) {
+            throw Error("the mass matrix is not positive definite (a DOF without mass)");
+        }
+        for (const ImpulseLoad& im : impulses) {
+            if (im.time <= 0.0) {
+                im.point.add(V, im.impulse); // momentum; converted to velocity below
+            }
+        }
+        mf.solveInPlace(V.data());
+        externalForce(0.0, F);
+        internalForce(U, V, rhs);
+        for (std::size_t i = 0; i < sz; ++i) {
+            R[i] = F[i] - rhs[i];
+        }
+        A = R;
+        mf.solveInPlace(A.data());
+        M.multiply(A.data(), P.data());
+    }
+
+    double effectiveCoefficientM() const { return (1 - c.alphaM) + (1 - c.alphaF) * c.gamma * dt * alphaR; }
+    double effectiveCoefficientK() const { return (1 - c.alphaF) * (c.gamma * dt * betaR + c.beta * dt * dt); }
+    double effectiveCoefficientC() const { return (1 - c.alphaF) * c.gamma * dt; }
+
+    void buildEffective() {
+        S = BandMatrix(n, dofs.bandwidth);
+        S.addScaled(effectiveCoefficientM(), M);
+        S.addScaled(effectiveCoefficientK(), K);
+        const double cc = effectiveCoefficientC();
+        for (int i = 0; i < n; ++i) {
+            S.add(i, i, cc * C[static_cast<std::size_t>(i)]);
+        }
+        factorize();
+    }
+
+    void factorize() {
+        if (Sfactor.factorize(S) != 0) {
+            throw Error("the effective matrix of the time integration is not positive definite");
+        }
+        ++factorizations;
+    }
+
+    void toggleDropper(DynDropper& d) {
+        // Taut -> slack removes the dropper's stiffness and releases its static force.
+        const double sign = d.slack ? 1.0 : -1.0;
+        addLinkBlock(K, dofs, d.node1, d.node2, d.block, sign);
+        addLinkBlock(S, dofs, d.node1, d.node2, d.block, sign * effectiveCoefficientK());
+        addSlackOffset(d, -sign);
+        d.slack = !d.slack;
+        ++stateChanges;
+    }
+
+    double dropperForce(const DynDropper& d, const std::vector<double>& u) const {
+        double elongation = 0.0; // m, lower minus upper along the static direction
+        for (int comp = 0; comp < 3; ++comp) {
+            const int d1 = dofs.dof(d.node1, comp), d2 = dofs.dof(d.node2, comp);
+            const double u1 = d1 >= 0 ? u[static_cast<std::size_t>(d1)] : 0.0;
+            const double u2 = d2 >= 0 ? u[static_cast<std::size_t>(d2)] : 0.0;
+            elongation += (u2 - u1) * d.direction[comp];
+        }
+        return d.staticForce + d.axialStiffness * elongation;
+    }
+
+    void step() {
+        const std::size_t sz = static_cast<std::size_t>(n);
+        Uprev = U;
+        Vprev = V;
+        Aprev = A;
+        const double tNext = (layer + 1) * dt;
+        externalForce(tNext, F);
+        const double b = c.beta, gm = c.gamma;
+        for (std::size_t i = 0; i < sz; ++i) {
+            Uhat[i] = U[i] + dt * V[i] + dt * dt * (0.5 - b) * A[i];
+            Vhat[i] = V[i] + dt * (1 - gm) * A[i];
+        }
+        const int maxIter = model.dynamics.dropperSlack ? model.dynamics.maxSlackIterations : 1;
+        std::vector<double>& a = A; // solved in place
+        for (int iter = 0;; ++iter) {
+            internalForce(Uhat, Vhat, rhs);
+            for (std::size_t i = 0; i < sz; ++i) {
+                a[i] = (1 - c.alphaF) * (F[i] - rhs[i]) + c.alphaF * R[i] - c.alphaM * P[i];
+            }
+            Sfactor.solveInPlace(a.data());
+            for (std::size_t i = 0; i < sz; ++i) {
+                U[i] = Uhat[i] + b * dt * dt * a[i];
+                V[i] = Vhat[i] + gm * dt * a[i];
+            }
+            if (!model.dynamics.dropperSlack) {
+                break;
+            }
+            const bool lastTry = iter + 1 >= maxIter;
+            bool changed = false;
+            for (DynDropper& d : droppers) {
+                const bool slackNow = dropperForce(d, U) < 0.0;
+                if (slackNow == d.slack) {
+                    continue;
+                }
+                // A dropper that went slack during this step stays slack for the rest of it:
+                // otherwise a dropper at the verge of slackening could flip for ever. It is then
+                // marginally longer than its rest length while carrying no force.
+                if (!slackNow && d.lastToggleLayer == layer) {
+                    ++heldSlack;
+                    continue;
+                }
+                changed = true;
+                if (lastTry) {
+                    break;
+                }
+                toggleDropper(d);
+                d.lastToggleLayer = layer;
+            }
+            if (!changed) {
+                break;
+            }
+            if (lastTry) {
+                ++unsettled; // accept the step with the states of the last solve
+                break;
+            }
+            factorize();
+        }
+        // New layer: P = M A, and the right-hand side from the balance equation itself.
+        std::vector<double>& pNew = work;
+        M.multiply(a.data(), pNew.data());
+        for (std::size_t i = 0; i < sz; ++i) {
+            const double rNew = ((1 - c.alphaM) * pNew[i] + c.alphaM * P[i] - c.alphaF * R[i]) / (1 - c.alphaF);
+            R[i] = rNew;
+            P[i] = pNew[i];
+        }
+        ++layer;
+        int slack = 0;
+        for (const DynDropper& d : droppers) {
+            slack += d.slack ? 1 : 0;
+        }
+        maxSlack = std::max(maxSlack, slack);
+    }
+};
+
+TransientSolver::TransientSolver(const Model& model, const Mesh& mesh, const StaticResult& statics)
+    : m_impl(std::make_unique<Impl>(model, mesh, statics)) {}
+TransientSolver::~TransientSolver() = default;
+
+int TransientSolver::dofCount() const { return m_impl->n; }
+int TransientSolver::bandwidth() const { return m_impl->dofs.bandwidth; }
+double TransientSolver::timeStep() const { return m_impl->dt; }
+int TransientSolver::stepCount() const { return m_impl->steps; }
+double TransientSolver::time() const { return m_impl->layer * m_impl->dt; }
+void TransientSolver::step() { m_impl->step(); }
+const std::vector<double>& TransientSolver::displacement() const { return m_impl->U; }
+const DofMap& TransientSolver::dofs() const { return m_impl->dofs; }
+const BandMatrix& TransientSolver::massMatrix() const { return m_impl->M; }
+const BandMatrix& TransientSolver::stiffnessMatrix() const { return m_impl->K; }
+const std::vector<double>& TransientSolver::dampingDiagonal() const { return m_impl->C; }
+
+int TransientSolver::slackDropperCount() const {
+    int s = 0;
+    for (const DynDropper& d : m_impl->droppers) {
+        s += d.slack ? 1 : 0;
+    }
+    return s;
+}
+
+std::vector<double> TransientSolver::dropperForces() const {
+    std::vector<double> f;
+    f.reserve(m_impl->droppers.size());
+    for (const DynDropper& d : m_impl->droppers) {
+        f.push_back(d.slack ? 0.0 : m_impl->dropperForce(d, m_impl->U));
+    }
+    return f;
+}
+
+double TransientSolver::verticalDisplacement(int wire, double x) const {
+    return m_impl->pointOn(wire, x).value(m_impl->U);
+}
+
+double TransientSolver::verticalVelocity(int wire, double x) const {
+    return m_impl->pointOn(wire, x).value(m_impl->V);
+}
+
+DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token stop) {
+    Impl& s = *m_impl;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Model& model = s.model;
+    DynamicResult result;
+    result.dofs = s.n;
+    result.bandwidth = s.dofs.bandwidth;
+    result.timeStep = s.dt;
+    result.integrator = model.dynamics.integrator.name;
+    result.coefficients = s.c;
+
+    std::vector<WirePoint> probes;
+    for (const ProbeSpec& p : model.probes) {
+        const int w = s.mesh.findWire(p.wire);
+        if (w < 0) {
+            throw ModelError("/probes", "unknown wire '" + p.wire + "'");
+        }
+        probes.push_back(s.pointOn(w, p.x));
+        result.probes.push_back({p.name, {}, {}});
+    }
+    const double duration = model.dynamics.duration;
+    const double rate = model.dynamics.outputRate;
+    const int samples = static_cast<int>(std::floor(duration * rate + 1e-9)) + 1;
+    result.sampleTimes.reserve(static_cast<std::size_t>(samples));
+    auto record = [&](double t, double theta) {
+        result.sampleTimes.push_back(t);
+        for (std::size_t i = 0; i < probes.size(); ++i) {
+            const WirePoint& p = probes[i];
+            if (theta >= 1.0) {
+                result.probes[i].displacement.push_back(p.value(s.U));
+                result.probes[i].velocity.push_back(p.value(s.V));
+            } else {
+                result.probes[i].displacement.push_back(
+                    hermite(theta, s.dt, p.value(s.Uprev), p.value(s.Vprev), p.value(s.U), p.value(s.V)));
+                result.probes[i].velocity.push_back(
+                    hermite(theta, s.dt, p.value(s.Vprev), p.value(s.Aprev), p.value(s.V), p.value(s.A)));
+            }
+        }
+    };
+    record(0.0, 1.0);
+    int nextSample = 1;
+
+    std::vector<double> snapTimes = model.snapshots.times;
+    std::sort(snapTimes.begin(), snapTimes.end());
+    std::size_t nextSnap = 0;
+    std::vector<int> snapWires;
+    for (std::size_t w = 0; w < s.mesh.wires.size(); ++w) {
+        const auto& names = model.snapshots.wires;
+        if (names.empty() || std::find(names.begin(), names.end(), s.mesh.wires[w].name) != names.end()) {
+            snapWires.push_back(static_cast<int>(w));
+        }
+    }
+    auto snapshot = [&](double t, double theta) {
+        for (int w : snapWires) {
+            const MeshWire& wire = s.mesh.wires[static_cast<std::size_t>(w)];
+            Snapshot snap;
+            snap.time = t;
+            snap.wire = wire.name;
+            for (int node : wire.nodes) {
+                snap.x.push_back(s.statics.positions[static_cast<std::size_t>(node)].x());
+                const int d = s.dofs.dof(node, 2);
+                double u = 0.0;
+                if (d >= 0) {
+                    const auto k = static_cast<std::size_t>(d);
+                    u = theta >= 1.0 ? s.U[k] : hermite(theta, s.dt, s.Uprev[k], s.Vprev[k], s.U[k], s.V[k]);
+                }
+                snap.uz.push_back(u);
+            }
+            result.snapshots.push_back(std::move(snap));
+        }
+    };
+    while (nextSnap < snapTimes.size() && snapTimes[nextSnap] <= 0.0) {
+        snapshot(snapTimes[nextSnap++], 1.0);
+    }
+
+    auto lastReport = std::chrono::steady_clock::now();
+    for (int k = 0; k < s.steps; ++k) {
+        if (stop.stop_requested()) {
+            throw Cancelled();
+        }
+        const double tPrev = s.layer * s.dt;
+        s.step();
+        const double tNow = s.layer * s.dt;
+        while (nextSample < samples) {
+            const double ts = nextSample / rate;
+            if (ts > tNow + 1e-12 * s.dt) {
+                break;
+            }
+            record(ts, std::min(1.0, (ts - tPrev) / s.dt));
+            ++nextSample;
+        }
+        while (nextSnap < snapTimes.size() && snapTimes[nextSnap] <= tNow + 1e-12) {
+            const double ts = snapTimes[nextSnap++];
+            snapshot(ts, std::min(1.0, (ts - tPrev) / s.dt));
+        }
+        if (observer) {
+            const auto now = std::chrono::steady_clock::now();
+            if (now - lastReport > std::chrono::milliseconds(100) || k + 1 == s.steps) {
+                lastReport = now;
+                observer->progress("dynamics", static_cast<double>(k + 1) / s.steps, tNow);
+            }
+        }
+    }
+    result.steps = s.steps;
+    result.simulated = s.steps * s.dt;
+    result.factorizations = s.factorizations;
+    result.dropperStateChanges = s.stateChanges;
+    result.unsettledSteps = s.unsettled;
+    result.heldSlack = s.heldSlack;
+    result.maxSlackDroppers = s.maxSlack;
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+}
+
+} // namespace catenary

@@ -1,0 +1,94 @@
+#pragma once
+// Linear dynamics about the static configuration (seed eq. 3-4):
+//     M U'' + B U' + K U = F(t),   U measured from the static state,
+// integrated with the generalized-alpha family (Newmark when alpha_m = alpha_f = 0), in the form
+// of the seed's eq. 7 with F standing for the whole right-hand side. Droppers that would go into
+// compression go slack: their stiffness leaves K, their static force is released, and the step
+// is repeated until the dropper states no longer change. See docs/theory.md.
+
+#include "fem/Assembly.h"
+#include "statics/StaticSolver.h"
+
+#include <memory>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+namespace catenary {
+
+struct IntegratorCoefficients {
+    double alphaM = 0.0, alphaF = 0.0, beta = 0.25, gamma = 0.5;
+};
+
+struct ProbeSeries {
+    std::string name;
+    std::vector<double> displacement; // m, vertical, up positive, from the static state
+    std::vector<double> velocity;     // m/s
+};
+
+struct Snapshot {
+    double time = 0.0;                // s
+    std::string wire;
+    std::vector<double> x;            // m, static x of the wire's nodes
+    std::vector<double> uz;           // m, vertical displacement from the static state
+};
+
+struct DynamicResult {
+    int dofs = 0;
+    int bandwidth = 0;
+    int steps = 0;
+    double timeStep = 0.0;            // s
+    double simulated = 0.0;           // s
+    double wallSeconds = 0.0;
+    std::string integrator;
+    IntegratorCoefficients coefficients;
+    int factorizations = 0;           // of the effective matrix, including the first
+    int dropperStateChanges = 0;      // slack/taut transitions
+    int unsettledSteps = 0;           // steps whose dropper states still changed at the iteration limit
+    int heldSlack = 0;                // re-tautening refused within a step (see TransientSolver::step)
+    int maxSlackDroppers = 0;         // most droppers slack at once
+    std::vector<double> sampleTimes;  // s
+    std::vector<ProbeSeries> probes;
+    std::vector<Snapshot> snapshots;
+};
+
+class TransientSolver {
+public:
+    TransientSolver(const Model& model, const Mesh& mesh, const StaticResult& statics);
+    ~TransientSolver();
+    TransientSolver(const TransientSolver&) = delete;
+    TransientSolver& operator=(const TransientSolver&) = delete;
+
+    int dofCount() const;
+    int bandwidth() const;
+    double timeStep() const;
+    int stepCount() const;  // steps needed for the model's duration
+    double time() const;    // s, time of the current layer
+    void step();            // advances one time step
+
+    // Vertical displacement/velocity at x on a wire (m, m/s), current layer.
+    double verticalDisplacement(int wire, double x) const;
+    double verticalVelocity(int wire, double x) const;
+    // Current displacement vector (equation order) and the DOF map.
+    const std::vector<double>& displacement() const;
+    const DofMap& dofs() const;
+    // System matrices about the static state (K with the current dropper states) and the
+    // diagonal viscous damping (N s/m); B = alpha M + beta K + diag(C).
+    const BandMatrix& massMatrix() const;
+    const BandMatrix& stiffnessMatrix() const;
+    const std::vector<double>& dampingDiagonal() const;
+    int slackDropperCount() const;
+    // Axial force of every dropper (N, Mesh::droppers order) at the current layer; 0 when slack.
+    std::vector<double> dropperForces() const;
+
+    // Runs the whole duration, sampling probes at the output rate and taking snapshots.
+    DynamicResult run(ProgressObserver* observer = nullptr, std::stop_token stop = {});
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+IntegratorCoefficients coefficientsOf(const IntegratorSpec& spec);
+
+} // namespace catenary

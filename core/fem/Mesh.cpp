@@ -1,0 +1,348 @@
+#include "fem/Mesh.h"
+
+#include "io/ModelError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace catenary {
+
+namespace {
+
+constexpr double kMergeTolerance = 1e-9; // m: break points closer than this are one node
+
+double wireHeightAtSupports(const SectionSpec& section, const WireSpec& wire) {
+    if (wire.heightAtSupports) {
+        return *wire.heightAtSupports;
+    }
+    switch (wire.role) {
+    case WireRole::Messenger:
+    case WireRole::Stitch: return section.contactHeight + section.encumbrance;
+    case WireRole::Contact:
+    case WireRole::Auxiliary: return section.contactHeight;
+    }
+    return section.contactHeight;
+}
+
+struct SpanLocation {
+    int span = -1;
+    double xLeft = 0.0;
+    double length = 0.0;
+};
+
+SpanLocation findSpan(const std::vector<double>& supportX, double x) {
+    SpanLocation loc;
+    const auto it = std::upper_bound(supportX.begin(), supportX.end(), x);
+    int k = static_cast<int>(it - supportX.begin()) - 1;
+    k = std::clamp(k, 0, static_cast<int>(supportX.size()) - 2);
+    loc.span = k;
+    loc.xLeft = supportX[k];
+    loc.length = supportX[k + 1] - supportX[k];
+    return loc;
+}
+
+double staggerAt(const WireSpec& wire, const std::vector<double>& supportX, double x) {
+    if (wire.stagger.empty()) {
+        return 0.0;
+    }
+    const SpanLocation loc = findSpan(supportX, x);
+    const auto n = wire.stagger.size();
+    const double y0 = wire.stagger[static_cast<std::size_t>(loc.span) % n];
+    const double y1 = wire.stagger[static_cast<std::size_t>(loc.span + 1) % n];
+    const double xi = (x - loc.xLeft) / loc.length;
+    return y0 + (y1 - y0) * xi; // straight in plan between supports
+}
+
+} // namespace
+
+int Mesh::findWire(const std::string& name) const {
+    for (std::size_t i = 0; i < wires.size(); ++i) {
+        if (wires[i].name == name) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+bool Mesh::locate(int wire, double x, int& segment, double& weight2) const {
+    const MeshWire& w = wires[static_cast<std::size_t>(wire)];
+    if (w.nodes.size() < 2 || x < w.xStart - kMergeTolerance || x > w.xEnd + kMergeTolerance) {
+        return false;
+    }
+    const auto begin = w.nodes.begin();
+    auto it = std::upper_bound(begin, w.nodes.end(), x,
+                               [this](double xv, int node) { return xv < nodes[node].design.x(); });
+    int i = static_cast<int>(it - begin) - 1;
+    i = std::clamp(i, 0, static_cast<int>(w.nodes.size()) - 2);
+    const double x1 = nodes[w.nodes[i]].design.x();
+    const double x2 = nodes[w.nodes[i + 1]].design.x();
+    segment = i;
+    weight2 = std::clamp((x - x1) / (x2 - x1), 0.0, 1.0);
+    return true;
+}
+
+double designHeight(const Model& model, const MeshWire& wire, double x) {
+    const SectionSpec& section = model.sections[static_cast<std::size_t>(wire.section)];
+    std::vector<double> xs{section.start};
+    for (double l : section.spanLengths) {
+        xs.push_back(xs.back() + l);
+    }
+    const SpanLocation loc = findSpan(xs, x);
+    const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
+    return wire.heightAtSupports - 4.0 * wire.spec->presag * xi * (1.0 - xi);
+}
+
+Mesh buildMesh(const Model& model) {
+    Mesh mesh;
+    const double hMax = model.discretization.maxElementLength;
+    if (!(hMax > 0.0)) {
+        throw ModelError("/discretization/max_element_length_m", "must be > 0");
+    }
+
+    struct RawNode {
+        Eigen::Vector3d position;
+        int wire;
+        double mass;
+    };
+    std::vector<RawNode> raw;
+    // Per wire: sorted break points x -> raw node index, filled below.
+    std::vector<std::vector<std::pair<double, int>>> wireNodes;
+
+    for (std::size_t s = 0; s < model.sections.size(); ++s) {
+        const SectionSpec& section = model.sections[s];
+        std::vector<double> supportX{section.start};
+        for (double l : section.spanLengths) {
+            supportX.push_back(supportX.back() + l);
+        }
+        mesh.sectionSupportX.push_back(supportX);
+        const int firstWire = static_cast<int>(mesh.wires.size());
+
+        // Break points per wire: supports and dropper attachment points.
+        std::vector<std::vector<double>> breaks(section.wires.size(), supportX);
+        auto wireIndexInSection = [&](const std::string& name) {
+            for (std::size_t w = 0; w < section.wires.size(); ++w) {
+                if (section.wires[w].name == name) {
+                    return static_cast<int>(w);
+                }
+            }
+            throw ModelError("/sections/" + std::to_string(s), "unknown wire '" + name + "'");
+        };
+        struct DropperPoint {
+            int upper, lower, span;
+            double x;
+            const DropperSpec* spec;
+        };
+        std::vector<DropperPoint> dropperPoints;
+        for (const DropperSpec& d : section.droppers) {
+            const int up = wireIndexInSection(d.upperWire);
+            const int lo = wireIndexInSection(d.lowerWire);
+            std::vector<int> spans = d.spans;
+            if (spans.empty()) {
+                spans.resize(section.spanLengths.size());
+                std::iota(spans.begin(), spans.end(), 0);
+            }
+            for (int span : spans) {
+                for (double p : d.positions) {
+                    const double x = supportX[static_cast<std::size_t>(span)] + p;
+                    breaks[static_cast<std::size_t>(up)].push_back(x);
+                    breaks[static_cast<std::size_t>(lo)].push_back(x);
+                    dropperPoints.push_back({up, lo, span, x, &d});
+                }
+            }
+        }
+
+        // Total weight per length hanging from a messenger, for its initial sag guess only.
+        double carriedWeight = 0.0; // N/m
+        for (const WireSpec& w : section.wires) {
+            carriedWeight += w.massPerLength * model.gravity;
+        }
+
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            const WireSpec& spec = section.wires[w];
+            MeshWire mw;
+            mw.name = spec.name;
+            mw.section = static_cast<int>(s);
+            mw.role = spec.role;
+            mw.spec = &spec;
+            mw.xStart = supportX.front();
+            mw.xEnd = supportX.back();
+            mw.heightAtSupports = wireHeightAtSupports(section, spec);
+
+            std::vector<double>& b = breaks[w];
+            std::sort(b.begin(), b.end());
+            std::vector<double> xs;
+            for (double x : b) {
+                if (xs.empty() || x - xs.back() > kMergeTolerance) {
+                    xs.push_back(x);
+                }
+            }
+            std::vector<double> fine{xs.front()};
+            for (std::size_t i = 1; i < xs.size(); ++i) {
+                const double gap = xs[i] - xs[i - 1];
+                const int n = std::max(1, static_cast<int>(std::ceil(gap / hMax - 1e-9)));
+                for (int k = 1; k <= n; ++k) {
+                    fine.push_back(k == n ? xs[i] : xs[i - 1] + gap * k / n);
+                }
+            }
+            std::vector<std::pair<double, int>> nodesOfWire;
+            const bool isMessenger = spec.role == WireRole::Messenger;
+            for (double x : fine) {
+                const SpanLocation loc = findSpan(supportX, x);
+                const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
+                double z = mw.heightAtSupports - 4.0 * spec.presag * xi * (1.0 - xi);
+                if (isMessenger && !section.droppers.empty() && model.gravity > 0.0) {
+                    // Starting guess: parabolic sag of the messenger under everything it carries.
+                    const double sag = carriedWeight * loc.length * loc.length / (8.0 * spec.tension);
+                    z -= 4.0 * sag * xi * (1.0 - xi);
+                }
+                const double y = staggerAt(spec, supportX, x);
+                nodesOfWire.emplace_back(x, static_cast<int>(raw.size()));
+                raw.push_back({Eigen::Vector3d(x, y, z), firstWire + static_cast<int>(w), 0.0});
+            }
+            wireNodes.push_back(std::move(nodesOfWire));
+            mesh.wires.push_back(std::move(mw));
+        }
+
+        auto nodeAt = [&](int wireInSection, double x) {
+            const auto& list = wireNodes[static_cast<std::size_t>(firstWire + wireInSection)];
+            const auto it = std::lower_bound(list.begin(), list.end(), x - kMergeTolerance,
+                                             [](const std::pair<double, int>& a, double v) { return a.first < v; });
+            return it->second;
+        };
+
+        for (const DropperPoint& dp : dropperPoints) {
+            const int up = nodeAt(dp.upper, dp.x);
+            const int lo = nodeAt(dp.lower, dp.x);
+            raw[static_cast<std::size_t>(up)].mass += dp.spec->clampMassUpper;
+            raw[static_cast<std::size_t>(lo)].mass += dp.spec->clampMassLower;
+            MeshElement e;
+            e.kind = ElementKind::Dropper;
+            e.node1 = up;
+            e.node2 = lo;
+            e.designLength = (raw[static_cast<std::size_t>(up)].position - raw[static_cast<std::size_t>(lo)].position).norm();
+            e.restLength = e.designLength;
+            e.axialStiffness = dp.spec->axialStiffness;
+            e.massPerLength = dp.spec->massPerLength;
+            e.tensionOnly = true;
+            e.owner = static_cast<int>(mesh.droppers.size());
+            MeshDropper md;
+            md.element = static_cast<int>(mesh.elements.size());
+            md.section = static_cast<int>(s);
+            md.span = dp.span;
+            md.x = dp.x;
+            md.upperNode = up;
+            md.lowerNode = lo;
+            md.lowerWire = firstWire + dp.lower;
+            md.designLowerHeight = raw[static_cast<std::size_t>(lo)].position.z();
+            mesh.elements.push_back(e);
+            mesh.droppers.push_back(md);
+        }
+
+        for (std::size_t k = 0; k < supportX.size(); ++k) {
+            const bool isEnd = k == 0 || k + 1 == supportX.size();
+            for (std::size_t w = 0; w < section.wires.size(); ++w) {
+                SupportSpec spec = section.ends;
+                if (!isEnd) {
+                    spec = SupportSpec{};
+                    for (const WireSupportSpec& ws : section.supports) {
+                        if (ws.wire == section.wires[w].name) {
+                            spec = ws.support;
+                        }
+                    }
+                }
+                MeshSupport ms;
+                ms.node = nodeAt(static_cast<int>(w), supportX[k]);
+                ms.spec = spec;
+                ms.section = static_cast<int>(s);
+                ms.index = static_cast<int>(k);
+                ms.isEnd = isEnd;
+                ms.x = supportX[k];
+                raw[static_cast<std::size_t>(ms.node)].mass += spec.mass;
+                if (spec.kind == SupportKind::Truss) {
+                    for (const TrussMember& m : spec.members) {
+                        MeshElement e;
+                        e.kind = ElementKind::TrussMember;
+                        e.node1 = ms.node;
+                        e.node2 = -1;
+                        e.anchor = raw[static_cast<std::size_t>(ms.node)].position + Eigen::Vector3d(m.dx, m.dy, m.dz);
+                        e.designLength = Eigen::Vector3d(m.dx, m.dy, m.dz).norm();
+                        e.restLength = e.designLength; // stress-free in the design configuration
+                        e.axialStiffness = m.axialStiffness;
+                        e.massPerLength = m.massPerLength;
+                        e.tensionOnly = false;
+                        e.owner = static_cast<int>(mesh.supports.size());
+                        mesh.elements.push_back(e);
+                    }
+                }
+                mesh.supports.push_back(ms);
+            }
+        }
+    }
+
+    // Number the nodes along the track so that matrices are banded.
+    std::vector<int> order(raw.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const double xa = raw[static_cast<std::size_t>(a)].position.x();
+        const double xb = raw[static_cast<std::size_t>(b)].position.x();
+        if (std::abs(xa - xb) > kMergeTolerance) {
+            return xa < xb;
+        }
+        return raw[static_cast<std::size_t>(a)].wire < raw[static_cast<std::size_t>(b)].wire;
+    });
+    std::vector<int> newIndex(raw.size());
+    mesh.nodes.resize(raw.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const RawNode& r = raw[static_cast<std::size_t>(order[i])];
+        newIndex[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+        mesh.nodes[i].design = r.position;
+        mesh.nodes[i].wire = r.wire;
+        mesh.nodes[i].lumpedMass = r.mass;
+    }
+    auto remap = [&](int& n) {
+        if (n >= 0) {
+            n = newIndex[static_cast<std::size_t>(n)];
+        }
+    };
+    for (MeshElement& e : mesh.elements) {
+        remap(e.node1);
+        remap(e.node2);
+    }
+    for (MeshDropper& d : mesh.droppers) {
+        remap(d.upperNode);
+        remap(d.lowerNode);
+    }
+    for (MeshSupport& sp : mesh.supports) {
+        remap(sp.node);
+    }
+    // Wire segments, created after renumbering.
+    for (std::size_t w = 0; w < mesh.wires.size(); ++w) {
+        MeshWire& mw = mesh.wires[w];
+        for (const auto& [x, rawIndex] : wireNodes[w]) {
+            (void)x;
+            mw.nodes.push_back(newIndex[static_cast<std::size_t>(rawIndex)]);
+        }
+        for (std::size_t i = 0; i + 1 < mw.nodes.size(); ++i) {
+            MeshElement e;
+            e.kind = ElementKind::WireSegment;
+            e.node1 = mw.nodes[i];
+            e.node2 = mw.nodes[i + 1];
+            e.designLength = (mesh.nodes[static_cast<std::size_t>(e.node2)].design -
+                              mesh.nodes[static_cast<std::size_t>(e.node1)].design)
+                                 .norm();
+            const double ea = mw.spec->axialStiffness;
+            // Unstretched length that carries the design tension in the design configuration.
+            e.restLength = e.designLength * ea / (ea + mw.spec->tension);
+            e.axialStiffness = ea;
+            e.massPerLength = mw.spec->massPerLength;
+            e.tensionOnly = true;
+            e.owner = static_cast<int>(w);
+            mw.elements.push_back(static_cast<int>(mesh.elements.size()));
+            mesh.elements.push_back(e);
+        }
+    }
+    return mesh;
+}
+
+} // namespace catenary

@@ -1,0 +1,86 @@
+#pragma once
+// The finite element mesh of a model: nodes on the wires (at supports, droppers and in between,
+// no longer than the maximum element length), link elements for wire segments and droppers,
+// truss members to fixed anchors, nodal supports. Node indices are numbered along the track
+// (by x), so that every element couples nodes close in the numbering and the matrices are banded.
+
+#include "model/Model.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace catenary {
+
+enum class ElementKind { WireSegment, Dropper, TrussMember };
+
+struct MeshNode {
+    Eigen::Vector3d design;     // m, design position (form-finding target for contact wires)
+    int wire = -1;              // index into Mesh::wires
+    double lumpedMass = 0.0;    // kg, clamps and support masses at this node
+};
+
+struct MeshElement {
+    ElementKind kind = ElementKind::WireSegment;
+    int node1 = -1;
+    int node2 = -1;             // -1 for a truss member: the second end is the fixed `anchor`
+    Eigen::Vector3d anchor = Eigen::Vector3d::Zero(); // m (truss members)
+    double designLength = 0.0;  // m, chord length in the design configuration (mass, weight)
+    double restLength = 0.0;    // m, unstretched length l0 (set by the static analysis)
+    double axialStiffness = 0.0; // EA, N
+    double massPerLength = 0.0; // kg/m
+    bool tensionOnly = true;    // links carry no compression; truss members do
+    int owner = -1;             // wire index (segments), dropper index, support index (truss)
+};
+
+struct MeshWire {
+    std::string name;
+    int section = -1;
+    WireRole role = WireRole::Contact;
+    const WireSpec* spec = nullptr;
+    std::vector<int> nodes;     // along the wire, increasing x
+    std::vector<int> elements;  // segment i joins nodes[i] and nodes[i + 1]
+    double xStart = 0.0, xEnd = 0.0; // m
+    double heightAtSupports = 0.0;   // m
+};
+
+struct MeshDropper {
+    int element = -1;
+    int section = -1;
+    int span = -1;             // 0-based within the section
+    double x = 0.0;            // m along the track
+    int upperNode = -1;
+    int lowerNode = -1;
+    int lowerWire = -1;
+    double designLowerHeight = 0.0; // m, design height of the lower wire here
+};
+
+struct MeshSupport {
+    int node = -1;
+    SupportSpec spec;
+    int section = -1;
+    int index = -1;            // support number within the section (0 = first end)
+    bool isEnd = false;
+    double x = 0.0;            // m
+};
+
+struct Mesh {
+    std::vector<MeshNode> nodes;
+    std::vector<MeshElement> elements;
+    std::vector<MeshWire> wires;
+    std::vector<MeshDropper> droppers;
+    std::vector<MeshSupport> supports;
+    std::vector<std::vector<double>> sectionSupportX; // m, x of every support, per section
+
+    int findWire(const std::string& name) const; // -1 if none
+    // Locates x on a wire: the segment and the weight of its second node (0..1); false if off the wire.
+    bool locate(int wire, double x, int& segment, double& weight2) const;
+};
+
+// Builds the mesh of a validated model. Throws ModelError if the geometry cannot be meshed.
+Mesh buildMesh(const Model& model);
+
+// Design height of a wire at x (supports, pre-sag parabola within each span).
+double designHeight(const Model& model, const MeshWire& wire, double x);
+
+} // namespace catenary

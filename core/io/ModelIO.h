@@ -1,0 +1,25 @@
+#pragma once
+// Reading and writing the JSON model format (docs/model-format.md, schema in
+// resources/schema/model.schema.json). Loading validates everything before any computing and
+// throws ModelError naming the JSON path of the first problem found.
+
+#include "model/Model.h"
+
+#include <filesystem>
+#include <string>
+
+namespace catenary {
+
+inline constexpr int kModelFormatVersion = 1;
+inline constexpr const char* kModelFormatName = "catenary-studio-model";
+
+Model parseModel(const std::string& jsonText);
+Model loadModel(const std::filesystem::path& file);
+std::string serializeModel(const Model& model); // canonical JSON text, round-trips through parseModel
+void saveModel(const Model& model, const std::filesystem::path& file); // atomic
+
+// Checks cross-field consistency (dropper inside its span, probes on existing wires, ...).
+// parseModel calls it; editors can call it on a model built in memory.
+void validateModel(const Model& model);
+
+} // namespace catenary

@@ -1,0 +1,197 @@
+#pragma once
+// Plain data describing a catenary line and one analysis case, as read from the JSON model
+// format (docs/model-format.md). All quantities SI; the unit of each field is in its comment.
+// Coordinates: x along the track (m), y lateral (m, positive to the left in the running
+// direction), z vertical (m, up positive, 0 = top of rail).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace catenary {
+
+enum class WireRole { Messenger, Contact, Stitch, Auxiliary };
+
+// How the ends of a section's wires are held in the static analysis.
+enum class Tensioning {
+    Automatic, // balance weights: the horizontal tension equals the design tension (default)
+    Fixed      // fixed terminations: the wire is cut to the length that gives the design tension
+               // in the straight design configuration; the tension then follows from the sag
+};
+
+struct WireSpec {
+    std::string name;
+    WireRole role = WireRole::Contact;
+    double tension = 0.0;          // N, design tension
+    double massPerLength = 0.0;    // kg/m
+    double axialStiffness = 0.0;   // EA, N
+    double bendingStiffness = 0.0; // EI, N m^2 (0 = ideally flexible)
+    Tensioning tensioning = Tensioning::Automatic;
+    // Height of the wire at the supports (m above rail). Unset: contact wires take the
+    // section's contact height, messengers contact height + encumbrance, stitch wires
+    // messenger height.
+    std::optional<double> heightAtSupports;
+    double presag = 0.0;           // m, design sag of the wire at mid-span (contact wires)
+    std::vector<double> stagger;   // m, lateral offset at supports, repeated cyclically; empty = 0
+    double viscousDamping = 0.0;   // 2D/m, 1/s: viscous damping rate of the wire (0 = none)
+};
+
+// A dropper pattern: positions measured from the left support of each span.
+struct DropperSpec {
+    std::string upperWire;          // name of the wire the dropper hangs from
+    std::string lowerWire;          // name of the wire it carries
+    std::vector<double> positions;  // m from the span's left support, increasing
+    double massPerLength = 0.0;     // kg/m
+    double axialStiffness = 0.0;    // EA, N (stiffness in tension; none in compression)
+    double clampMassUpper = 0.0;    // kg, lumped on the upper wire
+    double clampMassLower = 0.0;    // kg, lumped on the lower wire
+    // Spans this pattern applies to (0-based indices within the section); empty = all spans.
+    std::vector<int> spans;
+};
+
+enum class SupportKind {
+    Fixed,   // held in all directions
+    Spring,  // visco-elastic nodal support: vertical stiffness/damping/mass, fixed laterally
+    Truss    // truss members from fixed anchor points (statics); linearized in dynamics
+};
+
+struct TrussMember {
+    double dx = 0.0, dy = 0.0, dz = 0.0; // m, anchor point relative to the wire's design point
+    double axialStiffness = 0.0;         // EA, N
+    double massPerLength = 0.0;          // kg/m
+};
+
+struct SupportSpec {
+    SupportKind kind = SupportKind::Fixed;
+    double stiffness = 0.0;  // N/m, vertical (Spring)
+    double damping = 0.0;    // N s/m, vertical (Spring)
+    double mass = 0.0;       // kg, lumped at the wire point (Spring, Truss)
+    std::vector<TrussMember> members; // (Truss)
+};
+
+// How one wire is held at the intermediate supports of its section.
+struct WireSupportSpec {
+    std::string wire;
+    SupportSpec support;
+};
+
+struct SectionSpec {
+    std::string name;
+    double start = 0.0;                // m, x of the first support
+    std::vector<double> spanLengths;   // m, one per span, in order
+    double contactHeight = 5.3;        // m above rail at the supports
+    double encumbrance = 1.2;          // m, messenger above contact wire at the supports
+    std::vector<WireSpec> wires;
+    std::vector<DropperSpec> droppers;
+    std::vector<WireSupportSpec> supports; // intermediate supports, per wire; unlisted wires: fixed
+    SupportSpec ends;                  // section ends (anchors), all wires
+};
+
+enum class LoadKind {
+    StaticPoint,   // constant force, part of the static equilibrium
+    Released,      // force held (static) and released at `time`: free oscillation
+    Impulse,       // impulse applied at `time`
+    Moving         // constant force moving at `speed` from `start` at `time`
+};
+
+struct LoadSpec {
+    LoadKind kind = LoadKind::StaticPoint;
+    std::string wire;     // wire the load acts on
+    double x = 0.0;       // m, position along the track (StaticPoint, Released, Impulse); start (Moving)
+    double force = 0.0;   // N, vertical, up positive (StaticPoint, Released, Moving)
+    double lateralForce = 0.0; // N, y direction (StaticPoint)
+    double impulse = 0.0; // N s, vertical, up positive (Impulse)
+    double speed = 0.0;   // m/s (Moving)
+    double time = 0.0;    // s: release time (Released), impulse time (Impulse), start time (Moving)
+};
+
+enum class DampingModel { None, Rayleigh, Viscous };
+
+struct DampingSpec {
+    DampingModel model = DampingModel::None;
+    double alpha = 0.0; // 1/s, Rayleigh mass coefficient
+    double beta = 0.0;  // s, Rayleigh stiffness coefficient
+    // Viscous: the per-wire rate WireSpec::viscousDamping is used (diagonal damping matrix).
+};
+
+enum class MassMatrix { Consistent, Lumped };
+
+struct DiscretizationSpec {
+    double maxElementLength = 0.25; // m
+    MassMatrix mass = MassMatrix::Consistent;
+};
+
+enum class StaticMethod { Newton, FixedPoint };
+
+struct StaticsSpec {
+    StaticMethod method = StaticMethod::Newton; // Newton: relaxed Newton with line search
+    double relaxation = 1.0;       // r in (0, 1], fixed-point relaxation factor
+    double tolerance = 1e-6;       // N, residual force norm (max over DOFs)
+    int maxIterations = 200;
+    bool formFinding = true;       // find dropper lengths that give the design heights
+    double heightTolerance = 1e-5; // m, form-finding tolerance on contact-wire heights
+    int maxFormIterations = 50;
+};
+
+// Integrator: Newmark family (alphaM = alphaF = 0) or generalized-alpha (Chung-Hulbert).
+struct IntegratorSpec {
+    std::string name = "generalized-alpha"; // as given, for reports
+    double alphaM = 0.0;
+    double alphaF = 0.0;
+    double beta = 0.25;
+    double gamma = 0.5;
+    std::optional<double> rhoInf; // set when given as generalized-alpha with rho_inf
+};
+
+enum class Plane { Full3D, Vertical };
+
+struct DynamicsSpec {
+    bool enabled = true;
+    IntegratorSpec integrator;
+    std::optional<double> timeStep; // s
+    std::optional<double> courant;  // time step from c dt / h_min, when timeStep is unset
+    double duration = 1.0;          // s
+    double outputRate = 200.0;      // Hz, probe sampling rate
+    Plane plane = Plane::Full3D;
+    bool dropperSlack = true;       // droppers carry no compression
+    int maxSlackIterations = 20;    // repeats of one step until dropper states are stable
+};
+
+struct ProbeSpec {
+    std::string name;
+    std::string wire;
+    double x = 0.0; // m along the track
+};
+
+struct SnapshotSpec {
+    std::vector<double> times;      // s
+    std::vector<std::string> wires; // empty = all wires
+};
+
+struct Model {
+    int version = 1;
+    std::string name;
+    std::string description;
+    double gravity = 9.81; // m/s^2
+    std::vector<SectionSpec> sections;
+    std::vector<LoadSpec> loads;
+    DampingSpec damping;
+    DiscretizationSpec discretization;
+    StaticsSpec statics;
+    DynamicsSpec dynamics;
+    std::vector<ProbeSpec> probes;
+    SnapshotSpec snapshots;
+};
+
+// Named integrator shorthands of the seed paper and the general families.
+IntegratorSpec newmarkIntegrator(double beta, double gamma);
+IntegratorSpec generalizedAlphaIntegrator(double rhoInf);
+// "trapezoidal", "newmark-0.3025-0.6" ("newmark-dissipative"), "generalized-alpha-0.1";
+// returns nullopt for an unknown name.
+std::optional<IntegratorSpec> namedIntegrator(const std::string& name);
+
+const char* toString(WireRole role);
+const char* toString(SupportKind kind);
+const char* toString(LoadKind kind);
+
+} // namespace catenary

@@ -1,0 +1,31 @@
+#pragma once
+// One analysis job on a model: mesh, static analysis, optional dynamic run. Used by the
+// command-line tool and the desktop application alike.
+
+#include "dynamics/TransientSolver.h"
+#include "fem/Mesh.h"
+#include "statics/StaticSolver.h"
+
+#include <filesystem>
+#include <optional>
+#include <stop_token>
+
+namespace catenary {
+
+struct JobResult {
+    Mesh mesh;
+    StaticResult statics;
+    std::optional<DynamicResult> dynamics;
+};
+
+// Throws ModelError for bad input and Error when the statics do not converge (the message
+// says why); Cancelled when `stop` is requested.
+JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
+                 std::stop_token stop = {});
+
+// Output contract (docs/output-format.md): summary.json, probes.csv, snapshots.csv and the static
+// results (static_nodes.csv, static_droppers.csv, static_spans.csv, static_supports.csv), each
+// written atomically.
+void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir);
+
+} // namespace catenary

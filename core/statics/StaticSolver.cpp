@@ -1,0 +1,397 @@
+#include "statics/StaticSolver.h"
+
+#include "fem/Assembly.h"
+#include "io/ModelError.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+namespace catenary {
+
+namespace {
+
+using Eigen::Vector3d;
+
+// The static analysis runs in two phases. Design: the line under its own weight with the spring
+// supports held at their design height (their preload is the reaction found). Loaded (only when
+// the model has static loads): the spring supports become springs carrying that preload, and
+// the static loads are added, so that the loaded state is consistent with the dynamic model.
+enum class Phase { Design, Loaded };
+
+// Slots held: everything at fixed supports; lateral at spring supports and, in the design
+// phase, vertical too; nothing at truss supports (the members hold the node).
+std::vector<std::array<bool, 3>> staticConstraints(const Mesh& mesh, Phase phase) {
+    std::vector<std::array<bool, 3>> fixed(mesh.nodes.size(), {false, false, false});
+    for (const MeshSupport& s : mesh.supports) {
+        auto& f = fixed[static_cast<std::size_t>(s.node)];
+        switch (s.spec.kind) {
+        case SupportKind::Fixed: f = {true, true, true}; break;
+        case SupportKind::Spring:
+            f[1] = true;
+            f[2] = phase == Phase::Design;
+            break;
+        case SupportKind::Truss: break;
+        }
+    }
+    return fixed;
+}
+
+std::vector<Vector3d> externalForces(const Model& model, const Mesh& mesh, Phase phase) {
+    std::vector<Vector3d> f(mesh.nodes.size(), Vector3d::Zero());
+    const double g = model.gravity;
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
+        f[n].z() -= mesh.nodes[n].lumpedMass * g;
+    }
+    for (const MeshElement& e : mesh.elements) {
+        const double half = 0.5 * e.massPerLength * e.designLength * g;
+        f[static_cast<std::size_t>(e.node1)].z() -= half;
+        if (e.node2 >= 0) {
+            f[static_cast<std::size_t>(e.node2)].z() -= half;
+        }
+    }
+    for (std::size_t i = 0; i < model.loads.size(); ++i) {
+        const LoadSpec& load = model.loads[i];
+        if (load.kind != LoadKind::StaticPoint || phase == Phase::Design) {
+            continue;
+        }
+        const int w = mesh.findWire(load.wire);
+        int seg = 0;
+        double w2 = 0.0;
+        if (w < 0 || !mesh.locate(w, load.x, seg, w2)) {
+            throw ModelError("/loads/" + std::to_string(i), "load position is not on wire '" + load.wire + "'");
+        }
+        const MeshWire& wire = mesh.wires[static_cast<std::size_t>(w)];
+        const Vector3d force(0.0, load.lateralForce, load.force);
+        f[static_cast<std::size_t>(wire.nodes[static_cast<std::size_t>(seg)])] += (1.0 - w2) * force;
+        f[static_cast<std::size_t>(wire.nodes[static_cast<std::size_t>(seg) + 1])] += w2 * force;
+    }
+    return f;
+}
+
+class Equilibrium {
+public:
+    // springPreload: vertical force of each spring support (Mesh::supports order) at its design
+    // height, used in the loaded phase.
+    Equilibrium(const Model& model, Mesh& mesh, Phase phase, const std::vector<double>& springPreload = {})
+        : m_model(model), m_mesh(mesh), m_dofs(numberDofs(mesh, staticConstraints(mesh, phase))),
+          m_external(externalForces(model, mesh, phase)) {
+        if (phase == Phase::Loaded) {
+            for (std::size_t i = 0; i < mesh.supports.size(); ++i) {
+                const MeshSupport& sp = mesh.supports[i];
+                if (sp.spec.kind == SupportKind::Spring) {
+                    m_springs.push_back({sp.node, sp.spec.stiffness});
+                    m_external[static_cast<std::size_t>(sp.node)].z() += springPreload[i];
+                }
+            }
+        }
+        // Element chords in the design configuration, computed once: the state is the
+        // displacement from the design, so element vectors keep full precision far along the
+        // track (x of 1000 m would otherwise cost three digits of the axial strain).
+        for (const MeshElement& e : mesh.elements) {
+            const Vector3d& x1 = mesh.nodes[static_cast<std::size_t>(e.node1)].design;
+            const Vector3d x2 = e.node2 >= 0 ? mesh.nodes[static_cast<std::size_t>(e.node2)].design : e.anchor;
+            m_chord.push_back(x2 - x1);
+        }
+    }
+
+    const DofMap& dofs() const { return m_dofs; }
+
+    // Out-of-balance forces at all nodes (external minus internal), and optionally the tangent.
+    // u: displacements of the nodes from their design positions (m).
+    void evaluate(const std::vector<Vector3d>& u, std::vector<Vector3d>& residual, BandMatrix* tangent,
+                  std::vector<double>* forces) const {
+        residual = m_external;
+        if (tangent) {
+            tangent->setZero();
+        }
+        if (forces) {
+            forces->assign(m_mesh.elements.size(), 0.0);
+        }
+        for (std::size_t i = 0; i < m_mesh.elements.size(); ++i) {
+            const MeshElement& e = m_mesh.elements[i];
+            Vector3d chord = m_chord[i] - u[static_cast<std::size_t>(e.node1)];
+            if (e.node2 >= 0) {
+                chord += u[static_cast<std::size_t>(e.node2)];
+            }
+            const LinkState s = linkState(Vector3d::Zero(), chord, e.restLength, e.axialStiffness, e.tensionOnly);
+            const Vector3d f = s.force * s.direction; // force on end 1 towards end 2
+            residual[static_cast<std::size_t>(e.node1)] += f;
+            if (e.node2 >= 0) {
+                residual[static_cast<std::size_t>(e.node2)] -= f;
+            }
+            if (forces) {
+                (*forces)[i] = s.force;
+            }
+            if (tangent) {
+                addLinkBlock(*tangent, m_dofs, e.node1, e.node2, linkTangent(s, e.restLength, e.axialStiffness));
+            }
+        }
+        for (const Spring& sp : m_springs) {
+            residual[static_cast<std::size_t>(sp.node)].z() -= sp.stiffness * u[static_cast<std::size_t>(sp.node)].z();
+            const int d = m_dofs.dof(sp.node, 2);
+            if (tangent && d >= 0) {
+                tangent->add(d, d, sp.stiffness);
+            }
+        }
+    }
+
+    double maxFree(const std::vector<Vector3d>& r) const {
+        double m = 0.0;
+        for (std::size_t n = 0; n < r.size(); ++n) {
+            for (int c = 0; c < 3; ++c) {
+                if (m_dofs.dof(static_cast<int>(n), c) >= 0) {
+                    m = std::max(m, std::abs(r[n][c]));
+                }
+            }
+        }
+        return m;
+    }
+
+    // Newton (with backtracking line search) or relaxed fixed-point iteration from x.
+    bool solve(std::vector<Vector3d>& x, StaticResult& result, std::stop_token stop) const {
+        const StaticsSpec& spec = m_model.statics;
+        BandMatrix K(m_dofs.count, m_dofs.bandwidth);
+        BandCholesky chol;
+        std::vector<Vector3d> r, rTrial;
+        std::vector<Vector3d> xTrial;
+        std::vector<double> rhs(static_cast<std::size_t>(m_dofs.count));
+        evaluate(x, r, &K, nullptr);
+        double norm = maxFree(r);
+        for (int it = 0; it < spec.maxIterations; ++it) {
+            if (stop.stop_requested()) {
+                throw Cancelled();
+            }
+            result.residual = norm;
+            if (norm <= spec.tolerance) {
+                return true;
+            }
+            ++result.iterations;
+            for (std::size_t n = 0; n < x.size(); ++n) {
+                for (int c = 0; c < 3; ++c) {
+                    const int d = m_dofs.dof(static_cast<int>(n), c);
+                    if (d >= 0) {
+                        rhs[static_cast<std::size_t>(d)] = r[n][c];
+                    }
+                }
+            }
+            const int info = chol.factorize(K);
+            if (info != 0) {
+                result.message = "stiffness matrix is singular at " + describeDof(info - 1) +
+                                 " (a direction nothing holds)";
+                return false;
+            }
+            chol.solveInPlace(rhs.data());
+            double step = spec.method == StaticMethod::FixedPoint ? spec.relaxation : 1.0;
+            const int maxHalvings = spec.method == StaticMethod::FixedPoint ? 0 : 12;
+            for (int h = 0;; ++h) {
+                xTrial = x;
+                for (std::size_t n = 0; n < x.size(); ++n) {
+                    for (int c = 0; c < 3; ++c) {
+                        const int d = m_dofs.dof(static_cast<int>(n), c);
+                        if (d >= 0) {
+                            xTrial[n][c] += step * rhs[static_cast<std::size_t>(d)];
+                        }
+                    }
+                }
+                evaluate(xTrial, rTrial, &K, nullptr);
+                const double trialNorm = maxFree(rTrial);
+                if (trialNorm < norm || h >= maxHalvings) {
+                    x.swap(xTrial);
+                    r.swap(rTrial);
+                    norm = trialNorm;
+                    break;
+                }
+                step *= 0.5;
+            }
+            if (!std::isfinite(norm)) {
+                result.message = "iteration diverged (non-finite residual)";
+                return false;
+            }
+        }
+        result.residual = norm;
+        if (norm <= spec.tolerance) {
+            return true;
+        }
+        result.message = "no equilibrium within " + std::to_string(spec.maxIterations) +
+                         " iterations (residual " + std::to_string(norm) + " N)";
+        return false;
+    }
+
+    std::string describeDof(int dof) const {
+        for (std::size_t n = 0; n < m_mesh.nodes.size(); ++n) {
+            for (int c = 0; c < 3; ++c) {
+                if (m_dofs.dof(static_cast<int>(n), c) == dof) {
+                    const MeshNode& node = m_mesh.nodes[n];
+                    const std::string wire =
+                        node.wire >= 0 ? m_mesh.wires[static_cast<std::size_t>(node.wire)].name : "?";
+                    return "wire '" + wire + "' x = " + std::to_string(node.design.x()) + " m, direction " +
+                           "xyz"[c];
+                }
+            }
+        }
+        return "DOF " + std::to_string(dof);
+    }
+
+private:
+    const Model& m_model;
+    Mesh& m_mesh;
+    DofMap m_dofs;
+    std::vector<Vector3d> m_external;
+    std::vector<Vector3d> m_chord;
+    struct Spring {
+        int node;
+        double stiffness; // N/m
+    };
+    std::vector<Spring> m_springs;
+};
+
+} // namespace
+
+StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* observer, std::stop_token stop) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StaticResult result;
+    std::vector<Vector3d> u(mesh.nodes.size(), Vector3d::Zero()); // m, from the design positions
+    auto position = [&](int node) {
+        return Vector3d(mesh.nodes[static_cast<std::size_t>(node)].design + u[static_cast<std::size_t>(node)]);
+    };
+    const StaticsSpec& spec = model.statics;
+
+    // Equilibrium with the outer corrections (balance-weight tensions, dropper form-finding).
+    auto equilibrate = [&](const Equilibrium& eq, bool formFinding) {
+        bool done = false;
+        for (int outer = 0; outer < spec.maxFormIterations && !done; ++outer) {
+            ++result.formIterations;
+            if (observer) {
+                observer->progress("statics", std::min(0.95, 0.1 * outer), 0.0);
+            }
+            if (!eq.solve(u, result, stop)) {
+                return false;
+            }
+            std::vector<Vector3d> r;
+            std::vector<double> forces;
+            eq.evaluate(u, r, nullptr, &forces);
+
+            // Corrections are applied only while some target is missed, so that the final
+            // state is an equilibrium of the final rest lengths.
+            std::vector<std::pair<int, double>> wireFactors; // wire, rest-length factor
+            for (std::size_t wi = 0; wi < mesh.wires.size(); ++wi) {
+                const MeshWire& w = mesh.wires[wi];
+                if (w.spec->tensioning != Tensioning::Automatic || w.elements.empty()) {
+                    continue;
+                }
+                // Balance weights: scale the rest lengths so the horizontal tension is the design one.
+                double h = 0.0;
+                for (int ei : w.elements) {
+                    const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
+                    const Vector3d d = position(e.node2) - position(e.node1);
+                    h += forces[static_cast<std::size_t>(ei)] * std::abs(d.x()) / d.norm();
+                }
+                h /= static_cast<double>(w.elements.size());
+                const double target = w.spec->tension;
+                if (std::abs(h - target) > 1e-9 * target) {
+                    const double ea = w.spec->axialStiffness;
+                    wireFactors.emplace_back(static_cast<int>(wi), (ea + h) / (ea + target));
+                }
+            }
+            double maxError = 0.0;
+            for (const MeshDropper& d : mesh.droppers) {
+                maxError = std::max(maxError, std::abs(u[static_cast<std::size_t>(d.lowerNode)].z()));
+            }
+            result.maxHeightError = maxError;
+            done = wireFactors.empty() && (!formFinding || maxError <= spec.heightTolerance);
+            if (done) {
+                break;
+            }
+            for (const auto& [wi, factor] : wireFactors) {
+                for (int ei : mesh.wires[static_cast<std::size_t>(wi)].elements) {
+                    mesh.elements[static_cast<std::size_t>(ei)].restLength *= factor;
+                }
+            }
+            if (formFinding) {
+                // A contact wire hanging too low needs a shorter dropper: the stretched length
+                // l = l0 (1 + N/EA) changes by the height error (u_z = height - design height).
+                for (const MeshDropper& d : mesh.droppers) {
+                    MeshElement& e = mesh.elements[static_cast<std::size_t>(d.element)];
+                    const double strain = forces[static_cast<std::size_t>(d.element)] / e.axialStiffness;
+                    const double error = u[static_cast<std::size_t>(d.lowerNode)].z();
+                    e.restLength = std::max(e.restLength + error / (1.0 + strain), 1e-4);
+                }
+            }
+        }
+        if (!done) {
+            result.message = "form-finding did not reach the design heights and tensions within " +
+                             std::to_string(spec.maxFormIterations) + " outer iterations (max height error " +
+                             std::to_string(result.maxHeightError) + " m)";
+        }
+        return done;
+    };
+
+    const Equilibrium design(model, mesh, Phase::Design);
+    bool ok = equilibrate(design, spec.formFinding && !mesh.droppers.empty());
+    std::vector<double> preload(mesh.supports.size(), 0.0);
+    std::vector<Vector3d> r;
+    design.evaluate(u, r, nullptr, nullptr);
+    for (std::size_t i = 0; i < mesh.supports.size(); ++i) {
+        preload[i] = -r[static_cast<std::size_t>(mesh.supports[i].node)].z();
+    }
+    const bool loadedPhase = std::any_of(model.loads.begin(), model.loads.end(),
+                                         [](const LoadSpec& l) { return l.kind == LoadKind::StaticPoint; });
+    std::optional<Equilibrium> loaded;
+    if (ok && loadedPhase) {
+        const double designError = result.maxHeightError;
+        loaded.emplace(model, mesh, Phase::Loaded, preload);
+        ok = equilibrate(*loaded, false);
+        result.maxHeightError = designError; // the design state's error, not the loaded deflection
+    }
+    const Equilibrium& eq = loaded ? *loaded : design;
+    result.converged = ok;
+
+    // Final state.
+    eq.evaluate(u, r, nullptr, &result.elementForce);
+    result.positions.resize(u.size());
+    for (std::size_t n = 0; n < u.size(); ++n) {
+        result.positions[n] = position(static_cast<int>(n));
+    }
+    result.reactionZ.assign(mesh.supports.size(), 0.0);
+    for (std::size_t s = 0; s < mesh.supports.size(); ++s) {
+        const MeshSupport& sp = mesh.supports[s];
+        if (sp.spec.kind == SupportKind::Spring && loaded) {
+            result.reactionZ[s] = preload[s] - sp.spec.stiffness * u[static_cast<std::size_t>(sp.node)].z();
+        } else if (sp.spec.kind != SupportKind::Truss) {
+            result.reactionZ[s] = -r[static_cast<std::size_t>(sp.node)].z();
+        }
+    }
+    for (const MeshWire& w : mesh.wires) {
+        WireTensionSummary ws;
+        ws.wire = w.name;
+        ws.designTension = w.spec->tension;
+        ws.minForce = 1e300;
+        ws.maxForce = -1e300;
+        for (int ei : w.elements) {
+            const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
+            const double f = result.elementForce[static_cast<std::size_t>(ei)];
+            const Vector3d d = position(e.node2) - position(e.node1);
+            ws.horizontalTension += f * std::abs(d.x()) / d.norm();
+            ws.minForce = std::min(ws.minForce, f);
+            ws.maxForce = std::max(ws.maxForce, f);
+        }
+        if (!w.elements.empty()) {
+            ws.horizontalTension /= static_cast<double>(w.elements.size());
+        }
+        result.wires.push_back(ws);
+    }
+    for (const MeshDropper& d : mesh.droppers) {
+        if (result.elementForce[static_cast<std::size_t>(d.element)] <= 0.0) {
+            ++result.slackDroppers;
+        }
+    }
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (observer) {
+        observer->progress("statics", 1.0, 0.0);
+    }
+    return result;
+}
+
+} // namespace catenary

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds everything with warnings as errors and runs the whole test
+# suite with ctest; then builds the core tests with the address and undefined-behaviour
+# sanitizers and runs them too. Exits non-zero on the first failure.
+# Usage: bash scripts/test.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+jobs="$(nproc)"
+
+bash scripts/install-deps.sh core tools
+
+echo "== Release build, warnings as errors =="
+cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=Release -DCATENARY_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build build/test -j "$jobs"
+(cd build/test && ctest --output-on-failure -j "$jobs")
+
+echo "== Address and undefined-behaviour sanitizers (core tests) =="
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATENARY_SANITIZE=ON \
+      -DCATENARY_BUILD_GUI=OFF >/dev/null
+cmake --build build/asan -j "$jobs"
+(cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+     ctest --output-on-failure -j "$jobs" -L 'unit|verification')

@@ -1,0 +1,1341 @@
+// Unit tests of the JSON model format (docs/model-format.md): every class of input error with
+// its JSON pointer, defaults, integrator shorthands, round trips, file I/O and the samples.
+
+#include "io/ModelIO.h"
+
+#include "io/ModelError.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#ifndef CATENARY_SOURCE_DIR
+#error "CATENARY_SOURCE_DIR must name the source tree"
+#endif
+
+namespace catenary {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const std::filesystem::path kSourceDir = CATENARY_SOURCE_DIR;
+
+constexpr const char* kMinimal = R"json({
+  "format": "catenary-studio-model",
+  "version": 1,
+  "name": "minimal",
+  "sections": [
+    {
+      "name": "S",
+      "spans": [{"length_m": 50}],
+      "wires": [{"name": "CW", "role": "contact", "tension_N": 20000, "mass_kg_per_m": 1.35, "EA_N": 1.5e7}]
+    }
+  ]
+})json";
+
+// Section extent [100, 335] m: spans 60, 60, 60, 55 m.
+constexpr const char* kCatenary = R"json({
+  "format": "catenary-studio-model",
+  "version": 1,
+  "name": "catenary",
+  "sections": [
+    {
+      "name": "S",
+      "start_m": 100,
+      "spans": [{"length_m": 60, "count": 3}, {"length_m": 55}],
+      "wires": [
+        {"name": "MW", "role": "messenger", "tension_N": 16000, "mass_kg_per_m": 1.07, "EA_N": 1.16e7},
+        {"name": "CW", "role": "contact", "tension_N": 20000, "mass_kg_per_m": 1.35, "EA_N": 1.5e7,
+         "presag_m": 0.05, "stagger_m": [0.3, -0.3]}
+      ],
+      "droppers": [{"upper_wire": "MW", "lower_wire": "CW", "positions_m": [5, 20, 35, 50], "EA_N": 2e5}],
+      "supports": {
+        "ends": {"type": "fixed"},
+        "intermediate": {"MW": {"type": "spring", "stiffness_N_per_m": 50000}}
+      }
+    }
+  ],
+  "loads": [{"type": "moving", "wire": "CW", "force_N": 100, "speed_m_per_s": 70}],
+  "probes": [{"name": "p", "wire": "CW", "x_m": 150}],
+  "snapshots": {"times_s": [0.5]}
+})json";
+
+Json minimal() {
+    return Json::parse(kMinimal);
+}
+
+Json catenaryDoc() {
+    return Json::parse(kCatenary);
+}
+
+Json with(Json doc, const std::string& pointer, Json value) {
+    doc[Json::json_pointer(pointer)] = std::move(value);
+    return doc;
+}
+
+Json without(Json doc, const std::string& pointer) {
+    const Json::json_pointer ptr(pointer);
+    Json& parent = doc[ptr.parent_pointer()];
+    if (parent.is_array()) {
+        parent.erase(std::stoul(ptr.back()));
+    } else {
+        parent.erase(ptr.back());
+    }
+    return doc;
+}
+
+std::string readText(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// The complete example of docs/model-format.md without its "//" comments.
+std::string docsExample() {
+    const std::string docs = readText(kSourceDir / "docs" / "model-format.md");
+    const std::string open = "```jsonc\n";
+    const std::size_t begin = docs.find(open);
+    if (begin == std::string::npos) {
+        return {};
+    }
+    const std::size_t end = docs.find("```", begin + open.size());
+    const std::string block = docs.substr(begin + open.size(), end - begin - open.size());
+    return std::regex_replace(block, std::regex("//[^\n]*"), "");
+}
+
+// Parsing `text` must fail with a ModelError at `path` whose problem contains `fragment`, and
+// what() must be "<path>: <problem>".
+::testing::AssertionResult failsWith(const std::string& text, const std::string& path,
+                                     const std::string& fragment) {
+    try {
+        parseModel(text);
+    } catch (const ModelError& e) {
+        if (e.path() != path) {
+            return ::testing::AssertionFailure()
+                   << "error at '" << e.path() << "', expected '" << path << "': " << e.what();
+        }
+        if (e.problem().find(fragment) == std::string::npos) {
+            return ::testing::AssertionFailure()
+                   << "problem '" << e.problem() << "' lacks '" << fragment << "'";
+        }
+        const std::string what = (path.empty() ? "/" : path) + ": " + e.problem();
+        if (what != e.what()) {
+            return ::testing::AssertionFailure()
+                   << "what() is '" << e.what() << "', expected '" << what << "'";
+        }
+        return ::testing::AssertionSuccess();
+    } catch (const std::exception& e) {
+        return ::testing::AssertionFailure() << "other exception: " << e.what();
+    }
+    return ::testing::AssertionFailure() << "parsed without error";
+}
+
+::testing::AssertionResult failsWith(const Json& doc, const std::string& path, const std::string& fragment) {
+    return failsWith(doc.dump(), path, fragment);
+}
+
+// Exact message of a parse error.
+std::string errorOf(const Json& doc) {
+    try {
+        parseModel(doc.dump());
+    } catch (const ModelError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+::testing::AssertionResult validateFailsWith(const Model& model, const std::string& path,
+                                             const std::string& fragment) {
+    try {
+        validateModel(model);
+    } catch (const ModelError& e) {
+        if (e.path() != path || e.problem().find(fragment) == std::string::npos) {
+            return ::testing::AssertionFailure() << "got " << e.what();
+        }
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "no error";
+}
+
+void expectSameIntegrator(const IntegratorSpec& a, const IntegratorSpec& b) {
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.alphaM, b.alphaM);
+    EXPECT_EQ(a.alphaF, b.alphaF);
+    EXPECT_EQ(a.beta, b.beta);
+    EXPECT_EQ(a.gamma, b.gamma);
+    EXPECT_EQ(a.rhoInf, b.rhoInf);
+}
+
+void expectSameSupport(const SupportSpec& a, const SupportSpec& b) {
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.stiffness, b.stiffness);
+    EXPECT_EQ(a.damping, b.damping);
+    EXPECT_EQ(a.mass, b.mass);
+    ASSERT_EQ(a.members.size(), b.members.size());
+    for (std::size_t i = 0; i < a.members.size(); ++i) {
+        EXPECT_EQ(a.members[i].dx, b.members[i].dx);
+        EXPECT_EQ(a.members[i].dy, b.members[i].dy);
+        EXPECT_EQ(a.members[i].dz, b.members[i].dz);
+        EXPECT_EQ(a.members[i].axialStiffness, b.members[i].axialStiffness);
+        EXPECT_EQ(a.members[i].massPerLength, b.members[i].massPerLength);
+    }
+}
+
+// Field-by-field equality of two models (the loads' fields that their type does not use are
+// not part of the format and are skipped).
+void expectSameModel(const Model& a, const Model& b) {
+    EXPECT_EQ(a.version, b.version);
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.description, b.description);
+    EXPECT_EQ(a.gravity, b.gravity);
+    ASSERT_EQ(a.sections.size(), b.sections.size());
+    for (std::size_t i = 0; i < a.sections.size(); ++i) {
+        const SectionSpec& s = a.sections[i];
+        const SectionSpec& t = b.sections[i];
+        EXPECT_EQ(s.name, t.name);
+        EXPECT_EQ(s.start, t.start);
+        EXPECT_EQ(s.spanLengths, t.spanLengths);
+        EXPECT_EQ(s.contactHeight, t.contactHeight);
+        EXPECT_EQ(s.encumbrance, t.encumbrance);
+        ASSERT_EQ(s.wires.size(), t.wires.size());
+        for (std::size_t j = 0; j < s.wires.size(); ++j) {
+            const WireSpec& w = s.wires[j];
+            const WireSpec& v = t.wires[j];
+            EXPECT_EQ(w.name, v.name);
+            EXPECT_EQ(w.role, v.role);
+            EXPECT_EQ(w.tension, v.tension);
+            EXPECT_EQ(w.massPerLength, v.massPerLength);
+            EXPECT_EQ(w.axialStiffness, v.axialStiffness);
+            EXPECT_EQ(w.bendingStiffness, v.bendingStiffness);
+            EXPECT_EQ(w.tensioning, v.tensioning);
+            EXPECT_EQ(w.heightAtSupports, v.heightAtSupports);
+            EXPECT_EQ(w.presag, v.presag);
+            EXPECT_EQ(w.stagger, v.stagger);
+            EXPECT_EQ(w.viscousDamping, v.viscousDamping);
+        }
+        ASSERT_EQ(s.droppers.size(), t.droppers.size());
+        for (std::size_t k = 0; k < s.droppers.size(); ++k) {
+            const DropperSpec& d = s.droppers[k];
+            const DropperSpec& e = t.droppers[k];
+            EXPECT_EQ(d.upperWire, e.upperWire);
+            EXPECT_EQ(d.lowerWire, e.lowerWire);
+            EXPECT_EQ(d.positions, e.positions);
+            EXPECT_EQ(d.massPerLength, e.massPerLength);
+            EXPECT_EQ(d.axialStiffness, e.axialStiffness);
+            EXPECT_EQ(d.clampMassUpper, e.clampMassUpper);
+            EXPECT_EQ(d.clampMassLower, e.clampMassLower);
+            EXPECT_EQ(d.spans, e.spans);
+        }
+        ASSERT_EQ(s.supports.size(), t.supports.size());
+        for (std::size_t k = 0; k < s.supports.size(); ++k) {
+            EXPECT_EQ(s.supports[k].wire, t.supports[k].wire);
+            expectSameSupport(s.supports[k].support, t.supports[k].support);
+        }
+        expectSameSupport(s.ends, t.ends);
+    }
+    ASSERT_EQ(a.loads.size(), b.loads.size());
+    for (std::size_t i = 0; i < a.loads.size(); ++i) {
+        const LoadSpec& l = a.loads[i];
+        const LoadSpec& m = b.loads[i];
+        EXPECT_EQ(l.kind, m.kind);
+        EXPECT_EQ(l.wire, m.wire);
+        EXPECT_EQ(l.x, m.x);
+        if (l.kind != LoadKind::Impulse) {
+            EXPECT_EQ(l.force, m.force);
+        }
+        if (l.kind == LoadKind::StaticPoint) {
+            EXPECT_EQ(l.lateralForce, m.lateralForce);
+        } else {
+            EXPECT_EQ(l.time, m.time);
+        }
+        if (l.kind == LoadKind::Impulse) {
+            EXPECT_EQ(l.impulse, m.impulse);
+        }
+        if (l.kind == LoadKind::Moving) {
+            EXPECT_EQ(l.speed, m.speed);
+        }
+    }
+    EXPECT_EQ(a.damping.model, b.damping.model);
+    EXPECT_EQ(a.damping.alpha, b.damping.alpha);
+    EXPECT_EQ(a.damping.beta, b.damping.beta);
+    EXPECT_EQ(a.discretization.maxElementLength, b.discretization.maxElementLength);
+    EXPECT_EQ(a.discretization.mass, b.discretization.mass);
+    EXPECT_EQ(a.statics.method, b.statics.method);
+    EXPECT_EQ(a.statics.relaxation, b.statics.relaxation);
+    EXPECT_EQ(a.statics.tolerance, b.statics.tolerance);
+    EXPECT_EQ(a.statics.maxIterations, b.statics.maxIterations);
+    EXPECT_EQ(a.statics.formFinding, b.statics.formFinding);
+    EXPECT_EQ(a.statics.heightTolerance, b.statics.heightTolerance);
+    EXPECT_EQ(a.statics.maxFormIterations, b.statics.maxFormIterations);
+    EXPECT_EQ(a.dynamics.enabled, b.dynamics.enabled);
+    expectSameIntegrator(a.dynamics.integrator, b.dynamics.integrator);
+    EXPECT_EQ(a.dynamics.timeStep, b.dynamics.timeStep);
+    EXPECT_EQ(a.dynamics.courant, b.dynamics.courant);
+    EXPECT_EQ(a.dynamics.duration, b.dynamics.duration);
+    EXPECT_EQ(a.dynamics.outputRate, b.dynamics.outputRate);
+    EXPECT_EQ(a.dynamics.plane, b.dynamics.plane);
+    EXPECT_EQ(a.dynamics.dropperSlack, b.dynamics.dropperSlack);
+    EXPECT_EQ(a.dynamics.maxSlackIterations, b.dynamics.maxSlackIterations);
+    ASSERT_EQ(a.probes.size(), b.probes.size());
+    for (std::size_t i = 0; i < a.probes.size(); ++i) {
+        EXPECT_EQ(a.probes[i].name, b.probes[i].name);
+        EXPECT_EQ(a.probes[i].wire, b.probes[i].wire);
+        EXPECT_EQ(a.probes[i].x, b.probes[i].x);
+    }
+    EXPECT_EQ(a.snapshots.times, b.snapshots.times);
+    EXPECT_EQ(a.snapshots.wires, b.snapshots.wires);
+}
+
+// parse -> serialize -> parse gives the same model, and the canonical text is stable.
+void expectRoundTrip(const std::string& text) {
+    const Model first = parseModel(text);
+    const std::string canonical = serializeModel(first);
+    const Model second = parseModel(canonical);
+    expectSameModel(first, second);
+    EXPECT_EQ(serializeModel(second), canonical);
+}
+
+// ------------------------------------------------------------------------------------------------
+// Valid input and defaults
+
+TEST(ModelIO, MinimalModelTakesAllDefaults) {
+    const Model m = parseModel(kMinimal);
+    EXPECT_EQ(m.version, 1);
+    EXPECT_EQ(m.name, "minimal");
+    EXPECT_EQ(m.description, "");
+    EXPECT_EQ(m.gravity, 9.81);
+    ASSERT_EQ(m.sections.size(), 1u);
+    const SectionSpec& s = m.sections[0];
+    EXPECT_EQ(s.start, 0.0);
+    EXPECT_EQ(s.spanLengths, std::vector<double>{50.0});
+    EXPECT_EQ(s.contactHeight, 5.3);
+    EXPECT_EQ(s.encumbrance, 1.2);
+    EXPECT_TRUE(s.droppers.empty());
+    EXPECT_TRUE(s.supports.empty());
+    EXPECT_EQ(s.ends.kind, SupportKind::Fixed);
+    ASSERT_EQ(s.wires.size(), 1u);
+    const WireSpec& w = s.wires[0];
+    EXPECT_EQ(w.role, WireRole::Contact);
+    EXPECT_EQ(w.tension, 20000.0);
+    EXPECT_EQ(w.massPerLength, 1.35);
+    EXPECT_EQ(w.axialStiffness, 1.5e7);
+    EXPECT_EQ(w.bendingStiffness, 0.0);
+    EXPECT_EQ(w.tensioning, Tensioning::Automatic);
+    EXPECT_FALSE(w.heightAtSupports.has_value());
+    EXPECT_EQ(w.presag, 0.0);
+    EXPECT_TRUE(w.stagger.empty());
+    EXPECT_EQ(w.viscousDamping, 0.0);
+    EXPECT_TRUE(m.loads.empty());
+    EXPECT_EQ(m.damping.model, DampingModel::None);
+    EXPECT_EQ(m.discretization.maxElementLength, 0.25);
+    EXPECT_EQ(m.discretization.mass, MassMatrix::Consistent);
+    EXPECT_EQ(m.statics.method, StaticMethod::Newton);
+    EXPECT_EQ(m.statics.relaxation, 1.0);
+    EXPECT_EQ(m.statics.tolerance, 1e-6);
+    EXPECT_EQ(m.statics.maxIterations, 200);
+    EXPECT_TRUE(m.statics.formFinding);
+    EXPECT_EQ(m.statics.heightTolerance, 1e-5);
+    EXPECT_EQ(m.statics.maxFormIterations, 50);
+    EXPECT_TRUE(m.dynamics.enabled);
+    expectSameIntegrator(m.dynamics.integrator, *namedIntegrator("generalized-alpha-0.1"));
+    EXPECT_FALSE(m.dynamics.timeStep.has_value());
+    EXPECT_EQ(m.dynamics.courant, 0.5);
+    EXPECT_EQ(m.dynamics.duration, 1.0);
+    EXPECT_EQ(m.dynamics.outputRate, 200.0);
+    EXPECT_EQ(m.dynamics.plane, Plane::Full3D);
+    EXPECT_TRUE(m.dynamics.dropperSlack);
+    EXPECT_EQ(m.dynamics.maxSlackIterations, 20);
+    EXPECT_TRUE(m.probes.empty());
+    EXPECT_TRUE(m.snapshots.times.empty());
+    EXPECT_TRUE(m.snapshots.wires.empty());
+}
+
+TEST(ModelIO, EmptyOptionalObjectsTakeDefaults) {
+    Json doc = minimal();
+    for (const char* key : {"damping", "discretization", "statics", "dynamics", "snapshots"}) {
+        doc[key] = Json::object();
+    }
+    doc["loads"] = Json::array();
+    doc["probes"] = Json::array();
+    const Model m = parseModel(doc.dump());
+    EXPECT_EQ(m.damping.model, DampingModel::None);
+    EXPECT_EQ(m.dynamics.courant, 0.5);
+    EXPECT_EQ(m.dynamics.integrator.name, "generalized-alpha-0.1");
+    EXPECT_EQ(m.statics.maxIterations, 200);
+}
+
+TEST(ModelIO, NestedDefaults) {
+    const Model m = parseModel(kCatenary);
+    const SectionSpec& s = m.sections[0];
+    EXPECT_EQ(s.spanLengths, (std::vector<double>{60, 60, 60, 55}));
+    ASSERT_EQ(s.droppers.size(), 1u);
+    const DropperSpec& d = s.droppers[0];
+    EXPECT_EQ(d.massPerLength, 0.0);
+    EXPECT_EQ(d.clampMassUpper, 0.0);
+    EXPECT_EQ(d.clampMassLower, 0.0);
+    EXPECT_TRUE(d.spans.empty());
+    ASSERT_EQ(s.supports.size(), 1u);
+    EXPECT_EQ(s.supports[0].wire, "MW");
+    EXPECT_EQ(s.supports[0].support.kind, SupportKind::Spring);
+    EXPECT_EQ(s.supports[0].support.stiffness, 50000.0);
+    EXPECT_EQ(s.supports[0].support.damping, 0.0);
+    EXPECT_EQ(s.supports[0].support.mass, 0.0);
+    ASSERT_EQ(m.loads.size(), 1u);
+    EXPECT_EQ(m.loads[0].kind, LoadKind::Moving);
+    EXPECT_EQ(m.loads[0].x, 100.0) << "a moving load starts at its section's start by default";
+    EXPECT_EQ(m.loads[0].time, 0.0);
+}
+
+TEST(ModelIO, LoadDefaults) {
+    Json doc = catenaryDoc();
+    doc["loads"] = Json::parse(R"([
+        {"type": "static-point", "wire": "CW", "x_m": 130, "force_N": -20},
+        {"type": "released", "wire": "CW", "x_m": 130, "force_N": 20},
+        {"type": "impulse", "wire": "MW", "x_m": 140, "impulse_Ns": 3}])");
+    const Model m = parseModel(doc.dump());
+    ASSERT_EQ(m.loads.size(), 3u);
+    EXPECT_EQ(m.loads[0].kind, LoadKind::StaticPoint);
+    EXPECT_EQ(m.loads[0].lateralForce, 0.0);
+    EXPECT_EQ(m.loads[0].force, -20.0);
+    EXPECT_EQ(m.loads[1].kind, LoadKind::Released);
+    EXPECT_EQ(m.loads[1].time, 0.0);
+    EXPECT_EQ(m.loads[2].kind, LoadKind::Impulse);
+    EXPECT_EQ(m.loads[2].impulse, 3.0);
+    EXPECT_EQ(m.loads[2].time, 0.0);
+}
+
+TEST(ModelIO, SpanGroupsExpandInOrder) {
+    const Json doc =
+        with(minimal(), "/sections/0/spans",
+             Json::parse(R"([{"length_m": 40, "count": 2}, {"length_m": 30}, {"length_m": 40}])"));
+    EXPECT_EQ(parseModel(doc.dump()).sections[0].spanLengths, (std::vector<double>{40, 40, 30, 40}));
+}
+
+TEST(ModelIO, IntegralFloatsCountAsIntegers) {
+    Json doc = with(minimal(), "/version", 1.0);
+    doc = with(doc, "/sections/0/spans/0/count", 3.0);
+    doc = with(doc, "/statics", Json::parse(R"({"max_iterations": 10.0})"));
+    const Model m = parseModel(doc.dump());
+    EXPECT_EQ(m.sections[0].spanLengths.size(), 3u);
+    EXPECT_EQ(m.statics.maxIterations, 10);
+}
+
+TEST(ModelIO, SectionsMayOverlap) {
+    Json doc = minimal();
+    Json second = doc["sections"][0];
+    second["name"] = "T";
+    second["start_m"] = 25;
+    second["wires"][0]["name"] = "CW2";
+    doc["sections"].push_back(second);
+    EXPECT_EQ(parseModel(doc.dump()).sections.size(), 2u);
+}
+
+TEST(ModelIO, TwinContactWiresMayShareDropperPositions) {
+    Json doc = catenaryDoc();
+    Json wire = doc["sections"][0]["wires"][1];
+    wire["name"] = "CW2";
+    doc["sections"][0]["wires"].push_back(wire);
+    Json dropper = doc["sections"][0]["droppers"][0];
+    dropper["lower_wire"] = "CW2";
+    doc["sections"][0]["droppers"].push_back(dropper);
+    EXPECT_EQ(parseModel(doc.dump()).sections[0].droppers.size(), 2u);
+}
+
+TEST(ModelIO, PatternsOnDifferentSpansMayShareDropperPositions) {
+    Json doc = catenaryDoc();
+    doc["sections"][0]["droppers"][0]["spans"] = {0, 1};
+    Json dropper = doc["sections"][0]["droppers"][0];
+    dropper["spans"] = {2, 3};
+    doc["sections"][0]["droppers"].push_back(dropper);
+    EXPECT_EQ(parseModel(doc.dump()).sections[0].droppers.size(), 2u);
+}
+
+TEST(ModelIO, EscapedKeysInPaths) {
+    // a wire name with '/' and '~' appears escaped in the JSON pointer (RFC 6901)
+    const Json doc =
+        with(catenaryDoc(), "/sections/0/supports/intermediate/a~0b~1c", Json::parse(R"({"type": "fixed"})"));
+    EXPECT_TRUE(
+        failsWith(doc, "/sections/0/supports/intermediate/a~0b~1c", "no wire 'a~b/c' in section 'S'"));
+}
+
+// ------------------------------------------------------------------------------------------------
+// Integrators
+
+TEST(ModelIO, IntegratorShorthands) {
+    const auto integratorOf = [](const Json& value) {
+        return parseModel(with(minimal(), "/dynamics/integrator", value).dump()).dynamics.integrator;
+    };
+    const IntegratorSpec trapezoidal = integratorOf("trapezoidal");
+    EXPECT_EQ(trapezoidal.name, "trapezoidal");
+    EXPECT_EQ(trapezoidal.beta, 0.25);
+    EXPECT_EQ(trapezoidal.gamma, 0.5);
+    EXPECT_EQ(trapezoidal.alphaM, 0.0);
+    EXPECT_EQ(trapezoidal.alphaF, 0.0);
+    EXPECT_FALSE(trapezoidal.rhoInf.has_value());
+
+    const IntegratorSpec dissipative = integratorOf("newmark-0.3025-0.6");
+    EXPECT_EQ(dissipative.name, "newmark-0.3025-0.6");
+    EXPECT_EQ(dissipative.beta, 0.3025);
+    EXPECT_EQ(dissipative.gamma, 0.6);
+    EXPECT_EQ(dissipative.alphaM, 0.0);
+
+    const IntegratorSpec alias = integratorOf("newmark-dissipative");
+    EXPECT_EQ(alias.name, "newmark-dissipative");
+    EXPECT_EQ(alias.beta, 0.3025);
+    EXPECT_EQ(alias.gamma, 0.6);
+
+    const IntegratorSpec alpha = integratorOf("generalized-alpha-0.1");
+    EXPECT_EQ(alpha.name, "generalized-alpha-0.1");
+    ASSERT_TRUE(alpha.rhoInf.has_value());
+    EXPECT_EQ(*alpha.rhoInf, 0.1);
+    const IntegratorSpec reference = generalizedAlphaIntegrator(0.1);
+    EXPECT_EQ(alpha.alphaM, reference.alphaM);
+    EXPECT_EQ(alpha.alphaF, reference.alphaF);
+    EXPECT_EQ(alpha.beta, reference.beta);
+    EXPECT_EQ(alpha.gamma, reference.gamma);
+}
+
+TEST(ModelIO, IntegratorObjects) {
+    const auto integratorOf = [](const char* value) {
+        return parseModel(with(minimal(), "/dynamics/integrator", Json::parse(value)).dump())
+            .dynamics.integrator;
+    };
+    const IntegratorSpec newmark = integratorOf(R"({"scheme": "newmark", "beta": 0.3, "gamma": 0.55})");
+    EXPECT_EQ(newmark.beta, 0.3);
+    EXPECT_EQ(newmark.gamma, 0.55);
+    EXPECT_EQ(newmark.alphaM, 0.0);
+    EXPECT_FALSE(newmark.rhoInf.has_value());
+
+    const IntegratorSpec alpha = integratorOf(R"({"scheme": "generalized-alpha", "rho_inf": 0.6})");
+    const IntegratorSpec reference = generalizedAlphaIntegrator(0.6);
+    EXPECT_EQ(alpha.rhoInf, 0.6);
+    EXPECT_EQ(alpha.alphaM, reference.alphaM);
+    EXPECT_EQ(alpha.alphaF, reference.alphaF);
+    EXPECT_EQ(alpha.gamma, reference.gamma);
+}
+
+TEST(ModelIO, IntegratorErrors) {
+    const auto doc = [](const Json& value) { return with(minimal(), "/dynamics/integrator", value); };
+    EXPECT_TRUE(failsWith(doc("euler"), "/dynamics/integrator", "unknown integrator 'euler'"));
+    EXPECT_TRUE(failsWith(doc("euler"), "/dynamics/integrator", "'trapezoidal'"));
+    EXPECT_TRUE(failsWith(doc(3), "/dynamics/integrator", "expected an integrator name or an object"));
+    EXPECT_TRUE(
+        failsWith(doc(Json::parse(R"({"beta": 0.25})")), "/dynamics/integrator", "missing key 'scheme'"));
+    EXPECT_TRUE(failsWith(doc(Json::parse(R"({"scheme": "euler"})")), "/dynamics/integrator/scheme",
+                          "unknown value 'euler' (expected 'newmark' or 'generalized-alpha')"));
+    EXPECT_TRUE(failsWith(doc(Json::parse(R"({"scheme": "newmark", "beta": 0.25})")), "/dynamics/integrator",
+                          "missing key 'gamma'"));
+    EXPECT_TRUE(failsWith(doc(Json::parse(R"({"scheme": "newmark", "beta": -0.1, "gamma": 0.5})")),
+                          "/dynamics/integrator/beta", "must be >= 0 (got -0.1)"));
+    EXPECT_TRUE(failsWith(doc(Json::parse(R"({"scheme": "newmark", "beta": 0.25, "gamma": 0.4})")),
+                          "/dynamics/integrator/gamma", "must be >= 0.5 (got 0.4)"));
+    EXPECT_TRUE(
+        failsWith(doc(Json::parse(R"({"scheme": "newmark", "beta": 0.25, "gamma": 0.5, "rho_inf": 1})")),
+                  "/dynamics/integrator/rho_inf", "not allowed for integrator scheme 'newmark'"));
+    EXPECT_TRUE(failsWith(doc(Json::parse(R"({"scheme": "generalized-alpha", "rho_inf": 1.5})")),
+                          "/dynamics/integrator/rho_inf", "must be in [0, 1] (got 1.5)"));
+    EXPECT_TRUE(failsWith(doc(Json::parse(R"({"scheme": "generalized-alpha"})")), "/dynamics/integrator",
+                          "missing key 'rho_inf'"));
+}
+
+// ------------------------------------------------------------------------------------------------
+// Errors: syntax and document level
+
+TEST(ModelIOErrors, SyntaxErrorNamesThePosition) {
+    EXPECT_TRUE(failsWith(std::string("{\"format\": \"catenary-studio-model\",\n  \"version\" 1}"), "",
+                          "invalid JSON: parse error at line 2, column"));
+    EXPECT_TRUE(failsWith(std::string("{\"format\": "), "", "(byte "));
+    EXPECT_TRUE(failsWith(std::string(""), "", "invalid JSON"));
+    EXPECT_TRUE(failsWith(std::string(kMinimal) + "x", "", "invalid JSON"));
+    EXPECT_TRUE(failsWith(std::string("{\"a\": 1e999}"), "", "number overflow"));
+    EXPECT_TRUE(failsWith(std::string("{\"a\": NaN}"), "", "invalid JSON"));
+    EXPECT_TRUE(failsWith(std::string("{\"a\": \"\xff\"}"), "", "invalid JSON"));
+}
+
+TEST(ModelIOErrors, DuplicateKey) {
+    std::string text = kMinimal;
+    text.replace(text.find("\"name\": \"S\","), 12, "\"name\": \"S\", \"name\": \"T\",");
+    EXPECT_TRUE(failsWith(text, "/sections/0/name", "duplicate key"));
+}
+
+TEST(ModelIOErrors, TooDeeplyNested) {
+    const std::string deep = std::string(100, '[') + std::string(100, ']');
+    try {
+        parseModel("{\"description\": " + deep + "}");
+        ADD_FAILURE() << "no exception";
+    } catch (const ModelError& e) {
+        EXPECT_EQ(e.path().rfind("/description/0/0/0/", 0), 0u) << e.path();
+        EXPECT_NE(e.problem().find("nested deeper than 64 levels"), std::string::npos) << e.problem();
+    }
+}
+
+TEST(ModelIOErrors, DocumentMustBeAnObject) {
+    EXPECT_TRUE(failsWith(std::string("[]"), "", "expected an object (got an array)"));
+    EXPECT_TRUE(failsWith(std::string("42"), "", "expected an object (got a number)"));
+}
+
+TEST(ModelIOErrors, FormatAndVersion) {
+    EXPECT_TRUE(failsWith(without(minimal(), "/format"), "", "missing key 'format'"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/format", "other"), "/format",
+                          "unknown format 'other' (expected 'catenary-studio-model')"));
+    EXPECT_TRUE(failsWith(without(minimal(), "/version"), "", "missing key 'version'"));
+    EXPECT_EQ(errorOf(with(minimal(), "/version", 2)),
+              "/version: unsupported format version 2 (this program reads 1)");
+    EXPECT_TRUE(
+        failsWith(with(minimal(), "/version", "1"), "/version", "expected an integer (got a string)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/version", 1.5), "/version", "expected an integer (got 1.5)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/version", 1e12), "/version", "integer out of range"));
+    // the version is checked before the keys: a newer file is named as such
+    Json newer = with(minimal(), "/version", 2);
+    newer["future_key"] = 1;
+    EXPECT_TRUE(failsWith(newer, "/version", "unsupported format version 2"));
+}
+
+TEST(ModelIOErrors, Pantographs) {
+    EXPECT_EQ(errorOf(with(minimal(), "/pantographs", Json::array())),
+              "/pantographs: pantographs are not supported by format version 1");
+}
+
+TEST(ModelIOErrors, UnknownKeys) {
+    EXPECT_TRUE(failsWith(with(minimal(), "/colour", "red"), "/colour", "unknown key"));
+    EXPECT_EQ(errorOf(with(minimal(), "/sections/0/wires/0/colour", "red")),
+              "/sections/0/wires/0/colour: unknown key");
+    EXPECT_TRUE(failsWith(with(minimal(), "/statics/tolerance", 1), "/statics/tolerance", "unknown key"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/spans/0/width_m", 1), "/sections/0/spans/0/width_m",
+                          "unknown key"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/EI_Nm2", 1),
+                          "/sections/0/droppers/0/EI_Nm2", "unknown key"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/middle", Json::object()),
+                          "/sections/0/supports/middle", "unknown key"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/snapshots/every_s", 1), "/snapshots/every_s", "unknown key"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/probes/0/y_m", 1), "/probes/0/y_m", "unknown key"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0/colour", 1), "/loads/0/colour", "unknown key"));
+}
+
+TEST(ModelIOErrors, MissingRequiredKeys) {
+    EXPECT_TRUE(failsWith(without(minimal(), "/name"), "", "missing key 'name'"));
+    EXPECT_TRUE(failsWith(without(minimal(), "/sections"), "", "missing key 'sections'"));
+    EXPECT_TRUE(failsWith(without(minimal(), "/sections/0/name"), "/sections/0", "missing key 'name'"));
+    EXPECT_TRUE(failsWith(without(minimal(), "/sections/0/spans"), "/sections/0", "missing key 'spans'"));
+    EXPECT_TRUE(failsWith(without(minimal(), "/sections/0/wires"), "/sections/0", "missing key 'wires'"));
+    EXPECT_TRUE(failsWith(without(minimal(), "/sections/0/spans/0/length_m"), "/sections/0/spans/0",
+                          "missing key 'length_m'"));
+    for (const char* key : {"name", "role", "tension_N", "mass_kg_per_m", "EA_N"}) {
+        EXPECT_TRUE(failsWith(without(minimal(), std::string("/sections/0/wires/0/") + key),
+                              "/sections/0/wires/0", std::string("missing key '") + key + "'"));
+    }
+    EXPECT_EQ(errorOf(without(catenaryDoc(), "/sections/0/wires/1/mass_kg_per_m")),
+              "/sections/0/wires/1: missing key 'mass_kg_per_m'");
+    for (const char* key : {"upper_wire", "lower_wire", "positions_m", "EA_N"}) {
+        EXPECT_TRUE(failsWith(without(catenaryDoc(), std::string("/sections/0/droppers/0/") + key),
+                              "/sections/0/droppers/0", std::string("missing key '") + key + "'"));
+    }
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/sections/0/supports/intermediate/MW/stiffness_N_per_m"),
+                          "/sections/0/supports/intermediate/MW", "missing key 'stiffness_N_per_m'"));
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/sections/0/supports/ends/type"),
+                          "/sections/0/supports/ends", "missing key 'type'"));
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/loads/0/speed_m_per_s"), "/loads/0",
+                          "missing key 'speed_m_per_s'"));
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/loads/0/force_N"), "/loads/0", "missing key 'force_N'"));
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/loads/0/wire"), "/loads/0", "missing key 'wire'"));
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/loads/0/type"), "/loads/0", "missing key 'type'"));
+    EXPECT_TRUE(failsWith(without(catenaryDoc(), "/probes/0/x_m"), "/probes/0", "missing key 'x_m'"));
+    const Json staticLoad = with(catenaryDoc(), "/loads/0", Json::parse(R"({"type": "static-point",
+        "wire": "CW", "force_N": 1})"));
+    EXPECT_TRUE(failsWith(staticLoad, "/loads/0", "missing key 'x_m'"));
+    const Json impulse = with(catenaryDoc(), "/loads/0", Json::parse(R"({"type": "impulse",
+        "wire": "CW", "x_m": 150})"));
+    EXPECT_TRUE(failsWith(impulse, "/loads/0", "missing key 'impulse_Ns'"));
+}
+
+TEST(ModelIOErrors, WrongTypes) {
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/tension_N", "20000"),
+                          "/sections/0/wires/0/tension_N", "expected a number (got a string)"));
+    EXPECT_TRUE(
+        failsWith(with(minimal(), "/gravity_m_per_s2", "NaN"), "/gravity_m_per_s2", "expected a number"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/gravity_m_per_s2", nullptr), "/gravity_m_per_s2",
+                          "expected a number (got null)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/name", 3), "/name", "expected a string (got a number)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/description", false), "/description", "expected a string"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections", Json::object()), "/sections",
+                          "expected an array (got an object)"));
+    EXPECT_TRUE(
+        failsWith(with(minimal(), "/sections/0", "S"), "/sections/0", "expected an object (got a string)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/statics/form_finding", 1), "/statics/form_finding",
+                          "expected true or false (got a number)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/dynamics/enabled", "yes"), "/dynamics/enabled",
+                          "expected true or false"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/statics/max_iterations", 2.5), "/statics/max_iterations",
+                          "expected an integer (got 2.5)"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/spans/0/count", "2"), "/sections/0/spans/0/count",
+                          "expected an integer"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/stagger_m", 0.2),
+                          "/sections/0/wires/0/stagger_m", "expected an array"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/stagger_m", {0.2, "x"}),
+                          "/sections/0/wires/0/stagger_m/1", "expected a number"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/spans", {0.5}),
+                          "/sections/0/droppers/0/spans/0", "expected an integer (got 0.5)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/intermediate", Json::array()),
+                          "/sections/0/supports/intermediate", "expected an object"));
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/snapshots/wires", {1}), "/snapshots/wires/0", "expected a string"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/snapshots/times_s", {"0.1"}), "/snapshots/times_s/0",
+                          "expected a number"));
+}
+
+TEST(ModelIOErrors, ValuesOutOfRange) {
+    EXPECT_EQ(errorOf(with(catenaryDoc(), "/sections/0/wires/1/tension_N", -5)),
+              "/sections/0/wires/1/tension_N: must be > 0 (got -5)");
+    struct Case {
+        const char* pointer;
+        Json value;
+        const char* problem;
+    };
+    const Case cases[] = {
+        {"/gravity_m_per_s2", -9.81, "must be >= 0 (got -9.81)"},
+        {"/sections/0/wires/0/tension_N", 0, "must be > 0 (got 0)"},
+        {"/sections/0/wires/0/mass_kg_per_m", 0, "must be > 0 (got 0)"},
+        {"/sections/0/wires/0/EA_N", -1e300, "must be > 0 (got -1e+300)"},
+        {"/sections/0/wires/0/EI_Nm2", -1, "must be >= 0 (got -1)"},
+        {"/sections/0/wires/0/height_m", 0, "must be > 0"},
+        {"/sections/0/wires/0/presag_m", -0.1, "must be >= 0"},
+        {"/sections/0/wires/0/viscous_damping_per_s", -0.01, "must be >= 0"},
+        {"/sections/0/contact_height_m", 0, "must be > 0"},
+        {"/sections/0/encumbrance_m", -1, "must be >= 0"},
+        {"/sections/0/spans/0/length_m", 0, "must be > 0 (got 0)"},
+        {"/sections/0/spans/0/count", 0, "must be in [1, 10000] (got 0)"},
+        {"/sections/0/spans/0/count", 20000, "must be in [1, 10000] (got 20000)"},
+        {"/discretization/max_element_length_m", 0, "must be > 0"},
+        {"/statics/relaxation", 0, "must be in (0, 1] (got 0)"},
+        {"/statics/relaxation", 1.5, "must be in (0, 1] (got 1.5)"},
+        {"/statics/tolerance_N", 0, "must be > 0"},
+        {"/statics/max_iterations", 0, "must be >= 1 (got 0)"},
+        {"/statics/height_tolerance_m", -1e-5, "must be > 0"},
+        {"/statics/max_form_iterations", -3, "must be >= 1 (got -3)"},
+        {"/dynamics/time_step_s", 0, "must be > 0"},
+        {"/dynamics/courant", -0.5, "must be > 0"},
+        {"/dynamics/duration_s", 0, "must be > 0"},
+        {"/dynamics/output_rate_Hz", 0, "must be > 0"},
+        {"/dynamics/max_slack_iterations", 0, "must be >= 1"},
+        {"/damping", Json::parse(R"({"model": "rayleigh", "alpha_per_s": -1, "beta_s": 0})"), "must be >= 0"},
+    };
+    for (const Case& c : cases) {
+        const std::string path = std::string(c.pointer) == "/damping" ? "/damping/alpha_per_s" : c.pointer;
+        EXPECT_TRUE(failsWith(with(minimal(), c.pointer, c.value), path, c.problem)) << c.pointer;
+    }
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/stagger_m", {0.2, -1.5}),
+                          "/sections/0/wires/0/stagger_m/1", "must be in [-1, 1] (got -1.5)"));
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/loads/0/speed_m_per_s", 0), "/loads/0/speed_m_per_s", "must be > 0"));
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/loads/0/time_s", -1), "/loads/0/time_s", "must be >= 0 (got -1)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/EA_N", 0),
+                          "/sections/0/droppers/0/EA_N", "must be > 0"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/clamp_mass_lower_kg", -0.1),
+                          "/sections/0/droppers/0/clamp_mass_lower_kg", "must be >= 0"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/intermediate/MW/damping_Ns_per_m", -1),
+                          "/sections/0/supports/intermediate/MW/damping_Ns_per_m", "must be >= 0"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/intermediate/MW/stiffness_N_per_m", 0),
+                          "/sections/0/supports/intermediate/MW/stiffness_N_per_m", "must be > 0 (got 0)"));
+}
+
+TEST(ModelIOErrors, UnknownEnumValues) {
+    EXPECT_EQ(errorOf(with(minimal(), "/dynamics/plane", "xy")),
+              "/dynamics/plane: unknown value 'xy' (expected '3d' or 'vertical')");
+    EXPECT_TRUE(
+        failsWith(with(minimal(), "/sections/0/wires/0/role", "feeder"), "/sections/0/wires/0/role",
+                  "unknown value 'feeder' (expected 'messenger', 'contact', 'stitch' or 'auxiliary')"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/tensioning", "weights"),
+                          "/sections/0/wires/0/tensioning", "expected 'automatic' or 'fixed'"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/damping/model", "coulomb"), "/damping/model",
+                          "unknown value 'coulomb' (expected 'none', 'rayleigh' or 'viscous')"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/discretization/mass_matrix", "diagonal"),
+                          "/discretization/mass_matrix", "expected 'consistent' or 'lumped'"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/statics/method", "bfgs"), "/statics/method",
+                          "expected 'newton' or 'fixed-point'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/ends/type", "pinned"),
+                          "/sections/0/supports/ends/type", "expected 'fixed', 'spring' or 'truss'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0/type", "wind"), "/loads/0/type",
+                          "expected 'static-point', 'released', 'impulse' or 'moving'"));
+}
+
+TEST(ModelIOErrors, KeysOfAnotherVariant) {
+    EXPECT_EQ(errorOf(with(catenaryDoc(), "/sections/0/supports/ends/stiffness_N_per_m", 1e5)),
+              "/sections/0/supports/ends/stiffness_N_per_m: not allowed for support type 'fixed'");
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/ends/mass_kg", 1),
+                          "/sections/0/supports/ends/mass_kg", "not allowed for support type 'fixed'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/intermediate/MW/members", Json::array()),
+                          "/sections/0/supports/intermediate/MW/members",
+                          "not allowed for support type 'spring'"));
+    const Json truss = Json::parse(R"({"type": "truss", "damping_Ns_per_m": 1,
+        "members": [{"anchor_offset_m": [0, 1, 0], "EA_N": 1e7}]})");
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/ends", truss),
+                          "/sections/0/supports/ends/damping_Ns_per_m",
+                          "not allowed for support type 'truss'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0/impulse_Ns", 1), "/loads/0/impulse_Ns",
+                          "not allowed for load type 'moving'"));
+    const Json released = Json::parse(R"({"type": "released", "wire": "CW", "x_m": 150, "force_N": 1,
+        "speed_m_per_s": 3})");
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0", released), "/loads/0/speed_m_per_s",
+                          "not allowed for load type 'released'"));
+    const Json staticLoad = Json::parse(R"({"type": "static-point", "wire": "CW", "x_m": 150, "force_N": 1,
+        "time_s": 0})");
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0", staticLoad), "/loads/0/time_s",
+                          "not allowed for load type 'static-point'"));
+    EXPECT_EQ(errorOf(with(minimal(), "/damping", Json::parse(R"({"alpha_per_s": 0.1})"))),
+              "/damping/alpha_per_s: not allowed for damping model 'none'");
+    EXPECT_TRUE(failsWith(with(minimal(), "/damping", Json::parse(R"({"model": "viscous", "beta_s": 0.1})")),
+                          "/damping/beta_s", "not allowed for damping model 'viscous'"));
+    EXPECT_TRUE(
+        failsWith(with(minimal(), "/damping", Json::parse(R"({"model": "rayleigh", "alpha_per_s": 0.1})")),
+                  "/damping", "missing key 'beta_s'"));
+}
+
+TEST(ModelIOErrors, EmptyArrays) {
+    EXPECT_TRUE(
+        failsWith(with(minimal(), "/sections", Json::array()), "/sections", "needs at least one section"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/spans", Json::array()), "/sections/0/spans",
+                          "needs at least one span"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires", Json::array()), "/sections/0/wires",
+                          "needs at least one wire"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", Json::array()),
+                          "/sections/0/droppers/0/positions_m", "needs at least one position"));
+    EXPECT_TRUE(failsWith(
+        with(catenaryDoc(), "/sections/0/supports/ends", Json::parse(R"({"type": "truss", "members": []})")),
+        "/sections/0/supports/ends/members", "a truss support needs at least one member"));
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/sections/0/supports/ends", Json::parse(R"({"type": "truss"})")),
+                  "/sections/0/supports/ends", "missing key 'members'"));
+}
+
+TEST(ModelIOErrors, TooManySpans) {
+    const Json spans = Json::parse(R"([{"length_m": 50, "count": 6000}, {"length_m": 40, "count": 6000}])");
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/spans", spans), "/sections/0/spans/1",
+                          "too many spans in one section (at most 10000)"));
+}
+
+TEST(ModelIOErrors, TrussMembers) {
+    const auto doc = [](const char* member) {
+        return with(catenaryDoc(), "/sections/0/supports/ends",
+                    Json::parse(std::string(R"({"type": "truss", "members": [)") + member + "]}"));
+    };
+    EXPECT_TRUE(failsWith(doc(R"({"anchor_offset_m": [0, 1], "EA_N": 1e7})"),
+                          "/sections/0/supports/ends/members/0/anchor_offset_m",
+                          "expected 3 numbers [dx, dy, dz] (got 2)"));
+    EXPECT_TRUE(failsWith(doc(R"({"anchor_offset_m": [0, 0, 0], "EA_N": 1e7})"),
+                          "/sections/0/supports/ends/members/0/anchor_offset_m", "must not be [0, 0, 0]"));
+    EXPECT_TRUE(failsWith(doc(R"({"anchor_offset_m": [0, 1, 0]})"), "/sections/0/supports/ends/members/0",
+                          "missing key 'EA_N'"));
+    EXPECT_TRUE(failsWith(doc(R"({"anchor_offset_m": [0, 1, 0], "EA_N": 1e7, "mass_kg_per_m": -1})"),
+                          "/sections/0/supports/ends/members/0/mass_kg_per_m", "must be >= 0"));
+    const Model m = parseModel(doc(R"({"anchor_offset_m": [0.5, -1.1, 0.2], "EA_N": 1e7})").dump());
+    ASSERT_EQ(m.sections[0].ends.members.size(), 1u);
+    EXPECT_EQ(m.sections[0].ends.members[0].dx, 0.5);
+    EXPECT_EQ(m.sections[0].ends.members[0].dy, -1.1);
+    EXPECT_EQ(m.sections[0].ends.members[0].dz, 0.2);
+    EXPECT_EQ(m.sections[0].ends.members[0].massPerLength, 0.0);
+}
+
+// ------------------------------------------------------------------------------------------------
+// Errors: cross-field rules
+
+TEST(ModelIOCrossField, NamesMustBeNonEmptyAndUnique) {
+    EXPECT_TRUE(failsWith(with(minimal(), "/name", ""), "/name", "must not be empty"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/name", ""), "/sections/0/name", "must not be empty"));
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/name", ""), "/sections/0/wires/0/name",
+                          "must not be empty"));
+
+    Json twoSections = minimal();
+    twoSections["sections"].push_back(twoSections["sections"][0]);
+    twoSections["sections"][1]["wires"][0]["name"] = "CW2";
+    EXPECT_TRUE(failsWith(twoSections, "/sections/1/name", "duplicate section name 'S' (also /sections/0)"));
+
+    twoSections["sections"][1]["name"] = "T";
+    twoSections["sections"][1]["wires"][0]["name"] = "CW";
+    EXPECT_TRUE(failsWith(twoSections, "/sections/1/wires/0/name",
+                          "duplicate wire name 'CW' (also /sections/0/wires/0"));
+
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/wires/1/name", "MW"), "/sections/0/wires/1/name",
+                          "duplicate wire name 'MW'"));
+
+    Json probes = catenaryDoc();
+    probes["probes"].push_back(probes["probes"][0]);
+    EXPECT_TRUE(failsWith(probes, "/probes/1/name", "duplicate probe name 'p' (also /probes/0)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/probes/0/name", ""), "/probes/0/name", "must not be empty"));
+}
+
+TEST(ModelIOCrossField, WireRolesPerSection) {
+    Json doc = catenaryDoc();
+    Json second = doc["sections"][0]["wires"][0];
+    second["name"] = "MW2";
+    doc["sections"][0]["wires"].push_back(second);
+    EXPECT_TRUE(failsWith(doc, "/sections/0/wires/2/role", "a second messenger wire in section 'S'"));
+
+    EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/role", "messenger"), "/sections/0/wires",
+                          "needs a contact wire"));
+
+    Json contacts = minimal();
+    for (const char* name : {"CW2", "CW3"}) {
+        Json wire = contacts["sections"][0]["wires"][0];
+        wire["name"] = name;
+        contacts["sections"][0]["wires"].push_back(wire);
+    }
+    EXPECT_TRUE(failsWith(contacts, "/sections/0/wires/2/role", "a third contact wire"));
+
+    Json stitches = minimal();
+    for (const char* name : {"SW1", "SW2"}) {
+        Json wire = stitches["sections"][0]["wires"][0];
+        wire["name"] = name;
+        wire["role"] = "stitch";
+        stitches["sections"][0]["wires"].push_back(wire);
+    }
+    EXPECT_TRUE(failsWith(stitches, "/sections/0/wires/2/role", "a second stitch wire"));
+}
+
+TEST(ModelIOCrossField, DropperWireReferences) {
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/upper_wire", "XW"),
+                          "/sections/0/droppers/0/upper_wire", "no wire 'XW' in section 'S'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/lower_wire", "XW"),
+                          "/sections/0/droppers/0/lower_wire", "no wire 'XW' in section 'S'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/lower_wire", "MW"),
+                          "/sections/0/droppers/0/lower_wire", "must differ from upper_wire"));
+    // a wire of another section does not count
+    Json doc = catenaryDoc();
+    Json other = minimal()["sections"][0];
+    other["name"] = "T";
+    other["wires"][0]["name"] = "CW9";
+    doc["sections"].push_back(other);
+    doc["sections"][0]["droppers"][0]["lower_wire"] = "CW9";
+    EXPECT_TRUE(failsWith(doc, "/sections/0/droppers/0/lower_wire", "no wire 'CW9' in section 'S'"));
+}
+
+TEST(ModelIOCrossField, DropperPositions) {
+    EXPECT_EQ(errorOf(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {5, 20, 35, 57})),
+              "/sections/0/droppers/0/positions_m/3: dropper at 57 m lies outside span 3 (length 55 m)");
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {0, 20}),
+                          "/sections/0/droppers/0/positions_m/0",
+                          "dropper at 0 m lies outside span 0 (length 60 m)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {-3, 20}),
+                          "/sections/0/droppers/0/positions_m/0", "lies outside span 0"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {5, 60}),
+                          "/sections/0/droppers/0/positions_m/1",
+                          "dropper at 60 m lies outside span 0 (length 60 m)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {5, 30, 20}),
+                          "/sections/0/droppers/0/positions_m/2",
+                          "positions must increase strictly (got 20 m after 30 m)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {5, 5}),
+                          "/sections/0/droppers/0/positions_m/1", "positions must increase strictly"));
+    // 57 m fits when the pattern is limited to the 60 m spans
+    Json limited = with(catenaryDoc(), "/sections/0/droppers/0/positions_m", {5, 20, 35, 57});
+    limited["sections"][0]["droppers"][0]["spans"] = {0, 1, 2};
+    EXPECT_NO_THROW(parseModel(limited.dump()));
+}
+
+TEST(ModelIOCrossField, DropperSpanIndices) {
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/spans", {0, 4}),
+                          "/sections/0/droppers/0/spans/1",
+                          "no span 4 in section 'S' (span indices run from 0 to 3)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/spans", {-1}),
+                          "/sections/0/droppers/0/spans/0", "no span -1"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/spans", {1, 2, 1}),
+                          "/sections/0/droppers/0/spans/2", "span 1 is listed twice"));
+}
+
+TEST(ModelIOCrossField, DuplicateDroppersInOneSpan) {
+    Json doc = catenaryDoc();
+    doc["sections"][0]["droppers"].push_back(
+        Json::parse(R"({"upper_wire": "MW", "lower_wire": "CW", "positions_m": [12, 35], "EA_N": 2e5})"));
+    EXPECT_TRUE(failsWith(
+        doc, "/sections/0/droppers/1/positions_m/1",
+        "duplicate dropper at 35 m in span 0 on wire 'CW' (also /sections/0/droppers/0/positions_m/2)"));
+    // the same when only one of the patterns lists the span explicitly
+    doc["sections"][0]["droppers"][1]["spans"] = {2};
+    EXPECT_TRUE(failsWith(doc, "/sections/0/droppers/1/positions_m/1", "in span 2"));
+}
+
+TEST(ModelIOCrossField, DropperGeometry) {
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/sections/0/wires/0/height_m", 5.0), "/sections/0/droppers/0",
+                  "upper wire 'MW' (5 m at the supports) must be higher than lower wire 'CW' (5.3 m)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/encumbrance_m", 0), "/sections/0/droppers/0",
+                          "must be higher than lower wire 'CW'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/wires/1/presag_m", 1.2), "/sections/0/droppers/0",
+                          "presag of lower wire 'CW' (1.2 m) must be less than its distance below 'MW'"));
+    // explicit heights replace the role defaults
+    Json raised = with(catenaryDoc(), "/sections/0/wires/1/height_m", 5.6);
+    raised = with(raised, "/sections/0/wires/1/presag_m", 0.8);
+    EXPECT_NO_THROW(parseModel(raised.dump()));
+    raised = with(raised, "/sections/0/wires/1/presag_m", 0.95);
+    EXPECT_TRUE(failsWith(raised, "/sections/0/droppers/0",
+                          "(0.95 m) must be less than its distance below 'MW' at "
+                          "the supports (0.9 m)"));
+    // a stitch wire sits at the messenger height by default
+    Json stitch = catenaryDoc();
+    Json sw = stitch["sections"][0]["wires"][0];
+    sw["name"] = "SW";
+    sw["role"] = "stitch";
+    stitch["sections"][0]["wires"].push_back(sw);
+    stitch["sections"][0]["wires"][0]["height_m"] = 6.0;
+    stitch["sections"][0]["droppers"][0]["upper_wire"] = "SW";
+    stitch["sections"][0]["wires"][1]["presag_m"] = 0.69;
+    EXPECT_NO_THROW(parseModel(stitch.dump()));
+    stitch["sections"][0]["wires"][1]["presag_m"] = 0.71;
+    EXPECT_TRUE(failsWith(stitch, "/sections/0/droppers/0", "below 'SW' at the supports (0.7 m)"));
+}
+
+TEST(ModelIOCrossField, IntermediateSupportsNameWiresOfTheSection) {
+    EXPECT_TRUE(failsWith(
+        with(catenaryDoc(), "/sections/0/supports/intermediate/XW", Json::parse(R"({"type": "fixed"})")),
+        "/sections/0/supports/intermediate/XW", "no wire 'XW' in section 'S'"));
+}
+
+TEST(ModelIOCrossField, References) {
+    EXPECT_EQ(errorOf(with(catenaryDoc(), "/loads/0/wire", "XW")), "/loads/0/wire: no wire named 'XW'");
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/probes/0/wire", "XW"), "/probes/0/wire", "no wire named 'XW'"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/snapshots/wires", {"CW", "XW"}), "/snapshots/wires/1",
+                          "no wire named 'XW'"));
+    EXPECT_NO_THROW(parseModel(with(catenaryDoc(), "/snapshots/wires", {"CW", "MW"}).dump()));
+}
+
+TEST(ModelIOCrossField, PositionsWithinTheSectionExtent) {
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/probes/0/x_m", 400), "/probes/0/x_m",
+                          "must lie within [100, 335] m, the extent of section 'S' of wire 'CW' (got 400)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/probes/0/x_m", 99.9), "/probes/0/x_m", "(got 99.9)"));
+    EXPECT_NO_THROW(parseModel(with(catenaryDoc(), "/probes/0/x_m", 335).dump()));
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/loads/0/x_m", 0), "/loads/0/x_m", "must lie within [100, 335] m"));
+    const Json released = Json::parse(R"({"type": "released", "wire": "MW", "x_m": 50, "force_N": 1})");
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/loads/0", released), "/loads/0/x_m", "of wire 'MW' (got 50)"));
+}
+
+TEST(ModelIOCrossField, SnapshotTimesWithinTheDuration) {
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/snapshots/times_s", {0.5, 1.5}), "/snapshots/times_s/1",
+                          "must lie within [0, 1] s, the simulated duration (got 1.5)"));
+    EXPECT_TRUE(
+        failsWith(with(catenaryDoc(), "/snapshots/times_s", {-0.1}), "/snapshots/times_s/0", "(got -0.1)"));
+    Json longer = with(catenaryDoc(), "/snapshots/times_s", {0.5, 1.5});
+    longer["dynamics"]["duration_s"] = 2;
+    EXPECT_NO_THROW(parseModel(longer.dump()));
+}
+
+TEST(ModelIOCrossField, ViscousDampingNeedsAWireRate) {
+    const Json doc = with(catenaryDoc(), "/damping", Json::parse(R"({"model": "viscous"})"));
+    EXPECT_TRUE(failsWith(doc, "/damping/model",
+                          "model 'viscous' needs at least one wire with viscous_damping_per_s > 0"));
+    EXPECT_NO_THROW(parseModel(with(doc, "/sections/0/wires/1/viscous_damping_per_s", 0.01).dump()));
+}
+
+TEST(ModelIOCrossField, TimeStepOrCourant) {
+    const Json both = with(minimal(), "/dynamics", Json::parse(R"({"time_step_s": 0.001, "courant": 0.5})"));
+    EXPECT_EQ(errorOf(both), "/dynamics/courant: not allowed together with time_step_s (give one of them)");
+    const Model step = parseModel(with(minimal(), "/dynamics/time_step_s", 0.001).dump());
+    EXPECT_EQ(step.dynamics.timeStep, 0.001);
+    EXPECT_FALSE(step.dynamics.courant.has_value());
+    const Model courant = parseModel(with(minimal(), "/dynamics/courant", 0.8).dump());
+    EXPECT_EQ(courant.dynamics.courant, 0.8);
+    EXPECT_FALSE(courant.dynamics.timeStep.has_value());
+}
+
+// ------------------------------------------------------------------------------------------------
+// validateModel on models built in memory
+
+TEST(ModelValidate, InMemoryModelsUseCanonicalPaths) {
+    const Model base = parseModel(kCatenary);
+    Model m = base;
+    m.sections[0].wires[0].tension = -1;
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/wires/0/tension_N", "must be > 0 (got -1)"));
+
+    m = base;
+    m.sections[0].spanLengths = {50, 50, -3};
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/spans/1/length_m", "must be > 0 (got -3)"));
+
+    m = base;
+    m.gravity = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(validateFailsWith(m, "/gravity_m_per_s2", "must be a finite number"));
+
+    m = base;
+    m.sections[0].droppers[0].positions[1] = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(
+        validateFailsWith(m, "/sections/0/droppers/0/positions_m/1", "must be a finite number (got inf)"));
+
+    m = base;
+    m.dynamics.timeStep = 0.001;
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics/courant", "not allowed together with time_step_s"));
+
+    m = base;
+    m.dynamics.courant.reset();
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics", "needs time_step_s or courant"));
+
+    m = base;
+    m.dynamics.integrator.alphaF = 0.3;
+    m.dynamics.integrator.rhoInf.reset();
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics/integrator", "alphaM = alphaF = 0"));
+
+    m = base;
+    m.dynamics.integrator.alphaM = 0.3;
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics/integrator", "parameters do not match rho_inf"));
+
+    m = base;
+    m.dynamics.integrator = newmarkIntegrator(0.25, 0.4);
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics/integrator/gamma", "must be >= 0.5"));
+
+    m = base;
+    m.sections[0].supports.push_back(m.sections[0].supports[0]);
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/supports/intermediate/MW", "listed twice"));
+
+    m = base;
+    m.version = 2;
+    EXPECT_TRUE(validateFailsWith(m, "/version", "unsupported format version 2"));
+
+    m = base;
+    m.sections[0].wires[1].role = static_cast<WireRole>(17);
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/wires/1/role", "invalid value 17"));
+
+    EXPECT_TRUE(validateFailsWith(Model{}, "/name", "must not be empty"));
+    EXPECT_NO_THROW(validateModel(base));
+}
+
+TEST(ModelValidate, SerializeRefusesAnInvalidModel) {
+    Model m = parseModel(kCatenary);
+    m.probes[0].wire = "nowhere";
+    EXPECT_THROW(serializeModel(m), ModelError);
+}
+
+// ------------------------------------------------------------------------------------------------
+// Serialization and files
+
+TEST(ModelIOWrite, RoundTrips) {
+    expectRoundTrip(kMinimal);
+    expectRoundTrip(kCatenary);
+    expectRoundTrip(docsExample());
+    for (const char* integrator :
+         {"\"trapezoidal\"", "\"newmark-dissipative\"", R"({"scheme": "newmark", "beta": 0.3, "gamma": 0.6})",
+          R"({"scheme": "generalized-alpha", "rho_inf": 0.8})"}) {
+        expectRoundTrip(with(minimal(), "/dynamics/integrator", Json::parse(integrator)).dump());
+    }
+    expectRoundTrip(with(minimal(), "/dynamics/time_step_s", 0.002).dump());
+}
+
+TEST(ModelIOWrite, CanonicalText) {
+    const std::string text = serializeModel(parseModel(docsExample()));
+    const Json doc = Json::parse(text);
+    EXPECT_EQ(doc["format"], "catenary-studio-model");
+    EXPECT_EQ(doc["version"], 1);
+    EXPECT_EQ(doc.begin().key(), "format");
+    EXPECT_EQ(doc["sections"][0]["spans"], Json::parse(R"([{"length_m": 55.0, "count": 3},
+        {"length_m": 45.0, "count": 1}])"));
+    EXPECT_EQ(doc["statics"]["max_iterations"], 200);
+    EXPECT_TRUE(doc["statics"]["max_iterations"].is_number_integer());
+    EXPECT_EQ(doc["dynamics"]["integrator"],
+              Json::parse(R"({"scheme": "generalized-alpha", "rho_inf": 0.5})"));
+    EXPECT_FALSE(doc["dynamics"].contains("courant"));
+    EXPECT_EQ(doc["sections"][1]["supports"]["ends"], Json::parse(R"({"type": "fixed"})"));
+    // a shorthand stays a shorthand
+    const Json shorthand = Json::parse(serializeModel(parseModel(kMinimal)));
+    EXPECT_EQ(shorthand["dynamics"]["integrator"], "generalized-alpha-0.1");
+    EXPECT_EQ(shorthand["dynamics"]["courant"], 0.5);
+    for (std::size_t start = 0, end; start < text.size(); start = end + 1) {
+        end = text.find('\n', start);
+        EXPECT_LE(end - start, 110u) << text.substr(start, end - start);
+    }
+}
+
+TEST(ModelIOWrite, SpanGroupsMergeEqualNeighbours) {
+    const Json doc =
+        with(minimal(), "/sections/0/spans",
+             Json::parse(R"([{"length_m": 40, "count": 2}, {"length_m": 40}, {"length_m": 30}])"));
+    const Json written = Json::parse(serializeModel(parseModel(doc.dump())));
+    EXPECT_EQ(written["sections"][0]["spans"],
+              Json::parse(R"([{"length_m": 40.0, "count": 3}, {"length_m": 30.0, "count": 1}])"));
+}
+
+class ModelIOFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        m_dir = std::filesystem::temp_directory_path() /
+                (std::string("catenary-modelio-") + info->name() + "-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(m_dir);
+    }
+    void TearDown() override { std::filesystem::remove_all(m_dir); }
+
+    std::filesystem::path m_dir;
+};
+
+TEST_F(ModelIOFiles, SaveAndLoad) {
+    const Model model = parseModel(docsExample());
+    const std::filesystem::path file = m_dir / "model.json";
+    saveModel(model, file);
+    expectSameModel(model, loadModel(file));
+    // saving again replaces the file
+    Model changed = model;
+    changed.name = "changed";
+    saveModel(changed, file);
+    EXPECT_EQ(loadModel(file).name, "changed");
+}
+
+TEST_F(ModelIOFiles, MissingFileIsAnIoErrorNamingTheFile) {
+    const std::filesystem::path file = m_dir / "absent.json";
+    try {
+        loadModel(file);
+        ADD_FAILURE() << "no exception";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(loadModel(m_dir), IoError);
+}
+
+TEST_F(ModelIOFiles, BadContentIsAModelError) {
+    const std::filesystem::path file = m_dir / "bad.json";
+    std::ofstream(file) << "{\"format\": ";
+    EXPECT_THROW(loadModel(file), ModelError);
+}
+
+TEST_F(ModelIOFiles, SaveToAMissingFolderIsAnIoError) {
+    EXPECT_THROW(saveModel(parseModel(kMinimal), m_dir / "no" / "such" / "model.json"), IoError);
+}
+
+// ------------------------------------------------------------------------------------------------
+// Samples, documentation and schema
+
+TEST(ModelSamples, ModelProblemsLoad) {
+    const double durations[] = {2.0, 1.0, 0.37};
+    const LoadKind kinds[] = {LoadKind::Released, LoadKind::Impulse, LoadKind::Moving};
+    for (int i = 0; i < 3; ++i) {
+        const std::string file = "model-problem-" + std::to_string(i + 1) + ".json";
+        SCOPED_TRACE(file);
+        const Model m = loadModel(kSourceDir / "samples" / file);
+        EXPECT_EQ(m.gravity, 0.0);
+        ASSERT_EQ(m.sections.size(), 1u);
+        const SectionSpec& s = m.sections[0];
+        EXPECT_EQ(s.spanLengths, std::vector<double>{50.0});
+        EXPECT_EQ(s.ends.kind, SupportKind::Fixed);
+        ASSERT_EQ(s.wires.size(), 1u);
+        EXPECT_EQ(s.wires[0].name, "W");
+        EXPECT_EQ(s.wires[0].tension, 20000.0);
+        EXPECT_EQ(s.wires[0].massPerLength, 1.0);
+        EXPECT_EQ(s.wires[0].axialStiffness, 1.5e7);
+        EXPECT_EQ(s.wires[0].viscousDamping, 0.010185342);
+        EXPECT_EQ(m.damping.model, DampingModel::Viscous);
+        EXPECT_EQ(m.discretization.maxElementLength, 0.25);
+        EXPECT_EQ(m.dynamics.timeStep, 0.001);
+        EXPECT_EQ(m.dynamics.integrator.name, "generalized-alpha-0.1");
+        EXPECT_EQ(m.dynamics.outputRate, 1000.0);
+        EXPECT_EQ(m.dynamics.duration, durations[i]);
+        ASSERT_EQ(m.probes.size(), 1u);
+        EXPECT_EQ(m.probes[0].name, "mid");
+        EXPECT_EQ(m.probes[0].x, 25.0);
+        ASSERT_EQ(m.loads.size(), 1u);
+        EXPECT_EQ(m.loads[0].kind, kinds[i]);
+        EXPECT_NE(m.description.find("Irvine"), std::string::npos);
+        expectRoundTrip(readText(kSourceDir / "samples" / file));
+    }
+    const Model p1 = loadModel(kSourceDir / "samples" / "model-problem-1.json");
+    EXPECT_EQ(p1.loads[0].x, 25.0);
+    EXPECT_EQ(p1.loads[0].force, 10.0);
+    const Model p2 = loadModel(kSourceDir / "samples" / "model-problem-2.json");
+    EXPECT_EQ(p2.loads[0].impulse, 25.0);
+    EXPECT_EQ(p2.snapshots.times, std::vector<double>{0.1});
+    const Model p3 = loadModel(kSourceDir / "samples" / "model-problem-3.json");
+    EXPECT_EQ(p3.loads[0].x, 0.0);
+    EXPECT_EQ(p3.loads[0].force, 110.0);
+    EXPECT_EQ(p3.loads[0].speed, 135.0);
+    EXPECT_EQ(p3.snapshots.times, std::vector<double>{0.185185});
+}
+
+TEST(ModelSamples, SimpleCatenaryLoads) {
+    const Model m = loadModel(kSourceDir / "samples" / "simple-catenary.json");
+    ASSERT_EQ(m.sections.size(), 1u);
+    const SectionSpec& s = m.sections[0];
+    EXPECT_EQ(s.spanLengths, (std::vector<double>{50, 50, 50, 50}));
+    ASSERT_EQ(s.wires.size(), 2u);
+    ASSERT_EQ(s.droppers.size(), 1u);
+    EXPECT_EQ(s.droppers[0].positions, (std::vector<double>{4, 11, 18, 25, 32, 39, 46}));
+    ASSERT_EQ(s.supports.size(), 2u);
+    EXPECT_EQ(m.damping.model, DampingModel::Rayleigh);
+    EXPECT_EQ(m.dynamics.integrator.name, "newmark-0.3025-0.6");
+    ASSERT_EQ(m.probes.size(), 2u);
+    EXPECT_EQ(m.probes[0].x, 75.0);
+    EXPECT_EQ(m.probes[1].x, 100.0);
+    expectRoundTrip(readText(kSourceDir / "samples" / "simple-catenary.json"));
+}
+
+TEST(ModelSamples, DocumentationExampleLoads) {
+    const std::string text = docsExample();
+    ASSERT_FALSE(text.empty());
+    const Model m = parseModel(text);
+    ASSERT_EQ(m.sections.size(), 2u);
+    EXPECT_EQ(m.sections[0].spanLengths, (std::vector<double>{55, 55, 55, 45}));
+    EXPECT_EQ(m.sections[1].start, 165.0);
+    EXPECT_EQ(m.loads.size(), 4u);
+    EXPECT_EQ(m.dynamics.integrator.rhoInf, 0.5);
+    EXPECT_EQ(m.sections[0].supports.size(), 2u);
+    EXPECT_EQ(m.sections[0].supports[1].support.kind, SupportKind::Truss);
+}
+
+// Collects the property names of every object schema.
+void schemaProperties(const Json& node, std::set<std::string>& names, std::vector<std::string>& open,
+                      const std::string& path) {
+    if (node.is_object()) {
+        if (node.contains("properties")) {
+            for (auto it = node["properties"].begin(); it != node["properties"].end(); ++it) {
+                names.insert(it.key());
+            }
+            if (!(node.contains("additionalProperties") && node["additionalProperties"] == false)) {
+                open.push_back(path);
+            }
+        }
+        for (auto it = node.begin(); it != node.end(); ++it) {
+            schemaProperties(it.value(), names, open, path + "/" + it.key());
+        }
+    } else if (node.is_array()) {
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            schemaProperties(node[i], names, open, path + "/" + std::to_string(i));
+        }
+    }
+}
+
+// Collects the keys used by a model document (the intermediate support map's keys are wire names).
+void documentKeys(const Json& node, std::set<std::string>& keys, bool isWireMap = false) {
+    if (node.is_object()) {
+        for (auto it = node.begin(); it != node.end(); ++it) {
+            if (!isWireMap) {
+                keys.insert(it.key());
+            }
+            documentKeys(it.value(), keys, it.key() == "intermediate");
+        }
+    } else if (node.is_array()) {
+        for (const Json& item : node) {
+            documentKeys(item, keys);
+        }
+    }
+}
+
+TEST(ModelSamples, SchemaMatchesTheFormat) {
+    const Json schema = Json::parse(readText(kSourceDir / "resources" / "schema" / "model.schema.json"));
+    EXPECT_EQ(schema["$schema"], "https://json-schema.org/draft/2020-12/schema");
+    std::set<std::string> properties;
+    std::vector<std::string> open;
+    schemaProperties(schema, properties, open, "");
+    EXPECT_TRUE(open.empty()) << "object schema without additionalProperties: false at " << open.front();
+
+    // The documentation example uses every key except the alternatives it cannot combine.
+    std::set<std::string> used;
+    documentKeys(Json::parse(docsExample()), used);
+    used.insert({"courant", "beta", "gamma"});
+    EXPECT_EQ(properties, used);
+}
+
+} // namespace
+} // namespace catenary
