@@ -44,6 +44,12 @@ endif()
 add_subdirectory(core)
 add_subdirectory(app)
 if(CATENARY_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Gui OpenGL OpenGLWidgets Charts Concurrent)
+  # Debian's VTK links VTK::mpi against MPI::MPI_C: find MPI first (C is enabled above).
+  find_package(MPI COMPONENTS C)
+  set(CATENARY_VTK_COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources FiltersCore
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${CATENARY_VTK_COMPONENTS})
   add_subdirectory(ui)
 endif()
 if(CATENARY_BUILD_TESTS)

@@ -6,6 +6,17 @@ target_include_directories(catenary_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catenary_core
   PUBLIC Eigen3::Eigen
   PRIVATE catenary_warnings nlohmann_json::nlohmann_json LAPACK::LAPACK Threads::Threads)
+# Post-processing: FFTW (spectra) via pkg-config, liquid-dsp (IIR design) has no CMake or pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_path(LIQUID_INCLUDE_DIR liquid/liquid.h)
+find_library(LIQUID_LIBRARY liquid)
+if(NOT LIQUID_INCLUDE_DIR OR NOT LIQUID_LIBRARY)
+  message(FATAL_ERROR "liquid-dsp not found (liquid/liquid.h and libliquid): install libliquid-dev "
+    "(see scripts/dependencies.txt) or set LIQUID_INCLUDE_DIR and LIQUID_LIBRARY")
+endif()
+target_include_directories(catenary_core SYSTEM PRIVATE ${LIQUID_INCLUDE_DIR})
+target_link_libraries(catenary_core PRIVATE PkgConfig::FFTW3 ${LIQUID_LIBRARY})
 if(CATENARY_OPENMP)
   target_link_libraries(catenary_core PUBLIC OpenMP::OpenMP_CXX)
   target_compile_definitions(catenary_core PRIVATE CATENARY_HAVE_OPENMP=1)

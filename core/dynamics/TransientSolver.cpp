@@ -223,6 +223,7 @@ struct TransientSolver::Impl {
                 break;
             }
         }
+        addBending();
         for (const MeshSupport& s : mesh.supports) {
             if (s.spec.kind == SupportKind::Spring) {
                 const int d = dofs.dof(s.node, 2);
@@ -236,6 +237,39 @@ struct TransientSolver::Impl {
         for (const DynDropper& d : droppers) {
             if (d.slack) {
                 addSlackOffset(d, 1.0);
+            }
+        }
+    }
+
+    // Bending stiffness EI of a wire, rotation-free: the curvature at each inner node is the
+    // second difference of the transverse displacement, kappa = b . (w_prev, w, w_next) with
+    // b = 2/(h1+h2) (1/h1, -(1/h1+1/h2), 1/h2), and the bending energy EI kappa^2 (h1+h2)/4
+    // adds EI (h1+h2)/2 b b^T to K in both transverse directions. This keeps the band of K.
+    void addBending() {
+        const auto& x = statics.positions;
+        for (const MeshWire& w : mesh.wires) {
+            const double ei = w.spec->bendingStiffness; // N m^2
+            if (ei <= 0.0) {
+                continue;
+            }
+            for (std::size_t i = 1; i + 1 < w.nodes.size(); ++i) {
+                const int nodes[3] = {w.nodes[i - 1], w.nodes[i], w.nodes[i + 1]};
+                const double h1 = x[static_cast<std::size_t>(nodes[1])].x() - x[static_cast<std::size_t>(nodes[0])].x();
+                const double h2 = x[static_cast<std::size_t>(nodes[2])].x() - x[static_cast<std::size_t>(nodes[1])].x();
+                const double scale = 2.0 / (h1 + h2);
+                const double b[3] = {scale / h1, -scale * (1.0 / h1 + 1.0 / h2), scale / h2};
+                const double weight = ei * 0.5 * (h1 + h2);
+                for (int comp : {1, 2}) {
+                    for (int a = 0; a < 3; ++a) {
+                        const int da = dofs.dof(nodes[a], comp);
+                        for (int c2 = a; c2 < 3 && da >= 0; ++c2) {
+                            const int db = dofs.dof(nodes[c2], comp);
+                            if (db >= 0) {
+                                K.add(da, db, weight * b[a] * b[c2]);
+                            }
+                        }
+                    }
+                }
             }
         }
     }
@@ -619,6 +653,32 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         snapshot(snapTimes[nextSnap++], 1.0);
     }
 
+    // Animation frames.
+    const double frameRate = model.dynamics.frameRate;
+    const int frameCount = frameRate > 0.0 ? static_cast<int>(std::floor(duration * frameRate + 1e-9)) + 1 : 0;
+    result.frameNodes = frameCount > 0 ? static_cast<int>(s.mesh.nodes.size()) : 0;
+    result.frameUz.reserve(static_cast<std::size_t>(frameCount) * static_cast<std::size_t>(result.frameNodes));
+    std::vector<int> zDof(s.mesh.nodes.size());
+    for (std::size_t node = 0; node < zDof.size(); ++node) {
+        zDof[node] = s.dofs.dof(static_cast<int>(node), 2);
+    }
+    auto frame = [&](double t, double theta) {
+        result.frameTimes.push_back(t);
+        for (int d : zDof) {
+            double u = 0.0;
+            if (d >= 0) {
+                const auto k = static_cast<std::size_t>(d);
+                u = theta >= 1.0 ? s.U[k] : hermite(theta, s.dt, s.Uprev[k], s.Vprev[k], s.U[k], s.V[k]);
+            }
+            result.frameUz.push_back(static_cast<float>(u));
+        }
+    };
+    int nextFrame = 0;
+    if (frameCount > 0) {
+        frame(0.0, 1.0);
+        nextFrame = 1;
+    }
+
     auto lastReport = std::chrono::steady_clock::now();
     for (int k = 0; k < s.steps; ++k) {
         if (stop.stop_requested()) {
@@ -634,6 +694,14 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
             }
             record(ts, std::min(1.0, (ts - tPrev) / s.dt));
             ++nextSample;
+        }
+        while (nextFrame < frameCount) {
+            const double tf = nextFrame / frameRate;
+            if (tf > tNow + 1e-12 * s.dt) {
+                break;
+            }
+            frame(tf, std::min(1.0, (tf - tPrev) / s.dt));
+            ++nextFrame;
         }
         while (nextSnap < snapTimes.size() && snapTimes[nextSnap] <= tNow + 1e-12) {
             const double ts = snapTimes[nextSnap++];

@@ -50,6 +50,11 @@ struct DynamicResult {
     std::vector<double> sampleTimes;  // s
     std::vector<ProbeSeries> probes;
     std::vector<Snapshot> snapshots;
+    // Animation frames at the model's frame rate: vertical displacement (m, from the static
+    // state) of every mesh node, frame after frame (frameTimes.size() x frameNodes values).
+    int frameNodes = 0;
+    std::vector<double> frameTimes;   // s
+    std::vector<float> frameUz;
 };
 
 class TransientSolver {

@@ -160,6 +160,12 @@ Mesh buildMesh(const Model& model) {
 
         for (std::size_t w = 0; w < section.wires.size(); ++w) {
             const WireSpec& spec = section.wires[w];
+            if (spec.role == WireRole::Stitch) {
+                // A stitch wire is a short wire around a support, hung from the messenger; its
+                // geometry is not yet part of the solver.
+                throw ModelError("/sections/" + std::to_string(s) + "/wires/" + std::to_string(w) + "/role",
+                                 "stitch wires are not yet supported by the solver");
+            }
             MeshWire mw;
             mw.name = spec.name;
             mw.section = static_cast<int>(s);

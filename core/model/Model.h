@@ -152,6 +152,7 @@ struct DynamicsSpec {
     std::optional<double> courant;  // time step from c dt / h_min, when timeStep is unset
     double duration = 1.0;          // s
     double outputRate = 200.0;      // Hz, probe sampling rate
+    double frameRate = 50.0;        // Hz, animation frames of every node (single precision); 0 = none
     Plane plane = Plane::Full3D;
     bool dropperSlack = true;       // droppers carry no compression
     int maxSlackIterations = 20;    // repeats of one step until dropper states are stable

@@ -14,7 +14,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -94,6 +93,32 @@ std::string readText(const std::filesystem::path& file) {
     return text.str();
 }
 
+// Removes "//" comments (outside strings) up to the end of their line.
+std::string withoutLineComments(const std::string& text) {
+    std::string out;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            out += c;
+            if (c == '\\' && i + 1 < text.size()) {
+                out += text[++i];
+            } else if (c == '"') {
+                inString = false;
+            }
+        } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+            while (i < text.size() && text[i] != '\n') {
+                ++i;
+            }
+            out += '\n';
+        } else {
+            inString = (c == '"');
+            out += c;
+        }
+    }
+    return out;
+}
+
 // The complete example of docs/model-format.md without its "//" comments.
 std::string docsExample() {
     const std::string docs = readText(kSourceDir / "docs" / "model-format.md");
@@ -103,8 +128,7 @@ std::string docsExample() {
         return {};
     }
     const std::size_t end = docs.find("```", begin + open.size());
-    return std::regex_replace(docs.substr(begin + open.size(), end - begin - open.size()),
-                              std::regex("//[^\n]*"), "");
+    return withoutLineComments(docs.substr(begin + open.size(), end - begin - open.size()));
 }
 
 std::vector<std::string> seedTexts() {

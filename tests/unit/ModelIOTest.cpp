@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -99,6 +98,32 @@ std::string readText(const std::filesystem::path& file) {
     return text.str();
 }
 
+// Removes "//" comments (outside strings) up to the end of their line.
+std::string withoutLineComments(const std::string& text) {
+    std::string out;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            out += c;
+            if (c == '\\' && i + 1 < text.size()) {
+                out += text[++i];
+            } else if (c == '"') {
+                inString = false;
+            }
+        } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+            while (i < text.size() && text[i] != '\n') {
+                ++i;
+            }
+            out += '\n';
+        } else {
+            inString = (c == '"');
+            out += c;
+        }
+    }
+    return out;
+}
+
 // The complete example of docs/model-format.md without its "//" comments.
 std::string docsExample() {
     const std::string docs = readText(kSourceDir / "docs" / "model-format.md");
@@ -108,8 +133,7 @@ std::string docsExample() {
         return {};
     }
     const std::size_t end = docs.find("```", begin + open.size());
-    const std::string block = docs.substr(begin + open.size(), end - begin - open.size());
-    return std::regex_replace(block, std::regex("//[^\n]*"), "");
+    return withoutLineComments(docs.substr(begin + open.size(), end - begin - open.size()));
 }
 
 // Parsing `text` must fail with a ModelError at `path` whose problem contains `fragment`, and

@@ -298,3 +298,43 @@ TEST(Dynamics, DroppersGoSlackAndTheQuasiStaticUpliftMatchesStatics) {
     EXPECT_NEAR(uplift[1] / staticUplift, 1.0, 0.03);
     EXPECT_GT(std::abs(uplift[0] / staticUplift - 1.0), 0.05);
 }
+
+// Bending stiffness EI (rotation-free second differences): the modes of the pinned-pinned
+// beam-string are still sin(n pi x / L), with omega^2 = (T k^2 + EI k^4) / m in the continuum
+// and, exactly, the discrete stencils' eigenvalues on the mesh.
+TEST(Dynamics, BendingStiffnessRaisesTheFrequenciesAsABeamString) {
+    const double T = 20000.0, m = 1.35, ei = 195.0, L = 50.0, h = 0.25;
+    Model model = test::singleWire(L, T, m, 1.5e7, 0.0, h);
+    model.sections[0].wires[0].bendingStiffness = ei;
+    model.dynamics.plane = Plane::Vertical;
+    Prepared p = prepare(model);
+    TransientSolver solver(p.model, p.mesh, p.statics);
+    const Eigen::MatrixXd M = dense(solver.massMatrix()), K = dense(solver.stiffnessMatrix());
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
+    std::vector<double> vertical;
+    for (int i = 0; i < eig.eigenvalues().size(); ++i) {
+        const Eigen::VectorXd v = eig.eigenvectors().col(i);
+        double zNorm = 0.0;
+        for (std::size_t node = 0; node < p.mesh.nodes.size(); ++node) {
+            const int d = solver.dofs().dof(static_cast<int>(node), 2);
+            if (d >= 0) {
+                zNorm += v[d] * v[d];
+            }
+        }
+        if (zNorm > 0.5 * v.squaredNorm()) {
+            vertical.push_back(std::sqrt(eig.eigenvalues()[i]));
+        }
+    }
+    ASSERT_GE(vertical.size(), 40u);
+    for (int n : {1, 5, 20, 40}) {
+        const double k = n * M_PI / L, kh = k * h;
+        const double s = 2.0 - 2.0 * std::cos(kh);
+        const double discrete = std::sqrt((T / h * s + ei / (h * h * h) * s * s) / (m * h / 6.0 * (4.0 + 2.0 * std::cos(kh))));
+        const double continuum = std::sqrt((T * k * k + ei * k * k * k * k) / m);
+        EXPECT_NEAR(vertical[static_cast<std::size_t>(n - 1)] / discrete, 1.0, 1e-8) << "mode " << n;
+        EXPECT_NEAR(vertical[static_cast<std::size_t>(n - 1)] / continuum, 1.0, 1.1 * kh * kh / 24) << "mode " << n;
+    }
+    // At mode 40 bending adds about 3 % to the frequency of the string.
+    const double k40 = 40 * M_PI / L;
+    EXPECT_NEAR(std::sqrt(1 + ei * k40 * k40 / T) - 1.0, 0.0301, 5e-4);
+}

@@ -146,3 +146,34 @@ TEST(Statics, FixedPointIterationWithRelaxationReachesTheSameEquilibrium) {
         EXPECT_LT((newton.positions[n] - fixed.positions[n]).norm(), 1e-6);
     }
 }
+
+// A truss support: one vertical member from an anchor 1.5 m above the wire holds the middle of
+// a two-span wire. The member stretches by R l / EA under the reaction R it carries, and the
+// wire is continuous over it.
+TEST(Statics, TrussSupportHoldsTheWireThroughItsMember) {
+    Model model = test::singleWire(50.0, 20000.0, 1.35, 1.5e7, 9.81, 0.25);
+    model.sections[0].spanLengths = {50.0, 50.0};
+    SupportSpec truss;
+    truss.kind = SupportKind::Truss;
+    TrussMember member;
+    member.dz = 1.5;
+    member.axialStiffness = 2.0e6;
+    truss.members.push_back(member);
+    model.sections[0].supports = {{"W", truss}};
+    Mesh mesh = buildMesh(model);
+    const StaticResult r = solveStatics(model, mesh);
+    ASSERT_TRUE(r.converged) << r.message;
+    int memberElement = -1;
+    for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+        if (mesh.elements[i].kind == ElementKind::TrussMember) {
+            memberElement = static_cast<int>(i);
+        }
+    }
+    ASSERT_GE(memberElement, 0);
+    const MeshElement& e = mesh.elements[static_cast<std::size_t>(memberElement)];
+    const double force = r.elementForce[static_cast<std::size_t>(memberElement)];
+    // By symmetry the member carries the weight of one span (50 m of wire).
+    EXPECT_NEAR(force, 1.35 * 9.81 * 50.0, 0.01 * 1.35 * 9.81 * 50.0);
+    const double drop = 5.3 - r.positions[static_cast<std::size_t>(e.node1)].z();
+    EXPECT_NEAR(drop, force * 1.5 / 2.0e6, 1e-6);
+}

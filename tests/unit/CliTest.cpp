@@ -1,0 +1,131 @@
+// catenary-cli end to end: exit codes, one-line errors, the output contract.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+    int exitCode;
+    std::string out; // stdout and stderr
+};
+
+CliRun cli(const std::string& args) {
+    const std::string cmd = std::string(CATENARY_CLI_PATH) + " " + args + " 2>&1";
+    CliRun r{-1, {}};
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe) {
+        return r;
+    }
+    std::array<char, 4096> buf{};
+    std::size_t n = 0;
+    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) {
+        r.out.append(buf.data(), n);
+    }
+    const int status = ::pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("catenary-cli-test-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+const std::string kSamples = std::string(CATENARY_SOURCE_DIR) + "/samples/";
+
+} // namespace
+
+TEST(Cli, VersionAndHelp) {
+    CliRun v = cli("--version");
+    EXPECT_EQ(v.exitCode, 0);
+    EXPECT_NE(v.out.find("catenary-cli " CATENARY_VERSION), std::string::npos) << v.out;
+    CliRun h = cli("--help");
+    EXPECT_EQ(h.exitCode, 0);
+    EXPECT_NE(h.out.find("run"), std::string::npos);
+    EXPECT_NE(h.out.find("static"), std::string::npos);
+    CliRun none = cli("");
+    EXPECT_NE(none.exitCode, 0);
+}
+
+TEST(Cli, RunWritesTheDocumentedOutputs) {
+    const fs::path out = scratch("run");
+    CliRun r = cli("run " + kSamples + "model-problem-2.json --out " + out.string() + " --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    for (const char* f : {"summary.json", "probes.csv", "snapshots.csv", "static_nodes.csv", "static_droppers.csv",
+                          "static_spans.csv", "static_supports.csv"}) {
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    }
+    const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    for (const char* key : {"dofs", "steps", "time_step_s", "simulated_s", "wall_s"}) {
+        EXPECT_TRUE(summary["run"].contains(key)) << key;
+    }
+    EXPECT_EQ(summary["run"]["steps"], 1000);
+    EXPECT_DOUBLE_EQ(summary["run"]["time_step_s"].get<double>(), 0.001);
+    EXPECT_TRUE(summary["static"]["converged"].get<bool>());
+    const std::string probes = slurp(out / "probes.csv");
+    EXPECT_EQ(probes.substr(0, probes.find('\n')), "t,mid,mid.v");
+    // 1 s at 1000 Hz: 1001 rows plus the header.
+    EXPECT_EQ(std::count(probes.begin(), probes.end(), '\n'), 1002);
+    const std::string snaps = slurp(out / "snapshots.csv");
+    EXPECT_EQ(snaps.substr(0, snaps.find('\n')), "t,wire,x,uz");
+    // Plateau at mid-span at 0.1 s: the last column of the row nearest x = 25 m is about 88 mm.
+    EXPECT_NE(snaps.find("0.1,W,25,"), std::string::npos);
+    // No temporary files are left behind.
+    for (const auto& entry : fs::directory_iterator(out)) {
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    }
+}
+
+TEST(Cli, StaticWritesStaticResultsOnly) {
+    const fs::path out = scratch("static");
+    CliRun r = cli("static " + kSamples + "simple-catenary.json --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(fs::exists(out / "summary.json"));
+    EXPECT_TRUE(fs::exists(out / "static_droppers.csv"));
+    EXPECT_FALSE(fs::exists(out / "probes.csv"));
+    const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    EXPECT_FALSE(summary.contains("run"));
+    EXPECT_EQ(summary["static"]["droppers"]["count"], 28);
+    EXPECT_LT(summary["static"]["max_contact_height_error_m"].get<double>(), 1e-5);
+}
+
+TEST(Cli, ErrorsExitNonZeroWithOneLineNamingTheProblem) {
+    CliRun missing = cli("run /nonexistent/model.json --out /tmp/x");
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_EQ(std::count(missing.out.begin(), missing.out.end(), '\n'), 1) << missing.out;
+    EXPECT_NE(missing.out.find("catenary-cli: error:"), std::string::npos);
+    EXPECT_NE(missing.out.find("/nonexistent/model.json"), std::string::npos);
+
+    const fs::path dir = scratch("bad");
+    std::string text = slurp(kSamples + "model-problem-1.json");
+    const std::string from = "\"tension_N\": 20000";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "\"tension_N\": -5");
+    std::ofstream(dir / "bad.json") << text;
+    CliRun bad = cli("run " + (dir / "bad.json").string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_EQ(std::count(bad.out.begin(), bad.out.end(), '\n'), 1) << bad.out;
+    EXPECT_NE(bad.out.find("/sections/0/wires/0/tension_N"), std::string::npos) << bad.out;
+    EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+
+    CliRun unknownOption = cli("run " + kSamples + "model-problem-1.json --out /tmp/x --bogus");
+    EXPECT_NE(unknownOption.exitCode, 0);
+}

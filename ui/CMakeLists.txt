@@ -1,0 +1,16 @@
+# Qt 6 widgets of the desktop application. VTK stays private (pimpl in LineView3D).
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+file(GLOB UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(catenary_ui STATIC ${UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/catenary.qrc)
+add_library(Catenary::ui ALIAS catenary_ui)
+target_include_directories(catenary_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catenary_ui
+  PUBLIC Catenary::core Qt6::Widgets Qt6::Gui Qt6::OpenGLWidgets Qt6::Charts
+  PRIVATE catenary_warnings Qt6::OpenGL Qt6::Concurrent ${VTK_LIBRARIES})
+target_compile_definitions(catenary_ui PRIVATE
+  CATENARY_SOURCE_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
+  CATENARY_INSTALL_SAMPLES_SUFFIX="share/catenary-studio/samples"
+  QT_NO_KEYWORDS)
+vtk_module_autoinit(TARGETS catenary_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,50 @@
+#pragma once
+// The model tree of the left panel: model, sections (wires, dropper patterns, supports), loads,
+// probes and the analysis settings. Each item refers to a part of the model by ItemRef.
+
+#include <QTreeWidget>
+
+namespace catenary::ui {
+
+class ModelDocument;
+
+struct ItemRef {
+    enum Kind {
+        None, Model, Sections, Section, Wires, Wire, Droppers, Dropper, Supports, Loads, Load,
+        Probes, Probe, Damping, Discretization, Statics, Dynamics, Snapshots
+    };
+    Kind kind = None;
+    int section = -1; // index into Model::sections
+    int index = -1;   // wire / dropper pattern / load / probe index
+    bool operator==(const ItemRef&) const = default;
+};
+
+class ModelTree : public QTreeWidget {
+    Q_OBJECT
+public:
+    explicit ModelTree(ModelDocument* document, QWidget* parent = nullptr);
+
+    ItemRef currentRef() const;
+    bool select(const ItemRef& ref); // false if no such item
+    void rebuild();                  // keeps the selection when it still exists
+
+    // Structural edits of the selected list (add after / remove the selected item).
+    void addItem();
+    void removeItem();
+    bool canAdd() const;
+    bool canRemove() const;
+
+Q_SIGNALS:
+    void currentRefChanged(const catenary::ui::ItemRef& ref);
+
+private:
+    QTreeWidgetItem* addNode(QTreeWidgetItem* parent, const QString& text, const ItemRef& ref);
+    QTreeWidgetItem* find(const ItemRef& ref) const;
+
+    ModelDocument* m_document;
+    QString m_signature; // structure shown, to skip rebuilds when only values changed
+};
+
+} // namespace catenary::ui
+
+Q_DECLARE_METATYPE(catenary::ui::ItemRef)
