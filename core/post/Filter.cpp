@@ -2,11 +2,10 @@
 
 #include "io/ModelError.h"
 
-#include <liquid/liquid.h>
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <liquid/liquid.h>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -115,7 +114,7 @@ Design design(const FilterBand& band, double sampleRate) {
                     str(sampleRate) + " Hz sampling (cut-off too close to 0 or to the Nyquist frequency)");
     }
 
-    const unsigned lowPassSections = static_cast<unsigned>(n + 1) / 2;
+    const std::size_t lowPassSections = static_cast<std::size_t>(n + 1) / 2;
     std::vector<float> b(3 * lowPassSections), a(3 * lowPassSections);
     // Ripple and stop-band arguments are unused by a Butterworth design but must be positive.
     const int rc = liquid_iirdes(LIQUID_IIRDES_BUTTER, LIQUID_IIRDES_LOWPASS, LIQUID_IIRDES_SOS,
@@ -127,7 +126,7 @@ Design design(const FilterBand& band, double sampleRate) {
     }
 
     std::vector<Section> raw;
-    for (unsigned i = 0; i < lowPassSections; ++i) {
+    for (std::size_t i = 0; i < lowPassSections; ++i) {
         const double a0 = a[3 * i];
         const Section s{b[3 * i] / a0, b[3 * i + 1] / a0, b[3 * i + 2] / a0, a[3 * i + 1] / a0,
                         a[3 * i + 2] / a0};
@@ -194,10 +193,10 @@ Design design(const FilterBand& band, double sampleRate) {
         }
     }
 
-    // Odd reflection over eight time constants of the slowest pole: its start-up transient has
-    // decayed to e^-8 when the real signal begins.
+    // Odd reflection over ten time constants of the slowest pole: its start-up transient has
+    // decayed to e^-10 when the real signal begins.
     const double tau = slowest > 0.0 ? -1.0 / std::log(slowest) : 1.0;
-    d.padding = static_cast<int>(std::ceil(8.0 * tau)) + 6 * static_cast<int>(sectionCount);
+    d.padding = static_cast<int>(std::ceil(10.0 * tau)) + 6 * static_cast<int>(sectionCount);
     return d;
 }
 

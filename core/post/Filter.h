@@ -27,9 +27,12 @@ inline constexpr FilterBand kBand5To20Hz{5.0, 20.0, 4};
 // Filters x (sampled at sampleRate Hz) forward and backward. The ends are padded by odd
 // reflection over a few time constants of the slowest pole and the filter state starts in the
 // steady state of the first padded sample, so that no start-up transient reaches the signal.
-// Signals shorter than the padding are padded as far as they allow. Throws catenary::Error for
-// an empty signal, a non-positive sample rate, order < 1 or > 16, low < 0, low >= high or
-// high >= sampleRate / 2.
+// The end samples are the pivots of the reflection, so noise on the first or last sample shows
+// in the output for a few time constants (as with any odd-reflection filtfilt): keep the
+// analysed section away from the ends. Signals shorter than the padding are padded as far as
+// they allow. Throws catenary::Error for an empty signal, a non-positive sample rate,
+// order < 1 or > 16, low < 0, low >= high, high >= sampleRate / 2, or a one-pass cut-off below
+// 1e-5 of the sample rate (where liquid-dsp's single-precision design is no longer accurate).
 std::vector<double> filterZeroPhase(const std::vector<double>& x, double sampleRate, const FilterBand& band);
 
 // Linear magnitude of the two-pass (forward-backward) response at frequency f (Hz, 0..fs/2).
