@@ -82,3 +82,27 @@ inline Model simpleCatenary(int spans = 3, double length = 50.0, double presag =
 }
 
 } // namespace catenary::test
+
+namespace catenary::test {
+
+// The EN 50318:2002 two-mass pantograph: head 7.2 kg on 4200 N/m, 10 N s/m; frame 15 kg on
+// 50 N/m, 90 N s/m to the roof; static force 120 N.
+inline PantographModel twoMassPantograph(double staticForce = 120.0) {
+    PantographModel p;
+    p.name = "two-mass";
+    p.stages = {{7.2, 4200.0, 10.0, 0.0, 0.0}, {15.0, 50.0, 90.0, 0.0, 0.0}};
+    p.staticForce = staticForce;
+    return p;
+}
+
+inline void addTrain(Model& m, const PantographModel& p, double speed, double start,
+                     std::vector<double> offsets = {0.0}) {
+    m.pantographModels.push_back(p);
+    m.train.speed = speed;
+    m.train.start = start;
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+        m.train.pantographs.push_back({"P" + std::to_string(i + 1), p.name, offsets[i]});
+    }
+}
+
+} // namespace catenary::test

@@ -1,6 +1,10 @@
 #include "dynamics/TransientSolver.h"
 
 #include "io/ModelError.h"
+#include "pantograph/PantographDynamics.h"
+
+#include <Eigen/Dense>
+#include <unordered_map>
 
 #include <algorithm>
 #include <chrono>
@@ -79,7 +83,7 @@ struct TransientSolver::Impl {
 
     std::vector<double> U, V, A, P, R; // layer n: displacement, velocity, acceleration, M A, right-hand side
     std::vector<double> Uprev, Vprev, Aprev;
-    std::vector<double> Uhat, Vhat, work, rhs, F;
+    std::vector<double> Uhat, Vhat, work, rhs, F, contactFree;
 
     struct MovingLoad {
         int wire;
@@ -96,6 +100,31 @@ struct TransientSolver::Impl {
     std::vector<MovingLoad> moving;
     std::vector<ReleasedLoad> released;
     std::vector<ImpulseLoad> impulses;
+
+    // Pantographs and penalty contact.
+    struct ContactPoint {
+        int wire = -1;
+        WirePoint point;       // vertical DOFs and weights on the contact wire
+        double zStatic = 0.0;  // m, static height of the wire there
+        double yStatic = 0.0;  // m, static lateral position
+        double force = 0.0;    // N, last solved
+    };
+    struct PantographRun {
+        std::string name;
+        const PantographModel* model = nullptr;
+        double offset = 0.0;   // m
+        double zRef = 0.0;     // m, head height at q = 0
+        std::unique_ptr<PantographDynamics> dyn;
+        std::vector<ContactPoint> points;
+        // Step-rate histories (layer 0..steps).
+        std::vector<double> force, head, lateral, position, momentum;
+        std::vector<std::vector<double>> wireForce; // per contact wire (index into contactWires)
+    };
+    std::vector<PantographRun> pantographs;
+    std::vector<int> contactWires;                  // mesh wires with the contact role
+    std::unordered_map<int, std::vector<double>> columns; // S^-1 e_d, valid until the next factorization
+    std::vector<double> supportUplift;              // m, max vertical displacement per Mesh::supports entry
+    std::vector<int> supportDof;
 
     int factorizations = 0;
     int stateChanges = 0;
@@ -115,8 +144,273 @@ struct TransientSolver::Impl {
         assemble();
         chooseTimeStep();
         setUpLoads();
+        setUpPantographs();
         initialState();
         buildEffective();
+        supportDof.assign(mesh.supports.size(), -1);
+        supportUplift.assign(mesh.supports.size(), 0.0);
+        for (std::size_t i = 0; i < mesh.supports.size(); ++i) {
+            const MeshSupport& sp = mesh.supports[i];
+            if (mesh.wires[static_cast<std::size_t>(mesh.nodes[static_cast<std::size_t>(sp.node)].wire)].role ==
+                WireRole::Contact) {
+                supportDof[i] = dofs.dof(sp.node, 2);
+            }
+        }
+        recordPantographs();
+    }
+
+    double trainPosition(const PantographRun& p, double t) const {
+        return model.train.start + p.offset + model.train.speed * t;
+    }
+
+    // Contact wires under the pantograph's strip at x.
+    void findContacts(PantographRun& p, double x) const {
+        p.points.clear();
+        for (std::size_t k = 0; k < contactWires.size(); ++k) {
+            const int w = contactWires[k];
+            int seg = 0;
+            double w2 = 0.0;
+            if (!mesh.locate(w, x, seg, w2)) {
+                continue;
+            }
+            const MeshWire& wire = mesh.wires[static_cast<std::size_t>(w)];
+            const auto& a = statics.positions[static_cast<std::size_t>(wire.nodes[static_cast<std::size_t>(seg)])];
+            const auto& b = statics.positions[static_cast<std::size_t>(wire.nodes[static_cast<std::size_t>(seg) + 1])];
+            ContactPoint cp;
+            cp.wire = static_cast<int>(k);
+            cp.zStatic = (1 - w2) * a.z() + w2 * b.z();
+            cp.yStatic = (1 - w2) * a.y() + w2 * b.y();
+            if (std::abs(cp.yStatic) > p.model->headHalfWidth) {
+                continue;
+            }
+            cp.point = pointOn(w, x);
+            p.points.push_back(cp);
+        }
+    }
+
+    void setUpPantographs() {
+        for (std::size_t w = 0; w < mesh.wires.size(); ++w) {
+            if (mesh.wires[w].role == WireRole::Contact) {
+                contactWires.push_back(static_cast<int>(w));
+            }
+        }
+        for (const PantographSpec& ps : model.train.pantographs) {
+            const auto it = std::find_if(model.pantographModels.begin(), model.pantographModels.end(),
+                                         [&](const PantographModel& m) { return m.name == ps.model; });
+            if (it == model.pantographModels.end()) {
+                throw ModelError("/train/pantographs", "unknown pantograph model '" + ps.model + "'");
+            }
+            PantographRun p;
+            p.name = ps.name;
+            p.model = &*it;
+            p.offset = ps.offset;
+            p.dyn = std::make_unique<PantographDynamics>(*it, c, dt, model.train.speed);
+            p.wireForce.resize(contactWires.size());
+            // The head starts in static equilibrium on the wire(s) under it: its reference
+            // height puts the static contact force into the penalty springs.
+            findContacts(p, trainPosition(p, 0.0));
+            const double fs = p.dyn->staticContactForce();
+            if (!p.points.empty()) {
+                double z = 0.0;
+                for (const ContactPoint& cp : p.points) {
+                    z += cp.zStatic;
+                }
+                const double count = static_cast<double>(p.points.size());
+                p.zRef = z / count + fs / (count * it->contactStiffness);
+                for (ContactPoint& cp : p.points) {
+                    cp.force = it->contactStiffness * (p.zRef - cp.zStatic);
+                }
+            } else if (!contactWires.empty()) {
+                p.zRef = mesh.wires[static_cast<std::size_t>(contactWires.front())].heightAtSupports +
+                         fs / it->contactStiffness;
+            }
+            pantographs.push_back(std::move(p));
+        }
+    }
+
+    void recordPantographs() {
+        for (PantographRun& p : pantographs) {
+            double total = 0.0, lateral = 0.0;
+            std::vector<double> perWire(contactWires.size(), 0.0);
+            for (const ContactPoint& cp : p.points) {
+                total += cp.force;
+                lateral += cp.force * cp.yStatic;
+                perWire[static_cast<std::size_t>(cp.wire)] += cp.force;
+            }
+            p.force.push_back(total);
+            p.lateral.push_back(total > 0.0 ? lateral / total : std::numeric_limits<double>::quiet_NaN());
+            p.head.push_back(p.zRef + p.dyn->headDisplacement());
+            p.momentum.push_back(p.dyn->momentum());
+            p.position.push_back(trainPosition(p, layer * dt));
+            for (std::size_t k = 0; k < perWire.size(); ++k) {
+                p.wireForce[k].push_back(perWire[k]);
+            }
+        }
+        for (std::size_t i = 0; i < supportDof.size(); ++i) {
+            if (supportDof[i] >= 0) {
+                supportUplift[i] = std::max(supportUplift[i], U[static_cast<std::size_t>(supportDof[i])]);
+            }
+        }
+    }
+
+    const std::vector<double>& column(int d) {
+        auto it = columns.find(d);
+        if (it != columns.end()) {
+            return it->second;
+        }
+        if (columns.size() > 64) {
+            columns.clear(); // the pantographs have moved on; keep memory bounded
+        }
+        std::vector<double> e(static_cast<std::size_t>(n), 0.0);
+        e[static_cast<std::size_t>(d)] = 1.0;
+        Sfactor.solveInPlace(e.data());
+        return columns.emplace(d, std::move(e)).first->second;
+    }
+
+    // Penalty contact forces F (N) of all contact points for the trial step: with the catenary's
+    // contact-free trial a0, the pantographs' linearized head response and the catenary
+    // flexibility G at the contact points, the contact forces solve the small complementarity
+    // problem F_j = k_c max(0, penetration_j(F)). Active-set iteration; exact for this step.
+    void solveContacts(const std::vector<double>& a0, std::vector<double>& a) {
+        struct Ref {
+            int pantograph;
+            ContactPoint* cp;
+        };
+        std::vector<Ref> refs;
+        for (std::size_t i = 0; i < pantographs.size(); ++i) {
+            for (ContactPoint& cp : pantographs[i].points) {
+                refs.push_back({static_cast<int>(i), &cp});
+            }
+        }
+        a = a0;
+        if (refs.empty()) {
+            for (PantographRun& p : pantographs) {
+                p.dyn->trial(0.0);
+            }
+            return;
+        }
+        const int m = static_cast<int>(refs.size());
+        const double bdt2 = c.beta * dt * dt;
+        // Catenary: w_j = w0_j + sum_k G_jk F_k.
+        std::vector<std::vector<double>> y(static_cast<std::size_t>(m));
+        Eigen::VectorXd w0(m);
+        Eigen::MatrixXd G(m, m);
+        for (int j = 0; j < m; ++j) {
+            const WirePoint& pt = refs[static_cast<std::size_t>(j)].cp->point;
+            std::vector<double>& yj = y[static_cast<std::size_t>(j)];
+            yj.assign(static_cast<std::size_t>(n), 0.0);
+            for (const auto& [dof, weight] : {std::pair{pt.dof1, pt.w1}, std::pair{pt.dof2, pt.w2}}) {
+                if (dof >= 0 && weight != 0.0) {
+                    const std::vector<double>& col = column(dof);
+                    for (int i = 0; i < n; ++i) {
+                        yj[static_cast<std::size_t>(i)] += weight * col[static_cast<std::size_t>(i)];
+                    }
+                }
+            }
+            w0[j] = pt.value(Uhat) + bdt2 * pt.value(a0);
+        }
+        for (int j = 0; j < m; ++j) {
+            for (int k = 0; k < m; ++k) {
+                G(j, k) = (1 - c.alphaF) * bdt2 * refs[static_cast<std::size_t>(j)].cp->point.value(y[static_cast<std::size_t>(k)]);
+            }
+        }
+        Eigen::VectorXd force = Eigen::VectorXd::Zero(m);
+        for (int frictionIter = 0; frictionIter < 30; ++frictionIter) {
+            Eigen::VectorXd d(m);
+            Eigen::MatrixXd system = G;
+            for (int j = 0; j < m; ++j) {
+                const Ref& rj = refs[static_cast<std::size_t>(j)];
+                const PantographRun& p = pantographs[static_cast<std::size_t>(rj.pantograph)];
+                double h0 = 0.0, h1 = 0.0;
+                p.dyn->headResponse(h0, h1);
+                d[j] = p.zRef + h0 - rj.cp->zStatic - w0[j];
+                system(j, j) += 1.0 / p.model->contactStiffness;
+                for (int k = 0; k < m; ++k) {
+                    if (refs[static_cast<std::size_t>(k)].pantograph == rj.pantograph) {
+                        system(j, k) += h1;
+                    }
+                }
+            }
+            // Active set: contact where the penetration is positive.
+            std::vector<char> active(static_cast<std::size_t>(m));
+            for (int j = 0; j < m; ++j) {
+                active[static_cast<std::size_t>(j)] = d[j] > 0.0;
+            }
+            for (int it = 0; it < 4 * m + 4; ++it) {
+                std::vector<int> idx;
+                for (int j = 0; j < m; ++j) {
+                    if (active[static_cast<std::size_t>(j)]) {
+                        idx.push_back(j);
+                    }
+                }
+                force.setZero();
+                if (!idx.empty()) {
+                    const int na = static_cast<int>(idx.size());
+                    Eigen::MatrixXd Aa(na, na);
+                    Eigen::VectorXd da(na);
+                    for (int r = 0; r < na; ++r) {
+                        da[r] = d[idx[static_cast<std::size_t>(r)]];
+                        for (int q = 0; q < na; ++q) {
+                            Aa(r, q) = system(idx[static_cast<std::size_t>(r)], idx[static_cast<std::size_t>(q)]);
+                        }
+                    }
+                    const Eigen::VectorXd fa = Aa.partialPivLu().solve(da);
+                    for (int r = 0; r < na; ++r) {
+                        force[idx[static_cast<std::size_t>(r)]] = fa[r];
+                    }
+                }
+                // Drop the most negative force, else add the most penetrating free point.
+                int worst = -1;
+                double worstValue = 0.0;
+                for (int j = 0; j < m; ++j) {
+                    if (active[static_cast<std::size_t>(j)] && force[j] < worstValue) {
+                        worst = j;
+                        worstValue = force[j];
+                    }
+                }
+                if (worst >= 0) {
+                    active[static_cast<std::size_t>(worst)] = 0;
+                    continue;
+                }
+                const Eigen::VectorXd response = system * force; // free points have force = 0
+                for (int j = 0; j < m; ++j) {
+                    if (!active[static_cast<std::size_t>(j)]) {
+                        // Penetration of a free point under the active forces.
+                        const double pen = d[j] - response[j];
+                        if (pen > worstValue) {
+                            worst = j;
+                            worstValue = pen;
+                        }
+                    }
+                }
+                if (worst < 0) {
+                    break;
+                }
+                active[static_cast<std::size_t>(worst)] = 1;
+            }
+            // Pantographs take their head forces; dry friction is relinearized until it settles.
+            double change = 0.0;
+            for (std::size_t i = 0; i < pantographs.size(); ++i) {
+                double total = 0.0;
+                for (int j = 0; j < m; ++j) {
+                    if (refs[static_cast<std::size_t>(j)].pantograph == static_cast<int>(i)) {
+                        total += force[j];
+                    }
+                }
+                change = std::max(change, pantographs[i].dyn->trial(total));
+            }
+            if (change < 1e-9) {
+                break;
+            }
+        }
+        for (int j = 0; j < m; ++j) {
+            refs[static_cast<std::size_t>(j)].cp->force = force[j];
+            const std::vector<double>& yj = y[static_cast<std::size_t>(j)];
+            const double scale = (1 - c.alphaF) * force[j];
+            for (int i = 0; i < n; ++i) {
+                a[static_cast<std::size_t>(i)] += scale * yj[static_cast<std::size_t>(i)];
+            }
+        }
     }
 
     // Supports in the dynamic analysis: fixed ones hold every direction; spring supports are
@@ -415,6 +709,11 @@ struct TransientSolver::Impl {
         for (std::size_t i = 0; i < sz; ++i) {
             R[i] = F[i] - rhs[i];
         }
+        for (const PantographRun& p : pantographs) {
+            for (const ContactPoint& cp : p.points) {
+                cp.point.add(R, cp.force);
+            }
+        }
         A = R;
         mf.solveInPlace(A.data());
         M.multiply(A.data(), P.data());
@@ -436,6 +735,7 @@ struct TransientSolver::Impl {
     }
 
     void factorize() {
+        columns.clear();
         if (Sfactor.factorize(S) != 0) {
             throw Error("the effective matrix of the time integration is not positive definite");
         }
@@ -475,6 +775,10 @@ struct TransientSolver::Impl {
             Uhat[i] = U[i] + dt * V[i] + dt * dt * (0.5 - b) * A[i];
             Vhat[i] = V[i] + dt * (1 - gm) * A[i];
         }
+        for (PantographRun& p : pantographs) {
+            p.dyn->beginStep();
+            findContacts(p, trainPosition(p, tNext));
+        }
         const int maxIter = model.dynamics.dropperSlack ? model.dynamics.maxSlackIterations : 1;
         std::vector<double>& a = A; // solved in place
         for (int iter = 0;; ++iter) {
@@ -483,6 +787,10 @@ struct TransientSolver::Impl {
                 a[i] = (1 - c.alphaF) * (F[i] - rhs[i]) + c.alphaF * R[i] - c.alphaM * P[i];
             }
             Sfactor.solveInPlace(a.data());
+            if (!pantographs.empty()) {
+                contactFree = a;
+                solveContacts(contactFree, a);
+            }
             for (std::size_t i = 0; i < sz; ++i) {
                 U[i] = Uhat[i] + b * dt * dt * a[i];
                 V[i] = Vhat[i] + gm * dt * a[i];
@@ -529,6 +837,10 @@ struct TransientSolver::Impl {
             P[i] = pNew[i];
         }
         ++layer;
+        for (PantographRun& p : pantographs) {
+            p.dyn->commit();
+        }
+        recordPantographs();
         int slack = 0;
         for (const DynDropper& d : droppers) {
             slack += d.slack ? 1 : 0;
@@ -714,6 +1026,35 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
                 observer->progress("dynamics", static_cast<double>(k + 1) / s.steps, tNow);
             }
         }
+    }
+    for (Impl::PantographRun& p : s.pantographs) {
+        PantographHistory h;
+        h.name = p.name;
+        h.staticContactForce = p.dyn->staticContactForce();
+        h.aerodynamicLift = p.dyn->aerodynamicLift();
+        h.position = std::move(p.position);
+        h.force = std::move(p.force);
+        h.headHeight = std::move(p.head);
+        h.lateral = std::move(p.lateral);
+        h.momentum = std::move(p.momentum);
+        for (int w : s.contactWires) {
+            h.wireNames.push_back(s.mesh.wires[static_cast<std::size_t>(w)].name);
+        }
+        h.wireForce = std::move(p.wireForce);
+        result.pantographs.push_back(std::move(h));
+    }
+    for (std::size_t i = 0; i < s.supportDof.size(); ++i) {
+        if (s.supportDof[i] < 0) {
+            continue;
+        }
+        const MeshSupport& sp = s.mesh.supports[i];
+        SupportUplift u;
+        u.wire = s.mesh.wires[static_cast<std::size_t>(s.mesh.nodes[static_cast<std::size_t>(sp.node)].wire)].name;
+        u.section = model.sections[static_cast<std::size_t>(sp.section)].name;
+        u.support = sp.index;
+        u.x = sp.x;
+        u.maxUplift = s.supportUplift[i];
+        result.supportUplift.push_back(u);
     }
     result.steps = s.steps;
     result.simulated = s.steps * s.dt;

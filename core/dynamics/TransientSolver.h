@@ -33,6 +33,28 @@ struct Snapshot {
     std::vector<double> uz;           // m, vertical displacement from the static state
 };
 
+// Step-rate history of a pantograph: layer j is at t = j * timeStep.
+struct PantographHistory {
+    std::string name;
+    double staticContactForce = 0.0;  // N, F0 + aerodynamic lift
+    double aerodynamicLift = 0.0;     // N
+    std::vector<double> position;     // m, x of the pantograph
+    std::vector<double> force;        // N, total contact force (0 = contact lost)
+    std::vector<double> headHeight;   // m, absolute height of the head
+    std::vector<double> lateral;      // m, force-weighted lateral position of the contact on the strip (NaN: none)
+    std::vector<double> momentum;     // N s, total momentum of the pantograph's masses
+    std::vector<std::string> wireNames;          // contact wires
+    std::vector<std::vector<double>> wireForce;  // N, force on each contact wire
+};
+
+struct SupportUplift {
+    std::string wire;
+    std::string section;
+    int support = 0;        // support number within the section (0 = first end)
+    double x = 0.0;         // m
+    double maxUplift = 0.0; // m, largest upward displacement from the static state during the run
+};
+
 struct DynamicResult {
     int dofs = 0;
     int bandwidth = 0;
@@ -50,6 +72,8 @@ struct DynamicResult {
     std::vector<double> sampleTimes;  // s
     std::vector<ProbeSeries> probes;
     std::vector<Snapshot> snapshots;
+    std::vector<PantographHistory> pantographs;
+    std::vector<SupportUplift> supportUplift; // contact-wire supports
     // Animation frames at the model's frame rate: vertical displacement (m, from the static
     // state) of every mesh node, frame after frame (frameTimes.size() x frameNodes values).
     int frameNodes = 0;

@@ -42,6 +42,20 @@ SpanLocation findSpan(const std::vector<double>& supportX, double x) {
     return loc;
 }
 
+// Height offset of a wire at x: linear between the offsets given at the supports.
+double offsetAt(const WireSpec& wire, const std::vector<double>& supportX, double x) {
+    if (wire.supportHeightOffsets.empty()) {
+        return 0.0;
+    }
+    const SpanLocation loc = findSpan(supportX, x);
+    auto at = [&](int k) {
+        const auto i = static_cast<std::size_t>(k);
+        return i < wire.supportHeightOffsets.size() ? wire.supportHeightOffsets[i] : 0.0;
+    };
+    const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
+    return at(loc.span) + (at(loc.span + 1) - at(loc.span)) * xi;
+}
+
 double staggerAt(const WireSpec& wire, const std::vector<double>& supportX, double x) {
     if (wire.stagger.empty()) {
         return 0.0;
@@ -90,7 +104,7 @@ double designHeight(const Model& model, const MeshWire& wire, double x) {
     }
     const SpanLocation loc = findSpan(xs, x);
     const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
-    return wire.heightAtSupports - 4.0 * wire.spec->presag * xi * (1.0 - xi);
+    return wire.heightAtSupports + offsetAt(*wire.spec, xs, x) - 4.0 * wire.spec->presag * xi * (1.0 - xi);
 }
 
 Mesh buildMesh(const Model& model) {
@@ -196,7 +210,7 @@ Mesh buildMesh(const Model& model) {
             for (double x : fine) {
                 const SpanLocation loc = findSpan(supportX, x);
                 const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
-                double z = mw.heightAtSupports - 4.0 * spec.presag * xi * (1.0 - xi);
+                double z = mw.heightAtSupports + offsetAt(spec, supportX, x) - 4.0 * spec.presag * xi * (1.0 - xi);
                 if (isMessenger && !section.droppers.empty() && model.gravity > 0.0) {
                     // Starting guess: parabolic sag of the messenger under everything it carries.
                     const double sag = carriedWeight * loc.length * loc.length / (8.0 * spec.tension);

@@ -32,6 +32,9 @@ struct WireSpec {
     // messenger height.
     std::optional<double> heightAtSupports;
     double presag = 0.0;           // m, design sag of the wire at mid-span (contact wires)
+    // m, added to the height at each support of the section (index = support, 0 = first end);
+    // missing entries are 0. Raises the out-of-running wire towards its anchor in an overlap.
+    std::vector<double> supportHeightOffsets;
     std::vector<double> stagger;   // m, lateral offset at supports, repeated cyclically; empty = 0
     double viscousDamping = 0.0;   // 2D/m, 1/s: viscous damping rate of the wire (0 = none)
 };
@@ -169,6 +172,59 @@ struct SnapshotSpec {
     std::vector<std::string> wires; // empty = all wires
 };
 
+// One stage of a lumped-mass pantograph: a mass and the spring, viscous damper and dry-friction
+// element that link it to the next stage down (the last stage links to the roof).
+struct PantographStage {
+    double mass = 0.0;          // kg
+    double stiffness = 0.0;     // N/m
+    double damping = 0.0;       // N s/m
+    double friction = 0.0;      // N, Coulomb friction force magnitude
+    double liftCoefficient = 0.0; // N s^2/m^2, aerodynamic lift F = c v^2 on this mass (v in m/s)
+};
+
+struct LiftTablePoint {
+    double speed = 0.0; // m/s
+    double force = 0.0; // N, total aerodynamic lift, applied on the head
+};
+
+// A pantograph model: stage 0 is the head (collector strip), the last stage the frame.
+struct PantographModel {
+    std::string name;
+    std::vector<PantographStage> stages;
+    double staticForce = 0.0;            // N, static push force F0 on the last stage, upwards
+    std::vector<LiftTablePoint> liftTable; // optional; interpolated linearly in speed
+    double contactStiffness = 50000.0;   // N/m, penalty stiffness k_c (EN 50318)
+    double headHalfWidth = 0.8;          // m, lateral reach of the strip from its centre
+    double frictionSmoothing = 0.01;     // m/s, velocity scale of the regularized dry friction
+};
+
+struct PantographSpec {
+    std::string name;
+    std::string model;   // name of a PantographModel
+    double offset = 0.0; // m, position relative to the train reference (the leading one: 0)
+};
+
+// The train: pantographs at fixed offsets moving at constant speed.
+struct TrainSpec {
+    double speed = 0.0;  // m/s
+    double start = 0.0;  // m, x of the train reference (offset 0) at t = 0
+    std::vector<PantographSpec> pantographs;
+};
+
+struct FilterSpec {
+    double low = 0.0;   // Hz (0 = low-pass)
+    double high = 20.0; // Hz
+};
+
+// Post-processing of the contact force (EN 50318 assessment).
+struct AnalysisSpec {
+    std::optional<double> from; // m, start of the analysis section (default: whole run)
+    std::optional<double> to;   // m
+    double sampleRate = 200.0;  // Hz, contact-force sampling, independent of the time step
+    std::vector<FilterSpec> filters{{0.0, 20.0}, {0.0, 5.0}, {5.0, 20.0}};
+    double histogramBin = 10.0; // N
+};
+
 struct Model {
     int version = 1;
     std::string name;
@@ -182,6 +238,9 @@ struct Model {
     DynamicsSpec dynamics;
     std::vector<ProbeSpec> probes;
     SnapshotSpec snapshots;
+    std::vector<PantographModel> pantographModels;
+    TrainSpec train;
+    AnalysisSpec analysis;
 };
 
 // Named integrator shorthands of the seed paper and the general families.
