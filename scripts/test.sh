@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds everything with warnings as errors and runs the whole test
-# suite with ctest; then builds the core tests with the address and undefined-behaviour
+# Installs the dependencies, builds everything (core, CLI, GUI) with warnings as errors and runs
+# the whole test suite with ctest (the GUI tests run offscreen and under xvfb-run); then builds the core tests with the address and undefined-behaviour
 # sanitizers and runs them too. Exits non-zero on the first failure.
 # Usage: bash scripts/test.sh
 set -euo pipefail
@@ -8,10 +8,11 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 jobs="$(nproc)"
 
-bash scripts/install-deps.sh core tools
+bash scripts/install-deps.sh core tools gui
 
-echo "== Release build, warnings as errors =="
-cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=Release -DCATENARY_WARNINGS_AS_ERRORS=ON >/dev/null
+echo "== Release build with the GUI, warnings as errors =="
+cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=Release -DCATENARY_WARNINGS_AS_ERRORS=ON \
+      -DCATENARY_BUILD_GUI=ON >/dev/null
 cmake --build build/test -j "$jobs"
 (cd build/test && ctest --output-on-failure -j "$jobs")
 

@@ -20,3 +20,7 @@ endfunction()
 catenary_test_tier(catenary_unit_tests unit)
 catenary_test_tier(catenary_verification_tests verification)
 catenary_test_tier(catenary_regression_tests regression)
+
+if(CATENARY_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

@@ -6,6 +6,7 @@ file(GLOB UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE
 add_library(catenary_ui STATIC ${UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/catenary.qrc)
 add_library(Catenary::ui ALIAS catenary_ui)
 target_include_directories(catenary_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(catenary_ui PUBLIC cxx_std_20) # public headers use C++20
 target_link_libraries(catenary_ui
   PUBLIC Catenary::core Qt6::Widgets Qt6::Gui Qt6::OpenGLWidgets Qt6::Charts
   PRIVATE catenary_warnings Qt6::OpenGL Qt6::Concurrent ${VTK_LIBRARIES})

@@ -4,6 +4,7 @@
 // them.
 
 #include "ModelTree.h"
+#include "model/Model.h"
 
 #include <QScrollArea>
 

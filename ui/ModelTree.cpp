@@ -69,7 +69,7 @@ QTreeWidgetItem* ModelTree::addNode(QTreeWidgetItem* parent, const QString& text
 
 void ModelTree::rebuild() {
     const ItemRef previous = currentRef();
-    const QSignalBlocker blocker(this);
+    QSignalBlocker blocker(this);
     clear();
     const Model& model = m_document->model();
     m_signature = signatureOf(model);

@@ -1,15 +1,20 @@
 #include "Commands.h"
 
+#include "analytic/ModelProblemStudy.h"
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
+#include "post/Assessment.h"
+#include "util/AtomicFile.h"
 #include "run/Job.h"
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <filesystem>
 #include <unistd.h>
 
 namespace catenary::cli {
@@ -68,12 +73,187 @@ private:
 
 } // namespace
 
+namespace {
+
+void printSummary(const Model& model, const JobResult& result, const RunOptions& options);
+
+// Bundled data (ranges/, samples/): $CATENARY_DATA_DIR, <prefix>/share/catenary-studio next to
+// the executable, or the source tree.
+std::filesystem::path bundled(const std::string& relative) {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> roots;
+    if (const char* env = std::getenv("CATENARY_DATA_DIR")) {
+        roots.emplace_back(env);
+    }
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        roots.push_back(exe.parent_path().parent_path() / "share" / "catenary-studio");
+    }
+    roots.emplace_back(CATENARY_SOURCE_ROOT);
+    roots.push_back(fs::path(CATENARY_SOURCE_ROOT) / "resources");
+    for (const fs::path& r : roots) {
+        if (fs::exists(r / relative)) {
+            return r / relative;
+        }
+    }
+    return {};
+}
+
+} // namespace
+
 int runCommand(const RunOptions& options, bool withDynamics) {
     const Model model = loadModel(options.model);
     ConsoleProgress progress(options.quiet);
     const JobResult result = runJob(model, withDynamics, &progress);
     progress.finishLine();
     writeResults(model, result, options.outDir);
+    printSummary(model, result, options);
+    return 0;
+}
+
+int validateCommand(const ValidateOptions& options) {
+    namespace fs = std::filesystem;
+    fs::path rangesFile = options.ranges;
+    if (!fs::exists(rangesFile)) {
+        rangesFile = bundled("ranges/" + options.ranges + (options.ranges.ends_with(".json") ? "" : ".json"));
+        if (rangesFile.empty()) {
+            throw IoError("cannot find the ranges file '" + options.ranges + "'");
+        }
+    }
+    const post::RangeSpec ranges = post::loadRanges(rangesFile);
+    const Model model = loadModel(options.run.model);
+    if (model.train.pantographs.empty()) {
+        throw Error("the model has no pantographs to assess (train.pantographs)");
+    }
+    std::string caseName = options.caseName;
+    if (caseName.empty()) {
+        const auto found = post::caseForSpeed(ranges, model.train.speed * 3.6);
+        if (!found) {
+            throw Error("no case of " + rangesFile.string() + " matches the train speed " +
+                        std::to_string(model.train.speed * 3.6) + " km/h; choose one with --case");
+        }
+        caseName = *found;
+    }
+    if (!ranges.cases.contains(caseName)) {
+        throw Error("the ranges file has no case '" + caseName + "'");
+    }
+    ConsoleProgress progress(options.run.quiet);
+    const JobResult result = runJob(model, true, &progress);
+    progress.finishLine();
+    writeResults(model, result, options.run.outDir);
+    std::vector<std::pair<std::string, post::AssessedValues>> values;
+    for (const post::PantographAnalysis& p : result.contact->pantographs) {
+        values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));
+    }
+    const post::Assessment assessment = post::assess(ranges, caseName, values);
+    const fs::path out(options.run.outDir);
+    writeFileAtomically(out / "assessment.json", post::toJson(assessment));
+    writeFileAtomically(out / "assessment.md", post::toMarkdown(assessment));
+    printSummary(model, result, options.run);
+    std::printf("\nassessment against %s, case %s\n%s\n", ranges.name.c_str(), caseName.c_str(),
+                post::toMarkdown(assessment).c_str());
+    std::printf("result     %s\n", assessment.pass() ? "PASS: every quantity within its range" : "FAIL: see the table");
+    return assessment.pass() ? 0 : 3;
+}
+
+int modelProblemsCommand(const std::string& samplesDir, const std::string& outDir, bool quick) {
+    namespace fs = std::filesystem;
+    const fs::path dir = samplesDir.empty() ? bundled("samples/model-problem-1.json").parent_path() : fs::path(samplesDir);
+    if (dir.empty() || !fs::exists(dir / "model-problem-1.json")) {
+        throw IoError("cannot find model-problem-1.json (give the folder with --samples)");
+    }
+    fs::create_directories(outDir);
+    const char* schemes[] = {"generalized-alpha-0.1", "newmark-0.3025-0.6", "trapezoidal"};
+    const DampingModel dampings[] = {DampingModel::Viscous, DampingModel::Rayleigh};
+    std::string md = "| Problem | Damping | Scheme | Displacement error | Velocity error | Shape error |\n"
+                     "|---|---|---|---|---|---|\n";
+    std::string csv = "problem,damping,scheme,element_m,time_step_s,displacement_error,velocity_error,"
+                      "velocity_rms_m_per_s,shape_error,dofs,steps,wall_s\n";
+    char buf[512];
+    for (int problem = 1; problem <= 3; ++problem) {
+        const Model base = loadModel(dir / ("model-problem-" + std::to_string(problem) + ".json"));
+        for (DampingModel damping : dampings) {
+            for (const char* scheme : schemes) {
+                analytic::StudySettings settings;
+                settings.problem = problem;
+                settings.integrator = *namedIntegrator(scheme);
+                settings.damping = damping;
+                const analytic::StudyResult r = analytic::runModelProblem(base, settings);
+                const char* dname = damping == DampingModel::Viscous ? "viscous" : "Rayleigh";
+                std::snprintf(buf, sizeof buf, "| %d | %s | %s | %.4f | %s | %s |\n", problem, dname, scheme,
+                              r.displacementError,
+                              problem == 2 ? (std::to_string(r.velocityRmsError).substr(0, 6) + " m/s rms").c_str()
+                                           : std::to_string(r.velocityError).substr(0, 6).c_str(),
+                              problem == 1 ? "-" : std::to_string(r.shapeError).substr(0, 6).c_str());
+                md += buf;
+                std::snprintf(buf, sizeof buf, "%d,%s,%s,%g,%g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.3f\n", problem, dname, scheme,
+                              settings.elementLength, settings.timeStep, r.displacementError, r.velocityError,
+                              r.velocityRmsError, r.shapeError, r.dofs, r.steps, r.wallSeconds);
+                csv += buf;
+                std::string curve = "t,u_fe,u_exact,v_fe,v_exact\n";
+                for (std::size_t i = 0; i < r.times.size(); ++i) {
+                    std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g,%.9g,%.9g\n", r.times[i], r.displacement[i],
+                                  r.exactDisplacement[i], r.velocity[i], r.exactVelocity[i]);
+                    curve += buf;
+                }
+                const std::string stem = "mp" + std::to_string(problem) + "-" + dname + "-" + scheme;
+                writeFileAtomically(fs::path(outDir) / (stem + "-history.csv"), curve);
+                if (!r.shape.empty()) {
+                    std::string shape = "x,u_fe,u_exact\n";
+                    for (std::size_t i = 0; i < r.shape.size(); ++i) {
+                        std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g\n", r.shapeX[i], r.shape[i], r.exactShape[i]);
+                        shape += buf;
+                    }
+                    writeFileAtomically(fs::path(outDir) / (stem + "-shape.csv"), shape);
+                }
+            }
+        }
+    }
+    // Refinement at Courant number 0.5 (Rayleigh damping): problem 1 displacement, problem 3 shape.
+    md += "\nRefinement at Courant number 0.5, Rayleigh damping (relative L2 errors, observed order):\n\n"
+          "| Problem | Scheme | h = 0.25 m | h = 0.125 m | h = 0.0625 m | order |\n|---|---|---|---|---|---|\n";
+    const std::vector<double> hs = quick ? std::vector<double>{0.25, 0.125} : std::vector<double>{0.25, 0.125, 0.0625};
+    for (int problem : {1, 3}) {
+        const Model base = loadModel(dir / ("model-problem-" + std::to_string(problem) + ".json"));
+        for (const char* scheme : schemes) {
+            std::vector<double> errors;
+            for (double h : hs) {
+                analytic::StudySettings settings;
+                settings.problem = problem;
+                settings.integrator = *namedIntegrator(scheme);
+                settings.damping = DampingModel::Rayleigh;
+                settings.elementLength = h;
+                settings.timeStep = 0.5 * h / std::sqrt(base.sections[0].wires[0].tension /
+                                                        base.sections[0].wires[0].massPerLength);
+                if (problem == 1) {
+                    settings.duration = 0.5;
+                }
+                const analytic::StudyResult r = analytic::runModelProblem(base, settings);
+                errors.push_back(problem == 1 ? r.displacementError : r.shapeError);
+            }
+            std::string row = "| " + std::to_string(problem) + " | " + scheme + " |";
+            for (std::size_t i = 0; i < 3; ++i) {
+                if (i < errors.size()) {
+                    std::snprintf(buf, sizeof buf, " %.5f |", errors[i]);
+                    row += buf;
+                } else {
+                    row += " - |";
+                }
+            }
+            std::snprintf(buf, sizeof buf, " %.2f |\n", std::log2(errors[errors.size() - 2] / errors.back()));
+            md += row + buf;
+        }
+    }
+    writeFileAtomically(fs::path(outDir) / "model-problems.md", md);
+    writeFileAtomically(fs::path(outDir) / "model-problems.csv", csv);
+    std::printf("%s", md.c_str());
+    return 0;
+}
+
+namespace {
+
+void printSummary(const Model& model, const JobResult& result, const RunOptions& options) {
 
     const StaticResult& s = result.statics;
     std::printf("model      %s\n", model.name.c_str());
@@ -98,6 +278,16 @@ int runCommand(const RunOptions& options, bool withDynamics) {
             std::printf("  dropper slack/taut changes %d, most slack at once %d, refactorizations %d\n",
                         d.dropperStateChanges, d.maxSlackDroppers, d.factorizations);
         }
+        if (result.contact) {
+            for (const post::PantographAnalysis& p : result.contact->pantographs) {
+                const post::ForceStatistics& st = p.statistics;
+                std::printf("  pantograph %-6s %.0f..%.0f m: Fm %.1f N, sigma %.1f N, Fm+3s %.1f N, Fm-3s %.1f N, "
+                            "max %.1f N, min %.1f N, contact loss %.2f %%\n",
+                            p.name.c_str(), p.from, p.to, st.mean, st.std, st.statMax, st.statMin, st.max, st.min,
+                            p.contactLossPercent);
+            }
+            std::printf("  max uplift at supports %.1f mm\n", 1000.0 * result.contact->maxUpliftAtSupports);
+        }
         for (const ProbeSeries& p : d.probes) {
             double mn = 0, mx = 0;
             for (double v : p.displacement) {
@@ -108,7 +298,8 @@ int runCommand(const RunOptions& options, bool withDynamics) {
         }
     }
     std::printf("results    %s\n", options.outDir.c_str());
-    return 0;
 }
+
+} // namespace
 
 } // namespace catenary::cli

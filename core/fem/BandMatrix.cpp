@@ -37,18 +37,22 @@ void BandMatrix::multiply(const double* x, double* y) const {
 }
 
 void BandMatrix::multiplyAdd(double a, const double* x, double* y) const {
+    // Column by column over the stored upper band: column j contributes A(i, j) x_j to y_i
+    // (i < j) and, by symmetry, A(i, j) x_i to y_j. The pointers are distinct arrays.
     const int kd = m_kd;
+    const double* __restrict xs = x;
+    double* __restrict ys = y;
     for (int j = 0; j < m_n; ++j) {
-        const double* col = m_ab.data() + static_cast<std::size_t>(j) * m_ld + kd; // col[i - j] = A(i, j)
+        const double* __restrict col = m_ab.data() + static_cast<std::size_t>(j) * m_ld + kd; // col[i - j] = A(i, j)
         const int i0 = std::max(0, j - kd);
-        const double xj = a * x[j];
-        double sum = col[0] * xj; // diagonal
+        const double axj = a * xs[j];
+        double sum = 0.0;
         for (int i = i0; i < j; ++i) {
             const double aij = col[i - j];
-            y[i] += aij * xj;
-            sum += aij * a * x[i];
+            ys[i] += aij * axj;
+            sum += aij * xs[i];
         }
-        y[j] += sum;
+        ys[j] += col[0] * axj + a * sum;
     }
 }
 

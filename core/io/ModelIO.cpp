@@ -38,6 +38,8 @@ constexpr double kHeightTolerance = 1e-9;   // m, allowance for rounding in the 
 constexpr double kDefaultCourant = 0.5;
 constexpr std::size_t kLineWidth = 100; // serializer: short scalar containers stay on one line
 
+constexpr double kKmPerHourPerMetrePerSecond = 3.6; // the format gives train speeds in km/h
+
 // ------------------------------------------------------------------------------------------------
 // Text helpers
 
@@ -54,6 +56,44 @@ std::string formatDerived(double value) {
     const auto result =
         std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, 12);
     return std::string(buffer.data(), result.ptr);
+}
+
+// Speeds: km/h in the file, m/s in memory.
+double metresPerSecond(double kilometresPerHour) {
+    return kilometresPerHour / kKmPerHourPerMetrePerSecond;
+}
+
+// The km/h value written for a speed in m/s: the shortest decimal that converts back to exactly
+// `speed`, so that a model read from text round-trips (250 km/h stays "250"). Speeds that no
+// double in km/h reaches exactly (possible for a model built in memory) get the nearest one.
+double kilometresPerHour(double speed) {
+    const double guess = speed * kKmPerHourPerMetrePerSecond;
+    if (!std::isfinite(guess)) {
+        return guess;
+    }
+    std::array<char, 32> buffer{};
+    for (int digits = 1; digits <= std::numeric_limits<double>::max_digits10; ++digits) {
+        const auto written = std::to_chars(buffer.data(), buffer.data() + buffer.size(), guess,
+                                           std::chars_format::general, digits);
+        double candidate = 0.0;
+        std::from_chars(buffer.data(), written.ptr, candidate);
+        if (metresPerSecond(candidate) == speed) {
+            return candidate;
+        }
+    }
+    double up = guess;
+    double down = guess;
+    for (int step = 0; step < 4; ++step) {
+        up = std::nextafter(up, kInf);
+        if (metresPerSecond(up) == speed) {
+            return up;
+        }
+        down = std::nextafter(down, -kInf);
+        if (metresPerSecond(down) == speed) {
+            return down;
+        }
+    }
+    return guess;
 }
 
 std::string inQuotes(std::string_view text) {
@@ -155,6 +195,7 @@ constexpr Bound kAtLeastHalf{0.5, kInf, false, false};
 constexpr Bound kAtLeastOne{1.0, kInf, false, false};
 constexpr Bound kStagger{-1.0, 1.0, false, false}; // m
 constexpr Bound kSpanCount{1.0, double(kMaxSpansPerSection), false, false};
+constexpr Bound kSupportHeightOffset{-5.0, 5.0, false, false}; // m
 
 void checkNumber(const std::string& path, double value, const Bound& bound) {
     if (!std::isfinite(value)) {
@@ -496,6 +537,17 @@ struct IntegratorParams {
     double rhoInf = 1.0;
 };
 
+// Lift table points and the train as written in the format (speeds in km/h).
+struct LiftPointParams {
+    double speedKmh = 0.0; // km/h
+    double force = 0.0;    // N
+};
+
+struct TrainParams {
+    double speedKmh = 0.0; // km/h
+    double start = 0.0;    // m
+};
+
 constexpr unsigned kSpring = bit(SupportKind::Spring);
 constexpr unsigned kTruss = bit(SupportKind::Truss);
 constexpr unsigned kStatic = bit(LoadKind::StaticPoint);
@@ -582,12 +634,54 @@ const Field<DynamicsSpec> kDynamicsFields[] = {
     {"courant", &DynamicsSpec::courant, kPositive},
     {"duration_s", &DynamicsSpec::duration, kPositive},
     {"output_rate_Hz", &DynamicsSpec::outputRate, kPositive},
+    {"frame_rate_Hz", &DynamicsSpec::frameRate, kNonNegative},
     {"dropper_slack", &DynamicsSpec::dropperSlack},
     {"max_slack_iterations", &DynamicsSpec::maxSlackIterations, kAtLeastOne},
 };
 
 const Field<ProbeSpec> kProbeFields[] = {
     {"x_m", &ProbeSpec::x, kAnyValue, kAllKinds},
+};
+
+const Field<PantographStage> kStageFields[] = {
+    {"mass_kg", &PantographStage::mass, kPositive, kAllKinds},
+    {"stiffness_N_per_m", &PantographStage::stiffness, kNonNegative, kAllKinds},
+    {"damping_Ns_per_m", &PantographStage::damping, kNonNegative},
+    {"friction_N", &PantographStage::friction, kNonNegative},
+    {"lift_coefficient_Ns2_per_m2", &PantographStage::liftCoefficient, kAnyValue},
+};
+
+const Field<PantographModel> kPantographModelFields[] = {
+    {"static_force_N", &PantographModel::staticForce, kNonNegative, kAllKinds},
+    {"contact_stiffness_N_per_m", &PantographModel::contactStiffness, kPositive},
+    {"head_half_width_m", &PantographModel::headHalfWidth, kPositive},
+    {"friction_smoothing_m_per_s", &PantographModel::frictionSmoothing, kPositive},
+};
+
+const Field<LiftPointParams> kLiftPointFields[] = {
+    {"speed_km_h", &LiftPointParams::speedKmh, kNonNegative, kAllKinds},
+    {"force_N", &LiftPointParams::force, kAnyValue, kAllKinds},
+};
+
+const Field<TrainParams> kTrainFields[] = {
+    {"speed_km_h", &TrainParams::speedKmh, kNonNegative, kAllKinds},
+    {"start_m", &TrainParams::start, kAnyValue},
+};
+
+const Field<PantographSpec> kPantographFields[] = {
+    {"offset_m", &PantographSpec::offset, kAnyValue},
+};
+
+const Field<AnalysisSpec> kAnalysisFields[] = {
+    {"from_m", &AnalysisSpec::from, kAnyValue},
+    {"to_m", &AnalysisSpec::to, kAnyValue},
+    {"sample_rate_Hz", &AnalysisSpec::sampleRate, kPositive},
+    {"histogram_bin_N", &AnalysisSpec::histogramBin, kPositive},
+};
+
+const Field<FilterSpec> kFilterFields[] = {
+    {"low_Hz", &FilterSpec::low, kNonNegative},
+    {"high_Hz", &FilterSpec::high, kPositive, kAllKinds},
 };
 
 const Field<IntegratorParams> kIntegratorFields[] = {
@@ -614,6 +708,14 @@ Scheme schemeOf(const IntegratorSpec& spec) {
 
 IntegratorParams paramsOf(const IntegratorSpec& spec) {
     return {spec.beta, spec.gamma, spec.rhoInf.value_or(1.0)};
+}
+
+LiftPointParams paramsOf(const LiftTablePoint& point) {
+    return {kilometresPerHour(point.speed), point.force};
+}
+
+TrainParams paramsOf(const TrainSpec& train) {
+    return {kilometresPerHour(train.speed), train.start};
 }
 
 bool sameParameters(const IntegratorSpec& a, const IntegratorSpec& b, double tolerance) {
@@ -712,7 +814,8 @@ Json parseJson(const std::string& text) {
 
 WireSpec readWire(const Node& node) {
     const ObjectReader r(node);
-    r.checkKeys(keysOf(kWireFields, kAllKinds, {"name", "role", "tensioning", "stagger_m"}));
+    r.checkKeys(keysOf(kWireFields, kAllKinds,
+                       {"name", "role", "tensioning", "stagger_m", "support_height_offsets_m"}));
     WireSpec wire;
     wire.name = r.require("name").string();
     wire.role = r.require("role").choice(kWireRoles);
@@ -722,6 +825,9 @@ WireSpec readWire(const Node& node) {
     }
     if (const auto n = r.find("stagger_m")) {
         wire.stagger = n->numbers(kStagger);
+    }
+    if (const auto n = r.find("support_height_offsets_m")) {
+        wire.supportHeightOffsets = n->numbers(kSupportHeightOffset);
     }
     return wire;
 }
@@ -765,7 +871,7 @@ SupportSpec readSupport(const Node& node) {
     const unsigned kind = bit(support.kind);
     std::vector<std::string_view> allowed = keysOf(kSupportFields, kind, {"type"});
     if (support.kind == SupportKind::Truss) {
-        allowed.push_back("members");
+        allowed.emplace_back("members");
     }
     r.checkKeys(allowed, keysOf(kSupportFields, kAllKinds, {"type", "members"}),
                 "support type " + inQuotes(nameOf(support.kind, kSupportKinds)));
@@ -957,6 +1063,94 @@ SnapshotSpec readSnapshots(const Node& node) {
     return snapshots;
 }
 
+PantographStage readStage(const Node& node) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kStageFields, kAllKinds, {}));
+    PantographStage stage;
+    readFields(r, stage, kStageFields);
+    return stage;
+}
+
+LiftTablePoint readLiftPoint(const Node& node) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kLiftPointFields, kAllKinds, {}));
+    LiftPointParams params;
+    readFields(r, params, kLiftPointFields);
+    return {metresPerSecond(params.speedKmh), params.force};
+}
+
+PantographModel readPantographModel(const Node& node) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kPantographModelFields, kAllKinds, {"name", "stages", "lift_table"}));
+    PantographModel model;
+    model.name = r.require("name").string();
+    for (const Node& item : r.require("stages").items()) {
+        model.stages.push_back(readStage(item));
+    }
+    readFields(r, model, kPantographModelFields);
+    if (const auto n = r.find("lift_table")) {
+        for (const Node& item : n->items()) {
+            model.liftTable.push_back(readLiftPoint(item));
+        }
+    }
+    return model;
+}
+
+PantographSpec readPantograph(const Node& node) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kPantographFields, kAllKinds, {"name", "model"}));
+    PantographSpec pantograph;
+    pantograph.name = r.require("name").string();
+    pantograph.model = r.require("model").string();
+    readFields(r, pantograph, kPantographFields);
+    return pantograph;
+}
+
+// The train reference starts at the smallest section start by default.
+TrainSpec readTrain(const Node& node, const std::vector<SectionSpec>& sections) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kTrainFields, kAllKinds, {"pantographs"}));
+    TrainParams params;
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+        params.start = (i == 0) ? sections[i].start : std::min(params.start, sections[i].start);
+    }
+    readFields(r, params, kTrainFields);
+    TrainSpec train;
+    train.speed = metresPerSecond(params.speedKmh);
+    train.start = params.start;
+    const Node pantographs = r.require("pantographs");
+    for (const Node& item : pantographs.items()) {
+        train.pantographs.push_back(readPantograph(item));
+    }
+    // in memory a train without pantographs is no train: the file must not say otherwise
+    if (train.pantographs.empty()) {
+        pantographs.fail("needs at least one pantograph");
+    }
+    return train;
+}
+
+FilterSpec readFilter(const Node& node) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kFilterFields, kAllKinds, {}));
+    FilterSpec filter;
+    readFields(r, filter, kFilterFields);
+    return filter;
+}
+
+AnalysisSpec readAnalysis(const Node& node) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(kAnalysisFields, kAllKinds, {"filters"}));
+    AnalysisSpec analysis;
+    readFields(r, analysis, kAnalysisFields);
+    if (const auto n = r.find("filters")) {
+        analysis.filters.clear();
+        for (const Node& item : n->items()) {
+            analysis.filters.push_back(readFilter(item));
+        }
+    }
+    return analysis;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Cross-field validation, with the JSON pointers of the canonical form written by serializeModel
 
@@ -1039,6 +1233,9 @@ public:
         checkDynamics();
         checkProbes();
         checkSnapshots();
+        checkPantographModels();
+        checkTrain();
+        checkAnalysis();
     }
 
 private:
@@ -1077,7 +1274,7 @@ private:
         for (std::size_t j = 0; j < s.wires.size(); ++j) {
             const WireSpec& wire = s.wires[j];
             const std::string wirePath = child(path + "/wires", j);
-            checkWire(wire, wirePath);
+            checkWire(s, wire, wirePath);
             if (const auto [it, added] = m_wires.emplace(wire.name, WireLocation{index, wirePath}); !added) {
                 fail(wirePath + "/name", "duplicate wire name " + inQuotes(wire.name) + " (also " +
                                              it->second.path + "; wire names are unique in the model)");
@@ -1120,7 +1317,7 @@ private:
         }
     }
 
-    void checkWire(const WireSpec& wire, const std::string& path) {
+    void checkWire(const SectionSpec& s, const WireSpec& wire, const std::string& path) {
         if (wire.name.empty()) {
             fail(path + "/name", "must not be empty");
         }
@@ -1129,6 +1326,16 @@ private:
         checkFields(wire, path, kWireFields);
         for (std::size_t k = 0; k < wire.stagger.size(); ++k) {
             checkNumber(child(path + "/stagger_m", k), wire.stagger[k], kStagger);
+        }
+        const std::string offsetsPath = path + "/support_height_offsets_m";
+        const std::size_t supportCount = s.spanLengths.size() + 1;
+        if (wire.supportHeightOffsets.size() > supportCount) {
+            fail(offsetsPath, "at most " + std::to_string(supportCount) +
+                                  " entries, one per support of section " + inQuotes(s.name) + " (got " +
+                                  std::to_string(wire.supportHeightOffsets.size()) + ")");
+        }
+        for (std::size_t k = 0; k < wire.supportHeightOffsets.size(); ++k) {
+            checkNumber(child(offsetsPath, k), wire.supportHeightOffsets[k], kSupportHeightOffset);
         }
     }
 
@@ -1368,7 +1575,102 @@ private:
         }
     }
 
+    void checkPantographModels() {
+        for (std::size_t i = 0; i < m_model.pantographModels.size(); ++i) {
+            const PantographModel& model = m_model.pantographModels[i];
+            const std::string path = child("/pantograph_models", i);
+            if (model.name.empty()) {
+                fail(path + "/name", "must not be empty");
+            }
+            if (const auto [it, added] = m_pantographModels.emplace(model.name, path); !added) {
+                fail(path + "/name", "duplicate pantograph model name " + inQuotes(model.name) + " (also " +
+                                         it->second + ")");
+            }
+            if (model.stages.empty()) {
+                fail(path + "/stages", "needs at least one stage (stage 0 is the head)");
+            }
+            for (std::size_t k = 0; k < model.stages.size(); ++k) {
+                checkFields(model.stages[k], child(path + "/stages", k), kStageFields);
+            }
+            checkFields(model, path, kPantographModelFields);
+            for (std::size_t k = 0; k < model.liftTable.size(); ++k) {
+                const std::string pointPath = child(path + "/lift_table", k);
+                const LiftPointParams point = paramsOf(model.liftTable[k]);
+                checkFields(point, pointPath, kLiftPointFields);
+                if (k > 0 && !(model.liftTable[k].speed > model.liftTable[k - 1].speed)) {
+                    fail(pointPath + "/speed_km_h",
+                         "speeds must increase strictly (got " + formatNumber(point.speedKmh) +
+                             " km/h after " + formatNumber(paramsOf(model.liftTable[k - 1]).speedKmh) +
+                             " km/h)");
+                }
+            }
+        }
+    }
+
+    void checkTrain() const {
+        const TrainSpec& train = m_model.train;
+        if (train.pantographs.empty()) {
+            // no train; a speed or start without pantographs would be lost in the file
+            if (train.speed != 0.0 || train.start != 0.0) {
+                fail("/train/pantographs", "needs at least one pantograph");
+            }
+            return;
+        }
+        checkFields(paramsOf(train), "/train", kTrainFields);
+        const bool hasContactWire =
+            std::any_of(m_model.sections.begin(), m_model.sections.end(), [](const SectionSpec& s) {
+                return std::any_of(s.wires.begin(), s.wires.end(),
+                                   [](const WireSpec& w) { return w.role == WireRole::Contact; });
+            });
+        if (!hasContactWire) {
+            fail("/train", "a train needs at least one contact wire in the model");
+        }
+        std::map<std::string, std::string> names;
+        for (std::size_t i = 0; i < train.pantographs.size(); ++i) {
+            const PantographSpec& pantograph = train.pantographs[i];
+            const std::string path = child("/train/pantographs", i);
+            if (pantograph.name.empty()) {
+                fail(path + "/name", "must not be empty");
+            }
+            if (const auto [it, added] = names.emplace(pantograph.name, path); !added) {
+                fail(path + "/name",
+                     "duplicate pantograph name " + inQuotes(pantograph.name) + " (also " + it->second + ")");
+            }
+            if (m_pantographModels.count(pantograph.model) == 0) {
+                fail(path + "/model", "no pantograph model named " + inQuotes(pantograph.model) +
+                                          " (the names are those of pantograph_models)");
+            }
+            checkFields(pantograph, path, kPantographFields);
+        }
+    }
+
+    void checkAnalysis() const {
+        const AnalysisSpec& analysis = m_model.analysis;
+        checkFields(analysis, "/analysis", kAnalysisFields);
+        if (analysis.from && analysis.to && !(*analysis.to > *analysis.from)) {
+            fail("/analysis/to_m", "must be greater than from_m = " + formatNumber(*analysis.from) +
+                                       " (got " + formatNumber(*analysis.to) + ")");
+        }
+        const double nyquist = analysis.sampleRate / 2.0;
+        for (std::size_t i = 0; i < analysis.filters.size(); ++i) {
+            const FilterSpec& filter = analysis.filters[i];
+            const std::string path = child("/analysis/filters", i);
+            checkFields(filter, path, kFilterFields);
+            if (!(filter.high > filter.low)) {
+                fail(path + "/high_Hz", "must be greater than low_Hz = " + formatNumber(filter.low) +
+                                            " (got " + formatNumber(filter.high) + ")");
+            }
+            if (!(filter.high < nyquist)) {
+                fail(path + "/high_Hz", "must be below " + formatNumber(nyquist) +
+                                            " Hz, the Nyquist frequency of sample_rate_Hz = " +
+                                            formatNumber(analysis.sampleRate) + " (got " +
+                                            formatNumber(filter.high) + ")");
+            }
+        }
+    }
+
     const Model& m_model;
+    std::map<std::string, std::string> m_pantographModels;
     std::map<std::string, std::string> m_sectionNames;
     std::map<std::string, WireLocation> m_wires;
 };
@@ -1404,6 +1706,7 @@ Json writeWire(const WireSpec& wire) {
     writeFields(j, wire, kWireFields);
     j["tensioning"] = nameJson(wire.tensioning, kTensionings);
     j["stagger_m"] = wire.stagger;
+    j["support_height_offsets_m"] = wire.supportHeightOffsets;
     return j;
 }
 
@@ -1467,6 +1770,55 @@ Json writeIntegrator(const IntegratorSpec& integrator) {
     return j;
 }
 
+Json writePantographModel(const PantographModel& model) {
+    Json j = Json::object();
+    j["name"] = model.name;
+    Json stages = Json::array();
+    for (const PantographStage& stage : model.stages) {
+        Json s = Json::object();
+        writeFields(s, stage, kStageFields);
+        stages.push_back(std::move(s));
+    }
+    j["stages"] = std::move(stages);
+    writeFields(j, model, kPantographModelFields);
+    Json table = Json::array();
+    for (const LiftTablePoint& point : model.liftTable) {
+        Json p = Json::object();
+        writeFields(p, paramsOf(point), kLiftPointFields);
+        table.push_back(std::move(p));
+    }
+    j["lift_table"] = std::move(table);
+    return j;
+}
+
+Json writeTrain(const TrainSpec& train) {
+    Json j = Json::object();
+    writeFields(j, paramsOf(train), kTrainFields);
+    Json pantographs = Json::array();
+    for (const PantographSpec& pantograph : train.pantographs) {
+        Json p = Json::object();
+        p["name"] = pantograph.name;
+        p["model"] = pantograph.model;
+        writeFields(p, pantograph, kPantographFields);
+        pantographs.push_back(std::move(p));
+    }
+    j["pantographs"] = std::move(pantographs);
+    return j;
+}
+
+Json writeAnalysis(const AnalysisSpec& analysis) {
+    Json j = Json::object();
+    writeFields(j, analysis, kAnalysisFields);
+    Json filters = Json::array();
+    for (const FilterSpec& filter : analysis.filters) {
+        Json f = Json::object();
+        writeFields(f, filter, kFilterFields);
+        filters.push_back(std::move(f));
+    }
+    j["filters"] = std::move(filters);
+    return j;
+}
+
 Json writeModel(const Model& model) {
     Json root = Json::object();
     root["format"] = kModelFormatName;
@@ -1517,6 +1869,15 @@ Json writeModel(const Model& model) {
     }
     root["probes"] = std::move(probes);
     root["snapshots"] = {{"times_s", model.snapshots.times}, {"wires", model.snapshots.wires}};
+    Json pantographModels = Json::array();
+    for (const PantographModel& pantographModel : model.pantographModels) {
+        pantographModels.push_back(writePantographModel(pantographModel));
+    }
+    root["pantograph_models"] = std::move(pantographModels);
+    if (!model.train.pantographs.empty()) {
+        root["train"] = writeTrain(model.train); // no pantographs: no train, no key
+    }
+    root["analysis"] = writeAnalysis(model.analysis);
     return root;
 }
 
@@ -1607,11 +1968,12 @@ Model parseModel(const std::string& jsonText) {
                      std::to_string(kModelFormatVersion) + ")");
     }
     if (const auto n = r.find("pantographs")) {
-        n->fail("pantographs are not supported by format version 1");
+        n->fail("pantographs belong in train.pantographs (models in pantograph_models)");
     }
-    r.checkKeys(keysOf(kModelFields, kAllKinds,
-                       {"format", "version", "name", "description", "sections", "loads", "damping",
-                        "discretization", "statics", "dynamics", "probes", "snapshots"}));
+    r.checkKeys(
+        keysOf(kModelFields, kAllKinds,
+               {"format", "version", "name", "description", "sections", "loads", "damping", "discretization",
+                "statics", "dynamics", "probes", "snapshots", "pantograph_models", "train", "analysis"}));
 
     model.name = r.require("name").string();
     if (const auto n = r.find("description")) {
@@ -1647,6 +2009,17 @@ Model parseModel(const std::string& jsonText) {
     }
     if (const auto n = r.find("snapshots")) {
         model.snapshots = readSnapshots(*n);
+    }
+    if (const auto n = r.find("pantograph_models")) {
+        for (const Node& item : n->items()) {
+            model.pantographModels.push_back(readPantographModel(item));
+        }
+    }
+    if (const auto n = r.find("train")) {
+        model.train = readTrain(*n, model.sections);
+    }
+    if (const auto n = r.find("analysis")) {
+        model.analysis = readAnalysis(*n);
     }
 
     validateModel(model);

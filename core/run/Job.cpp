@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 namespace catenary {
@@ -20,6 +21,9 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
     if (withDynamics && model.dynamics.enabled) {
         TransientSolver solver(model, result.mesh, result.statics);
         result.dynamics = solver.run(observer, stop);
+        if (!result.dynamics->pantographs.empty()) {
+            result.contact = post::analyseContact(model, *result.dynamics);
+        }
     }
     return result;
 }
@@ -204,6 +208,116 @@ std::string supportsCsv(const Model& model, const JobResult& r) {
     return out;
 }
 
+double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+
+json pantographsJson(const post::ContactAnalysis& c) {
+    json list = json::array();
+    for (const post::PantographAnalysis& p : c.pantographs) {
+        const post::ForceStatistics& s = p.statistics;
+        json spans = json::array();
+        for (const post::SpanStatistics& sp : p.spans) {
+            spans.push_back({{"from_m", sp.from},
+                             {"to_m", sp.to},
+                             {"mean_N", finiteOr(sp.statistics.mean, 0.0)},
+                             {"std_N", finiteOr(sp.statistics.std, 0.0)},
+                             {"max_N", finiteOr(sp.statistics.max, 0.0)},
+                             {"min_N", finiteOr(sp.statistics.min, 0.0)}});
+        }
+        json hist = {{"start_N", p.histogram.start}, {"bin_N", p.histogram.binWidth}, {"counts", p.histogram.counts}};
+        list.push_back({{"name", p.name},
+                        {"mean_N", s.mean},
+                        {"std_N", s.std},
+                        {"stat_max_N", s.statMax},
+                        {"stat_min_N", s.statMin},
+                        {"max_N", s.max},
+                        {"min_N", s.min},
+                        {"contact_loss_percent", p.contactLossPercent},
+                        {"contact_losses", p.contactLosses},
+                        {"samples", s.samples},
+                        {"static_contact_force_N", p.staticContactForce},
+                        {"analysis_from_m", p.from},
+                        {"analysis_to_m", p.to},
+                        {"filter_Hz", p.bands.empty() ? json(nullptr)
+                                                      : json::array({p.bands.front().band.low,
+                                                                     p.bands.front().band.high})},
+                        {"spans", spans},
+                        {"histogram", hist}});
+    }
+    return list;
+}
+
+std::string contactCsv(const post::ContactAnalysis& c) {
+    std::string out = "t";
+    for (const post::PantographAnalysis& p : c.pantographs) {
+        out += "," + p.name + ".x," + p.name + ".F_raw," + p.name + ".F_filtered," + p.name + ".head_z," + p.name +
+               ".y";
+        for (std::size_t b = 1; b < p.bands.size(); ++b) {
+            char label[64];
+            std::snprintf(label, sizeof label, ".F_%g-%gHz", p.bands[b].band.low, p.bands[b].band.high);
+            out += "," + p.name + label;
+        }
+        if (p.wireNames.size() > 1) {
+            for (const std::string& w : p.wireNames) {
+                out += "," + p.name + ".F." + w;
+            }
+        }
+    }
+    out += '\n';
+    for (std::size_t k = 0; k < c.time.size(); ++k) {
+        appendNumber(out, c.time[k]);
+        for (const post::PantographAnalysis& p : c.pantographs) {
+            const double values[] = {p.position[k], p.rawForce[k],
+                                     p.bands.empty() ? p.meanForce[k] : p.bands.front().force[k], p.headHeight[k]};
+            for (double v : values) {
+                out += ',';
+                appendNumber(out, v);
+            }
+            out += ',';
+            if (std::isfinite(p.lateral[k])) {
+                appendNumber(out, p.lateral[k]);
+            }
+            for (std::size_t b = 1; b < p.bands.size(); ++b) {
+                out += ',';
+                appendNumber(out, p.bands[b].force[k]);
+            }
+            if (p.wireNames.size() > 1) {
+                for (const auto& wf : p.wireForce) {
+                    out += ',';
+                    appendNumber(out, wf[k]);
+                }
+            }
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+std::string upliftCsv(const post::ContactAnalysis& c) {
+    std::string out = "section,support,x,wire,max_uplift_mm\n";
+    for (const SupportUplift& u : c.supportUplift) {
+        out += u.section + ',' + std::to_string(u.support + 1) + ',';
+        appendNumber(out, u.x);
+        out += ',' + u.wire + ',';
+        appendNumber(out, 1000.0 * u.maxUplift);
+        out += '\n';
+    }
+    return out;
+}
+
+std::string psdCsv(const post::ContactAnalysis& c) {
+    std::string out = "pantograph,f_Hz,psd_N2_per_Hz\n";
+    for (const post::PantographAnalysis& p : c.pantographs) {
+        for (std::size_t i = 0; i < p.psd.frequency.size(); ++i) {
+            out += p.name + ',';
+            appendNumber(out, p.psd.frequency[i]);
+            out += ',';
+            appendNumber(out, p.psd.value[i]);
+            out += '\n';
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir) {
@@ -249,6 +363,14 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                               {"max_uz_m", p.displacement.empty() ? 0.0 : *mx}});
         }
         summary["probes"] = probes;
+        if (result.contact) {
+            summary["pantographs"] = pantographsJson(*result.contact);
+            summary["max_uplift_at_supports_mm"] = 1000.0 * result.contact->maxUpliftAtSupports;
+            summary["train"] = {{"speed_km_h", model.train.speed * 3.6}, {"pantographs", model.train.pantographs.size()}};
+            writeFileAtomically(dir / "contact.csv", contactCsv(*result.contact));
+            writeFileAtomically(dir / "uplift.csv", upliftCsv(*result.contact));
+            writeFileAtomically(dir / "psd.csv", psdCsv(*result.contact));
+        }
         writeFileAtomically(dir / "probes.csv", probesCsv(d));
         writeFileAtomically(dir / "snapshots.csv", snapshotsCsv(d));
     }

@@ -4,6 +4,7 @@
 
 #include "dynamics/TransientSolver.h"
 #include "fem/Mesh.h"
+#include "post/ContactAnalysis.h"
 #include "statics/StaticSolver.h"
 
 #include <filesystem>
@@ -16,6 +17,7 @@ struct JobResult {
     Mesh mesh;
     StaticResult statics;
     std::optional<DynamicResult> dynamics;
+    std::optional<post::ContactAnalysis> contact; // when the run has pantographs
 };
 
 // Throws ModelError for bad input and Error when the statics do not converge (the message
@@ -23,9 +25,9 @@ struct JobResult {
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
                  std::stop_token stop = {});
 
-// Output contract (docs/output-format.md): summary.json, probes.csv, snapshots.csv and the static
-// results (static_nodes.csv, static_droppers.csv, static_spans.csv, static_supports.csv), each
-// written atomically.
+// Output contract (docs/output-format.md): summary.json, probes.csv, snapshots.csv, with
+// pantographs contact.csv, uplift.csv and psd.csv, and the static results (static_nodes.csv,
+// static_droppers.csv, static_spans.csv, static_supports.csv), each written atomically.
 void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir);
 
 } // namespace catenary

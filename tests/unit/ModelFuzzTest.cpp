@@ -86,6 +86,45 @@ constexpr const char* kFullModel = R"json({
   "snapshots": {"times_s": [0, 1.5], "wires": ["CW"]}
 })json";
 
+// Two contact wires with support height offsets, pantograph models with a lift table, a train of
+// two pantographs and an analysis section with its own filters.
+constexpr const char* kTrainModel = R"json({
+  "format": "catenary-studio-model",
+  "version": 1,
+  "name": "fuzz seed with a train",
+  "sections": [
+    {
+      "name": "S",
+      "spans": [{"length_m": 50, "count": 3}],
+      "wires": [
+        {"name": "MW", "role": "messenger", "tension_N": 15000, "mass_kg_per_m": 1.5, "EA_N": 1.5e7},
+        {"name": "CW", "role": "contact", "tension_N": 10000, "mass_kg_per_m": 0.89, "EA_N": 1.2e7,
+         "stagger_m": [0.25, -0.15], "support_height_offsets_m": [0.3, 0, 0, 0.2]},
+        {"name": "CW2", "role": "contact", "tension_N": 10000, "mass_kg_per_m": 0.89, "EA_N": 1.2e7,
+         "stagger_m": [0.15, -0.25]}
+      ],
+      "droppers": [
+        {"upper_wire": "MW", "lower_wire": "CW", "positions_m": [5, 25, 45], "EA_N": 2e5},
+        {"upper_wire": "MW", "lower_wire": "CW2", "positions_m": [5, 25, 45], "EA_N": 2e5}
+      ]
+    }
+  ],
+  "dynamics": {"time_step_s": 0.001, "duration_s": 2, "frame_rate_Hz": 10},
+  "pantograph_models": [
+    {"name": "P", "stages": [{"mass_kg": 7.2, "stiffness_N_per_m": 4200, "damping_Ns_per_m": 10},
+                             {"mass_kg": 15, "stiffness_N_per_m": 50, "damping_Ns_per_m": 90, "friction_N": 3,
+                              "lift_coefficient_Ns2_per_m2": 0.002}],
+     "static_force_N": 120,
+     "lift_table": [{"speed_km_h": 0, "force_N": 0}, {"speed_km_h": 160, "force_N": 20}],
+     "contact_stiffness_N_per_m": 50000, "head_half_width_m": 0.8, "friction_smoothing_m_per_s": 0.01},
+    {"name": "Q", "stages": [{"mass_kg": 10, "stiffness_N_per_m": 100}], "static_force_N": 90}
+  ],
+  "train": {"speed_km_h": 160, "start_m": 40,
+            "pantographs": [{"name": "a", "model": "P"}, {"name": "b", "model": "Q", "offset_m": -40}]},
+  "analysis": {"from_m": 50, "to_m": 100, "sample_rate_Hz": 100, "histogram_bin_N": 5,
+               "filters": [{"high_Hz": 20}, {"low_Hz": 5, "high_Hz": 20}]}
+})json";
+
 std::string readText(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     std::ostringstream text;
@@ -132,7 +171,7 @@ std::string docsExample() {
 }
 
 std::vector<std::string> seedTexts() {
-    std::vector<std::string> seeds{kFullModel, docsExample()};
+    std::vector<std::string> seeds{kFullModel, kTrainModel, docsExample()};
     for (const char* sample :
          {"model-problem-1.json", "model-problem-2.json", "model-problem-3.json", "simple-catenary.json"}) {
         seeds.push_back(readText(kSourceDir / "samples" / sample));
@@ -266,18 +305,10 @@ private:
             doc[target] = randomValue();
             return "replace " + target.to_string();
         case 3: { // insert an unknown key, or a known key in a place where it may not belong
-            static constexpr std::array<const char*, 12> kKeys{"colour",
-                                                               "pantographs",
-                                                               "name",
-                                                               "type",
-                                                               "x_m",
-                                                               "courant",
-                                                               "time_step_s",
-                                                               "members",
-                                                               "alpha_per_s",
-                                                               "spans",
-                                                               "stiffness_N_per_m",
-                                                               "a/b~c"};
+            static constexpr std::array<const char*, 15> kKeys{
+                "colour",  "pantographs", "model", "speed_km_h",        "support_height_offsets_m",
+                "name",    "type",        "x_m",   "courant",           "time_step_s",
+                "members", "alpha_per_s", "spans", "stiffness_N_per_m", "a/b~c"};
             const Pointer object = objects[below(objects.size())];
             const std::string key = kKeys[below(kKeys.size())];
             doc[object][key] = randomValue();

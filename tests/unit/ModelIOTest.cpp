@@ -1,5 +1,6 @@
 // Unit tests of the JSON model format (docs/model-format.md): every class of input error with
-// its JSON pointer, defaults, integrator shorthands, round trips, file I/O and the samples.
+// its JSON pointer, defaults, integrator shorthands, pantographs, train and analysis, round
+// trips, file I/O and the samples.
 
 #include "io/ModelIO.h"
 
@@ -67,8 +68,41 @@ constexpr const char* kCatenary = R"json({
   "snapshots": {"times_s": [0.5]}
 })json";
 
+// kCatenary with two pantograph models, a train of two pantographs and an analysis section.
+constexpr const char* kTrainParts = R"json({
+  "pantograph_models": [
+    {
+      "name": "P2",
+      "stages": [
+        {"mass_kg": 7.2, "stiffness_N_per_m": 4200, "damping_Ns_per_m": 10},
+        {"mass_kg": 15, "stiffness_N_per_m": 50, "damping_Ns_per_m": 90, "friction_N": 2,
+         "lift_coefficient_Ns2_per_m2": 0.001}
+      ],
+      "static_force_N": 120,
+      "lift_table": [{"speed_km_h": 0, "force_N": 0}, {"speed_km_h": 250, "force_N": 30.5},
+                     {"speed_km_h": 320, "force_N": 49}]
+    },
+    {"name": "unused", "stages": [{"mass_kg": 10, "stiffness_N_per_m": 0}], "static_force_N": 0,
+     "contact_stiffness_N_per_m": 80000, "head_half_width_m": 0.6, "friction_smoothing_m_per_s": 0.02}
+  ],
+  "train": {
+    "speed_km_h": 250,
+    "pantographs": [{"name": "lead", "model": "P2"}, {"name": "trail", "model": "P2", "offset_m": -100}]
+  },
+  "analysis": {"from_m": 160, "to_m": 280}
+})json";
+
 Json minimal() {
     return Json::parse(kMinimal);
+}
+
+Json trainDoc() {
+    Json doc = Json::parse(kCatenary);
+    const Json parts = Json::parse(kTrainParts);
+    for (auto it = parts.begin(); it != parts.end(); ++it) {
+        doc[it.key()] = it.value();
+    }
+    return doc;
 }
 
 Json catenaryDoc() {
@@ -244,6 +278,7 @@ void expectSameModel(const Model& a, const Model& b) {
             EXPECT_EQ(w.heightAtSupports, v.heightAtSupports);
             EXPECT_EQ(w.presag, v.presag);
             EXPECT_EQ(w.stagger, v.stagger);
+            EXPECT_EQ(w.supportHeightOffsets, v.supportHeightOffsets);
             EXPECT_EQ(w.viscousDamping, v.viscousDamping);
         }
         ASSERT_EQ(s.droppers.size(), t.droppers.size());
@@ -306,6 +341,7 @@ void expectSameModel(const Model& a, const Model& b) {
     EXPECT_EQ(a.dynamics.courant, b.dynamics.courant);
     EXPECT_EQ(a.dynamics.duration, b.dynamics.duration);
     EXPECT_EQ(a.dynamics.outputRate, b.dynamics.outputRate);
+    EXPECT_EQ(a.dynamics.frameRate, b.dynamics.frameRate);
     EXPECT_EQ(a.dynamics.plane, b.dynamics.plane);
     EXPECT_EQ(a.dynamics.dropperSlack, b.dynamics.dropperSlack);
     EXPECT_EQ(a.dynamics.maxSlackIterations, b.dynamics.maxSlackIterations);
@@ -317,6 +353,46 @@ void expectSameModel(const Model& a, const Model& b) {
     }
     EXPECT_EQ(a.snapshots.times, b.snapshots.times);
     EXPECT_EQ(a.snapshots.wires, b.snapshots.wires);
+    ASSERT_EQ(a.pantographModels.size(), b.pantographModels.size());
+    for (std::size_t i = 0; i < a.pantographModels.size(); ++i) {
+        const PantographModel& p = a.pantographModels[i];
+        const PantographModel& q = b.pantographModels[i];
+        EXPECT_EQ(p.name, q.name);
+        ASSERT_EQ(p.stages.size(), q.stages.size());
+        for (std::size_t k = 0; k < p.stages.size(); ++k) {
+            EXPECT_EQ(p.stages[k].mass, q.stages[k].mass);
+            EXPECT_EQ(p.stages[k].stiffness, q.stages[k].stiffness);
+            EXPECT_EQ(p.stages[k].damping, q.stages[k].damping);
+            EXPECT_EQ(p.stages[k].friction, q.stages[k].friction);
+            EXPECT_EQ(p.stages[k].liftCoefficient, q.stages[k].liftCoefficient);
+        }
+        EXPECT_EQ(p.staticForce, q.staticForce);
+        ASSERT_EQ(p.liftTable.size(), q.liftTable.size());
+        for (std::size_t k = 0; k < p.liftTable.size(); ++k) {
+            EXPECT_EQ(p.liftTable[k].speed, q.liftTable[k].speed);
+            EXPECT_EQ(p.liftTable[k].force, q.liftTable[k].force);
+        }
+        EXPECT_EQ(p.contactStiffness, q.contactStiffness);
+        EXPECT_EQ(p.headHalfWidth, q.headHalfWidth);
+        EXPECT_EQ(p.frictionSmoothing, q.frictionSmoothing);
+    }
+    EXPECT_EQ(a.train.speed, b.train.speed);
+    EXPECT_EQ(a.train.start, b.train.start);
+    ASSERT_EQ(a.train.pantographs.size(), b.train.pantographs.size());
+    for (std::size_t i = 0; i < a.train.pantographs.size(); ++i) {
+        EXPECT_EQ(a.train.pantographs[i].name, b.train.pantographs[i].name);
+        EXPECT_EQ(a.train.pantographs[i].model, b.train.pantographs[i].model);
+        EXPECT_EQ(a.train.pantographs[i].offset, b.train.pantographs[i].offset);
+    }
+    EXPECT_EQ(a.analysis.from, b.analysis.from);
+    EXPECT_EQ(a.analysis.to, b.analysis.to);
+    EXPECT_EQ(a.analysis.sampleRate, b.analysis.sampleRate);
+    EXPECT_EQ(a.analysis.histogramBin, b.analysis.histogramBin);
+    ASSERT_EQ(a.analysis.filters.size(), b.analysis.filters.size());
+    for (std::size_t i = 0; i < a.analysis.filters.size(); ++i) {
+        EXPECT_EQ(a.analysis.filters[i].low, b.analysis.filters[i].low);
+        EXPECT_EQ(a.analysis.filters[i].high, b.analysis.filters[i].high);
+    }
 }
 
 // parse -> serialize -> parse gives the same model, and the canonical text is stable.
@@ -357,6 +433,7 @@ TEST(ModelIO, MinimalModelTakesAllDefaults) {
     EXPECT_FALSE(w.heightAtSupports.has_value());
     EXPECT_EQ(w.presag, 0.0);
     EXPECT_TRUE(w.stagger.empty());
+    EXPECT_TRUE(w.supportHeightOffsets.empty());
     EXPECT_EQ(w.viscousDamping, 0.0);
     EXPECT_TRUE(m.loads.empty());
     EXPECT_EQ(m.damping.model, DampingModel::None);
@@ -375,12 +452,27 @@ TEST(ModelIO, MinimalModelTakesAllDefaults) {
     EXPECT_EQ(m.dynamics.courant, 0.5);
     EXPECT_EQ(m.dynamics.duration, 1.0);
     EXPECT_EQ(m.dynamics.outputRate, 200.0);
+    EXPECT_EQ(m.dynamics.frameRate, 50.0);
     EXPECT_EQ(m.dynamics.plane, Plane::Full3D);
     EXPECT_TRUE(m.dynamics.dropperSlack);
     EXPECT_EQ(m.dynamics.maxSlackIterations, 20);
     EXPECT_TRUE(m.probes.empty());
     EXPECT_TRUE(m.snapshots.times.empty());
     EXPECT_TRUE(m.snapshots.wires.empty());
+    EXPECT_TRUE(m.pantographModels.empty());
+    EXPECT_TRUE(m.train.pantographs.empty()) << "no train";
+    EXPECT_EQ(m.train.speed, 0.0);
+    EXPECT_EQ(m.train.start, 0.0);
+    EXPECT_FALSE(m.analysis.from.has_value());
+    EXPECT_FALSE(m.analysis.to.has_value());
+    EXPECT_EQ(m.analysis.sampleRate, 200.0);
+    EXPECT_EQ(m.analysis.histogramBin, 10.0);
+    ASSERT_EQ(m.analysis.filters.size(), 3u);
+    const double bands[3][2] = {{0, 20}, {0, 5}, {5, 20}};
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(m.analysis.filters[i].low, bands[i][0]);
+        EXPECT_EQ(m.analysis.filters[i].high, bands[i][1]);
+    }
 }
 
 TEST(ModelIO, EmptyOptionalObjectsTakeDefaults) {
@@ -390,7 +482,11 @@ TEST(ModelIO, EmptyOptionalObjectsTakeDefaults) {
     }
     doc["loads"] = Json::array();
     doc["probes"] = Json::array();
+    doc["pantograph_models"] = Json::array();
+    doc["analysis"] = Json::object();
     const Model m = parseModel(doc.dump());
+    EXPECT_EQ(m.analysis.filters.size(), 3u);
+    EXPECT_EQ(m.analysis.sampleRate, 200.0);
     EXPECT_EQ(m.damping.model, DampingModel::None);
     EXPECT_EQ(m.dynamics.courant, 0.5);
     EXPECT_EQ(m.dynamics.integrator.name, "generalized-alpha-0.1");
@@ -572,6 +668,320 @@ TEST(ModelIO, IntegratorErrors) {
 }
 
 // ------------------------------------------------------------------------------------------------
+// Frame rate, support height offsets, pantograph models, train and analysis
+
+TEST(ModelIOTrain, FrameRateAndSupportHeightOffsets) {
+    Json doc = with(catenaryDoc(), "/dynamics/frame_rate_Hz", 25);
+    doc = with(doc, "/sections/0/wires/1/support_height_offsets_m", {0, 0, 0.1, -0.2, 5});
+    const Model m = parseModel(doc.dump());
+    EXPECT_EQ(m.dynamics.frameRate, 25.0);
+    EXPECT_EQ(m.sections[0].wires[1].supportHeightOffsets, (std::vector<double>{0, 0, 0.1, -0.2, 5}));
+    EXPECT_TRUE(m.sections[0].wires[0].supportHeightOffsets.empty());
+    EXPECT_EQ(parseModel(with(minimal(), "/dynamics/frame_rate_Hz", 0).dump()).dynamics.frameRate, 0.0);
+    // fewer entries than supports: the rest are 0
+    EXPECT_NO_THROW(
+        parseModel(with(catenaryDoc(), "/sections/0/wires/1/support_height_offsets_m", {0.3}).dump()));
+}
+
+TEST(ModelIOTrain, ParsesPantographsTrainAndAnalysis) {
+    const Model m = parseModel(trainDoc().dump());
+    ASSERT_EQ(m.pantographModels.size(), 2u);
+    const PantographModel& p = m.pantographModels[0];
+    EXPECT_EQ(p.name, "P2");
+    ASSERT_EQ(p.stages.size(), 2u);
+    EXPECT_EQ(p.stages[0].mass, 7.2);
+    EXPECT_EQ(p.stages[0].stiffness, 4200.0);
+    EXPECT_EQ(p.stages[0].damping, 10.0);
+    EXPECT_EQ(p.stages[0].friction, 0.0);
+    EXPECT_EQ(p.stages[0].liftCoefficient, 0.0);
+    EXPECT_EQ(p.stages[1].mass, 15.0);
+    EXPECT_EQ(p.stages[1].friction, 2.0);
+    EXPECT_EQ(p.stages[1].liftCoefficient, 0.001);
+    EXPECT_EQ(p.staticForce, 120.0);
+    ASSERT_EQ(p.liftTable.size(), 3u);
+    EXPECT_EQ(p.liftTable[0].speed, 0.0);
+    EXPECT_EQ(p.liftTable[1].speed, 250.0 / 3.6) << "km/h in the file, m/s in memory";
+    EXPECT_NEAR(p.liftTable[2].speed, 88.888888888889, 1e-9);
+    EXPECT_EQ(p.liftTable[1].force, 30.5);
+    EXPECT_EQ(p.contactStiffness, 50000.0);
+    EXPECT_EQ(p.headHalfWidth, 0.8);
+    EXPECT_EQ(p.frictionSmoothing, 0.01);
+    const PantographModel& unused = m.pantographModels[1];
+    EXPECT_EQ(unused.stages[0].stiffness, 0.0);
+    EXPECT_EQ(unused.staticForce, 0.0);
+    EXPECT_TRUE(unused.liftTable.empty());
+    EXPECT_EQ(unused.contactStiffness, 80000.0);
+    EXPECT_EQ(unused.headHalfWidth, 0.6);
+    EXPECT_EQ(unused.frictionSmoothing, 0.02);
+
+    EXPECT_NEAR(m.train.speed, 69.444444444444, 1e-9);
+    EXPECT_EQ(m.train.start, 100.0) << "the train starts at the smallest section start by default";
+    ASSERT_EQ(m.train.pantographs.size(), 2u);
+    EXPECT_EQ(m.train.pantographs[0].name, "lead");
+    EXPECT_EQ(m.train.pantographs[0].model, "P2");
+    EXPECT_EQ(m.train.pantographs[0].offset, 0.0);
+    EXPECT_EQ(m.train.pantographs[1].offset, -100.0);
+
+    EXPECT_EQ(m.analysis.from, 160.0);
+    EXPECT_EQ(m.analysis.to, 280.0);
+    EXPECT_EQ(m.analysis.sampleRate, 200.0);
+    EXPECT_EQ(m.analysis.filters.size(), 3u);
+}
+
+TEST(ModelIOTrain, TrainStartDefaultsToTheSmallestSectionStart) {
+    Json doc = trainDoc();
+    Json second = minimal()["sections"][0];
+    second["name"] = "T";
+    second["start_m"] = -40;
+    second["wires"][0]["name"] = "CW9";
+    doc["sections"].push_back(second);
+    EXPECT_EQ(parseModel(doc.dump()).train.start, -40.0);
+    EXPECT_EQ(parseModel(with(doc, "/train/start_m", 12.5).dump()).train.start, 12.5);
+    EXPECT_EQ(parseModel(with(doc, "/train/speed_km_h", 0).dump()).train.speed, 0.0);
+}
+
+TEST(ModelIOTrain, ExplicitFiltersReplaceTheDefaults) {
+    const Json doc =
+        with(trainDoc(), "/analysis", Json::parse(R"({"sample_rate_Hz": 1000, "histogram_bin_N": 5,
+                              "filters": [{"high_Hz": 400}, {"low_Hz": 2, "high_Hz": 30}]})"));
+    const Model m = parseModel(doc.dump());
+    EXPECT_FALSE(m.analysis.from.has_value());
+    EXPECT_FALSE(m.analysis.to.has_value());
+    EXPECT_EQ(m.analysis.sampleRate, 1000.0);
+    EXPECT_EQ(m.analysis.histogramBin, 5.0);
+    ASSERT_EQ(m.analysis.filters.size(), 2u);
+    EXPECT_EQ(m.analysis.filters[0].low, 0.0);
+    EXPECT_EQ(m.analysis.filters[0].high, 400.0);
+    EXPECT_EQ(m.analysis.filters[1].low, 2.0);
+    EXPECT_EQ(parseModel(with(doc, "/analysis/filters", Json::array()).dump()).analysis.filters.size(), 0u);
+    // one end of the section alone is fine
+    EXPECT_EQ(parseModel(with(minimal(), "/analysis/to_m", 30).dump()).analysis.to, 30.0);
+}
+
+TEST(ModelIOTrain, KeysAndTypes) {
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/colour", 1), "/train/colour", "unknown key"));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/train/speed_m_per_s", 70), "/train/speed_m_per_s", "unknown key"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs/0/x_m", 1), "/train/pantographs/0/x_m",
+                          "unknown key"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/mass_kg", 1), "/pantograph_models/0/mass_kg",
+                          "unknown key"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/stages/1/name", "frame"),
+                          "/pantograph_models/0/stages/1/name", "unknown key"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/lift_table/0/speed_m_per_s", 1),
+                          "/pantograph_models/0/lift_table/0/speed_m_per_s", "unknown key"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/analysis/window_s", 1), "/analysis/window_s", "unknown key"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/analysis/filters/0/order", 2), "/analysis/filters/0/order",
+                          "unknown key"));
+
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/train", Json::array()), "/train", "expected an object (got an array)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/speed_km_h", "250"), "/train/speed_km_h",
+                          "expected a number (got a string)"));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/train/start_m", nullptr), "/train/start_m", "expected a number"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs", Json::object()), "/train/pantographs",
+                          "expected an array (got an object)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs/0/model", 1), "/train/pantographs/0/model",
+                          "expected a string (got a number)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs/1/offset_m", "-100"),
+                          "/train/pantographs/1/offset_m", "expected a number"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models", Json::object()), "/pantograph_models",
+                          "expected an array"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/name", false), "/pantograph_models/0/name",
+                          "expected a string (got a boolean)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/stages", Json::object()),
+                          "/pantograph_models/0/stages", "expected an array"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/stages/0", 7.2),
+                          "/pantograph_models/0/stages/0", "expected an object (got a number)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/lift_table/1/force_N", "30"),
+                          "/pantograph_models/0/lift_table/1/force_N", "expected a number"));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/analysis", 1), "/analysis", "expected an object (got a number)"));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/analysis/from_m", "240"), "/analysis/from_m", "expected a number"));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/analysis/filters", 20), "/analysis/filters", "expected an array"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/dynamics/frame_rate_Hz", true), "/dynamics/frame_rate_Hz",
+                          "expected a number (got a boolean)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/sections/0/wires/1/support_height_offsets_m", 0.3),
+                          "/sections/0/wires/1/support_height_offsets_m", "expected an array"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/sections/0/wires/1/support_height_offsets_m", {0, "0.3"}),
+                          "/sections/0/wires/1/support_height_offsets_m/1",
+                          "expected a number (got a string)"));
+}
+
+TEST(ModelIOTrain, MissingKeys) {
+    EXPECT_TRUE(failsWith(without(trainDoc(), "/train/speed_km_h"), "/train", "missing key 'speed_km_h'"));
+    EXPECT_TRUE(failsWith(without(trainDoc(), "/train/pantographs"), "/train", "missing key 'pantographs'"));
+    EXPECT_TRUE(failsWith(without(trainDoc(), "/train/pantographs/0/name"), "/train/pantographs/0",
+                          "missing key 'name'"));
+    EXPECT_TRUE(failsWith(without(trainDoc(), "/train/pantographs/0/model"), "/train/pantographs/0",
+                          "missing key 'model'"));
+    for (const char* key : {"name", "stages", "static_force_N"}) {
+        EXPECT_TRUE(failsWith(without(trainDoc(), std::string("/pantograph_models/0/") + key),
+                              "/pantograph_models/0", std::string("missing key '") + key + "'"));
+    }
+    for (const char* key : {"mass_kg", "stiffness_N_per_m"}) {
+        EXPECT_TRUE(failsWith(without(trainDoc(), std::string("/pantograph_models/0/stages/1/") + key),
+                              "/pantograph_models/0/stages/1", std::string("missing key '") + key + "'"));
+    }
+    for (const char* key : {"speed_km_h", "force_N"}) {
+        EXPECT_TRUE(failsWith(without(trainDoc(), std::string("/pantograph_models/0/lift_table/2/") + key),
+                              "/pantograph_models/0/lift_table/2", std::string("missing key '") + key + "'"));
+    }
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/analysis/filters", Json::parse(R"([{"low_Hz": 1}])")),
+                          "/analysis/filters/0", "missing key 'high_Hz'"));
+}
+
+TEST(ModelIOTrain, ValuesOutOfRange) {
+    struct Case {
+        const char* pointer;
+        Json value;
+        const char* problem;
+    };
+    const Case cases[] = {
+        {"/dynamics/frame_rate_Hz", -1, "must be >= 0 (got -1)"},
+        {"/sections/0/wires/1/support_height_offsets_m/0", 5.5, "must be in [-5, 5] (got 5.5)"},
+        {"/sections/0/wires/1/support_height_offsets_m/0", -5.01, "must be in [-5, 5] (got -5.01)"},
+        {"/pantograph_models/0/stages/0/mass_kg", 0, "must be > 0 (got 0)"},
+        {"/pantograph_models/0/stages/0/stiffness_N_per_m", -1, "must be >= 0 (got -1)"},
+        {"/pantograph_models/0/stages/0/damping_Ns_per_m", -10, "must be >= 0 (got -10)"},
+        {"/pantograph_models/0/stages/1/friction_N", -2, "must be >= 0 (got -2)"},
+        {"/pantograph_models/0/static_force_N", -120, "must be >= 0 (got -120)"},
+        {"/pantograph_models/0/contact_stiffness_N_per_m", 0, "must be > 0 (got 0)"},
+        {"/pantograph_models/0/head_half_width_m", -0.8, "must be > 0 (got -0.8)"},
+        {"/pantograph_models/0/friction_smoothing_m_per_s", 0, "must be > 0 (got 0)"},
+        {"/pantograph_models/0/lift_table/0/speed_km_h", -1, "must be >= 0 (got -1)"},
+        {"/train/speed_km_h", -250, "must be >= 0 (got -250)"},
+        {"/analysis/sample_rate_Hz", 0, "must be > 0 (got 0)"},
+        {"/analysis/histogram_bin_N", -10, "must be > 0 (got -10)"},
+        {"/analysis/filters/1/low_Hz", -1, "must be >= 0 (got -1)"},
+        {"/analysis/filters/1/high_Hz", 0, "must be > 0 (got 0)"},
+    };
+    Json doc = trainDoc();
+    doc["sections"][0]["wires"][1]["support_height_offsets_m"] = {0.3};
+    doc["analysis"]["filters"] = Json::parse(R"([{"high_Hz": 20}, {"low_Hz": 0, "high_Hz": 5}])");
+    for (const Case& c : cases) {
+        EXPECT_TRUE(failsWith(with(doc, c.pointer, c.value), c.pointer, c.problem)) << c.pointer;
+    }
+    // the lift coefficient may be negative (downforce)
+    EXPECT_NO_THROW(
+        parseModel(with(doc, "/pantograph_models/0/stages/1/lift_coefficient_Ns2_per_m2", -0.01).dump()));
+}
+
+TEST(ModelIOTrain, NamesAndReferences) {
+    EXPECT_EQ(errorOf(with(trainDoc(), "/train/pantographs/1/model", "DSA")),
+              "/train/pantographs/1/model: no pantograph model named 'DSA' (the names are those of "
+              "pantograph_models)");
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs/0/model", "unused2"),
+                          "/train/pantographs/0/model", "no pantograph model named 'unused2'"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models", Json::array()), "/train/pantographs/0/model",
+                          "no pantograph model named 'P2'"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/1/name", "P2"), "/pantograph_models/1/name",
+                          "duplicate pantograph model name 'P2' (also /pantograph_models/0)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/name", ""), "/pantograph_models/0/name",
+                          "must not be empty"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs/1/name", "lead"), "/train/pantographs/1/name",
+                          "duplicate pantograph name 'lead' (also /train/pantographs/0)"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/pantographs/0/name", ""), "/train/pantographs/0/name",
+                          "must not be empty"));
+    // pantograph and probe names are separate
+    EXPECT_NO_THROW(parseModel(with(trainDoc(), "/train/pantographs/0/name", "p").dump()));
+    // models need no train
+    EXPECT_NO_THROW(parseModel(without(trainDoc(), "/train").dump()));
+}
+
+TEST(ModelIOTrain, EmptyLists) {
+    EXPECT_EQ(errorOf(with(trainDoc(), "/train/pantographs", Json::array())),
+              "/train/pantographs: needs at least one pantograph");
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/1/stages", Json::array()),
+                          "/pantograph_models/1/stages", "needs at least one stage"));
+}
+
+TEST(ModelIOTrain, LiftTableSpeedsIncreaseStrictly) {
+    const Json table = Json::parse(R"([{"speed_km_h": 0, "force_N": 0}, {"speed_km_h": 250, "force_N": 30},
+        {"speed_km_h": 200, "force_N": 20}])");
+    EXPECT_EQ(
+        errorOf(with(trainDoc(), "/pantograph_models/0/lift_table", table)),
+        "/pantograph_models/0/lift_table/2/speed_km_h: speeds must increase strictly (got 200 km/h after "
+        "250 km/h)");
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantograph_models/0/lift_table/1/speed_km_h", 0),
+                          "/pantograph_models/0/lift_table/1/speed_km_h", "(got 0 km/h after 0 km/h)"));
+    EXPECT_NO_THROW(parseModel(with(trainDoc(), "/pantograph_models/0/lift_table",
+                                    Json::parse(R"([{"speed_km_h": 300, "force_N": -5}])"))
+                                   .dump()));
+}
+
+TEST(ModelIOTrain, AnalysisSectionAndFilters) {
+    EXPECT_EQ(errorOf(with(trainDoc(), "/analysis/to_m", 160)),
+              "/analysis/to_m: must be greater than from_m = 160 (got 160)");
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/analysis/to_m", 100), "/analysis/to_m", "(got 100)"));
+    EXPECT_EQ(
+        errorOf(with(trainDoc(), "/analysis/filters", Json::parse(R"([{"high_Hz": 120}])"))),
+        "/analysis/filters/0/high_Hz: must be below 100 Hz, the Nyquist frequency of sample_rate_Hz = 200 "
+        "(got 120)");
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/analysis/filters", Json::parse(R"([{"high_Hz": 100}])")),
+                          "/analysis/filters/0/high_Hz", "must be below 100 Hz"));
+    // the default 0-20 Hz band needs a sample rate above 40 Hz
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/analysis/sample_rate_Hz", 40), "/analysis/filters/0/high_Hz",
+                          "must be below 20 Hz, the Nyquist frequency of sample_rate_Hz = 40 (got 20)"));
+    EXPECT_NO_THROW(parseModel(with(trainDoc(), "/analysis/sample_rate_Hz", 41).dump()));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/analysis/filters", Json::parse(R"([{"low_Hz": 5, "high_Hz": 5}])")),
+                  "/analysis/filters/0/high_Hz", "must be greater than low_Hz = 5 (got 5)"));
+    EXPECT_TRUE(
+        failsWith(with(trainDoc(), "/analysis/filters", Json::parse(R"([{"low_Hz": 30, "high_Hz": 20}])")),
+                  "/analysis/filters/0/high_Hz", "must be greater than low_Hz = 30 (got 20)"));
+}
+
+TEST(ModelIOTrain, SupportHeightOffsetsAtMostOnePerSupport) {
+    // 4 spans: 5 supports
+    EXPECT_NO_THROW(parseModel(
+        with(catenaryDoc(), "/sections/0/wires/1/support_height_offsets_m", {0, 0, 0, 0, 0.4}).dump()));
+    EXPECT_EQ(
+        errorOf(with(catenaryDoc(), "/sections/0/wires/1/support_height_offsets_m", {0, 0, 0, 0, 0.4, 0})),
+        "/sections/0/wires/1/support_height_offsets_m: at most 5 entries, one per support of section 'S' "
+        "(got 6)");
+}
+
+TEST(ModelIOTrain, TrainNeedsAContactWire) {
+    // Every section needs a contact wire, so a model with a train and no contact wire is
+    // rejected at its section.
+    Json doc = with(trainDoc(), "/sections/0/wires/1/role", "auxiliary");
+    EXPECT_TRUE(failsWith(doc, "/sections/0/wires", "needs a contact wire"));
+    Model m = parseModel(trainDoc().dump());
+    m.sections[0].wires[1].role = WireRole::Auxiliary;
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/wires", "needs a contact wire"));
+}
+
+TEST(ModelIOTrain, KilometresPerHourRoundTripExactly) {
+    // every speed given in km/h comes back exactly, written as the shortest decimal
+    for (int tenths = 0; tenths <= 5000; ++tenths) {
+        const double kmh = tenths / 10.0;
+        const Model m = parseModel(with(trainDoc(), "/train/speed_km_h", kmh).dump());
+        ASSERT_EQ(m.train.speed, kmh / 3.6);
+        const Json written = Json::parse(serializeModel(m));
+        ASSERT_EQ(written["train"]["speed_km_h"].get<double>(), kmh) << kmh;
+        ASSERT_EQ(parseModel(written.dump()).train.speed, m.train.speed) << kmh;
+    }
+    for (const double kmh : {1e-9, 0.1 + 0.2, 123.456789012345, 299.99999999999994, 1e6, 5e-324}) {
+        const Model m = parseModel(with(trainDoc(), "/train/speed_km_h", kmh).dump());
+        EXPECT_EQ(parseModel(serializeModel(m)).train.speed, m.train.speed) << kmh;
+    }
+    // a speed set in memory in m/s comes back to within a rounding error
+    Model m = parseModel(trainDoc().dump());
+    for (const double speed : {83.3, 69.44, 1.0 / 3.0, 88.88888888888889, 1e-7}) {
+        m.train.speed = speed;
+        m.pantographModels[0].liftTable[1].speed = speed;
+        m.pantographModels[0].liftTable[2].speed = 2 * speed;
+        const Model back = parseModel(serializeModel(m));
+        EXPECT_NEAR(back.train.speed, speed, 1e-15 * speed) << speed;
+        EXPECT_NEAR(back.pantographModels[0].liftTable[2].speed, 2 * speed, 2e-15 * speed) << speed;
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
 // Errors: syntax and document level
 
 TEST(ModelIOErrors, SyntaxErrorNamesThePosition) {
@@ -626,7 +1036,10 @@ TEST(ModelIOErrors, FormatAndVersion) {
 
 TEST(ModelIOErrors, Pantographs) {
     EXPECT_EQ(errorOf(with(minimal(), "/pantographs", Json::array())),
-              "/pantographs: pantographs are not supported by format version 1");
+              "/pantographs: pantographs belong in train.pantographs (models in pantograph_models)");
+    // also when the rest of the pantograph data is right
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/pantographs", trainDoc()["train"]["pantographs"]),
+                          "/pantographs", "pantographs belong in train.pantographs"));
 }
 
 TEST(ModelIOErrors, UnknownKeys) {
@@ -1130,6 +1543,64 @@ TEST(ModelValidate, InMemoryModelsUseCanonicalPaths) {
     EXPECT_NO_THROW(validateModel(base));
 }
 
+TEST(ModelValidate, TrainAndAnalysisInMemory) {
+    const Model base = parseModel(trainDoc().dump());
+    Model m = base;
+    m.train.pantographs.clear();
+    EXPECT_TRUE(validateFailsWith(m, "/train/pantographs", "needs at least one pantograph"))
+        << "a speed without pantographs would be lost in the file";
+    m.train = TrainSpec{};
+    EXPECT_NO_THROW(validateModel(m)) << "no train";
+    EXPECT_FALSE(Json::parse(serializeModel(m)).contains("train"));
+
+    m = base;
+    m.train.speed = -1.0;
+    EXPECT_TRUE(validateFailsWith(m, "/train/speed_km_h", "must be >= 0 (got -3.6)"));
+    m.train.speed = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(validateFailsWith(m, "/train/speed_km_h", "must be a finite number"));
+
+    m = base;
+    m.train.start = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(validateFailsWith(m, "/train/start_m", "must be a finite number (got inf)"));
+
+    m = base;
+    m.train.pantographs[1].offset = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(validateFailsWith(m, "/train/pantographs/1/offset_m", "must be a finite number"));
+
+    m = base;
+    m.pantographModels[0].liftTable[2].speed = m.pantographModels[0].liftTable[1].speed;
+    EXPECT_TRUE(validateFailsWith(m, "/pantograph_models/0/lift_table/2/speed_km_h",
+                                  "speeds must increase strictly (got 250 km/h after 250 km/h)"));
+
+    m = base;
+    m.pantographModels[0].stages[1].liftCoefficient = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(validateFailsWith(m, "/pantograph_models/0/stages/1/lift_coefficient_Ns2_per_m2",
+                                  "must be a finite number"));
+
+    m = base;
+    m.pantographModels[1].stages.clear();
+    EXPECT_TRUE(validateFailsWith(m, "/pantograph_models/1/stages", "needs at least one stage"));
+
+    m = base;
+    m.analysis.from = 300.0;
+    EXPECT_TRUE(validateFailsWith(m, "/analysis/to_m", "must be greater than from_m = 300 (got 280)"));
+
+    m = base;
+    m.analysis.filters[2].high = 150.0;
+    EXPECT_TRUE(validateFailsWith(m, "/analysis/filters/2/high_Hz", "must be below 100 Hz"));
+
+    m = base;
+    m.dynamics.frameRate = -25.0;
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics/frame_rate_Hz", "must be >= 0 (got -25)"));
+
+    m = base;
+    m.sections[0].wires[0].supportHeightOffsets = {0, 0, 0, 0, 0, 0};
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/wires/0/support_height_offsets_m", "at most 5 entries"));
+    m.sections[0].wires[0].supportHeightOffsets = {0, 7};
+    EXPECT_TRUE(
+        validateFailsWith(m, "/sections/0/wires/0/support_height_offsets_m/1", "must be in [-5, 5] (got 7)"));
+}
+
 TEST(ModelValidate, SerializeRefusesAnInvalidModel) {
     Model m = parseModel(kCatenary);
     m.probes[0].wire = "nowhere";
@@ -1149,6 +1620,39 @@ TEST(ModelIOWrite, RoundTrips) {
         expectRoundTrip(with(minimal(), "/dynamics/integrator", Json::parse(integrator)).dump());
     }
     expectRoundTrip(with(minimal(), "/dynamics/time_step_s", 0.002).dump());
+    expectRoundTrip(trainDoc().dump());
+    Json train = with(trainDoc(), "/dynamics/frame_rate_Hz", 0);
+    train = with(train, "/sections/0/wires/1/support_height_offsets_m", {0.25, 0, -0.1});
+    train = with(train, "/analysis", Json::parse(R"({"sample_rate_Hz": 500, "filters": [{"high_Hz": 50}]})"));
+    train = with(train, "/train/speed_km_h", 123.4);
+    train = with(train, "/train/start_m", -7.5);
+    expectRoundTrip(train.dump());
+}
+
+TEST(ModelIOWrite, CanonicalTrainAndAnalysis) {
+    const Json doc = Json::parse(serializeModel(parseModel(trainDoc().dump())));
+    EXPECT_EQ(doc["train"]["speed_km_h"], 250) << "written back in km/h as given";
+    EXPECT_EQ(doc["train"]["start_m"], 100);
+    EXPECT_EQ(doc["train"]["pantographs"][0],
+              Json::parse(R"({"name": "lead", "model": "P2", "offset_m": 0})"));
+    EXPECT_EQ(doc["pantograph_models"][0]["lift_table"][2],
+              Json::parse(R"({"speed_km_h": 320, "force_N": 49})"));
+    EXPECT_EQ(
+        doc["pantograph_models"][0]["stages"][0],
+        Json::parse(R"({"mass_kg": 7.2, "stiffness_N_per_m": 4200, "damping_Ns_per_m": 10, "friction_N": 0,
+                  "lift_coefficient_Ns2_per_m2": 0})"));
+    EXPECT_EQ(doc["pantograph_models"][1]["lift_table"], Json::array());
+    EXPECT_EQ(doc["analysis"], Json::parse(R"({"from_m": 160, "to_m": 280, "sample_rate_Hz": 200,
+        "histogram_bin_N": 10, "filters": [{"low_Hz": 0, "high_Hz": 20}, {"low_Hz": 0, "high_Hz": 5},
+        {"low_Hz": 5, "high_Hz": 20}]})"));
+    EXPECT_EQ(doc["dynamics"]["frame_rate_Hz"], 50);
+    EXPECT_EQ(doc["sections"][0]["wires"][1]["support_height_offsets_m"], Json::array());
+    // without a train: no "train" key, the models and the analysis are still written
+    const Json none = Json::parse(serializeModel(parseModel(kMinimal)));
+    EXPECT_FALSE(none.contains("train"));
+    EXPECT_EQ(none["pantograph_models"], Json::array());
+    EXPECT_FALSE(none["analysis"].contains("from_m"));
+    EXPECT_EQ(none["analysis"]["filters"].size(), 3u);
 }
 
 TEST(ModelIOWrite, CanonicalText) {
@@ -1295,6 +1799,107 @@ TEST(ModelSamples, SimpleCatenaryLoads) {
     expectRoundTrip(readText(kSourceDir / "samples" / "simple-catenary.json"));
 }
 
+TEST(ModelSamples, EverySampleLoadsAndRoundTrips) {
+    std::set<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(kSourceDir / "samples")) {
+        if (entry.path().extension() != ".json") {
+            continue;
+        }
+        SCOPED_TRACE(entry.path().filename().string());
+        names.insert(entry.path().filename().string());
+        Model m;
+        ASSERT_NO_THROW(m = loadModel(entry.path()));
+        EXPECT_FALSE(m.description.empty()) << "a sample states its sources and assumptions";
+        expectRoundTrip(readText(entry.path()));
+    }
+    for (const char* file :
+         {"en50318-2002-250.json", "en50318-2002-300.json", "en50318-2002-250-soft-droppers.json",
+          "benchmark-ac-55m-320.json", "dc-two-contact-wires.json", "simple-catenary.json"}) {
+        EXPECT_EQ(names.count(file), 1u) << file;
+    }
+}
+
+TEST(ModelSamples, EN50318Of2002) {
+    const Model m250 = loadModel(kSourceDir / "samples" / "en50318-2002-250.json");
+    const Model m300 = loadModel(kSourceDir / "samples" / "en50318-2002-300.json");
+    const Model soft = loadModel(kSourceDir / "samples" / "en50318-2002-250-soft-droppers.json");
+    ASSERT_EQ(m250.sections.size(), 1u);
+    const SectionSpec& s = m250.sections[0];
+    EXPECT_EQ(s.spanLengths, std::vector<double>(10, 60.0));
+    EXPECT_EQ(s.droppers[0].positions,
+              (std::vector<double>{5.0, 10.5, 17.0, 23.5, 30.0, 36.5, 43.0, 49.5, 55.0}));
+    EXPECT_EQ(s.droppers[0].axialStiffness, 1e5);
+    EXPECT_EQ(soft.sections[0].droppers[0].axialStiffness, 1e4);
+    EXPECT_EQ(m250.dynamics.plane, Plane::Vertical);
+    EXPECT_EQ(m250.dynamics.timeStep, 0.0005);
+    EXPECT_EQ(m250.dynamics.frameRate, 25.0);
+    EXPECT_EQ(m250.discretization.maxElementLength, 0.125);
+    EXPECT_NEAR(m250.train.speed, 69.444444444444, 1e-9);
+    EXPECT_NEAR(m300.train.speed, 83.333333333333, 1e-9);
+    EXPECT_DOUBLE_EQ(m250.dynamics.duration * m250.train.speed, 600.0);
+    EXPECT_DOUBLE_EQ(m300.dynamics.duration * m300.train.speed, 600.0);
+    ASSERT_EQ(m250.train.pantographs.size(), 1u);
+    ASSERT_EQ(m250.pantographModels.size(), 1u);
+    const PantographModel& p = m250.pantographModels[0];
+    ASSERT_EQ(p.stages.size(), 2u);
+    EXPECT_EQ(p.stages[0].mass, 7.2);
+    EXPECT_EQ(p.stages[1].stiffness, 50.0);
+    EXPECT_EQ(p.staticForce, 120.0);
+    EXPECT_EQ(m250.analysis.from, 240.0);
+    EXPECT_EQ(m250.analysis.to, 360.0);
+
+    // identical except the speed (and what follows from it), and except the dropper stiffness
+    const auto canonicalWithout = [](Model m, bool speed, bool droppers) {
+        m.name.clear();
+        m.description.clear();
+        if (speed) {
+            m.train.speed = 1.0;
+            m.dynamics.duration = 1.0;
+        }
+        if (droppers) {
+            m.sections[0].droppers[0].axialStiffness = 1.0;
+        }
+        return serializeModel([&] {
+            m.name = "x";
+            return m;
+        }());
+    };
+    EXPECT_EQ(canonicalWithout(m250, true, false), canonicalWithout(m300, true, false));
+    EXPECT_EQ(canonicalWithout(m250, false, true), canonicalWithout(soft, false, true));
+}
+
+TEST(ModelSamples, BenchmarkAndDcLines) {
+    const Model ac = loadModel(kSourceDir / "samples" / "benchmark-ac-55m-320.json");
+    EXPECT_EQ(ac.sections[0].spanLengths, std::vector<double>(22, 55.0));
+    EXPECT_EQ(ac.sections[0].droppers[0].positions.size(), 9u);
+    EXPECT_EQ(ac.sections[0].droppers[0].positions[8], 50.5);
+    EXPECT_EQ(ac.pantographModels[0].stages.size(), 3u);
+    EXPECT_EQ(ac.pantographModels[0].stages[2].stiffness, 160.0);
+    ASSERT_EQ(ac.pantographModels[0].liftTable.size(), 3u);
+    EXPECT_EQ(ac.pantographModels[0].liftTable[2].speed, 320.0 / 3.6);
+    EXPECT_NEAR(ac.pantographModels[0].staticForce + ac.pantographModels[0].liftTable[2].force,
+                0.00097 * 320 * 320 + 70, 1e-9);
+    EXPECT_NEAR(ac.train.speed, 88.888888888889, 1e-9);
+    ASSERT_EQ(ac.train.pantographs.size(), 2u);
+    EXPECT_EQ(ac.train.start + ac.train.pantographs[1].offset, 0.0) << "the trailing one starts at x = 0";
+    EXPECT_EQ(ac.train.pantographs[0].offset - ac.train.pantographs[1].offset, 200.0);
+    EXPECT_NEAR(ac.dynamics.duration * ac.train.speed, 1210.0 - ac.train.start, 1e-9);
+    EXPECT_EQ(ac.analysis.from, 330.0);
+    EXPECT_EQ(ac.analysis.to, 880.0);
+
+    const Model dc = loadModel(kSourceDir / "samples" / "dc-two-contact-wires.json");
+    ASSERT_EQ(dc.sections[0].wires.size(), 3u);
+    EXPECT_EQ(dc.sections[0].wires[1].role, WireRole::Contact);
+    EXPECT_EQ(dc.sections[0].wires[2].role, WireRole::Contact);
+    ASSERT_EQ(dc.sections[0].droppers.size(), 2u);
+    EXPECT_EQ(dc.sections[0].droppers[0].positions, dc.sections[0].droppers[1].positions);
+    EXPECT_EQ(dc.train.pantographs.size(), 2u);
+    EXPECT_NEAR(dc.train.speed, 160.0 / 3.6, 1e-12);
+    EXPECT_EQ(dc.pantographModels[0].staticForce, 148.0);
+    EXPECT_EQ(dc.analysis.from, 180.0);
+    EXPECT_EQ(dc.analysis.to, 420.0);
+}
+
 TEST(ModelSamples, DocumentationExampleLoads) {
     const std::string text = docsExample();
     ASSERT_FALSE(text.empty());
@@ -1306,6 +1911,11 @@ TEST(ModelSamples, DocumentationExampleLoads) {
     EXPECT_EQ(m.dynamics.integrator.rhoInf, 0.5);
     EXPECT_EQ(m.sections[0].supports.size(), 2u);
     EXPECT_EQ(m.sections[0].supports[1].support.kind, SupportKind::Truss);
+    EXPECT_EQ(m.sections[0].wires[1].supportHeightOffsets, (std::vector<double>{0, 0, 0, 0, 0.3}));
+    EXPECT_EQ(m.pantographModels.size(), 2u);
+    EXPECT_EQ(m.train.pantographs.size(), 2u);
+    EXPECT_EQ(m.train.start, 20.0);
+    EXPECT_EQ(m.analysis.to, 165.0);
 }
 
 // Collects the property names of every object schema.

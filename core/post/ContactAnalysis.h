@@ -1,0 +1,54 @@
+#pragma once
+// Contact-force post-processing of a dynamic run (EN 50318 / EN 50367 style): sampling at a rate
+// independent of the time step, zero-phase filtering, statistics over the analysis section,
+// per-span statistics, histogram, spectra and the uplift at the supports.
+
+#include "dynamics/TransientSolver.h"
+#include "model/Model.h"
+#include "post/Filter.h"
+#include "post/Spectrum.h"
+#include "post/Statistics.h"
+
+#include <string>
+#include <vector>
+
+namespace catenary::post {
+
+struct BandSignal {
+    FilterBand band;
+    std::vector<double> force; // N, at the sample times
+};
+
+struct PantographAnalysis {
+    std::string name;
+    double staticContactForce = 0.0;  // N
+    // At the analysis sample rate (t_k = k / rate) over the whole run:
+    std::vector<double> position;     // m
+    std::vector<double> rawForce;     // N, instantaneous contact force at t_k
+    std::vector<double> meanForce;    // N, mean over the sample interval around t_k (anti-aliasing)
+    std::vector<double> headHeight;   // m
+    std::vector<double> lateral;      // m, contact position on the strip (NaN: no contact)
+    std::vector<BandSignal> bands;    // the model's filters applied to meanForce (first = 0-20 Hz)
+    std::vector<std::string> wireNames;
+    std::vector<std::vector<double>> wireForce; // N, instantaneous, per contact wire
+    // Over the analysis section, on the first band (0-20 Hz by default):
+    ForceStatistics statistics;
+    double contactLossPercent = 0.0;  // % of time steps without contact (raw force)
+    int contactLosses = 0;            // separate losses of contact
+    Histogram histogram;
+    std::vector<SpanStatistics> spans;
+    Spectrum psd;                     // Welch PSD of the raw sampled force in the section, N^2/Hz
+    double from = 0.0, to = 0.0;      // m, the section actually analysed
+};
+
+struct ContactAnalysis {
+    double sampleRate = 0.0;          // Hz
+    std::vector<double> time;         // s
+    std::vector<PantographAnalysis> pantographs;
+    std::vector<SupportUplift> supportUplift;
+    double maxUpliftAtSupports = 0.0; // m, largest uplift at a contact-wire support in the section
+};
+
+ContactAnalysis analyseContact(const Model& model, const DynamicResult& result);
+
+} // namespace catenary::post

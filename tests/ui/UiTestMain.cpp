@@ -1,0 +1,22 @@
+// Entry point of the UI tests: a QApplication with the 3D view's surface format, settings and
+// data directories isolated from the user's (QStandardPaths test mode).
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+
+#include <gtest/gtest.h>
+
+int main(int argc, char* argv[]) {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("CatenaryStudioTests"));
+    QApplication::setApplicationName(QStringLiteral("catenary-studio-tests"));
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}

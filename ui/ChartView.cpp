@@ -1,0 +1,221 @@
+#include "ChartView.h"
+
+#include <QFile>
+#include <QLabel>
+#include <QLineSeries>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QScatterSeries>
+#include <QTextStream>
+
+#include <algorithm>
+#include <limits>
+
+namespace catenary::ui {
+
+ChartView::ChartView(QWidget* parent) : QChartView(new QChart, parent) {
+    setRenderHint(QPainter::Antialiasing);
+    setRubberBand(QChartView::RectangleRubberBand);
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    chart()->legend()->setAlignment(Qt::AlignBottom);
+    m_readout = new QLabel(this);
+    m_readout->setStyleSheet(QStringLiteral("background: rgba(255,255,255,200); padding: 2px;"));
+    m_readout->move(8, 8);
+    m_readout->hide();
+}
+
+void ChartView::clearSeries(const QString& title, const QString& xTitle, const QString& yTitle) {
+    chart()->removeAllSeries();
+    for (QAbstractAxis* axis : chart()->axes()) {
+        chart()->removeAxis(axis);
+        delete axis;
+    }
+    chart()->setTitle(title);
+    m_axisX = new QValueAxis;
+    m_axisX->setTitleText(xTitle);
+    m_axisY = new QValueAxis;
+    m_axisY->setTitleText(yTitle);
+    chart()->addAxis(m_axisX, Qt::AlignBottom);
+    chart()->addAxis(m_axisY, Qt::AlignLeft);
+}
+
+void ChartView::attachAxes(QAbstractSeries* series) {
+    chart()->addSeries(series);
+    series->attachAxis(m_axisX);
+    series->attachAxis(m_axisY);
+}
+
+QLineSeries* ChartView::addSeries(const QString& name, const QList<QPointF>& points) {
+    auto* series = new QLineSeries;
+    series->setName(name);
+    series->replace(points);
+    attachAxes(series);
+    return series;
+}
+
+void ChartView::addScatter(const QString& name, const QList<QPointF>& points) {
+    auto* series = new QScatterSeries;
+    series->setName(name);
+    series->setMarkerSize(7.0);
+    series->replace(points);
+    attachAxes(series);
+}
+
+void ChartView::finish() {
+    double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
+    for (QAbstractSeries* abstract : chart()->series()) {
+        auto* series = qobject_cast<QXYSeries*>(abstract);
+        for (const QPointF& p : series->points()) {
+            x0 = std::min(x0, p.x());
+            x1 = std::max(x1, p.x());
+            y0 = std::min(y0, p.y());
+            y1 = std::max(y1, p.y());
+        }
+    }
+    if (x0 > x1) {
+        x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+    }
+    if (x1 - x0 <= 0.0) {
+        x0 -= 0.5, x1 += 0.5;
+    }
+    const double pad = 0.05 * std::max(y1 - y0, 1e-12 + 1e-6 * std::abs(y1));
+    y0 -= pad;
+    y1 += pad;
+    m_fullRange = QRectF(QPointF(x0, y0), QPointF(x1, y1));
+    resetZoom();
+}
+
+int ChartView::seriesCount() const { return static_cast<int>(chart()->series().size()); }
+
+qsizetype ChartView::pointCount() const {
+    qsizetype count = 0;
+    for (QAbstractSeries* abstract : chart()->series()) {
+        count += qobject_cast<QXYSeries*>(abstract)->count();
+    }
+    return count;
+}
+
+void ChartView::resetZoom() {
+    if (!m_axisX) {
+        return;
+    }
+    chart()->zoomReset();
+    m_axisX->setRange(m_fullRange.left(), m_fullRange.right());
+    m_axisY->setRange(m_fullRange.top(), m_fullRange.bottom());
+    m_axisX->applyNiceNumbers();
+    m_axisY->applyNiceNumbers();
+}
+
+QImage ChartView::renderImage(const QSize& size) {
+    QImage image(size, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    // Render the scene at the requested size: resize the chart, render, restore.
+    const QRectF oldGeometry = chart()->geometry();
+    const QSize oldViewSize = this->size();
+    chart()->resize(QSizeF(size));
+    scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(size)));
+    scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(QPointF(0, 0), QSizeF(size)));
+    painter.end();
+    chart()->resize(oldGeometry.size());
+    scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(oldViewSize)));
+    chart()->setGeometry(oldGeometry);
+    return image;
+}
+
+bool ChartView::exportPng(const QString& file, const QSize& size) {
+    return renderImage(size).save(file, "PNG");
+}
+
+bool ChartView::exportCsv(const QString& file) const {
+    QFile out(file);
+    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+        return false;
+    }
+    QTextStream stream(&out);
+    const QString xTitle = m_axisX ? m_axisX->titleText() : QStringLiteral("x");
+    const QString yTitle = m_axisY ? m_axisY->titleText() : QStringLiteral("y");
+    // long format: one row per point, so series of different lengths fit one table
+    stream << "series," << '"' << xTitle << "\",\"" << yTitle << "\"\n";
+    for (QAbstractSeries* abstract : chart()->series()) {
+        auto* series = qobject_cast<QXYSeries*>(abstract);
+        const QString name = series->name().replace('"', QStringLiteral("\"\""));
+        for (const QPointF& p : series->points()) {
+            stream << '"' << name << "\"," << QString::number(p.x(), 'g', 12) << ','
+                   << QString::number(p.y(), 'g', 12) << '\n';
+        }
+    }
+    stream.flush();
+    return out.error() == QFileDevice::NoError;
+}
+
+void ChartView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton) {
+        m_panning = true;
+        m_lastPan = event->position();
+        event->accept();
+        return;
+    }
+    QChartView::mousePressEvent(event);
+}
+
+void ChartView::mouseMoveEvent(QMouseEvent* event) {
+    if (m_panning) {
+        const QPointF delta = event->position() - m_lastPan;
+        m_lastPan = event->position();
+        chart()->scroll(-delta.x(), delta.y());
+        event->accept();
+        return;
+    }
+    if (m_axisX && chart()->plotArea().contains(event->position())) {
+        const QPointF value = chart()->mapToValue(event->position());
+        m_readoutText = QStringLiteral("%1 = %2    %3 = %4")
+                            .arg(m_axisX->titleText()).arg(value.x(), 0, 'g', 6)
+                            .arg(m_axisY->titleText()).arg(value.y(), 0, 'g', 6);
+        m_readout->setText(m_readoutText);
+        m_readout->adjustSize();
+        m_readout->show();
+        Q_EMIT readoutChanged(m_readoutText);
+    } else {
+        m_readout->hide();
+    }
+    QChartView::mouseMoveEvent(event);
+}
+
+void ChartView::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_panning && (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton)) {
+        m_panning = false;
+        event->accept();
+        return;
+    }
+    QChartView::mouseReleaseEvent(event);
+}
+
+void ChartView::mouseDoubleClickEvent(QMouseEvent* event) {
+    resetZoom();
+    event->accept();
+}
+
+void ChartView::keyPressEvent(QKeyEvent* event) {
+    switch (event->key()) {
+    case Qt::Key_Left: chart()->scroll(-20, 0); break;
+    case Qt::Key_Right: chart()->scroll(20, 0); break;
+    case Qt::Key_Up: chart()->scroll(0, 20); break;
+    case Qt::Key_Down: chart()->scroll(0, -20); break;
+    case Qt::Key_Plus: chart()->zoomIn(); break;
+    case Qt::Key_Minus: chart()->zoomOut(); break;
+    case Qt::Key_Home: resetZoom(); break;
+    default: QChartView::keyPressEvent(event); return;
+    }
+    event->accept();
+}
+
+void ChartView::wheelEvent(QWheelEvent* event) {
+    const double factor = event->angleDelta().y() > 0 ? 1.25 : 0.8;
+    chart()->zoom(factor);
+    event->accept();
+}
+
+} // namespace catenary::ui

@@ -1,0 +1,448 @@
+#include "LineView3D.h"
+
+#include "fem/Mesh.h"
+#include "run/Job.h"
+
+#include <QMouseEvent>
+#include <QWheelEvent>
+
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkCubeSource.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkGlyph3D.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace catenary::ui {
+
+struct LineView3D::Impl {
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkGenericRenderWindowInteractor> interactor;
+    vtkNew<vtkInteractorStyleTrackballCamera> style;
+
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> uz;
+    vtkNew<vtkPolyData> wires;
+    vtkNew<vtkPolyData> droppers;
+    vtkNew<vtkPolyData> supportPoints;
+    vtkNew<vtkPoints> supportCoords;
+    vtkNew<vtkPolyDataMapper> wireMapper;
+    vtkNew<vtkPolyDataMapper> dropperMapper;
+    vtkNew<vtkPolyDataMapper> supportMapper;
+    vtkNew<vtkActor> wireActor;
+    vtkNew<vtkActor> dropperActor;
+    vtkNew<vtkActor> supportActor;
+    vtkNew<vtkCubeSource> cube;
+    vtkNew<vtkGlyph3D> glyphs;
+    vtkNew<vtkLookupTable> lut;
+    vtkNew<vtkScalarBarActor> scalarBar;
+    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
+    std::vector<Eigen::Vector3d> labelPositions;
+
+    // scene
+    std::shared_ptr<const JobResult> result;
+    Mesh ownMesh; // design geometry when there is no result
+    const Mesh* mesh = nullptr;
+    std::vector<Eigen::Vector3d> positions;
+    int frame = -1;
+    double exaggeration = 1.0;
+    bool colour = true;
+    double lateralScale = 20.0;
+    double verticalScale = 5.0;
+    bool initialized = false;
+    bool cameraPending = true;
+
+    Impl() {
+        window->SetMultiSamples(0);
+        window->AddRenderer(renderer);
+        renderer->SetBackground(0.96, 0.97, 0.99);
+        renderer->SetBackground2(0.78, 0.84, 0.92);
+        renderer->GradientBackgroundOn();
+        interactor->SetRenderWindow(window);
+        interactor->SetInteractorStyle(style);
+        interactor->EnableRenderOff();
+
+        wires->SetPoints(points);
+        droppers->SetPoints(points);
+        wireMapper->SetInputData(wires);
+        dropperMapper->SetInputData(droppers);
+        for (vtkPolyDataMapper* mapper : {wireMapper.Get(), dropperMapper.Get()}) {
+            mapper->SetLookupTable(lut);
+            mapper->SetScalarModeToUsePointData();
+            mapper->UseLookupTableScalarRangeOn();
+        }
+        lut->SetHueRange(0.667, 0.0); // blue (down) to red (up)
+        lut->Build();
+        wireActor->SetMapper(wireMapper);
+        wireActor->GetProperty()->SetLineWidth(2.5f);
+        wireActor->GetProperty()->SetColor(0.10, 0.20, 0.45);
+        dropperActor->SetMapper(dropperMapper);
+        dropperActor->GetProperty()->SetLineWidth(1.2f);
+        dropperActor->GetProperty()->SetColor(0.35, 0.35, 0.35);
+
+        supportPoints->SetPoints(supportCoords);
+        cube->SetXLength(1.0);
+        cube->SetYLength(1.0);
+        cube->SetZLength(1.0);
+        glyphs->SetSourceConnection(cube->GetOutputPort());
+        glyphs->SetInputData(supportPoints);
+        glyphs->ScalingOff();
+        supportMapper->SetInputConnection(glyphs->GetOutputPort());
+        supportMapper->ScalarVisibilityOff();
+        supportActor->SetMapper(supportMapper);
+        supportActor->GetProperty()->SetColor(0.85, 0.45, 0.10);
+
+        scalarBar->SetLookupTable(lut);
+        scalarBar->SetTitle("uz [m]");
+        scalarBar->SetNumberOfLabels(5);
+        scalarBar->SetMaximumWidthInPixels(70);
+        scalarBar->SetMaximumHeightInPixels(260);
+        scalarBar->SetPosition(0.9, 0.1);
+        scalarBar->UnconstrainedFontSizeOn();
+        scalarBar->GetTitleTextProperty()->SetFontSize(14);
+        scalarBar->GetLabelTextProperty()->SetFontSize(12);
+        scalarBar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+        scalarBar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
+
+        renderer->AddActor(wireActor);
+        renderer->AddActor(dropperActor);
+        renderer->AddActor(supportActor);
+        renderer->AddViewProp(scalarBar);
+    }
+
+    Eigen::Vector3d scaled(const Eigen::Vector3d& p) const {
+        return {p.x(), p.y() * lateralScale, p.z() * verticalScale};
+    }
+
+    bool hasFrames() const {
+        return result && result->dynamics && result->dynamics->frameNodes == static_cast<int>(positions.size()) &&
+               !result->dynamics->frameTimes.empty();
+    }
+
+    void updatePoints() {
+        const float* frameData = nullptr;
+        if (hasFrames() && frame >= 0 && frame < static_cast<int>(result->dynamics->frameTimes.size())) {
+            frameData = result->dynamics->frameUz.data() + static_cast<size_t>(frame) * positions.size();
+        }
+        points->SetNumberOfPoints(static_cast<vtkIdType>(positions.size()));
+        uz->SetNumberOfValues(static_cast<vtkIdType>(positions.size()));
+        for (size_t i = 0; i < positions.size(); ++i) {
+            const double u = frameData ? static_cast<double>(frameData[i]) : 0.0;
+            Eigen::Vector3d p = positions[i];
+            p.z() += exaggeration * u;
+            const Eigen::Vector3d s = scaled(p);
+            points->SetPoint(static_cast<vtkIdType>(i), s.x(), s.y(), s.z());
+            uz->SetValue(static_cast<vtkIdType>(i), static_cast<float>(u));
+        }
+        points->Modified();
+        uz->Modified();
+        const bool showColour = colour && hasFrames();
+        wireMapper->SetScalarVisibility(showColour);
+        dropperMapper->SetScalarVisibility(showColour);
+        scalarBar->SetVisibility(showColour);
+    }
+
+    void updateSupportsAndLabels() {
+        supportCoords->Reset();
+        for (const MeshSupport& support : mesh->supports) {
+            if (support.node >= 0 && support.node < static_cast<int>(positions.size())) {
+                const Eigen::Vector3d s = scaled(positions[support.node]);
+                supportCoords->InsertNextPoint(s.x(), s.y(), s.z());
+            }
+        }
+        supportCoords->Modified();
+        supportPoints->Modified();
+        for (auto& label : labels) {
+            renderer->RemoveViewProp(label);
+        }
+        labels.clear();
+        // span numbers above the mid-span of every span
+        double top = 0.0;
+        for (const Eigen::Vector3d& p : positions) {
+            top = std::max(top, p.z());
+        }
+        int number = 1;
+        for (const std::vector<double>& xs : mesh->sectionSupportX) {
+            for (size_t i = 0; i + 1 < xs.size(); ++i, ++number) {
+                vtkNew<vtkBillboardTextActor3D> label;
+                label->SetInput(std::to_string(number).c_str());
+                const Eigen::Vector3d s = scaled(Eigen::Vector3d(0.5 * (xs[i] + xs[i + 1]), 0.0, top + 0.6));
+                label->SetPosition(s.x(), s.y(), s.z());
+                label->GetTextProperty()->SetFontSize(18);
+                label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+                label->GetTextProperty()->SetJustificationToCentered();
+                renderer->AddViewProp(label);
+                labels.push_back(label);
+            }
+        }
+    }
+
+    void buildScene() {
+        wires->SetLines(vtkNew<vtkCellArray>());
+        droppers->SetLines(vtkNew<vtkCellArray>());
+        if (!mesh) {
+            positions.clear();
+            points->SetNumberOfPoints(0);
+            supportCoords->Reset();
+            return;
+        }
+        vtkNew<vtkCellArray> wireCells;
+        for (const MeshWire& wire : mesh->wires) {
+            wireCells->InsertNextCell(static_cast<int>(wire.nodes.size()));
+            for (int node : wire.nodes) {
+                wireCells->InsertCellPoint(node);
+            }
+        }
+        vtkNew<vtkCellArray> dropperCells;
+        for (const MeshDropper& dropper : mesh->droppers) {
+            const vtkIdType ids[2] = {dropper.upperNode, dropper.lowerNode};
+            dropperCells->InsertNextCell(2, ids);
+        }
+        wires->SetLines(wireCells);
+        droppers->SetLines(dropperCells);
+        wires->GetPointData()->SetScalars(uz);
+        droppers->GetPointData()->SetScalars(uz);
+        // colour range: the largest displacement over all frames
+        double maxAbs = 1e-6;
+        if (hasFrames()) {
+            for (float value : result->dynamics->frameUz) {
+                maxAbs = std::max(maxAbs, std::abs(static_cast<double>(value)));
+            }
+        }
+        lut->SetTableRange(-maxAbs, maxAbs);
+        lut->Build();
+        double extent = 1.0;
+        if (!positions.empty()) {
+            auto [lo, hi] = std::minmax_element(positions.begin(), positions.end(),
+                                                [](const auto& a, const auto& b) { return a.x() < b.x(); });
+            extent = std::max(1.0, hi->x() - lo->x());
+        }
+        const double size = std::clamp(extent / 150.0, 0.15, 5.0);
+        cube->SetXLength(size);
+        cube->SetYLength(size);
+        cube->SetZLength(size);
+        updatePoints();
+        updateSupportsAndLabels();
+        wires->Modified();
+        droppers->Modified();
+    }
+
+    void resetCamera() {
+        vtkCamera* camera = renderer->GetActiveCamera();
+        double bounds[6] = {0, 1, 0, 1, 0, 1};
+        if (!positions.empty()) {
+            renderer->ComputeVisiblePropBounds(bounds);
+        }
+        const double cx = 0.5 * (bounds[0] + bounds[1]);
+        const double cy = 0.5 * (bounds[2] + bounds[3]);
+        const double cz = 0.5 * (bounds[4] + bounds[5]);
+        const double length = std::max(1.0, bounds[1] - bounds[0]);
+        camera->SetFocalPoint(cx, cy, cz);
+        // oblique view from the side and above, looking along the line at an angle
+        camera->SetPosition(cx - 0.25 * length, cy - 0.9 * length, cz + 0.35 * length);
+        camera->SetViewUp(0.0, 0.0, 1.0);
+        renderer->ResetCamera(bounds);
+        camera->Dolly(1.6);
+        renderer->ResetCameraClippingRange();
+        cameraPending = false;
+    }
+};
+
+LineView3D::LineView3D(QWidget* parent) : QOpenGLWidget(parent), m_impl(std::make_unique<Impl>()) {
+    setObjectName(QStringLiteral("lineView3D"));
+    setMinimumSize(200, 150);
+    setFocusPolicy(Qt::StrongFocus);
+}
+
+LineView3D::~LineView3D() {
+    makeCurrent();
+    m_impl->renderer->RemoveAllViewProps();
+    m_impl->window->Finalize();
+    doneCurrent();
+}
+
+void LineView3D::setScene(const Model& model, std::shared_ptr<const JobResult> result) {
+    Impl& d = *m_impl;
+    d.result = std::move(result);
+    d.mesh = nullptr;
+    d.positions.clear();
+    if (d.result) {
+        d.mesh = &d.result->mesh;
+        d.positions = d.result->statics.positions;
+    } else {
+        try {
+            d.ownMesh = buildMesh(model);
+            d.mesh = &d.ownMesh;
+            for (const MeshNode& node : d.ownMesh.nodes) {
+                d.positions.push_back(node.design);
+            }
+        } catch (const std::exception&) {
+            d.mesh = nullptr; // an invalid model has no geometry to show
+        }
+    }
+    if (d.mesh && d.positions.size() != d.mesh->nodes.size()) {
+        d.positions.clear();
+        for (const MeshNode& node : d.mesh->nodes) {
+            d.positions.push_back(node.design);
+        }
+    }
+    d.frame = -1;
+    d.buildScene();
+    d.cameraPending = true;
+    update();
+}
+
+bool LineView3D::hasScene() const { return m_impl->mesh != nullptr; }
+
+int LineView3D::frameCount() const {
+    return m_impl->hasFrames() ? static_cast<int>(m_impl->result->dynamics->frameTimes.size()) : 0;
+}
+
+double LineView3D::frameTime(int frame) const {
+    if (frame < 0 || frame >= frameCount()) {
+        return 0.0;
+    }
+    return m_impl->result->dynamics->frameTimes[static_cast<size_t>(frame)];
+}
+
+int LineView3D::frame() const { return m_impl->frame; }
+
+void LineView3D::setFrame(int frame) {
+    m_impl->frame = std::clamp(frame, -1, frameCount() - 1);
+    m_impl->updatePoints();
+    update();
+}
+
+void LineView3D::setExaggeration(double factor) {
+    m_impl->exaggeration = factor;
+    m_impl->updatePoints();
+    update();
+}
+
+double LineView3D::exaggeration() const { return m_impl->exaggeration; }
+
+void LineView3D::setColourByDisplacement(bool on) {
+    m_impl->colour = on;
+    m_impl->updatePoints();
+    update();
+}
+
+void LineView3D::setAxisScales(double lateral, double vertical) {
+    m_impl->lateralScale = lateral;
+    m_impl->verticalScale = vertical;
+    if (m_impl->mesh) {
+        m_impl->updatePoints();
+        m_impl->updateSupportsAndLabels();
+    }
+    m_impl->cameraPending = true;
+    update();
+}
+
+void LineView3D::resetView() {
+    m_impl->cameraPending = true;
+    update();
+}
+
+QImage LineView3D::renderImage() { return grabFramebuffer(); }
+
+void LineView3D::initializeGL() {
+    Impl& d = *m_impl;
+    d.window->SetOwnContext(false);
+    d.window->SetIsCurrent(true);
+    d.window->SetFrameBlitModeToBlitToCurrent();
+    d.window->OpenGLInitContext();
+    d.window->SetMapped(true);
+    const int ratio = static_cast<int>(std::lround(devicePixelRatioF()));
+    d.window->SetSize(width() * ratio, height() * ratio);
+    d.interactor->SetSize(width() * ratio, height() * ratio);
+    d.interactor->Initialize();
+    d.initialized = true;
+}
+
+void LineView3D::resizeGL(int w, int h) {
+    const int ratio = static_cast<int>(std::lround(devicePixelRatioF()));
+    m_impl->window->SetSize(w * ratio, h * ratio);
+    m_impl->interactor->SetSize(w * ratio, h * ratio);
+}
+
+void LineView3D::paintGL() {
+    Impl& d = *m_impl;
+    if (d.cameraPending) {
+        d.resetCamera();
+    }
+    d.renderer->ResetCameraClippingRange();
+    d.window->SetIsCurrent(true);
+    d.window->SetReadyForRendering(true);
+    d.window->Render();
+    d.window->SetReadyForRendering(false);
+}
+
+namespace {
+
+void setEventInfo(vtkGenericRenderWindowInteractor* interactor, const QWidget* widget, const QPointF& pos,
+                  Qt::KeyboardModifiers modifiers) {
+    const double ratio = widget->devicePixelRatioF();
+    interactor->SetEventInformationFlipY(static_cast<int>(pos.x() * ratio), static_cast<int>(pos.y() * ratio),
+                                         (modifiers & Qt::ControlModifier) ? 1 : 0,
+                                         (modifiers & Qt::ShiftModifier) ? 1 : 0);
+}
+
+} // namespace
+
+void LineView3D::mousePressEvent(QMouseEvent* event) {
+    setEventInfo(m_impl->interactor, this, event->position(), event->modifiers());
+    switch (event->button()) {
+    case Qt::LeftButton: m_impl->interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
+    case Qt::MiddleButton: m_impl->interactor->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
+    case Qt::RightButton: m_impl->interactor->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
+    default: break;
+    }
+    update();
+}
+
+void LineView3D::mouseReleaseEvent(QMouseEvent* event) {
+    setEventInfo(m_impl->interactor, this, event->position(), event->modifiers());
+    switch (event->button()) {
+    case Qt::LeftButton: m_impl->interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
+    case Qt::MiddleButton: m_impl->interactor->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
+    case Qt::RightButton: m_impl->interactor->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
+    default: break;
+    }
+    update();
+}
+
+void LineView3D::mouseMoveEvent(QMouseEvent* event) {
+    setEventInfo(m_impl->interactor, this, event->position(), event->modifiers());
+    m_impl->interactor->InvokeEvent(vtkCommand::MouseMoveEvent);
+    update();
+}
+
+void LineView3D::wheelEvent(QWheelEvent* event) {
+    setEventInfo(m_impl->interactor, this, event->position(), event->modifiers());
+    m_impl->interactor->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
+                                                                : vtkCommand::MouseWheelBackwardEvent);
+    update();
+}
+
+} // namespace catenary::ui

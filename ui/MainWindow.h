@@ -1,0 +1,124 @@
+#pragma once
+// The main window: menus and toolbar, the model tree and editor (left), the problems list
+// (bottom), the 3D view, the results charts and the model-problems page (centre), the run
+// progress in the status bar. Files: new/open/save/recent, autosave and recovery.
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include <memory>
+
+class QAction;
+class QLabel;
+class QListWidget;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QTabWidget;
+class QTimer;
+
+namespace catenary {
+struct JobResult;
+struct Model;
+}
+
+namespace catenary::ui {
+
+class EditorPanel;
+class ModelDocument;
+class ModelProblemPage;
+class ModelTree;
+class ResultsPanel;
+class RunController;
+class ViewPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Interactive (default): questions and errors are dialogs. Otherwise (tests, --screenshot)
+    // unsaved changes are discarded without asking and errors go to the status bar and the
+    // `errorReported` signal.
+    void setInteractive(bool on) { m_interactive = on; }
+
+    ModelDocument* document() const { return m_document; }
+    RunController* runner() const { return m_runner; }
+    ModelTree* tree() const { return m_tree; }
+    EditorPanel* editor() const { return m_editor; }
+    ResultsPanel* results() const { return m_results; }
+    ViewPanel* viewPanel() const { return m_view; }
+    ModelProblemPage* modelProblems() const { return m_problemsPage; }
+    QTabWidget* centralTabs() const { return m_tabs; }
+
+    bool openFile(const QString& path); // false (and a reported error) when it cannot be loaded
+    bool saveFile(const QString& path);
+    void newModel();
+    bool startRun(bool withDynamics);   // false when refused (invalid model, running)
+    void cancelRun();
+    bool saveScreenshot(const QString& path);
+
+    // Autosave: the file the unsaved model is written to, and the recovery offer at start.
+    static QString autosavePath();
+    void autosaveNow();
+    void offerRecovery();
+    void setAutosaveInterval(int milliseconds);
+
+    static Model newModelTemplate();
+
+Q_SIGNALS:
+    void runFinished(bool succeeded); // after a run ends in any way (cancelled: false)
+    void errorReported(const QString& message);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createActions();
+    void createDocks();
+    void updateTitle();
+    void updateActions();
+    void updateProblems();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    bool maybeSave();
+    bool save();
+    bool saveAs();
+    void open();
+    void saveResults();
+    void reportError(const QString& title, const QString& message);
+    void removeAutosave();
+
+    ModelDocument* m_document = nullptr;
+    RunController* m_runner = nullptr;
+    ModelTree* m_tree = nullptr;
+    EditorPanel* m_editor = nullptr;
+    ResultsPanel* m_results = nullptr;
+    ViewPanel* m_view = nullptr;
+    ModelProblemPage* m_problemsPage = nullptr;
+    QTabWidget* m_tabs = nullptr;
+    QListWidget* m_problemList = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QLabel* m_stage = nullptr;
+    QPushButton* m_cancelButton = nullptr;
+    QTimer* m_autosave = nullptr;
+    QMenu* m_recentMenu = nullptr;
+
+    QAction* m_newAction = nullptr;
+    QAction* m_openAction = nullptr;
+    QAction* m_saveAction = nullptr;
+    QAction* m_saveAsAction = nullptr;
+    QAction* m_saveResultsAction = nullptr;
+    QAction* m_staticAction = nullptr;
+    QAction* m_dynamicAction = nullptr;
+    QAction* m_cancelAction = nullptr;
+    QAction* m_addAction = nullptr;
+    QAction* m_removeAction = nullptr;
+
+    bool m_interactive = true;
+    int m_runGeneration = -1; // model generation the running job was started from
+    int m_generation = 0;     // incremented on every model change
+};
+
+} // namespace catenary::ui

@@ -1,0 +1,170 @@
+#include "ViewPanel.h"
+
+#include "LineView3D.h"
+#include "ModelDocument.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSlider>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace catenary::ui {
+
+namespace {
+constexpr int kTickMs = 33;
+}
+
+ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+    setObjectName(QStringLiteral("viewPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    m_view = new LineView3D;
+    layout->addWidget(m_view, 1);
+
+    auto* bar = new QHBoxLayout;
+    m_play = new QPushButton(tr("Play"));
+    m_play->setObjectName(QStringLiteral("playButton"));
+    m_play->setCheckable(true);
+    m_slider = new QSlider(Qt::Horizontal);
+    m_slider->setObjectName(QStringLiteral("timeSlider"));
+    m_slider->setMinimumWidth(220);
+    m_time = new QLabel(tr("static"));
+    m_time->setMinimumWidth(90);
+    m_speed = new QDoubleSpinBox;
+    m_speed->setRange(0.01, 10.0);
+    m_speed->setValue(0.25);
+    m_speed->setSingleStep(0.05);
+    m_speed->setSuffix(tr(" ×"));
+    m_speed->setToolTip(tr("Playback speed relative to real time"));
+    m_exaggeration = new QDoubleSpinBox;
+    m_exaggeration->setObjectName(QStringLiteral("exaggeration"));
+    m_exaggeration->setRange(0.0, 10000.0);
+    m_exaggeration->setValue(50.0);
+    m_exaggeration->setToolTip(tr("Displacement exaggeration factor"));
+    m_lateral = new QDoubleSpinBox;
+    m_lateral->setRange(0.1, 1000.0);
+    m_lateral->setValue(20.0);
+    m_lateral->setToolTip(tr("Drawing scale of the lateral axis y (makes the stagger visible)"));
+    m_vertical = new QDoubleSpinBox;
+    m_vertical->setRange(0.1, 1000.0);
+    m_vertical->setValue(5.0);
+    m_vertical->setToolTip(tr("Drawing scale of the vertical axis z"));
+    m_colour = new QCheckBox(tr("Colour by uz"));
+    m_colour->setChecked(true);
+    auto* reset = new QPushButton(tr("Reset view"));
+    auto* png = new QPushButton(tr("PNG…"));
+    bar->addWidget(m_play);
+    bar->addWidget(m_slider, 1);
+    bar->addWidget(m_time);
+    bar->addWidget(new QLabel(tr("Speed")));
+    bar->addWidget(m_speed);
+    bar->addWidget(new QLabel(tr("Exaggeration")));
+    bar->addWidget(m_exaggeration);
+    bar->addWidget(new QLabel(tr("Scale y/z")));
+    bar->addWidget(m_lateral);
+    bar->addWidget(m_vertical);
+    bar->addWidget(m_colour);
+    bar->addWidget(reset);
+    bar->addWidget(png);
+    layout->addLayout(bar);
+
+    m_timer = new QTimer(this);
+    m_timer->setInterval(kTickMs);
+    connect(m_timer, &QTimer::timeout, this, &ViewPanel::advance);
+    connect(m_play, &QPushButton::toggled, this, &ViewPanel::play);
+    connect(m_slider, &QSlider::valueChanged, this, [this](int value) {
+        m_playTime = m_view->frameTime(value);
+        showFrame(value);
+    });
+    connect(m_exaggeration, &QDoubleSpinBox::valueChanged, m_view, &LineView3D::setExaggeration);
+    connect(m_colour, &QCheckBox::toggled, m_view, &LineView3D::setColourByDisplacement);
+    auto scales = [this] { m_view->setAxisScales(m_lateral->value(), m_vertical->value()); };
+    connect(m_lateral, &QDoubleSpinBox::valueChanged, this, scales);
+    connect(m_vertical, &QDoubleSpinBox::valueChanged, this, scales);
+    connect(reset, &QPushButton::clicked, m_view, &LineView3D::resetView);
+    connect(png, &QPushButton::clicked, this, &ViewPanel::exportPng);
+    connect(m_document, &ModelDocument::resultsChanged, this, &ViewPanel::updateScene);
+    connect(m_document, &ModelDocument::modelChanged, this, [this] {
+        if (!m_document->results()) {
+            updateScene();
+        }
+    });
+    m_view->setExaggeration(m_exaggeration->value());
+    m_view->setAxisScales(m_lateral->value(), m_vertical->value());
+    updateScene();
+}
+
+void ViewPanel::updateScene() {
+    play(false);
+    m_view->setScene(m_document->model(), m_document->results());
+    const int frames = m_view->frameCount();
+    const QSignalBlocker blocker(m_slider);
+    m_slider->setRange(0, std::max(0, frames - 1));
+    m_slider->setValue(0);
+    m_slider->setEnabled(frames > 0);
+    m_play->setEnabled(frames > 0);
+    m_playTime = 0.0;
+    m_time->setText(frames > 0 ? tr("t = %1 s").arg(0.0, 0, 'f', 3) : tr("static"));
+}
+
+void ViewPanel::play(bool on) {
+    if (on && m_view->frameCount() == 0) {
+        on = false;
+    }
+    {
+        const QSignalBlocker blocker(m_play);
+        m_play->setChecked(on);
+    }
+    m_play->setText(on ? tr("Pause") : tr("Play"));
+    if (on) {
+        if (m_slider->value() >= m_slider->maximum()) {
+            m_playTime = 0.0; // start over
+        }
+        m_timer->start();
+    } else {
+        m_timer->stop();
+    }
+}
+
+bool ViewPanel::isPlaying() const { return m_timer->isActive(); }
+
+void ViewPanel::advance() {
+    const int frames = m_view->frameCount();
+    if (frames == 0) {
+        play(false);
+        return;
+    }
+    m_playTime += m_speed->value() * kTickMs / 1000.0;
+    int frame = m_slider->value();
+    while (frame + 1 < frames && m_view->frameTime(frame + 1) <= m_playTime) {
+        ++frame;
+    }
+    {
+        const QSignalBlocker blocker(m_slider);
+        m_slider->setValue(frame);
+    }
+    showFrame(frame);
+    if (frame + 1 >= frames) {
+        play(false);
+    }
+}
+
+void ViewPanel::showFrame(int frame) {
+    m_view->setFrame(frame);
+    m_time->setText(tr("t = %1 s").arg(m_view->frameTime(frame), 0, 'f', 3));
+}
+
+void ViewPanel::exportPng() {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export 3D view"), QString(), tr("PNG images (*.png)"));
+    if (!file.isEmpty() && !m_view->renderImage().save(file, "PNG")) {
+        QMessageBox::warning(this, tr("Export 3D view"), tr("Could not write %1.").arg(file));
+    }
+}
+
+} // namespace catenary::ui

@@ -1,0 +1,49 @@
+#pragma once
+// The 3D view with its animation controls: play/pause, speed, time slider, displacement
+// exaggeration, colour by displacement, axis scales, reset view, PNG export.
+
+#include <QWidget>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QTimer;
+
+namespace catenary::ui {
+
+class LineView3D;
+class ModelDocument;
+
+class ViewPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ViewPanel(ModelDocument* document, QWidget* parent = nullptr);
+
+    LineView3D* view() const { return m_view; }
+    void play(bool on);
+    bool isPlaying() const;
+    void exportPng(); // asks for a file
+
+private:
+    void updateScene();
+    void advance();
+    void showFrame(int frame);
+
+    ModelDocument* m_document;
+    LineView3D* m_view = nullptr;
+    QPushButton* m_play = nullptr;
+    QSlider* m_slider = nullptr;
+    QLabel* m_time = nullptr;
+    QDoubleSpinBox* m_speed = nullptr;
+    QDoubleSpinBox* m_exaggeration = nullptr;
+    QDoubleSpinBox* m_lateral = nullptr;
+    QDoubleSpinBox* m_vertical = nullptr;
+    QCheckBox* m_colour = nullptr;
+    QTimer* m_timer = nullptr;
+    double m_playTime = 0.0; // s, simulated time shown
+    bool m_sceneDirty = true;
+};
+
+} // namespace catenary::ui
