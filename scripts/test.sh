@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds everything (core, CLI, GUI) with warnings as errors and runs
-# the whole test suite with ctest (the GUI tests run offscreen and under xvfb-run); then builds the core tests with the address and undefined-behaviour
-# sanitizers and runs them too. Exits non-zero on the first failure.
+# the whole test suite with ctest (GUI tests offscreen and under xvfb-run); then builds the core
+# tests with the address and undefined-behaviour sanitizers and runs them too. Exits non-zero on
+# the first failure.
 # Usage: bash scripts/test.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
