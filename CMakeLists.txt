@@ -59,6 +59,7 @@ endif()
 if(CATENARY_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(installer/Packaging.cmake) # install rules for data files, desktop integration, CPack
 
 message(STATUS "Catenary Studio ${PROJECT_VERSION}")
 message(STATUS "  GUI:               ${CATENARY_BUILD_GUI}")

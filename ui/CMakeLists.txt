@@ -2,6 +2,10 @@
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
+# DXF export: Debian's dxflib (pkg-config "dxflib"), private to this library.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+
 file(GLOB UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(catenary_ui STATIC ${UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/catenary.qrc)
 add_library(Catenary::ui ALIAS catenary_ui)
@@ -9,7 +13,7 @@ target_include_directories(catenary_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(catenary_ui PUBLIC cxx_std_20) # public headers use C++20
 target_link_libraries(catenary_ui
   PUBLIC Catenary::core Qt6::Widgets Qt6::Gui Qt6::OpenGLWidgets Qt6::Charts
-  PRIVATE catenary_warnings Qt6::OpenGL Qt6::Concurrent ${VTK_LIBRARIES})
+  PRIVATE catenary_warnings Qt6::OpenGL Qt6::Concurrent PkgConfig::DXFLIB ${VTK_LIBRARIES})
 target_compile_definitions(catenary_ui PRIVATE
   CATENARY_SOURCE_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   CATENARY_INSTALL_SAMPLES_SUFFIX="share/catenary-studio/samples"

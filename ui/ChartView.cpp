@@ -1,8 +1,11 @@
 #include "ChartView.h"
 
+#include <QAreaSeries>
 #include <QFile>
+#include <QGraphicsTextItem>
 #include <QLabel>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScatterSeries>
@@ -23,35 +26,91 @@ ChartView::ChartView(QWidget* parent) : QChartView(new QChart, parent) {
     m_readout->setStyleSheet(QStringLiteral("background: rgba(255,255,255,200); padding: 2px;"));
     m_readout->move(8, 8);
     m_readout->hide();
+    m_note = new QGraphicsTextItem(chart());
+    m_note->setZValue(20.0);
+    m_note->hide();
+    connect(chart(), &QChart::plotAreaChanged, this, [this] { placeNote(); });
 }
 
-void ChartView::clearSeries(const QString& title, const QString& xTitle, const QString& yTitle) {
+void ChartView::clearSeries(const QString& title, const QString& xTitle, const QString& yTitle, bool logY) {
     chart()->removeAllSeries();
     for (QAbstractAxis* axis : chart()->axes()) {
         chart()->removeAxis(axis);
         delete axis;
     }
+    m_bands.clear();
+    setNote(QString());
     chart()->setTitle(title);
     m_axisX = new QValueAxis;
     m_axisX->setTitleText(xTitle);
-    m_axisY = new QValueAxis;
-    m_axisY->setTitleText(yTitle);
     chart()->addAxis(m_axisX, Qt::AlignBottom);
-    chart()->addAxis(m_axisY, Qt::AlignLeft);
+    m_axisY = nullptr;
+    m_logAxisY = nullptr;
+    if (logY) {
+        m_logAxisY = new QLogValueAxis;
+        m_logAxisY->setTitleText(yTitle);
+        m_logAxisY->setLabelFormat(QStringLiteral("%.0e"));
+        m_logAxisY->setMinorTickCount(8);
+        chart()->addAxis(m_logAxisY, Qt::AlignLeft);
+    } else {
+        m_axisY = new QValueAxis;
+        m_axisY->setTitleText(yTitle);
+        chart()->addAxis(m_axisY, Qt::AlignLeft);
+    }
+}
+
+QString ChartView::yAxisTitle() const {
+    return m_axisY ? m_axisY->titleText() : m_logAxisY ? m_logAxisY->titleText() : QStringLiteral("y");
 }
 
 void ChartView::attachAxes(QAbstractSeries* series) {
     chart()->addSeries(series);
     series->attachAxis(m_axisX);
-    series->attachAxis(m_axisY);
+    if (m_axisY) {
+        series->attachAxis(m_axisY);
+    } else {
+        series->attachAxis(m_logAxisY);
+    }
 }
 
 QLineSeries* ChartView::addSeries(const QString& name, const QList<QPointF>& points) {
     auto* series = new QLineSeries;
     series->setName(name);
-    series->replace(points);
+    if (m_logAxisY) {
+        QList<QPointF> positive;
+        positive.reserve(points.size());
+        for (const QPointF& p : points) {
+            if (p.y() > 0.0) {
+                positive.append(p);
+            }
+        }
+        series->replace(positive);
+    } else {
+        series->replace(points);
+    }
     attachAxes(series);
     return series;
+}
+
+void ChartView::addBand(const QString& name, double x0, double x1) { m_bands.push_back({name, x0, x1}); }
+
+void ChartView::setNote(const QString& text) {
+    m_note->setPlainText(text);
+    m_note->setVisible(!text.isEmpty());
+    if (!text.isEmpty()) {
+        QFont font = m_note->font();
+        font.setFamily(QStringLiteral("monospace"));
+        font.setStyleHint(QFont::Monospace);
+        m_note->setFont(font);
+        placeNote();
+    }
+}
+
+QString ChartView::note() const { return m_note->toPlainText(); }
+
+void ChartView::placeNote() {
+    const QRectF area = chart()->plotArea();
+    m_note->setPos(area.left() + 6.0, area.top() + 4.0);
 }
 
 void ChartView::addScatter(const QString& name, const QList<QPointF>& points) {
@@ -66,6 +125,9 @@ void ChartView::finish() {
     double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
     for (QAbstractSeries* abstract : chart()->series()) {
         auto* series = qobject_cast<QXYSeries*>(abstract);
+        if (!series) {
+            continue;
+        }
         for (const QPointF& p : series->points()) {
             x0 = std::min(x0, p.x());
             x1 = std::max(x1, p.x());
@@ -79,9 +141,31 @@ void ChartView::finish() {
     if (x1 - x0 <= 0.0) {
         x0 -= 0.5, x1 += 0.5;
     }
-    const double pad = 0.05 * std::max(y1 - y0, 1e-12 + 1e-6 * std::abs(y1));
-    y0 -= pad;
-    y1 += pad;
+    if (m_logAxisY) {
+        y0 = std::max(y0, 1e-300);
+        y1 = std::max(y1, y0 * 10.0);
+        y0 /= 2.0;
+        y1 *= 2.0;
+    } else {
+        const double pad = 0.05 * std::max(y1 - y0, 1e-12 + 1e-6 * std::abs(y1));
+        y0 -= pad;
+        y1 += pad;
+    }
+    for (const Band& band : m_bands) {
+        auto* upper = new QLineSeries;
+        upper->append(band.x0, y1);
+        upper->append(band.x1, y1);
+        auto* lower = new QLineSeries;
+        lower->append(band.x0, y0);
+        lower->append(band.x1, y0);
+        auto* area = new QAreaSeries(upper, lower);
+        area->setName(band.name);
+        area->setColor(QColor(255, 200, 60, 60));
+        area->setBorderColor(QColor(200, 140, 0, 160));
+        attachAxes(area);
+        x0 = std::min(x0, band.x0);
+        x1 = std::max(x1, band.x1);
+    }
     m_fullRange = QRectF(QPointF(x0, y0), QPointF(x1, y1));
     resetZoom();
 }
@@ -91,7 +175,9 @@ int ChartView::seriesCount() const { return static_cast<int>(chart()->series().s
 qsizetype ChartView::pointCount() const {
     qsizetype count = 0;
     for (QAbstractSeries* abstract : chart()->series()) {
-        count += qobject_cast<QXYSeries*>(abstract)->count();
+        if (auto* series = qobject_cast<QXYSeries*>(abstract)) {
+            count += series->count();
+        }
     }
     return count;
 }
@@ -102,9 +188,13 @@ void ChartView::resetZoom() {
     }
     chart()->zoomReset();
     m_axisX->setRange(m_fullRange.left(), m_fullRange.right());
-    m_axisY->setRange(m_fullRange.top(), m_fullRange.bottom());
     m_axisX->applyNiceNumbers();
-    m_axisY->applyNiceNumbers();
+    if (m_axisY) {
+        m_axisY->setRange(m_fullRange.top(), m_fullRange.bottom());
+        m_axisY->applyNiceNumbers();
+    } else if (m_logAxisY) {
+        m_logAxisY->setRange(m_fullRange.top(), m_fullRange.bottom());
+    }
 }
 
 QImage ChartView::renderImage(const QSize& size) {
@@ -136,11 +226,13 @@ bool ChartView::exportCsv(const QString& file) const {
     }
     QTextStream stream(&out);
     const QString xTitle = m_axisX ? m_axisX->titleText() : QStringLiteral("x");
-    const QString yTitle = m_axisY ? m_axisY->titleText() : QStringLiteral("y");
     // long format: one row per point, so series of different lengths fit one table
-    stream << "series," << '"' << xTitle << "\",\"" << yTitle << "\"\n";
+    stream << "series," << '"' << xTitle << "\",\"" << yAxisTitle() << "\"\n";
     for (QAbstractSeries* abstract : chart()->series()) {
         auto* series = qobject_cast<QXYSeries*>(abstract);
+        if (!series) {
+            continue; // shaded bands
+        }
         const QString name = series->name().replace('"', QStringLiteral("\"\""));
         for (const QPointF& p : series->points()) {
             stream << '"' << name << "\"," << QString::number(p.x(), 'g', 12) << ','
@@ -173,7 +265,7 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
         const QPointF value = chart()->mapToValue(event->position());
         m_readoutText = QStringLiteral("%1 = %2    %3 = %4")
                             .arg(m_axisX->titleText()).arg(value.x(), 0, 'g', 6)
-                            .arg(m_axisY->titleText()).arg(value.y(), 0, 'g', 6);
+                            .arg(yAxisTitle()).arg(value.y(), 0, 'g', 6);
         m_readout->setText(m_readoutText);
         m_readout->adjustSize();
         m_readout->show();

@@ -6,7 +6,11 @@
 #include <QChartView>
 #include <QValueAxis>
 
+#include <vector>
+
+class QGraphicsTextItem;
 class QLabel;
+class QLogValueAxis;
 class QLineSeries;
 class QAbstractSeries;
 
@@ -17,10 +21,17 @@ class ChartView : public QChartView {
 public:
     explicit ChartView(QWidget* parent = nullptr);
 
-    // Replaces the content: title and axis titles (with units).
-    void clearSeries(const QString& title, const QString& xTitle, const QString& yTitle);
+    // Replaces the content: title and axis titles (with units); logY: logarithmic y axis
+    // (points with y <= 0 are left out).
+    void clearSeries(const QString& title, const QString& xTitle, const QString& yTitle, bool logY = false);
     QLineSeries* addSeries(const QString& name, const QList<QPointF>& points);
     void addScatter(const QString& name, const QList<QPointF>& points);
+    // A shaded band from x0 to x1 over the full height (e.g. the analysis section), drawn when
+    // the axes are fitted; it does not count in the fitted range.
+    void addBand(const QString& name, double x0, double x1);
+    // Text written in the upper left corner of the plot area (statistics); empty: none.
+    void setNote(const QString& text);
+    QString note() const;
     void finish(); // fits the axes to the data and remembers that range for reset
 
     int seriesCount() const;
@@ -45,9 +56,19 @@ protected:
 
 private:
     void attachAxes(QAbstractSeries* series);
+    void placeNote();
+    QString yAxisTitle() const;
+
+    struct Band {
+        QString name;
+        double x0, x1;
+    };
 
     QValueAxis* m_axisX = nullptr;
     QValueAxis* m_axisY = nullptr;
+    QLogValueAxis* m_logAxisY = nullptr;
+    std::vector<Band> m_bands;
+    QGraphicsTextItem* m_note = nullptr;
     QRectF m_fullRange;
     bool m_panning = false;
     QPointF m_lastPan;

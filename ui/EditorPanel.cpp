@@ -6,10 +6,14 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QRegularExpression>
+#include <QPushButton>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTimer>
 
 #include <cmath>
@@ -102,6 +106,10 @@ bool EditorPanel::refValid() const {
         return m_ref.index >= 0 && m_ref.index < static_cast<int>(model.loads.size());
     case ItemRef::Probe:
         return m_ref.index >= 0 && m_ref.index < static_cast<int>(model.probes.size());
+    case ItemRef::PantographModel:
+        return m_ref.index >= 0 && m_ref.index < static_cast<int>(model.pantographModels.size());
+    case ItemRef::Pantograph:
+        return m_ref.index >= 0 && m_ref.index < static_cast<int>(model.train.pantographs.size());
     default:
         return true;
     }
@@ -149,6 +157,10 @@ void EditorPanel::build() {
     case ItemRef::Statics: buildStatics(form); break;
     case ItemRef::Dynamics: buildDynamics(form); break;
     case ItemRef::Snapshots: buildSnapshots(form); break;
+    case ItemRef::PantographModel: buildPantographModel(form); break;
+    case ItemRef::Train: buildTrain(form); break;
+    case ItemRef::Pantograph: buildPantograph(form); break;
+    case ItemRef::Analysis: buildAnalysis(form); break;
     default:
         form->addRow(new QLabel(tr("Select an item of the model tree; use Add/Remove for lists.")));
         break;
@@ -314,6 +326,82 @@ void EditorPanel::addList(QFormLayout* form, const QString& label, const QString
         }
     });
     m_bindings.push_back({edit, path, [this, edit, get] { edit->setText(formatNumberList(get(m_document->model()))); }});
+}
+
+void EditorPanel::addTable(QFormLayout* form, const QString& label, const QString& key, const QString& path,
+                           const QStringList& columns, const std::vector<double>& newRow, int minimumRows,
+                           std::function<Rows(const Model&)> get, std::function<void(Model&, const Rows&)> set) {
+    auto* box = new QWidget;
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* table = new QTableWidget(0, static_cast<int>(columns.size()));
+    table->setObjectName(key);
+    table->setHorizontalHeaderLabels(columns);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table->verticalHeader()->setDefaultSectionSize(22);
+    table->setMinimumHeight(110);
+    table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    layout->addWidget(table);
+    auto* buttons = new QHBoxLayout;
+    auto* add = new QPushButton(tr("Add row"));
+    add->setObjectName(key + QStringLiteral(".add"));
+    auto* remove = new QPushButton(tr("Remove row"));
+    remove->setObjectName(key + QStringLiteral(".remove"));
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    buttons->addStretch();
+    layout->addLayout(buttons);
+    form->addRow(new QLabel(label));
+    form->addRow(box);
+
+    connect(table, &QTableWidget::cellChanged, this, [this, table, get, set, label] {
+        if (m_refreshing) {
+            return;
+        }
+        Rows rows(static_cast<size_t>(table->rowCount()));
+        for (int r = 0; r < table->rowCount(); ++r) {
+            for (int c = 0; c < table->columnCount(); ++c) {
+                const QTableWidgetItem* item = table->item(r, c);
+                bool ok = false;
+                const double value = item ? item->text().toDouble(&ok) : 0.0;
+                if (!ok || !std::isfinite(value)) {
+                    table->setToolTip(tr("row %1, column %2: not a number").arg(r + 1).arg(c + 1));
+                    table->setStyleSheet(QStringLiteral("background-color: #ffd6d6;"));
+                    return;
+                }
+                rows[static_cast<size_t>(r)].push_back(value);
+            }
+        }
+        if (rows != get(m_document->model())) {
+            apply(tr("Change %1").arg(label), [set, rows](Model& m) { set(m, rows); });
+        }
+    });
+    connect(add, &QPushButton::clicked, this, [this, get, set, label, newRow, table] {
+        Rows rows = get(m_document->model());
+        const int at = table->currentRow() >= 0 ? table->currentRow() + 1 : static_cast<int>(rows.size());
+        rows.insert(rows.begin() + std::min(at, static_cast<int>(rows.size())),
+                    rows.empty() || table->currentRow() < 0 ? newRow : rows[static_cast<size_t>(table->currentRow())]);
+        apply(tr("Add row to %1").arg(label), [set, rows](Model& m) { set(m, rows); });
+    });
+    connect(remove, &QPushButton::clicked, this, [this, get, set, label, table, minimumRows] {
+        Rows rows = get(m_document->model());
+        if (static_cast<int>(rows.size()) <= minimumRows || rows.empty()) {
+            return;
+        }
+        const int row = table->currentRow() >= 0 ? table->currentRow() : static_cast<int>(rows.size()) - 1;
+        rows.erase(rows.begin() + std::min(row, static_cast<int>(rows.size()) - 1));
+        apply(tr("Remove row from %1").arg(label), [set, rows](Model& m) { set(m, rows); });
+    });
+    m_bindings.push_back({table, path, [this, table, get] {
+                              const Rows rows = get(m_document->model());
+                              table->setRowCount(static_cast<int>(rows.size()));
+                              for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+                                  for (int c = 0; c < table->columnCount(); ++c) {
+                                      const double value = c < static_cast<int>(rows[r].size()) ? rows[r][c] : 0.0;
+                                      table->setItem(r, c, new QTableWidgetItem(QString::number(value, 'g', 10)));
+                                  }
+                              }
+                          }});
 }
 
 // ---- forms ----
@@ -763,6 +851,188 @@ void EditorPanel::buildSnapshots(QFormLayout* form) {
                                   names << qs(name);
                               }
                               wires->setText(names.join(QStringLiteral(", ")));
+                          }});
+}
+
+void EditorPanel::buildPantographModel(QFormLayout* form) {
+    const int i = m_ref.index;
+    const QString p = QStringLiteral("/pantograph_models/%1").arg(i);
+    auto get = [i](const Model& m) -> const PantographModel& { return m.pantographModels[i]; };
+    auto access = [i](Model& m) -> PantographModel& { return m.pantographModels[i]; };
+    form->addRow(heading(tr("Pantograph model")));
+    addText(form, tr("Name"), QStringLiteral("pantographModel.name"), p + "/name",
+            [get](const Model& m) { return get(m).name; },
+            [i](Model& m, const std::string& v) {
+                // the train's pantographs follow the rename
+                for (PantographSpec& pantograph : m.train.pantographs) {
+                    if (pantograph.model == m.pantographModels[i].name) {
+                        pantograph.model = v;
+                    }
+                }
+                m.pantographModels[i].name = v;
+            });
+    addDouble(form, tr("Static force F0 (up)"), QStringLiteral("pantographModel.staticForce"), p + "/static_force_N",
+              QStringLiteral("N"), -kBig, kBig, 2, [get](const Model& m) { return get(m).staticForce; },
+              [access](Model& m, double v) { access(m).staticForce = v; });
+    addDouble(form, tr("Contact stiffness"), QStringLiteral("pantographModel.contactStiffness"),
+              p + "/contact_stiffness_N_per_m", QStringLiteral("N/m"), -kBig, kBig, 1,
+              [get](const Model& m) { return get(m).contactStiffness; },
+              [access](Model& m, double v) { access(m).contactStiffness = v; });
+    addDouble(form, tr("Head half-width"), QStringLiteral("pantographModel.headHalfWidth"), p + "/head_half_width_m",
+              QStringLiteral("m"), -kBig, kBig, 3, [get](const Model& m) { return get(m).headHalfWidth; },
+              [access](Model& m, double v) { access(m).headHalfWidth = v; });
+    addDouble(form, tr("Friction smoothing"), QStringLiteral("pantographModel.frictionSmoothing"),
+              p + "/friction_smoothing_m_per_s", QStringLiteral("m/s"), -kBig, kBig, 4,
+              [get](const Model& m) { return get(m).frictionSmoothing; },
+              [access](Model& m, double v) { access(m).frictionSmoothing = v; });
+    addTable(form, tr("Stages (first = head, last = frame on the roof)"), QStringLiteral("pantographModel.stages"),
+             p + "/stages",
+             {tr("mass [kg]"), tr("stiffness [N/m]"), tr("damping [N s/m]"), tr("friction [N]"),
+              tr("lift coeff. [N s²/m²]")},
+             {10.0, 5000.0, 10.0, 0.0, 0.0}, 1,
+             [get](const Model& m) {
+                 Rows rows;
+                 for (const PantographStage& stage : get(m).stages) {
+                     rows.push_back({stage.mass, stage.stiffness, stage.damping, stage.friction, stage.liftCoefficient});
+                 }
+                 return rows;
+             },
+             [access](Model& m, const Rows& rows) {
+                 std::vector<PantographStage> stages;
+                 for (const std::vector<double>& row : rows) {
+                     stages.push_back({row[0], row[1], row[2], row[3], row[4]});
+                 }
+                 access(m).stages = stages;
+             });
+    addTable(form, tr("Aerodynamic lift on the head (linear in speed)"), QStringLiteral("pantographModel.liftTable"),
+             p + "/lift_table", {tr("speed [km/h]"), tr("force [N]")}, {0.0, 0.0}, 0,
+             [get](const Model& m) {
+                 Rows rows;
+                 for (const LiftTablePoint& point : get(m).liftTable) {
+                     rows.push_back({point.speed * 3.6, point.force});
+                 }
+                 return rows;
+             },
+             [access](Model& m, const Rows& rows) {
+                 std::vector<LiftTablePoint> table;
+                 for (const std::vector<double>& row : rows) {
+                     table.push_back({row[0] / 3.6, row[1]});
+                 }
+                 access(m).liftTable = table;
+             });
+}
+
+void EditorPanel::buildTrain(QFormLayout* form) {
+    const QString p = QStringLiteral("/train");
+    form->addRow(heading(tr("Train")));
+    addDouble(form, tr("Speed"), QStringLiteral("train.speed"), p + "/speed_km_h", QStringLiteral("km/h"), -kBig, kBig,
+              2, [](const Model& m) { return m.train.speed * 3.6; }, [](Model& m, double v) { m.train.speed = v / 3.6; });
+    addDouble(form, tr("Start of the reference"), QStringLiteral("train.start"), p + "/start_m", QStringLiteral("m"),
+              -kBig, kBig, 3, [](const Model& m) { return m.train.start; }, [](Model& m, double v) { m.train.start = v; });
+    auto* note = new QLabel(tr("Pantographs: add them with Add on the Train item; offsets are relative to the "
+                               "train reference (the leading pantograph usually at 0, the others behind, "
+                               "negative)."));
+    note->setWordWrap(true);
+    form->addRow(note);
+    // a read-only list of the pantographs
+    auto* list = new QLabel;
+    list->setObjectName(QStringLiteral("train.pantographs"));
+    list->setWordWrap(true);
+    form->addRow(tr("Pantographs"), list);
+    m_bindings.push_back({list, p + "/pantographs", [this, list] {
+                              QStringList lines;
+                              for (const PantographSpec& s : m_document->model().train.pantographs) {
+                                  lines << tr("%1: %2 at %3 m").arg(qs(s.name), qs(s.model)).arg(s.offset);
+                              }
+                              list->setText(lines.isEmpty() ? tr("none (no train)") : lines.join('\n'));
+                          }});
+}
+
+void EditorPanel::buildPantograph(QFormLayout* form) {
+    const int i = m_ref.index;
+    const QString p = QStringLiteral("/train/pantographs/%1").arg(i);
+    form->addRow(heading(tr("Pantograph")));
+    addText(form, tr("Name"), QStringLiteral("pantograph.name"), p + "/name",
+            [i](const Model& m) { return m.train.pantographs[i].name; },
+            [i](Model& m, const std::string& v) { m.train.pantographs[i].name = v; });
+    addName(form, tr("Model"), QStringLiteral("pantograph.model"), p + "/model",
+            [](const Model& m) {
+                QStringList names;
+                for (const PantographModel& model : m.pantographModels) {
+                    names << qs(model.name);
+                }
+                return names;
+            },
+            [i](const Model& m) { return m.train.pantographs[i].model; },
+            [i](Model& m, const std::string& v) { m.train.pantographs[i].model = v; });
+    addDouble(form, tr("Offset from the train reference"), QStringLiteral("pantograph.offset"), p + "/offset_m",
+              QStringLiteral("m"), -kBig, kBig, 3, [i](const Model& m) { return m.train.pantographs[i].offset; },
+              [i](Model& m, double v) { m.train.pantographs[i].offset = v; });
+}
+
+void EditorPanel::buildAnalysis(QFormLayout* form) {
+    const QString p = QStringLiteral("/analysis");
+    form->addRow(heading(tr("Contact-force analysis")));
+    addBool(form, tr("Limit to a section of the track"), QStringLiteral("analysis.limited"), p + "/from_m",
+            [](const Model& m) { return m.analysis.from.has_value() || m.analysis.to.has_value(); },
+            [](Model& m, bool v) {
+                if (!v) {
+                    m.analysis.from.reset();
+                    m.analysis.to.reset();
+                    return;
+                }
+                // default: the middle third of the line
+                double x0 = 0.0, x1 = 100.0;
+                if (!m.sections.empty()) {
+                    x0 = m.sections.front().start;
+                    x1 = x0;
+                    for (const SectionSpec& section : m.sections) {
+                        double end = section.start;
+                        for (double length : section.spanLengths) {
+                            end += length;
+                        }
+                        x0 = std::min(x0, section.start);
+                        x1 = std::max(x1, end);
+                    }
+                }
+                m.analysis.from = x0 + (x1 - x0) / 3.0;
+                m.analysis.to = x0 + 2.0 * (x1 - x0) / 3.0;
+            });
+    addDouble(form, tr("From"), QStringLiteral("analysis.from"), p + "/from_m", QStringLiteral("m"), -kBig, kBig, 3,
+              [](const Model& m) { return m.analysis.from.value_or(0.0); },
+              [](Model& m, double v) { m.analysis.from = v; });
+    addDouble(form, tr("To"), QStringLiteral("analysis.to"), p + "/to_m", QStringLiteral("m"), -kBig, kBig, 3,
+              [](const Model& m) { return m.analysis.to.value_or(0.0); }, [](Model& m, double v) { m.analysis.to = v; });
+    addDouble(form, tr("Sample rate"), QStringLiteral("analysis.sampleRate"), p + "/sample_rate_Hz",
+              QStringLiteral("Hz"), -kBig, kBig, 2, [](const Model& m) { return m.analysis.sampleRate; },
+              [](Model& m, double v) { m.analysis.sampleRate = v; });
+    addDouble(form, tr("Histogram bin"), QStringLiteral("analysis.histogramBin"), p + "/histogram_bin_N",
+              QStringLiteral("N"), -kBig, kBig, 3, [](const Model& m) { return m.analysis.histogramBin; },
+              [](Model& m, double v) { m.analysis.histogramBin = v; });
+    addTable(form, tr("Filters (low 0 = low-pass; the first is the assessed one)"), QStringLiteral("analysis.filters"),
+             p + "/filters", {tr("low [Hz]"), tr("high [Hz]")}, {0.0, 20.0}, 0,
+             [](const Model& m) {
+                 Rows rows;
+                 for (const FilterSpec& filter : m.analysis.filters) {
+                     rows.push_back({filter.low, filter.high});
+                 }
+                 return rows;
+             },
+             [](Model& m, const Rows& rows) {
+                 std::vector<FilterSpec> filters;
+                 for (const std::vector<double>& row : rows) {
+                     filters.push_back({row[0], row[1]});
+                 }
+                 m.analysis.filters = filters;
+             });
+    m_bindings.push_back({m_form, QString(), [this] {
+                              const Model& m = m_document->model();
+                              const bool limited = m.analysis.from.has_value() || m.analysis.to.has_value();
+                              for (const char* name : {"analysis.from", "analysis.to"}) {
+                                  if (auto* w = m_form->findChild<QWidget*>(QLatin1String(name))) {
+                                      w->setEnabled(limited);
+                                  }
+                              }
                           }});
 }
 

@@ -59,6 +59,12 @@ private:
                  const QString& unit, std::function<std::vector<double>(const Model&)> get,
                  std::function<void(Model&, const std::vector<double>&)> set);
 
+    // A table of numbers (one row per item, one column per field) with add/remove row buttons.
+    using Rows = std::vector<std::vector<double>>;
+    void addTable(QFormLayout* form, const QString& label, const QString& key, const QString& path,
+                  const QStringList& columns, const std::vector<double>& newRow, int minimumRows,
+                  std::function<Rows(const Model&)> get, std::function<void(Model&, const Rows&)> set);
+
     void buildModel(QFormLayout* form);
     void buildSection(QFormLayout* form);
     void buildWire(QFormLayout* form);
@@ -71,6 +77,10 @@ private:
     void buildStatics(QFormLayout* form);
     void buildDynamics(QFormLayout* form);
     void buildSnapshots(QFormLayout* form);
+    void buildPantographModel(QFormLayout* form);
+    void buildTrain(QFormLayout* form);
+    void buildPantograph(QFormLayout* form);
+    void buildAnalysis(QFormLayout* form);
     void addSupportFields(QFormLayout* form, const QString& title, const QString& keyPrefix, const QString& path,
                           std::function<const SupportSpec*(const Model&)> get,
                           std::function<SupportSpec*(Model&)> access);

@@ -58,6 +58,22 @@ struct LineView3D::Impl {
     vtkNew<vtkLookupTable> lut;
     vtkNew<vtkScalarBarActor> scalarBar;
     std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
+    // pantographs: a strip (glyph) at the head and a frame line down to the roof
+    vtkNew<vtkPoints> headCoords;
+    vtkNew<vtkPolyData> headPoints;
+    vtkNew<vtkCubeSource> strip;
+    vtkNew<vtkGlyph3D> stripGlyphs;
+    vtkNew<vtkPolyDataMapper> stripMapper;
+    vtkNew<vtkActor> stripActor;
+    vtkNew<vtkPoints> frameCoords;
+    vtkNew<vtkPolyData> frames;
+    vtkNew<vtkPolyDataMapper> frameMapper;
+    vtkNew<vtkActor> frameActor;
+    std::vector<double> headX, headZ; // drawn (unscaled) head positions at the current frame
+    int leading = -1;                 // pantograph with the largest offset
+    bool follow = false;
+    double stripScale = 20.0;         // lateral scale the strip length was set with
+    double followX = 0.0;             // x the camera was last centred on
     std::vector<Eigen::Vector3d> labelPositions;
 
     // scene
@@ -125,6 +141,22 @@ struct LineView3D::Impl {
         scalarBar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
         scalarBar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
 
+        headPoints->SetPoints(headCoords);
+        stripGlyphs->SetSourceConnection(strip->GetOutputPort());
+        stripGlyphs->SetInputData(headPoints);
+        stripGlyphs->ScalingOff();
+        stripMapper->SetInputConnection(stripGlyphs->GetOutputPort());
+        stripMapper->ScalarVisibilityOff();
+        stripActor->SetMapper(stripMapper);
+        stripActor->GetProperty()->SetColor(0.75, 0.08, 0.08);
+        frames->SetPoints(frameCoords);
+        frameMapper->SetInputData(frames);
+        frameMapper->ScalarVisibilityOff();
+        frameActor->SetMapper(frameMapper);
+        frameActor->GetProperty()->SetColor(0.25, 0.25, 0.25);
+        frameActor->GetProperty()->SetLineWidth(3.0f);
+        renderer->AddActor(stripActor);
+        renderer->AddActor(frameActor);
         renderer->AddActor(wireActor);
         renderer->AddActor(dropperActor);
         renderer->AddActor(supportActor);
@@ -161,6 +193,134 @@ struct LineView3D::Impl {
         wireMapper->SetScalarVisibility(showColour);
         dropperMapper->SetScalarVisibility(showColour);
         scalarBar->SetVisibility(showColour);
+        updatePantographs();
+    }
+
+    // Static height of the (first) contact wire at x; the head height itself when off the wire.
+    double staticContactHeight(double x, double fallback) const {
+        if (!mesh) {
+            return fallback;
+        }
+        for (int w = 0; w < static_cast<int>(mesh->wires.size()); ++w) {
+            if (mesh->wires[w].role != WireRole::Contact) {
+                continue;
+            }
+            int segment = 0;
+            double weight = 0.0;
+            if (mesh->locate(w, x, segment, weight)) {
+                const std::vector<int>& nodes = mesh->wires[w].nodes;
+                const int a = nodes[segment], b = nodes[segment + 1];
+                if (a >= 0 && b >= 0 && b < static_cast<int>(positions.size())) {
+                    return (1.0 - weight) * positions[a].z() + weight * positions[b].z();
+                }
+            }
+        }
+        return fallback;
+    }
+
+    double currentTime() const {
+        if (hasFrames() && frame >= 0 && frame < static_cast<int>(result->dynamics->frameTimes.size())) {
+            return result->dynamics->frameTimes[static_cast<size_t>(frame)];
+        }
+        return 0.0;
+    }
+
+    void updatePantographs() {
+        headCoords->Reset();
+        frameCoords->Reset();
+        headX.clear();
+        headZ.clear();
+        vtkNew<vtkCellArray> frameCells;
+        if (result && result->contact && result->contact->sampleRate > 0.0) {
+            const post::ContactAnalysis& contact = *result->contact;
+            const double t = currentTime();
+            for (const post::PantographAnalysis& p : contact.pantographs) {
+                const size_t n = std::min(p.position.size(), p.headHeight.size());
+                if (n == 0) {
+                    continue;
+                }
+                const double k = std::clamp(t * contact.sampleRate, 0.0, static_cast<double>(n - 1));
+                const size_t i0 = static_cast<size_t>(std::floor(k));
+                const size_t i1 = std::min(i0 + 1, n - 1);
+                const double w = k - static_cast<double>(i0);
+                const double x = (1.0 - w) * p.position[i0] + w * p.position[i1];
+                const double h = (1.0 - w) * p.headHeight[i0] + w * p.headHeight[i1];
+                const double zs = staticContactHeight(x, h);
+                const double z = frame >= 0 ? zs + exaggeration * (h - zs) : zs;
+                headX.push_back(x);
+                headZ.push_back(z);
+                const Eigen::Vector3d head = scaled(Eigen::Vector3d(x, 0.0, z));
+                headCoords->InsertNextPoint(head.x(), head.y(), head.z());
+                // frame: from the strip down to a roof 1.6 m below the static head height
+                const Eigen::Vector3d roof = scaled(Eigen::Vector3d(x, 0.0, zs - 1.6));
+                const vtkIdType a = frameCoords->InsertNextPoint(head.x(), head.y(), head.z());
+                const vtkIdType b = frameCoords->InsertNextPoint(roof.x(), roof.y(), roof.z());
+                const vtkIdType ids[2] = {a, b};
+                frameCells->InsertNextCell(2, ids);
+            }
+        }
+        frames->SetLines(frameCells);
+        headCoords->Modified();
+        headPoints->Modified();
+        frameCoords->Modified();
+        frames->Modified();
+        if (follow && leading >= 0 && leading < static_cast<int>(headX.size())) {
+            // move the camera along x with the leading pantograph
+            vtkCamera* camera = renderer->GetActiveCamera();
+            const double dx = headX[static_cast<size_t>(leading)] - followX;
+            double focal[3], position[3];
+            camera->GetFocalPoint(focal);
+            camera->GetPosition(position);
+            camera->SetFocalPoint(focal[0] + dx, focal[1], focal[2]);
+            camera->SetPosition(position[0] + dx, position[1], position[2]);
+            followX += dx;
+        }
+    }
+
+    void setupPantographs(const Model& model) {
+        leading = -1;
+        double halfWidth = 0.8;
+        double best = -1e300;
+        for (int i = 0; i < static_cast<int>(model.train.pantographs.size()); ++i) {
+            if (model.train.pantographs[i].offset > best) {
+                best = model.train.pantographs[i].offset;
+                leading = i;
+            }
+        }
+        for (const PantographModel& pm : model.pantographModels) {
+            halfWidth = pm.headHalfWidth;
+            break;
+        }
+        if (!result || !result->contact || result->contact->pantographs.empty()) {
+            leading = -1;
+        }
+        double extent = 100.0;
+        if (!positions.empty()) {
+            auto [lo, hi] = std::minmax_element(positions.begin(), positions.end(),
+                                                [](const auto& a, const auto& b) { return a.x() < b.x(); });
+            extent = std::max(1.0, hi->x() - lo->x());
+        }
+        strip->SetXLength(std::clamp(extent / 120.0, 0.3, 6.0));
+        strip->SetYLength(2.0 * halfWidth * lateralScale);
+        stripScale = lateralScale;
+        strip->SetZLength(std::clamp(extent / 400.0, 0.1, 2.0));
+    }
+
+    // A closer view centred on the leading pantograph.
+    void followCamera() {
+        if (leading < 0 || leading >= static_cast<int>(headX.size())) {
+            return;
+        }
+        const double x = headX[static_cast<size_t>(leading)];
+        const Eigen::Vector3d centre = scaled(Eigen::Vector3d(x, 0.0, headZ[static_cast<size_t>(leading)]));
+        const double length = 120.0;
+        vtkCamera* camera = renderer->GetActiveCamera();
+        camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
+        camera->SetPosition(centre.x() - 0.35 * length, centre.y() - 0.9 * length, centre.z() + 0.3 * length);
+        camera->SetViewUp(0.0, 0.0, 1.0);
+        renderer->ResetCameraClippingRange();
+        followX = x;
+        cameraPending = false;
     }
 
     void updateSupportsAndLabels() {
@@ -308,10 +468,35 @@ void LineView3D::setScene(const Model& model, std::shared_ptr<const JobResult> r
         }
     }
     d.frame = -1;
+    d.setupPantographs(model);
     d.buildScene();
     d.cameraPending = true;
     update();
 }
+
+int LineView3D::pantographCount() const { return static_cast<int>(m_impl->headX.size()); }
+
+bool LineView3D::pantographHead(int index, double& x, double& z) const {
+    if (index < 0 || index >= pantographCount()) {
+        return false;
+    }
+    x = m_impl->headX[static_cast<size_t>(index)];
+    z = m_impl->headZ[static_cast<size_t>(index)];
+    return true;
+}
+
+void LineView3D::setFollowLeadingPantograph(bool on) {
+    m_impl->follow = on;
+    if (!on) {
+        m_impl->cameraPending = true;
+    } else {
+        m_impl->updatePantographs();
+        m_impl->followCamera();
+    }
+    update();
+}
+
+bool LineView3D::followsLeadingPantograph() const { return m_impl->follow; }
 
 bool LineView3D::hasScene() const { return m_impl->mesh != nullptr; }
 
@@ -351,6 +536,8 @@ void LineView3D::setColourByDisplacement(bool on) {
 void LineView3D::setAxisScales(double lateral, double vertical) {
     m_impl->lateralScale = lateral;
     m_impl->verticalScale = vertical;
+    m_impl->strip->SetYLength(m_impl->strip->GetYLength() / std::max(1e-9, m_impl->stripScale) * lateral);
+    m_impl->stripScale = lateral;
     if (m_impl->mesh) {
         m_impl->updatePoints();
         m_impl->updateSupportsAndLabels();
@@ -363,6 +550,7 @@ void LineView3D::resetView() {
     m_impl->cameraPending = true;
     update();
 }
+
 
 QImage LineView3D::renderImage() { return grabFramebuffer(); }
 
@@ -389,7 +577,11 @@ void LineView3D::resizeGL(int w, int h) {
 void LineView3D::paintGL() {
     Impl& d = *m_impl;
     if (d.cameraPending) {
-        d.resetCamera();
+        if (d.follow && d.leading >= 0) {
+            d.followCamera();
+        } else {
+            d.resetCamera();
+        }
     }
     d.renderer->ResetCameraClippingRange();
     d.window->SetIsCurrent(true);

@@ -1,7 +1,9 @@
 #pragma once
 // 3D view of the line: wires as polylines through the static positions, droppers as lines,
 // supports as small cubes, span numbers as labels. Plays the dynamic frames with a displacement
-// exaggeration and colours by vertical displacement. VTK is hidden behind the pimpl: this
+// exaggeration and colours by vertical displacement. Runs with a train show the pantographs
+// (a collector strip on a frame) at their head height, moving with the frames; the camera can
+// follow the leading pantograph. VTK is hidden behind the pimpl: this
 // header does not include VTK.
 
 #include "model/Model.h"
@@ -36,6 +38,14 @@ public:
     // Drawing scales of the lateral (y) and vertical (z) axes, to make stagger and sag visible.
     void setAxisScales(double lateral, double vertical);
     void resetView();
+    // Pantographs of the shown run (none without a contact analysis).
+    int pantographCount() const;
+    // The drawn head position of pantograph `index` at the current frame (x along the track, z the
+    // head height with the exaggerated displacement, m, before the axis scales); false if none.
+    bool pantographHead(int index, double& x, double& z) const;
+    // Keeps the leading pantograph (largest offset) in the centre of the picture while playing.
+    void setFollowLeadingPantograph(bool on);
+    bool followsLeadingPantograph() const;
     QImage renderImage(); // the current picture (grabFramebuffer)
 
 protected:

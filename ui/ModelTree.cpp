@@ -41,10 +41,27 @@ QString signatureOf(const Model& model) {
     for (const ProbeSpec& probe : model.probes) {
         s += qs(probe.name) + ';';
     }
+    s += '|';
+    for (const PantographModel& pantograph : model.pantographModels) {
+        s += qs(pantograph.name) + ';';
+    }
+    s += '|';
+    for (const PantographSpec& pantograph : model.train.pantographs) {
+        s += qs(pantograph.name) + '>' + qs(pantograph.model) + ';';
+    }
     return s;
 }
 
 } // namespace
+
+PantographModel defaultPantographModel(const std::string& name) {
+    // two masses, of the order of the EN 50318:2002 reference pantograph
+    PantographModel model;
+    model.name = name;
+    model.stages = {{7.2, 4200.0, 10.0, 0.0, 0.0}, {15.0, 50.0, 90.0, 0.0, 0.0}};
+    model.staticForce = 120.0;
+    return model;
+}
 
 ModelTree::ModelTree(ModelDocument* document, QWidget* parent) : QTreeWidget(parent), m_document(document) {
     setObjectName(QStringLiteral("modelTree"));
@@ -104,6 +121,19 @@ void ModelTree::rebuild() {
     for (int i = 0; i < static_cast<int>(model.probes.size()); ++i) {
         addNode(probes, tr("Probe %1").arg(qs(model.probes[i].name)), {ItemRef::Probe, -1, i});
     }
+    QTreeWidgetItem* pantographModels = addNode(nullptr, tr("Pantograph models"), {ItemRef::PantographModels});
+    for (int i = 0; i < static_cast<int>(model.pantographModels.size()); ++i) {
+        addNode(pantographModels,
+                tr("%1 (%2 stages)").arg(qs(model.pantographModels[i].name)).arg(model.pantographModels[i].stages.size()),
+                {ItemRef::PantographModel, -1, i});
+    }
+    QTreeWidgetItem* train = addNode(nullptr, tr("Train"), {ItemRef::Train});
+    for (int i = 0; i < static_cast<int>(model.train.pantographs.size()); ++i) {
+        const PantographSpec& pantograph = model.train.pantographs[i];
+        addNode(train, tr("Pantograph %1 (%2)").arg(qs(pantograph.name), qs(pantograph.model)),
+                {ItemRef::Pantograph, -1, i});
+    }
+    addNode(nullptr, tr("Contact-force analysis"), {ItemRef::Analysis});
     addNode(nullptr, tr("Damping"), {ItemRef::Damping});
     addNode(nullptr, tr("Discretization"), {ItemRef::Discretization});
     addNode(nullptr, tr("Statics"), {ItemRef::Statics});
@@ -119,6 +149,8 @@ void ModelTree::rebuild() {
         case ItemRef::Dropper: parentRef = {ItemRef::Droppers, previous.section}; break;
         case ItemRef::Load: parentRef = {ItemRef::Loads}; break;
         case ItemRef::Probe: parentRef = {ItemRef::Probes}; break;
+        case ItemRef::PantographModel: parentRef = {ItemRef::PantographModels}; break;
+        case ItemRef::Pantograph: parentRef = {ItemRef::Train}; break;
         default: parentRef = {ItemRef::Model}; break;
         }
         item = find(parentRef);
@@ -157,7 +189,8 @@ bool ModelTree::canAdd() const {
     switch (currentRef().kind) {
     case ItemRef::Sections: case ItemRef::Section: case ItemRef::Wires: case ItemRef::Wire:
     case ItemRef::Droppers: case ItemRef::Dropper: case ItemRef::Loads: case ItemRef::Load:
-    case ItemRef::Probes: case ItemRef::Probe:
+    case ItemRef::Probes: case ItemRef::Probe: case ItemRef::PantographModels: case ItemRef::PantographModel:
+    case ItemRef::Train: case ItemRef::Pantograph:
         return true;
     default:
         return false;
@@ -167,6 +200,7 @@ bool ModelTree::canAdd() const {
 bool ModelTree::canRemove() const {
     switch (currentRef().kind) {
     case ItemRef::Section: case ItemRef::Wire: case ItemRef::Dropper: case ItemRef::Load: case ItemRef::Probe:
+    case ItemRef::PantographModel: case ItemRef::Pantograph:
         return true;
     default:
         return false;
@@ -268,6 +302,48 @@ void ModelTree::addItem() {
         next = {ItemRef::Probe, -1, i};
         break;
     }
+    case ItemRef::PantographModels:
+    case ItemRef::PantographModel: {
+        const int i = static_cast<int>(model.pantographModels.size());
+        const int source = ref.kind == ItemRef::PantographModel ? ref.index : -1;
+        m_document->edit(tr("Add pantograph model"), [source](Model& m) {
+            const std::string name = "pantograph-model-" + std::to_string(m.pantographModels.size() + 1);
+            PantographModel added = defaultPantographModel(name);
+            if (source >= 0 && source < static_cast<int>(m.pantographModels.size())) {
+                added = m.pantographModels[source];
+                added.name = name;
+            }
+            m.pantographModels.push_back(added);
+        });
+        next = {ItemRef::PantographModel, -1, i};
+        break;
+    }
+    case ItemRef::Train:
+    case ItemRef::Pantograph: {
+        const int i = static_cast<int>(model.train.pantographs.size());
+        m_document->edit(tr("Add pantograph"), [](Model& m) {
+            if (m.pantographModels.empty()) {
+                m.pantographModels.push_back(defaultPantographModel("pantograph-model-1"));
+            }
+            PantographSpec pantograph;
+            pantograph.name = "pantograph" + std::to_string(m.train.pantographs.size() + 1);
+            pantograph.model = m.pantographModels.front().name;
+            if (m.train.pantographs.empty()) {
+                if (m.train.speed <= 0.0) {
+                    m.train.speed = 250.0 / 3.6;
+                }
+                if (!m.sections.empty()) {
+                    m.train.start = m.sections.front().start;
+                }
+            } else {
+                // behind the last one
+                pantograph.offset = m.train.pantographs.back().offset - 200.0;
+            }
+            m.train.pantographs.push_back(pantograph);
+        });
+        next = {ItemRef::Pantograph, -1, i};
+        break;
+    }
     default:
         return;
     }
@@ -297,6 +373,15 @@ void ModelTree::removeItem() {
         break;
     case ItemRef::Probe:
         m_document->edit(tr("Remove probe"), [ref](Model& m) { m.probes.erase(m.probes.begin() + ref.index); });
+        break;
+    case ItemRef::PantographModel:
+        m_document->edit(tr("Remove pantograph model"),
+                         [ref](Model& m) { m.pantographModels.erase(m.pantographModels.begin() + ref.index); });
+        break;
+    case ItemRef::Pantograph:
+        m_document->edit(tr("Remove pantograph"), [ref](Model& m) {
+            m.train.pantographs.erase(m.train.pantographs.begin() + ref.index);
+        });
         break;
     default:
         break;

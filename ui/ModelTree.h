@@ -1,8 +1,13 @@
 #pragma once
 // The model tree of the left panel: model, sections (wires, dropper patterns, supports), loads,
-// probes and the analysis settings. Each item refers to a part of the model by ItemRef.
+// probes, pantograph models, the train with its pantographs, the contact-force analysis and the
+// solver settings. Each item refers to a part of the model by ItemRef.
+
+#include "model/Model.h"
 
 #include <QTreeWidget>
+
+#include <string>
 
 namespace catenary::ui {
 
@@ -11,11 +16,12 @@ class ModelDocument;
 struct ItemRef {
     enum Kind {
         None, Model, Sections, Section, Wires, Wire, Droppers, Dropper, Supports, Loads, Load,
-        Probes, Probe, Damping, Discretization, Statics, Dynamics, Snapshots
+        Probes, Probe, Damping, Discretization, Statics, Dynamics, Snapshots,
+        PantographModels, PantographModel, Train, Pantograph, Analysis
     };
     Kind kind = None;
     int section = -1; // index into Model::sections
-    int index = -1;   // wire / dropper pattern / load / probe index
+    int index = -1;   // wire / dropper pattern / load / probe / pantograph model / pantograph index
     bool operator==(const ItemRef&) const = default;
 };
 
@@ -44,6 +50,9 @@ private:
     ModelDocument* m_document;
     QString m_signature; // structure shown, to skip rebuilds when only values changed
 };
+
+// A two-mass pantograph model (used when the user adds one).
+PantographModel defaultPantographModel(const std::string& name);
 
 } // namespace catenary::ui
 

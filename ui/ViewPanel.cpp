@@ -57,6 +57,9 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     m_vertical->setToolTip(tr("Drawing scale of the vertical axis z"));
     m_colour = new QCheckBox(tr("Colour by uz"));
     m_colour->setChecked(true);
+    m_follow = new QCheckBox(tr("Follow pantograph"));
+    m_follow->setObjectName(QStringLiteral("followPantograph"));
+    m_follow->setToolTip(tr("Keep the leading pantograph in the centre of the view"));
     auto* reset = new QPushButton(tr("Reset view"));
     auto* png = new QPushButton(tr("PNG…"));
     bar->addWidget(m_play);
@@ -70,6 +73,7 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     bar->addWidget(m_lateral);
     bar->addWidget(m_vertical);
     bar->addWidget(m_colour);
+    bar->addWidget(m_follow);
     bar->addWidget(reset);
     bar->addWidget(png);
     layout->addLayout(bar);
@@ -87,6 +91,7 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     auto scales = [this] { m_view->setAxisScales(m_lateral->value(), m_vertical->value()); };
     connect(m_lateral, &QDoubleSpinBox::valueChanged, this, scales);
     connect(m_vertical, &QDoubleSpinBox::valueChanged, this, scales);
+    connect(m_follow, &QCheckBox::toggled, m_view, &LineView3D::setFollowLeadingPantograph);
     connect(reset, &QPushButton::clicked, m_view, &LineView3D::resetView);
     connect(png, &QPushButton::clicked, this, &ViewPanel::exportPng);
     connect(m_document, &ModelDocument::resultsChanged, this, &ViewPanel::updateScene);
@@ -108,6 +113,7 @@ void ViewPanel::updateScene() {
     m_slider->setRange(0, std::max(0, frames - 1));
     m_slider->setValue(0);
     m_slider->setEnabled(frames > 0);
+    m_follow->setEnabled(m_view->pantographCount() > 0);
     m_play->setEnabled(frames > 0);
     m_playTime = 0.0;
     m_time->setText(frames > 0 ? tr("t = %1 s").arg(0.0, 0, 'f', 3) : tr("static"));
@@ -159,6 +165,8 @@ void ViewPanel::showFrame(int frame) {
     m_view->setFrame(frame);
     m_time->setText(tr("t = %1 s").arg(m_view->frameTime(frame), 0, 'f', 3));
 }
+
+void ViewPanel::setFollowLeadingPantograph(bool on) { m_follow->setChecked(on); }
 
 void ViewPanel::exportPng() {
     const QString file = QFileDialog::getSaveFileName(this, tr("Export 3D view"), QString(), tr("PNG images (*.png)"));

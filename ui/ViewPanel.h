@@ -1,6 +1,7 @@
 #pragma once
 // The 3D view with its animation controls: play/pause, speed, time slider, displacement
-// exaggeration, colour by displacement, axis scales, reset view, PNG export.
+// exaggeration, colour by displacement, axis scales, follow the leading pantograph, reset view,
+// PNG export.
 
 #include <QWidget>
 
@@ -25,6 +26,7 @@ public:
     void play(bool on);
     bool isPlaying() const;
     void exportPng(); // asks for a file
+    void setFollowLeadingPantograph(bool on);
 
 private:
     void updateScene();
@@ -41,6 +43,7 @@ private:
     QDoubleSpinBox* m_lateral = nullptr;
     QDoubleSpinBox* m_vertical = nullptr;
     QCheckBox* m_colour = nullptr;
+    QCheckBox* m_follow = nullptr;
     QTimer* m_timer = nullptr;
     double m_playTime = 0.0; // s, simulated time shown
     bool m_sceneDirty = true;

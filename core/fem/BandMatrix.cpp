@@ -4,12 +4,30 @@
 #include <stdexcept>
 
 extern "C" {
+// OpenBLAS-specific; weak so that any other LAPACK/BLAS links as well.
+void openblas_set_num_threads(int threads) __attribute__((weak));
 void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info);
 void dpbtrs_(const char* uplo, const int* n, const int* kd, const int* nrhs, const double* ab, const int* ldab,
              double* b, const int* ldb, int* info);
 }
 
 namespace catenary {
+
+namespace {
+
+// The band factorizations and solves here are small and called at every time step: BLAS
+// threads only add synchronization (measured: a 10x slower static analysis on 2 busy cores).
+void useSingleThreadedBlas() {
+    static const bool once = [] {
+        if (openblas_set_num_threads) {
+            openblas_set_num_threads(1);
+        }
+        return true;
+    }();
+    (void)once;
+}
+
+} // namespace
 
 BandMatrix::BandMatrix(int size, int superDiagonals)
     : m_n(size), m_kd(superDiagonals), m_ld(static_cast<std::size_t>(superDiagonals) + 1),
@@ -79,6 +97,7 @@ void BandMatrix::addScaled(double a, const BandMatrix& B) {
 }
 
 int BandCholesky::factorize(const BandMatrix& A) {
+    useSingleThreadedBlas();
     m_factor = A;
     m_valid = false;
     if (A.m_n == 0) {

@@ -146,6 +146,7 @@ Mesh buildMesh(const Model& model) {
             int upper, lower, span;
             double x;
             const DropperSpec* spec;
+            double previousGap, nextGap; // m, to the neighbouring dropper or support
         };
         std::vector<DropperPoint> dropperPoints;
         for (const DropperSpec& d : section.droppers) {
@@ -157,11 +158,15 @@ Mesh buildMesh(const Model& model) {
                 std::iota(spans.begin(), spans.end(), 0);
             }
             for (int span : spans) {
-                for (double p : d.positions) {
+                const double length = section.spanLengths[static_cast<std::size_t>(span)];
+                for (std::size_t k = 0; k < d.positions.size(); ++k) {
+                    const double p = d.positions[k];
                     const double x = supportX[static_cast<std::size_t>(span)] + p;
                     breaks[static_cast<std::size_t>(up)].push_back(x);
                     breaks[static_cast<std::size_t>(lo)].push_back(x);
-                    dropperPoints.push_back({up, lo, span, x, &d});
+                    const double previous = k > 0 ? p - d.positions[k - 1] : p;
+                    const double next = k + 1 < d.positions.size() ? d.positions[k + 1] - p : length - p;
+                    dropperPoints.push_back({up, lo, span, x, &d, previous, next});
                 }
             }
         }
@@ -241,7 +246,13 @@ Mesh buildMesh(const Model& model) {
             e.node1 = up;
             e.node2 = lo;
             e.designLength = (raw[static_cast<std::size_t>(up)].position - raw[static_cast<std::size_t>(lo)].position).norm();
-            e.restLength = e.designLength;
+            // Start taut, carrying about its share of the lower wire's weight, so that the first
+            // iterations of the static analysis see the droppers' stiffness (form-finding then
+            // sets the exact length).
+            const double tributary = 0.5 * (dp.nextGap + dp.previousGap);                 // m
+            const double load = (section.wires[static_cast<std::size_t>(dp.lower)].massPerLength * tributary +
+                                 dp.spec->clampMassLower) * model.gravity;               // N
+            e.restLength = e.designLength * dp.spec->axialStiffness / (dp.spec->axialStiffness + load);
             e.axialStiffness = dp.spec->axialStiffness;
             e.massPerLength = dp.spec->massPerLength;
             e.tensionOnly = true;

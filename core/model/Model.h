@@ -133,7 +133,7 @@ struct StaticsSpec {
     int maxIterations = 200;
     bool formFinding = true;       // find dropper lengths that give the design heights
     double heightTolerance = 1e-5; // m, form-finding tolerance on contact-wire heights
-    int maxFormIterations = 50;
+    int maxFormIterations = 200;
 };
 
 // Integrator: Newmark family (alphaM = alphaF = 0) or generalized-alpha (Chung-Hulbert).

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <cstdio>
+#include <cstdlib>
 
 namespace catenary {
 
@@ -198,6 +200,7 @@ public:
                 evaluate(xTrial, rTrial, &K, nullptr);
                 const double trialNorm = maxFree(rTrial);
                 if (trialNorm < norm || h >= maxHalvings) {
+
                     x.swap(xTrial);
                     r.swap(rTrial);
                     norm = trialNorm;
@@ -290,7 +293,7 @@ StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* obse
                 }
                 h /= static_cast<double>(w.elements.size());
                 const double target = w.spec->tension;
-                if (std::abs(h - target) > 1e-9 * target) {
+                if (std::abs(h - target) > 1e-7 * target) { // 2 mN at 20 kN: above the round-off of H
                     const double ea = w.spec->axialStiffness;
                     wireFactors.emplace_back(static_cast<int>(wi), (ea + h) / (ea + target));
                 }

@@ -445,7 +445,7 @@ TEST(ModelIO, MinimalModelTakesAllDefaults) {
     EXPECT_EQ(m.statics.maxIterations, 200);
     EXPECT_TRUE(m.statics.formFinding);
     EXPECT_EQ(m.statics.heightTolerance, 1e-5);
-    EXPECT_EQ(m.statics.maxFormIterations, 50);
+    EXPECT_EQ(m.statics.maxFormIterations, 200);
     EXPECT_TRUE(m.dynamics.enabled);
     expectSameIntegrator(m.dynamics.integrator, *namedIntegrator("generalized-alpha-0.1"));
     EXPECT_FALSE(m.dynamics.timeStep.has_value());

@@ -1,0 +1,104 @@
+# Installable release: data files, desktop integration and the CPack configuration
+# (Debian package and .tar.gz). Included at the end of the top-level CMakeLists.txt, so
+# the executables' install rules (app/) are already in place.
+#
+#   cpack -G DEB    # catenary-studio_<version>-1_<arch>.deb
+#   cpack -G TGZ    # catenary-studio-<version>-linux-<arch>.tar.gz (relocatable)
+
+set(CATENARY_DATA_DIR share/catenary-studio)
+
+# ---- Data ----
+# The CLI and the GUI look for <exe>/../share/catenary-studio/{ranges,samples}: keep this layout.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ranges/ DESTINATION ${CATENARY_DATA_DIR}/ranges
+  FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/schema/ DESTINATION ${CATENARY_DATA_DIR}/schema
+  FILES_MATCHING PATTERN "*.json")
+if(NOT CATENARY_BUILD_GUI)
+  # app/ installs the samples with the GUI only; the CLI needs them as well.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/ DESTINATION ${CATENARY_DATA_DIR}/samples
+    FILES_MATCHING PATTERN "*.json")
+endif()
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+  ${CMAKE_CURRENT_LIST_DIR}/copyright
+  DESTINATION share/doc/catenary-studio)
+
+# ---- Desktop integration (only meaningful with the GUI) ----
+if(CATENARY_BUILD_GUI)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/catenary-studio.desktop DESTINATION share/applications)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/org.catenarystudio.CatenaryStudio.metainfo.xml
+    DESTINATION share/metainfo)
+  # The desktop entry says Icon=catenary-studio; the PNG is app.svg rendered at 256 px
+  # (rsvg-convert -w 256 -h 256 app.svg) for launchers that do not read SVG.
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/app.svg
+    DESTINATION share/icons/hicolor/scalable/apps RENAME catenary-studio.svg)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/catenary-studio-256.png
+    DESTINATION share/icons/hicolor/256x256/apps RENAME catenary-studio.png)
+endif()
+
+# ---- Package metadata ----
+set(CPACK_PACKAGE_NAME catenary-studio)
+set(CPACK_PACKAGE_VENDOR "Catenary Studio")
+set(CPACK_PACKAGE_CONTACT "Catenary Studio maintainers")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# Debian shows the description as typed: lines under 80 columns, a blank line between paragraphs.
+set(CPACK_PACKAGE_DESCRIPTION
+  "Catenary Studio computes the static shape of an overhead contact line
+(large-displacement cable statics with dropper form-finding), runs
+pantographs through it at speed (finite-element dynamics with penalty
+contact and dropper slackening) and reports the contact-force statistics
+that EN 50318 and EN 50367 ask for.\n\n")
+if(CATENARY_BUILD_GUI)
+  string(APPEND CPACK_PACKAGE_DESCRIPTION
+    "This package contains the desktop application (catenary-studio), the
+command-line tool (catenary-cli), sample models and the EN 50318 reference
+ranges.")
+else()
+  string(APPEND CPACK_PACKAGE_DESCRIPTION
+    "This package contains the command-line tool (catenary-cli), sample models
+and the EN 50318 reference ranges.")
+endif()
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_RESOURCE_FILE_README ${PROJECT_SOURCE_DIR}/README.md)
+set(CPACK_GENERATOR DEB TGZ)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_PACKAGE_CHECKSUM SHA256)
+string(TOLOWER "${CMAKE_SYSTEM_NAME}-${CMAKE_SYSTEM_PROCESSOR}" catenary_platform)
+set(CPACK_PACKAGE_FILE_NAME ${CPACK_PACKAGE_NAME}-${CPACK_PACKAGE_VERSION}-${catenary_platform})
+
+# ---- Debian ----
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_RELEASE 1)
+# Debian policy wants "Name <address>" here: a release build can pass one.
+set(CATENARY_PACKAGE_MAINTAINER "Catenary Studio maintainers" CACHE STRING "Maintainer field of the .deb")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CATENARY_PACKAGE_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+
+# Runtime dependencies: dpkg-shlibdeps (dpkg-dev) derives them from the linked libraries, with
+# the versions the build saw. Without it, fall back to the Debian 12 names of those libraries.
+find_program(CATENARY_DPKG_SHLIBDEPS dpkg-shlibdeps)
+mark_as_advanced(CATENARY_DPKG_SHLIBDEPS)
+set(catenary_depends "")
+if(CATENARY_DPKG_SHLIBDEPS)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+else()
+  message(STATUS "dpkg-shlibdeps not found: the .deb gets a fixed Debian 12 dependency list")
+  list(APPEND catenary_depends "libc6" "libstdc++6" "libgcc-s1" "libgomp1" "libopenblas0 | liblapack3"
+    "libfftw3-double3" "libliquid1")
+  if(CATENARY_BUILD_GUI)
+    list(APPEND catenary_depends "libqt6core6" "libqt6gui6" "libqt6widgets6" "libqt6charts6"
+      "libqt6opengl6" "libqt6openglwidgets6" "libvtk9.1")
+  endif()
+endif()
+if(CATENARY_BUILD_GUI)
+  # Loaded as plugins, so invisible to dpkg-shlibdeps: the SVG icon engine (every icon is SVG),
+  # the platform plugins (xcb, offscreen) and a software OpenGL driver for machines without one.
+  list(APPEND catenary_depends "libqt6svg6")
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-qpa-plugins, libgl1-mesa-dri")
+endif()
+list(JOIN catenary_depends ", " CPACK_DEBIAN_PACKAGE_DEPENDS)
+
+include(CPack)

@@ -1,0 +1,243 @@
+#include "AssessmentPanel.h"
+
+#include "ModelDocument.h"
+
+#include "io/ModelError.h"
+#include "run/Job.h"
+
+#include <QComboBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+static void initCatenaryRangesResources() { Q_INIT_RESOURCE(catenary); }
+
+namespace catenary::ui {
+
+namespace {
+QString qs(const std::string& text) { return QString::fromStdString(text); }
+constexpr int kCaseFromSpeed = 0;
+} // namespace
+
+post::RangeSpec bundledRanges() {
+    initCatenaryRangesResources();
+    QFile file(QStringLiteral(":/ranges/en50318-2002.json"));
+    if (!file.open(QIODevice::ReadOnly)) {
+        throw Error("the bundled ranges are missing from the application's resources");
+    }
+    return post::parseRanges(file.readAll().toStdString());
+}
+
+post::RangeSpec loadRangesFile(const QString& path) {
+    if (path.isEmpty()) {
+        return bundledRanges();
+    }
+    return post::loadRanges(path.toStdString());
+}
+
+std::string chooseCase(const post::RangeSpec& ranges, const Model& model, const std::string& caseName,
+                       QString* why) {
+    if (!caseName.empty()) {
+        if (!ranges.cases.contains(caseName)) {
+            if (why) {
+                *why = QObject::tr("The ranges file has no case '%1'.").arg(qs(caseName));
+            }
+            return {};
+        }
+        return caseName;
+    }
+    const double kmh = model.train.speed * 3.6;
+    if (const auto found = post::caseForSpeed(ranges, kmh)) {
+        return *found;
+    }
+    if (why) {
+        *why = QObject::tr("No case of the ranges file matches the train speed %1 km/h: choose one.").arg(kmh, 0, 'f', 1);
+    }
+    return {};
+}
+
+std::optional<post::Assessment> assessRun(const post::RangeSpec& ranges, const Model& model,
+                                          const JobResult& result, const std::string& caseName, QString* why) {
+    if (!result.contact || result.contact->pantographs.empty()) {
+        if (why) {
+            *why = QObject::tr("No contact analysis: the assessment needs a dynamic run with a train.");
+        }
+        return std::nullopt;
+    }
+    const std::string chosen = chooseCase(ranges, model, caseName, why);
+    if (chosen.empty()) {
+        return std::nullopt;
+    }
+    std::vector<std::pair<std::string, post::AssessedValues>> values;
+    for (const post::PantographAnalysis& p : result.contact->pantographs) {
+        values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));
+    }
+    try {
+        return post::assess(ranges, chosen, values);
+    } catch (const std::exception& e) {
+        if (why) {
+            *why = QString::fromUtf8(e.what());
+        }
+        return std::nullopt;
+    }
+}
+
+QString formatAssessedValue(const post::AssessmentRow& row) {
+    return std::isnan(row.value) ? QObject::tr("not computed") : QString::number(row.value, 'f', 1);
+}
+
+QString formatRange(const post::AssessmentRow& row) {
+    return QStringLiteral("%1 … %2").arg(row.lo, 0, 'g', 6).arg(row.hi, 0, 'g', 6);
+}
+
+AssessmentPanel::AssessmentPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
+    setObjectName(QStringLiteral("assessmentPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* bar = new QHBoxLayout;
+    m_fileEdit = new QLineEdit;
+    m_fileEdit->setObjectName(QStringLiteral("rangesFile"));
+    m_fileEdit->setReadOnly(true);
+    auto* choose = new QPushButton(tr("Ranges file…"));
+    auto* bundled = new QPushButton(tr("Bundled EN 50318:2002"));
+    m_case = new QComboBox;
+    m_case->setObjectName(QStringLiteral("assessmentCase"));
+    m_case->setMinimumWidth(200);
+    bar->addWidget(new QLabel(tr("Ranges")));
+    bar->addWidget(m_fileEdit, 1);
+    bar->addWidget(choose);
+    bar->addWidget(bundled);
+    bar->addWidget(new QLabel(tr("Case")));
+    bar->addWidget(m_case);
+    layout->addLayout(bar);
+    m_summary = new QLabel;
+    m_summary->setObjectName(QStringLiteral("assessmentSummary"));
+    m_summary->setWordWrap(true);
+    layout->addWidget(m_summary);
+    m_table = new QTableWidget(0, 5);
+    m_table->setObjectName(QStringLiteral("assessmentTable"));
+    m_table->setHorizontalHeaderLabels({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"),
+                                        tr("Result")});
+    m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->verticalHeader()->hide();
+    layout->addWidget(m_table, 1);
+
+    connect(choose, &QPushButton::clicked, this, &AssessmentPanel::chooseFile);
+    connect(bundled, &QPushButton::clicked, this, [this] { setRangesFile(QString()); });
+    connect(m_case, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating) {
+            updateTable();
+        }
+    });
+    connect(m_document, &ModelDocument::resultsChanged, this, &AssessmentPanel::updateTable);
+    connect(m_document, &ModelDocument::modelChanged, this, &AssessmentPanel::updateCases);
+    setRangesFile(QString());
+}
+
+bool AssessmentPanel::setRangesFile(const QString& path) {
+    try {
+        m_ranges = loadRangesFile(path);
+        m_rangesFile = path;
+        m_fileEdit->setText(path.isEmpty() ? tr("bundled: %1").arg(qs(m_ranges.name)) : path);
+        m_fileEdit->setToolTip(qs(m_ranges.signal));
+        updateCases();
+        return true;
+    } catch (const std::exception& e) {
+        m_summary->setText(tr("Cannot read the ranges file %1: %2").arg(path, QString::fromUtf8(e.what())));
+        return false;
+    }
+}
+
+void AssessmentPanel::chooseFile() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Ranges file"), QString(), tr("Ranges (*.json)"));
+    if (!path.isEmpty()) {
+        setRangesFile(path);
+    }
+}
+
+void AssessmentPanel::setCase(const QString& caseName) {
+    const int index = caseName.isEmpty() ? kCaseFromSpeed : m_case->findData(caseName);
+    if (index >= 0) {
+        m_case->setCurrentIndex(index);
+    }
+}
+
+QString AssessmentPanel::currentCase() const {
+    return m_assessment ? qs(m_assessment->caseName) : QString();
+}
+
+void AssessmentPanel::updateCases() {
+    m_updating = true;
+    const QString previous = m_case->currentData().toString();
+    m_case->clear();
+    const Model& model = m_document->model();
+    const auto fromSpeed = post::caseForSpeed(m_ranges, model.train.speed * 3.6);
+    m_case->addItem(fromSpeed ? tr("from the train speed: %1").arg(qs(*fromSpeed))
+                              : tr("from the train speed: none for %1 km/h").arg(model.train.speed * 3.6, 0, 'f', 0),
+                    QString());
+    for (const auto& [name, quantities] : m_ranges.cases) {
+        m_case->addItem(qs(name), qs(name));
+    }
+    const int index = m_case->findData(previous);
+    m_case->setCurrentIndex(index >= 0 ? index : kCaseFromSpeed);
+    m_updating = false;
+    updateTable();
+}
+
+void AssessmentPanel::updateTable() {
+    m_table->setRowCount(0);
+    m_assessment.reset();
+    const std::shared_ptr<const JobResult> result = m_document->results();
+    if (!result) {
+        m_summary->setText(tr("Run the model with a train (dynamic run) to assess the contact force."));
+        return;
+    }
+    QString why;
+    m_assessment = assessRun(m_ranges, m_document->model(), *result, m_case->currentData().toString().toStdString(),
+                             &why);
+    if (!m_assessment) {
+        m_summary->setText(why);
+        return;
+    }
+    const post::Assessment& a = *m_assessment;
+    m_table->setRowCount(static_cast<int>(a.rows.size()));
+    for (int r = 0; r < static_cast<int>(a.rows.size()); ++r) {
+        const post::AssessmentRow& row = a.rows[r];
+        const QString cells[5] = {qs(row.pantograph), qs(post::quantityLabel(row.quantity)), formatAssessedValue(row),
+                                  formatRange(row), row.pass ? tr("pass") : tr("FAIL")};
+        for (int c = 0; c < 5; ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            if (c == 2 || c == 3) {
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            }
+            if (c == 4) {
+                item->setBackground(row.pass ? QColor(0xc8, 0xf0, 0xc8) : QColor(0xff, 0xc8, 0xc8));
+                item->setForeground(row.pass ? QColor(0x10, 0x60, 0x10) : QColor(0x90, 0x10, 0x10));
+                item->setTextAlignment(Qt::AlignCenter);
+            }
+            m_table->setItem(r, c, item);
+        }
+    }
+    m_table->resizeColumnsToContents();
+    m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    int failed = 0;
+    for (const post::AssessmentRow& row : a.rows) {
+        failed += row.pass ? 0 : 1;
+    }
+    m_summary->setText(a.pass() ? tr("<b>%1, case %2: every quantity within its range.</b>")
+                                      .arg(qs(m_ranges.name).toHtmlEscaped(), qs(a.caseName).toHtmlEscaped())
+                                : tr("<b>%1, case %2: %3 of %4 quantities out of range.</b>")
+                                      .arg(qs(m_ranges.name).toHtmlEscaped(), qs(a.caseName).toHtmlEscaped())
+                                      .arg(failed).arg(a.rows.size()));
+}
+
+} // namespace catenary::ui

@@ -1,0 +1,314 @@
+#include "ReportWriter.h"
+
+#include "AssessmentPanel.h"
+#include "ChartView.h"
+#include "LineView3D.h"
+#include "ResultCharts.h"
+
+#include "run/Job.h"
+
+#include <QBuffer>
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QEventLoop>
+#include <QFile>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QTextDocument>
+#include <QTimer>
+#include <QUrl>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace catenary::ui {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("ReportWriter", text); }
+QString qs(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
+QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
+
+const QSize kChartSize(1100, 560);
+
+QString row(const QStringList& cells, bool header = false) {
+    QString html = QStringLiteral("<tr>");
+    for (const QString& cell : cells) {
+        html += header ? QStringLiteral("<th align=\"left\">%1</th>").arg(cell)
+                       : QStringLiteral("<td>%1</td>").arg(cell);
+    }
+    return html + QStringLiteral("</tr>");
+}
+
+QString tableStart() {
+    return QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" width=\"100%\" "
+                          "style=\"border-collapse: collapse; border-color: #888;\">");
+}
+
+QString modelSummary(const Model& model, const JobResult& result) {
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Model"));
+    double lineStart = std::numeric_limits<double>::max(), lineEnd = -lineStart;
+    int spans = 0;
+    html += tableStart() + row({tr("Section"), tr("Start [m]"), tr("Spans"), tr("Span lengths [m]"),
+                                tr("Contact height [m]"), tr("Encumbrance [m]")}, true);
+    for (const SectionSpec& section : model.sections) {
+        double end = section.start;
+        QStringList lengths;
+        for (double length : section.spanLengths) {
+            end += length;
+            lengths << QString::number(length, 'g', 6);
+        }
+        lengths.removeDuplicates();
+        spans += static_cast<int>(section.spanLengths.size());
+        lineStart = std::min(lineStart, section.start);
+        lineEnd = std::max(lineEnd, end);
+        html += row({qs(section.name), num(section.start, 1), QString::number(section.spanLengths.size()),
+                     lengths.join(QStringLiteral(", ")), num(section.contactHeight, 3), num(section.encumbrance, 3)});
+    }
+    html += QStringLiteral("</table><p>%1</p>")
+                .arg(tr("%1 sections, %2 spans, %3 m of line (x = %4 to %5 m).")
+                         .arg(model.sections.size()).arg(spans).arg(num(lineEnd - lineStart, 1))
+                         .arg(num(lineStart, 1), num(lineEnd, 1)));
+    html += QStringLiteral("<h3>%1</h3>").arg(tr("Wires"));
+    html += tableStart() + row({tr("Section"), tr("Wire"), tr("Role"), tr("Design tension [N]"),
+                                tr("Static horizontal tension [N]"), tr("Mass [kg/m]"), tr("EA [N]")}, true);
+    for (const SectionSpec& section : model.sections) {
+        for (const WireSpec& wire : section.wires) {
+            QString horizontal = QStringLiteral("–");
+            for (const WireTensionSummary& summary : result.statics.wires) {
+                if (summary.wire == wire.name) {
+                    horizontal = num(summary.horizontalTension, 0);
+                }
+            }
+            html += row({qs(section.name), qs(wire.name), QString::fromLatin1(toString(wire.role)),
+                         num(wire.tension, 0), horizontal, QString::number(wire.massPerLength, 'g', 4),
+                         QString::number(wire.axialStiffness, 'g', 4)});
+        }
+    }
+    html += QStringLiteral("</table>");
+    int patterns = 0;
+    for (const SectionSpec& section : model.sections) {
+        patterns += static_cast<int>(section.droppers.size());
+    }
+    html += QStringLiteral("<p>%1</p>")
+                .arg(tr("Droppers: %1 in %2 patterns. Pantograph models: %3. Train: %4.")
+                         .arg(result.mesh.droppers.size()).arg(patterns).arg(model.pantographModels.size())
+                         .arg(model.train.pantographs.empty()
+                                  ? tr("none")
+                                  : tr("%1 pantographs at %2 km/h").arg(model.train.pantographs.size())
+                                        .arg(num(model.train.speed * 3.6, 1))));
+    return html;
+}
+
+QString staticSummary(const JobResult& result) {
+    const StaticResult& s = result.statics;
+    double lo = std::numeric_limits<double>::max(), hi = -lo, fLo = lo, fHi = -lo;
+    for (const MeshDropper& dropper : result.mesh.droppers) {
+        if (dropper.element < 0 || dropper.element >= static_cast<int>(result.mesh.elements.size())) {
+            continue;
+        }
+        const double length = result.mesh.elements[dropper.element].restLength;
+        lo = std::min(lo, length);
+        hi = std::max(hi, length);
+        if (dropper.element < static_cast<int>(s.elementForce.size())) {
+            fLo = std::min(fLo, s.elementForce[dropper.element]);
+            fHi = std::max(fHi, s.elementForce[dropper.element]);
+        }
+    }
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Static analysis"));
+    html += tableStart();
+    html += row({tr("Converged"), s.converged ? tr("yes") : tr("no: %1").arg(qs(s.message))});
+    html += row({tr("Iterations (form-finding iterations)"),
+                 QStringLiteral("%1 (%2)").arg(s.iterations).arg(s.formIterations)});
+    html += row({tr("Residual force"), tr("%1 N").arg(s.residual, 0, 'g', 3)});
+    html += row({tr("Largest contact-wire height error at the droppers"), tr("%1 mm").arg(num(1000.0 * s.maxHeightError, 3))});
+    if (lo <= hi) {
+        html += row({tr("Dropper unstretched lengths"), tr("%1 … %2 m").arg(num(lo, 3), num(hi, 3))});
+        html += row({tr("Dropper forces"), tr("%1 … %2 N").arg(num(fLo, 1), num(fHi, 1))});
+    }
+    html += row({tr("Slack droppers"), QString::number(s.slackDroppers)});
+    html += row({tr("Wall time"), tr("%1 s").arg(num(s.wallSeconds, 2))});
+    html += QStringLiteral("</table>");
+    if (!s.wires.empty()) {
+        html += QStringLiteral("<h3>%1</h3>").arg(tr("Wire tensions in the static state"));
+        html += tableStart() + row({tr("Wire"), tr("Design [N]"), tr("Horizontal [N]"), tr("Smallest segment force [N]"),
+                                    tr("Largest segment force [N]")}, true);
+        for (const WireTensionSummary& w : s.wires) {
+            html += row({qs(w.wire), num(w.designTension, 0), num(w.horizontalTension, 0), num(w.minForce, 0),
+                         num(w.maxForce, 0)});
+        }
+        html += QStringLiteral("</table>");
+    }
+    return html;
+}
+
+QString dynamicSummary(const Model& model, const JobResult& result) {
+    if (!result.dynamics) {
+        return QStringLiteral("<h2>%1</h2><p>%2</p>").arg(tr("Dynamic run"), tr("Not run (static analysis only)."));
+    }
+    const DynamicResult& d = *result.dynamics;
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Dynamic run"));
+    html += tableStart();
+    html += row({tr("Integrator"), qs(model.dynamics.integrator.name)});
+    html += row({tr("Degrees of freedom"), QString::number(d.dofs)});
+    html += row({tr("Time step"), tr("%1 s").arg(d.timeStep, 0, 'g', 4)});
+    html += row({tr("Steps"), QString::number(d.steps)});
+    html += row({tr("Simulated time"), tr("%1 s").arg(num(d.simulated, 3))});
+    html += row({tr("Wall time"), tr("%1 s").arg(num(d.wallSeconds, 1))});
+    html += row({tr("Dropper slack/taut changes"), QString::number(d.dropperStateChanges)});
+    html += QStringLiteral("</table>");
+    if (result.contact && !result.contact->pantographs.empty()) {
+        html += QStringLiteral("<h3>%1</h3>").arg(tr("Contact force in the analysis section (first filter band)"));
+        html += tableStart() + row({tr("Pantograph"), tr("Section [m]"), tr("Fm [N]"), tr("σ [N]"), tr("Fm+3σ [N]"),
+                                    tr("Fm−3σ [N]"), tr("max [N]"), tr("min [N]"), tr("loss [%]")}, true);
+        for (const post::PantographAnalysis& p : result.contact->pantographs) {
+            const post::ForceStatistics& s = p.statistics;
+            html += row({qs(p.name), QStringLiteral("%1–%2").arg(num(p.from, 0), num(p.to, 0)), num(s.mean, 1),
+                         num(s.std, 1), num(s.statMax, 1), num(s.statMin, 1), num(s.max, 1), num(s.min, 1),
+                         num(p.contactLossPercent, 2)});
+        }
+        html += QStringLiteral("</table><p>%1</p>")
+                    .arg(tr("Largest uplift at a contact-wire support in the section: %1 mm.")
+                             .arg(num(1000.0 * result.contact->maxUpliftAtSupports, 1)));
+    }
+    return html;
+}
+
+QString assessmentSection(const Model& model, const JobResult& result, const ReportOptions& options) {
+    if (!result.contact || result.contact->pantographs.empty()) {
+        return QString();
+    }
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Assessment"));
+    try {
+        const post::RangeSpec ranges = loadRangesFile(options.rangesFile);
+        QString why;
+        const auto assessment = assessRun(ranges, model, result, options.caseName.toStdString(), &why);
+        if (!assessment) {
+            return html + QStringLiteral("<p>%1</p>").arg(why.toHtmlEscaped());
+        }
+        html += QStringLiteral("<p>%1</p>")
+                    .arg(tr("Ranges: %1 (%2), case <b>%3</b>. Signal: %4.")
+                             .arg(qs(ranges.name),
+                                  options.rangesFile.isEmpty() ? tr("bundled") : options.rangesFile.toHtmlEscaped(),
+                                  qs(assessment->caseName), qs(ranges.signal)));
+        html += tableStart() + row({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"), tr("Result")}, true);
+        for (const post::AssessmentRow& r : assessment->rows) {
+            html += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+                                   "<td align=\"center\" bgcolor=\"%5\"><b>%6</b></td></tr>")
+                        .arg(qs(r.pantograph), qs(post::quantityLabel(r.quantity)), formatAssessedValue(r),
+                             formatRange(r), r.pass ? QStringLiteral("#c8f0c8") : QStringLiteral("#ffc8c8"),
+                             r.pass ? tr("pass") : tr("FAIL"));
+        }
+        html += QStringLiteral("</table><p><b>%1</b></p>")
+                    .arg(assessment->pass() ? tr("Every quantity is within its accepted range.")
+                                            : tr("Some quantities are out of their accepted ranges."));
+    } catch (const std::exception& e) {
+        html += QStringLiteral("<p>%1</p>").arg(tr("Cannot read the ranges: %1").arg(QString::fromUtf8(e.what()).toHtmlEscaped()));
+    }
+    return html;
+}
+
+} // namespace
+
+void buildReportDocument(QTextDocument& document, const Model& model, const JobResult& result,
+                         const ReportOptions& options) {
+    QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
+    html += QStringLiteral("<h1>%1</h1>").arg(tr("Catenary Studio report"));
+    html += QStringLiteral("<p><b>%1</b><br/>%2</p>").arg(qs(model.name), qs(model.description).left(600));
+    html += QStringLiteral("<p>%1</p>")
+                .arg(tr("Model file: %1<br/>Written %2 by Catenary Studio %3.")
+                         .arg(options.modelFile.isEmpty() ? tr("(not saved)") : options.modelFile.toHtmlEscaped(),
+                              QDateTime::currentDateTime().toString(Qt::ISODate), QStringLiteral(CATENARY_VERSION)));
+    html += modelSummary(model, result);
+    html += staticSummary(result);
+    html += dynamicSummary(model, result);
+    html += assessmentSection(model, result, options);
+
+    html += QStringLiteral("<h2>%1</h2>").arg(tr("Charts"));
+    ChartView chart;
+    chart.resize(kChartSize);
+    int index = 0;
+    for (int i = 0; i < static_cast<int>(ResultChart::Count); ++i) {
+        const auto which = static_cast<ResultChart>(i);
+        if (!chartHasData(which, result)) {
+            continue;
+        }
+        fillChart(&chart, which, model, &result);
+        if (chart.pointCount() == 0) {
+            continue;
+        }
+        const QString name = QStringLiteral("chart%1.png").arg(index++);
+        document.addResource(QTextDocument::ImageResource, QUrl(name), chart.renderImage(kChartSize));
+        html += QStringLiteral("<p><img src=\"%1\" width=\"640\"/></p>").arg(name);
+    }
+    html += QStringLiteral("<h2>%1</h2>").arg(tr("3D view"));
+    if (!options.view3D.isNull()) {
+        document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("view3d.png")), options.view3D);
+        html += QStringLiteral("<p><img src=\"view3d.png\" width=\"640\"/></p>");
+    } else {
+        html += QStringLiteral("<p>%1</p>").arg(options.view3DNote.isEmpty()
+                                                    ? tr("No picture of the 3D view is available.")
+                                                    : options.view3DNote.toHtmlEscaped());
+    }
+    html += QStringLiteral("</body></html>");
+    document.setHtml(html);
+}
+
+bool writeReport(const QString& pdfFile, const Model& model, const JobResult& result, const ReportOptions& options,
+                 QString* error) {
+    QFile out(pdfFile);
+    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+        if (error) {
+            *error = tr("cannot write %1: %2").arg(pdfFile, out.errorString());
+        }
+        return false;
+    }
+    {
+        QTextDocument document;
+        document.setDefaultFont(QFont(QStringLiteral("sans-serif"), 9));
+        buildReportDocument(document, model, result, options);
+        QPdfWriter writer(&out);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+        writer.setResolution(300);
+        writer.setTitle(QString::fromStdString(model.name));
+        writer.setCreator(QStringLiteral("Catenary Studio " CATENARY_VERSION));
+        document.print(&writer);
+    } // the writer finishes the file here
+    out.close();
+    if (out.error() != QFileDevice::NoError || QFileInfo(pdfFile).size() == 0) {
+        if (error) {
+            *error = tr("cannot write %1").arg(pdfFile);
+        }
+        return false;
+    }
+    return true;
+}
+
+bool canRender3D() {
+    const QString platform = QGuiApplication::platformName();
+    return !platform.isEmpty() && platform != QLatin1String("offscreen") && platform != QLatin1String("minimal");
+}
+
+QImage render3DPicture(const Model& model, std::shared_ptr<const JobResult> result, const QSize& size) {
+    if (!canRender3D()) {
+        return QImage();
+    }
+    LineView3D view;
+    view.resize(size);
+    view.setScene(model, std::move(result));
+    view.setAttribute(Qt::WA_DontShowOnScreen, false);
+    view.show();
+    QEventLoop loop;
+    QTimer::singleShot(400, &loop, &QEventLoop::quit);
+    loop.exec();
+    QImage image = view.renderImage();
+    view.hide();
+    return image;
+}
+
+} // namespace catenary::ui
