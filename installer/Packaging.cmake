@@ -13,11 +13,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ranges/ DESTINATION ${CATENARY
   FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/schema/ DESTINATION ${CATENARY_DATA_DIR}/schema
   FILES_MATCHING PATTERN "*.json")
-if(NOT CATENARY_BUILD_GUI)
-  # app/ installs the samples with the GUI only; the CLI needs them as well.
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/ DESTINATION ${CATENARY_DATA_DIR}/samples
-    FILES_MATCHING PATTERN "*.json")
-endif()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/ DESTINATION ${CATENARY_DATA_DIR}/samples
+  FILES_MATCHING PATTERN "*.json")
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
   ${CMAKE_CURRENT_LIST_DIR}/copyright
   DESTINATION share/doc/catenary-studio)
@@ -90,7 +87,7 @@ else()
     "libfftw3-double3" "libliquid1")
   if(CATENARY_BUILD_GUI)
     list(APPEND catenary_depends "libqt6core6" "libqt6gui6" "libqt6widgets6" "libqt6charts6"
-      "libqt6opengl6" "libqt6openglwidgets6" "libvtk9.1")
+      "libqt6opengl6" "libqt6openglwidgets6" "libvtk9.1" "libdxflib3")
   endif()
 endif()
 if(CATENARY_BUILD_GUI)

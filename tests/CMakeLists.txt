@@ -24,3 +24,5 @@ catenary_test_tier(catenary_regression_tests regression)
 if(CATENARY_BUILD_GUI)
   add_subdirectory(ui)
 endif()
+
+add_subdirectory(install)

@@ -2,6 +2,7 @@
 
 #include <QAreaSeries>
 #include <QFile>
+#include <QGraphicsLayout>
 #include <QGraphicsTextItem>
 #include <QLabel>
 #include <QLineSeries>
@@ -151,6 +152,13 @@ void ChartView::finish() {
         y0 -= pad;
         y1 += pad;
     }
+    // bands first, so that the data is drawn over them
+    const QList<QAbstractSeries*> dataSeries = chart()->series();
+    if (!m_bands.empty()) {
+        for (QAbstractSeries* series : dataSeries) {
+            chart()->removeSeries(series);
+        }
+    }
     for (const Band& band : m_bands) {
         auto* upper = new QLineSeries;
         upper->append(band.x0, y1);
@@ -160,11 +168,16 @@ void ChartView::finish() {
         lower->append(band.x1, y0);
         auto* area = new QAreaSeries(upper, lower);
         area->setName(band.name);
-        area->setColor(QColor(255, 200, 60, 60));
+        area->setColor(QColor(255, 210, 90, 55));
         area->setBorderColor(QColor(200, 140, 0, 160));
         attachAxes(area);
         x0 = std::min(x0, band.x0);
         x1 = std::max(x1, band.x1);
+    }
+    if (!m_bands.empty()) {
+        for (QAbstractSeries* series : dataSeries) {
+            attachAxes(series);
+        }
     }
     m_fullRange = QRectF(QPointF(x0, y0), QPointF(x1, y1));
     resetZoom();
@@ -206,6 +219,10 @@ QImage ChartView::renderImage(const QSize& size) {
     const QRectF oldGeometry = chart()->geometry();
     const QSize oldViewSize = this->size();
     chart()->resize(QSizeF(size));
+    if (QGraphicsLayout* layout = chart()->layout()) {
+        layout->activate(); // lay out the axes and legend now, not at the next event loop pass
+    }
+    placeNote();
     scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(size)));
     scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(QPointF(0, 0), QSizeF(size)));
     painter.end();

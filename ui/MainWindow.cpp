@@ -1,9 +1,13 @@
 #include "MainWindow.h"
 
+#include "AssessmentPanel.h"
+#include "DxfExport.h"
 #include "EditorPanel.h"
+#include "LineView3D.h"
 #include "ModelDocument.h"
 #include "ModelProblemPage.h"
 #include "ModelTree.h"
+#include "ReportWriter.h"
 #include "ResultsPanel.h"
 #include "RunController.h"
 #include "ViewPanel.h"
@@ -269,6 +273,10 @@ void MainWindow::createActions() {
     m_saveAsAction->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
     m_saveResultsAction = file->addAction(tr("Save &results…"), this, &MainWindow::saveResults);
+    m_reportAction = file->addAction(tr("Export &report…"), this, &MainWindow::exportReportInteractive);
+    m_reportAction->setObjectName(QStringLiteral("exportReportAction"));
+    m_dxfAction = file->addAction(tr("Export &DXF…"), this, &MainWindow::exportDxfInteractive);
+    m_dxfAction->setObjectName(QStringLiteral("exportDxfAction"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -302,6 +310,7 @@ void MainWindow::createActions() {
     view->addSeparator();
     view->addAction(tr("3D view"), this, [this] { m_tabs->setCurrentWidget(m_view); });
     view->addAction(tr("Results"), this, [this] { m_tabs->setCurrentWidget(m_results); });
+    view->addAction(tr("Assessment"), this, [this] { showTab(QStringLiteral("assessment")); });
     view->addAction(tr("Model problems"), this, [this] { m_tabs->setCurrentWidget(m_problemsPage); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -339,6 +348,7 @@ void MainWindow::updateActions() {
     m_dynamicAction->setEnabled(!running);
     m_cancelAction->setEnabled(running);
     m_saveResultsAction->setEnabled(m_document->results() != nullptr);
+    m_reportAction->setEnabled(m_document->results() != nullptr);
     m_addAction->setEnabled(m_tree->canAdd());
     m_removeAction->setEnabled(m_tree->canRemove());
 }
@@ -518,6 +528,108 @@ void MainWindow::cancelRun() {
 
 bool MainWindow::saveScreenshot(const QString& path) {
     return grab().save(path, "PNG");
+}
+
+bool MainWindow::exportReport(const QString& pdfPath) {
+    const std::shared_ptr<const JobResult> results = m_document->results();
+    if (!results) {
+        reportError(tr("Cannot export the report"), tr("There are no results: run the model first."));
+        return false;
+    }
+    ReportOptions options;
+    options.modelFile = m_document->filePath();
+    options.rangesFile = m_results->assessment()->rangesFile();
+    const std::string caseName = m_results->assessment()->currentCase().toStdString();
+    options.caseName = QString::fromStdString(caseName);
+    if (m_view->isVisible() && m_view->view()->hasScene()) {
+        options.view3D = m_view->view()->renderImage();
+    } else if (canRender3D()) {
+        options.view3D = render3DPicture(m_document->model(), results, QSize(1200, 700));
+    }
+    if (options.view3D.isNull()) {
+        options.view3DNote = tr("No picture of the 3D view: OpenGL rendering is not available.");
+    }
+    QString error;
+    if (!writeReport(pdfPath, m_document->model(), *results, options, &error)) {
+        reportError(tr("Cannot export the report"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Report written to %1").arg(pdfPath), 5000);
+    return true;
+}
+
+bool MainWindow::exportDxf(const QString& dxfPath) {
+    QString error;
+    DxfSummary summary;
+    if (!writeDxf(dxfPath, m_document->model(), m_document->results().get(), DxfOptions{}, &summary, &error)) {
+        reportError(tr("Cannot export the drawing"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Drawing written to %1 (%2 polylines, %3 lines)%4")
+                                 .arg(dxfPath).arg(summary.polylines).arg(summary.lines)
+                                 .arg(m_document->results() ? QString() : tr(", design geometry: run the statics "
+                                                                             "for the dropper lengths")),
+                             8000);
+    return true;
+}
+
+void MainWindow::exportReportInteractive() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Export report"), QString(), tr("PDF files (*.pdf)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    if (QFileInfo(path).suffix().isEmpty()) {
+        path += QStringLiteral(".pdf");
+    }
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    exportReport(path);
+    QApplication::restoreOverrideCursor();
+}
+
+void MainWindow::exportDxfInteractive() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Export DXF drawing"), QString(), tr("DXF drawings (*.dxf)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    if (QFileInfo(path).suffix().isEmpty()) {
+        path += QStringLiteral(".dxf");
+    }
+    exportDxf(path);
+}
+
+QStringList MainWindow::tabNames() {
+    return {QStringLiteral("3d"), QStringLiteral("results"), QStringLiteral("assessment"), QStringLiteral("problems"),
+            QStringLiteral("displacement"), QStringLiteral("velocity"), QStringLiteral("heights"),
+            QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("contact"),
+            QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift")};
+}
+
+bool MainWindow::showTab(const QString& name) {
+    const QString key = name.toLower();
+    if (key == QLatin1String("3d")) {
+        m_tabs->setCurrentWidget(m_view);
+        return true;
+    }
+    if (key == QLatin1String("problems")) {
+        m_tabs->setCurrentWidget(m_problemsPage);
+        return true;
+    }
+    if (key == QLatin1String("results")) {
+        m_tabs->setCurrentWidget(m_results);
+        return true;
+    }
+    if (key == QLatin1String("assessment")) {
+        m_tabs->setCurrentWidget(m_results);
+        m_results->showAssessment();
+        return true;
+    }
+    const int chart = static_cast<int>(tabNames().indexOf(key)) - 4;
+    if (chart >= 0 && chart < ResultsPanel::ChartCount) {
+        m_tabs->setCurrentWidget(m_results);
+        m_results->showChart(static_cast<ResultsPanel::Chart>(chart));
+        return true;
+    }
+    return false;
 }
 
 QString MainWindow::autosavePath() {

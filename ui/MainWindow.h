@@ -58,6 +58,15 @@ public:
     bool startRun(bool withDynamics);   // false when refused (invalid model, running)
     void cancelRun();
     bool saveScreenshot(const QString& path);
+    // Exports of the current results (false and a reported error when there are none or the
+    // file cannot be written). The report includes a 3D picture when OpenGL can render.
+    bool exportReport(const QString& pdfPath);
+    bool exportDxf(const QString& dxfPath);
+    // Shows a central tab by name: "3d", "results", "assessment", "problems"; or a results chart:
+    // "displacement", "velocity", "heights", "lengths", "forces", "contact", "histogram", "spectrum",
+    // "uplift". False for an unknown name.
+    bool showTab(const QString& name);
+    static QStringList tabNames();
 
     // Autosave: the file the unsaved model is written to, and the recovery offer at start.
     static QString autosavePath();
@@ -87,6 +96,8 @@ private:
     bool saveAs();
     void open();
     void saveResults();
+    void exportReportInteractive();
+    void exportDxfInteractive();
     void reportError(const QString& title, const QString& message);
     void removeAutosave();
 
@@ -110,6 +121,8 @@ private:
     QAction* m_saveAction = nullptr;
     QAction* m_saveAsAction = nullptr;
     QAction* m_saveResultsAction = nullptr;
+    QAction* m_reportAction = nullptr;
+    QAction* m_dxfAction = nullptr;
     QAction* m_staticAction = nullptr;
     QAction* m_dynamicAction = nullptr;
     QAction* m_cancelAction = nullptr;

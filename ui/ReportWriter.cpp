@@ -229,26 +229,26 @@ void buildReportDocument(QTextDocument& document, const Model& model, const JobR
     html += assessmentSection(model, result, options);
 
     html += QStringLiteral("<h2>%1</h2>").arg(tr("Charts"));
-    ChartView chart;
-    chart.resize(kChartSize);
     int index = 0;
     for (int i = 0; i < static_cast<int>(ResultChart::Count); ++i) {
         const auto which = static_cast<ResultChart>(i);
         if (!chartHasData(which, result)) {
             continue;
         }
+        ChartView chart;
+        chart.resize(kChartSize);
         fillChart(&chart, which, model, &result);
         if (chart.pointCount() == 0) {
             continue;
         }
         const QString name = QStringLiteral("chart%1.png").arg(index++);
         document.addResource(QTextDocument::ImageResource, QUrl(name), chart.renderImage(kChartSize));
-        html += QStringLiteral("<p><img src=\"%1\" width=\"640\"/></p>").arg(name);
+        html += QStringLiteral("<p><img src=\"%1\" width=\"680\"/></p>").arg(name);
     }
     html += QStringLiteral("<h2>%1</h2>").arg(tr("3D view"));
     if (!options.view3D.isNull()) {
         document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("view3d.png")), options.view3D);
-        html += QStringLiteral("<p><img src=\"view3d.png\" width=\"640\"/></p>");
+        html += QStringLiteral("<p><img src=\"view3d.png\" width=\"680\"/></p>");
     } else {
         html += QStringLiteral("<p>%1</p>").arg(options.view3DNote.isEmpty()
                                                     ? tr("No picture of the 3D view is available.")

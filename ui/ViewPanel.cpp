@@ -14,6 +14,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace catenary::ui {
 
 namespace {
@@ -67,6 +70,8 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     bar->addWidget(m_time);
     bar->addWidget(new QLabel(tr("Speed")));
     bar->addWidget(m_speed);
+    layout->addLayout(bar);
+    bar = new QHBoxLayout;
     bar->addWidget(new QLabel(tr("Exaggeration")));
     bar->addWidget(m_exaggeration);
     bar->addWidget(new QLabel(tr("Scale y/z")));
@@ -76,6 +81,7 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     bar->addWidget(m_follow);
     bar->addWidget(reset);
     bar->addWidget(png);
+    bar->addStretch();
     layout->addLayout(bar);
 
     m_timer = new QTimer(this);
@@ -167,6 +173,13 @@ void ViewPanel::showFrame(int frame) {
 }
 
 void ViewPanel::setFollowLeadingPantograph(bool on) { m_follow->setChecked(on); }
+
+void ViewPanel::showFrameAt(double fraction) {
+    const int frames = m_view->frameCount();
+    if (frames > 0) {
+        m_slider->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * (frames - 1))));
+    }
+}
 
 void ViewPanel::exportPng() {
     const QString file = QFileDialog::getSaveFileName(this, tr("Export 3D view"), QString(), tr("PNG images (*.png)"));

@@ -27,6 +27,7 @@ public:
     bool isPlaying() const;
     void exportPng(); // asks for a file
     void setFollowLeadingPantograph(bool on);
+    void showFrameAt(double fraction); // 0..1 of the animation
 
 private:
     void updateScene();

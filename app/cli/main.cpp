@@ -1,5 +1,8 @@
 // catenary-cli: batch runs of Catenary Studio models.
 #include "Commands.h"
+#ifdef CATENARY_HAVE_REPORT
+#include "ReportCommand.h"
+#endif
 
 #include "io/ModelError.h"
 
@@ -56,6 +59,21 @@ int main(int argc, char** argv) {
     mpCmd->add_option("--out,-o", mpOut, "Output folder (created if missing)")->required();
     mpCmd->add_flag("--quick", mpQuick, "Skip the finest refinement level");
 
+#ifdef CATENARY_HAVE_REPORT
+    catenary::cli::ReportCommandOptions report;
+    auto* reportCmd = app.add_subcommand(
+        "report", "Runs the model and writes a PDF report (A4): model summary, static results, run summary, "
+                  "the assessment when there is a train, the charts and, with a display, a 3D picture.\n"
+                  "Example: catenary-cli report samples/simple-catenary.json --out report.pdf");
+    reportCmd->add_option("model", report.model, "Model file (JSON)")->required();
+    reportCmd->add_option("--out,-o", report.out, "PDF file to write")->required();
+    reportCmd->add_option("--ranges,-r", report.ranges, "Ranges file (JSON) for the assessment (default: bundled "
+                                                        "EN 50318:2002)");
+    reportCmd->add_option("--case,-c", report.caseName, "Case of the ranges file (default: from the train speed)");
+    reportCmd->add_flag("--static", report.staticOnly, "Static analysis only");
+    reportCmd->add_flag("--quiet,-q", report.quiet, "No progress output");
+#endif
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -71,6 +89,11 @@ int main(int argc, char** argv) {
         if (validateCmd->parsed()) {
             return catenary::cli::validateCommand(val);
         }
+#ifdef CATENARY_HAVE_REPORT
+        if (reportCmd->parsed()) {
+            return catenary::cli::reportCommand(report, argc, argv);
+        }
+#endif
         return catenary::cli::runCommand(stat, false);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "catenary-cli: error: %s\n", e.what());

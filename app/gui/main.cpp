@@ -1,14 +1,20 @@
-// catenary-studio [MODEL.json] [--run] [--screenshot FILE.png]
+// catenary-studio [MODEL.json] [--run] [--tab NAME] [--select ITEM] [--frame F] [--follow]
+//                 [--size WxH] [--screenshot FILE.png]
+#include "LineView3D.h"
 #include "MainWindow.h"
 #include "ModelDocument.h"
+#include "ModelTree.h"
+#include "ViewPanel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
+#include <QMap>
 #include <QMessageBox>
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -38,7 +44,28 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption screenshotOption(
         QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG once loaded (and run), then exit"),
         QStringLiteral("FILE.png"));
+    const QCommandLineOption tabOption(
+        QStringLiteral("tab"),
+        QStringLiteral("Show a tab or chart: %1").arg(catenary::ui::MainWindow::tabNames().join(QStringLiteral(", "))),
+        QStringLiteral("NAME"));
+    const QCommandLineOption selectOption(
+        QStringLiteral("select"),
+        QStringLiteral("Select a model tree item for the editor: model, section, wire, pantograph-model, train, "
+                       "pantograph, analysis, dynamics"),
+        QStringLiteral("ITEM"));
+    const QCommandLineOption frameOption(
+        QStringLiteral("frame"), QStringLiteral("Show the animation frame at this fraction (0-1) of the run"),
+        QStringLiteral("F"));
+    const QCommandLineOption followOption(QStringLiteral("follow"),
+                                          QStringLiteral("3D view: follow the leading pantograph"));
+    const QCommandLineOption sizeOption(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1200x700"),
+                                        QStringLiteral("WxH"));
     parser.addOption(runOption);
+    parser.addOption(tabOption);
+    parser.addOption(selectOption);
+    parser.addOption(frameOption);
+    parser.addOption(followOption);
+    parser.addOption(sizeOption);
     parser.addOption(screenshotOption);
     parser.process(app);
 
@@ -46,6 +73,15 @@ int main(int argc, char* argv[]) {
         catenary::ui::MainWindow window;
         const bool batch = parser.isSet(screenshotOption);
         window.setInteractive(!batch);
+        if (parser.isSet(sizeOption)) {
+            const QStringList parts = parser.value(sizeOption).split(QLatin1Char('x'));
+            if (parts.size() == 2 && parts[0].toInt() > 100 && parts[1].toInt() > 100) {
+                window.resize(parts[0].toInt(), parts[1].toInt());
+            } else {
+                std::fprintf(stderr, "catenary-studio: --size expects WxH, e.g. 1200x700\n");
+                return 2;
+            }
+        }
         window.show();
         if (!batch) {
             window.offerRecovery();
@@ -69,6 +105,35 @@ int main(int argc, char* argv[]) {
             ok = succeeded;
             if (!ok) {
                 std::fprintf(stderr, "catenary-studio: the run did not succeed\n");
+            }
+        }
+        if (parser.isSet(selectOption)) {
+            using catenary::ui::ItemRef;
+            const QString item = parser.value(selectOption);
+            const QMap<QString, ItemRef> refs{{QStringLiteral("model"), {ItemRef::Model}},
+                                              {QStringLiteral("section"), {ItemRef::Section, 0}},
+                                              {QStringLiteral("wire"), {ItemRef::Wire, 0, 0}},
+                                              {QStringLiteral("pantograph-model"), {ItemRef::PantographModel, -1, 0}},
+                                              {QStringLiteral("train"), {ItemRef::Train}},
+                                              {QStringLiteral("pantograph"), {ItemRef::Pantograph, -1, 0}},
+                                              {QStringLiteral("analysis"), {ItemRef::Analysis}},
+                                              {QStringLiteral("dynamics"), {ItemRef::Dynamics}}};
+            if (!refs.contains(item) || !window.tree()->select(refs.value(item))) {
+                std::fprintf(stderr, "catenary-studio: cannot select '%s'\n", qPrintable(item));
+            }
+        }
+        if (parser.isSet(tabOption) && !window.showTab(parser.value(tabOption))) {
+            std::fprintf(stderr, "catenary-studio: unknown tab '%s'\n", qPrintable(parser.value(tabOption)));
+            return 2;
+        }
+        if (parser.isSet(followOption)) {
+            window.viewPanel()->setFollowLeadingPantograph(true);
+        }
+        if (parser.isSet(frameOption)) {
+            catenary::ui::LineView3D* view = window.viewPanel()->view();
+            const double fraction = std::clamp(parser.value(frameOption).toDouble(), 0.0, 1.0);
+            if (view->frameCount() > 0) {
+                window.viewPanel()->showFrameAt(fraction);
             }
         }
         if (batch) {

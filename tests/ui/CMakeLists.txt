@@ -7,8 +7,9 @@ add_executable(catenary_ui_tests ${UI_TEST_SOURCES})
 target_link_libraries(catenary_ui_tests PRIVATE Catenary::ui catenary_warnings GTest::gtest)
 target_compile_definitions(catenary_ui_tests PRIVATE
   CATENARY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
-  CATENARY_STUDIO_PATH="$<TARGET_FILE:catenary-studio>")
-add_dependencies(catenary_ui_tests catenary-studio)
+  CATENARY_STUDIO_PATH="$<TARGET_FILE:catenary-studio>"
+  CATENARY_CLI_PATH="$<TARGET_FILE:catenary-cli>")
+add_dependencies(catenary_ui_tests catenary-studio catenary-cli)
 
 add_test(NAME ui_widgets COMMAND catenary_ui_tests --gtest_filter=-View3D*:CommandLine*)
 set_tests_properties(ui_widgets PROPERTIES LABELS ui TIMEOUT 120

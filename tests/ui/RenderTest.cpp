@@ -5,6 +5,8 @@
 #include "UiTestSupport.h"
 #include "ViewPanel.h"
 
+#include "io/ModelIO.h"
+
 #include <QProcess>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -78,4 +80,50 @@ TEST(CommandLineTest, ScreenshotWritesNonBlankPng) {
     ASSERT_FALSE(image.isNull());
     EXPECT_GT(image.width(), 400);
     EXPECT_GT(distinctColours(image), 100);
+}
+
+TEST(View3DTest, PantographMovesWithTheFrames) {
+    MainWindow window;
+    window.setInteractive(false);
+    catenary::Model model = catenary::loadModel(samplePath("en50318-2002-250.json").toStdString());
+    model.dynamics.duration = 0.6;
+    model.dynamics.timeStep = 1e-3;
+    model.discretization.maxElementLength = 0.5;
+    model.analysis.from.reset();
+    model.analysis.to.reset();
+    window.document()->reset(model, QString());
+    window.resize(1200, 800);
+    window.show();
+    bool finished = false;
+    QObject::connect(&window, &MainWindow::runFinished, [&](bool) { finished = true; });
+    ASSERT_TRUE(window.startRun(true));
+    ASSERT_TRUE(waitFor([&] { return finished; }, 60000));
+    LineView3D* view = window.viewPanel()->view();
+    ASSERT_GT(view->frameCount(), 5);
+    ASSERT_EQ(view->pantographCount(), 1);
+    double x0 = 0.0, z0 = 0.0, x1 = 0.0, z1 = 0.0;
+    view->setFrame(0);
+    ASSERT_TRUE(view->pantographHead(0, x0, z0));
+    view->setFrame(view->frameCount() - 1);
+    ASSERT_TRUE(view->pantographHead(0, x1, z1));
+    // 250 km/h for about 0.6 s
+    EXPECT_NEAR(x1 - x0, 250.0 / 3.6 * view->frameTime(view->frameCount() - 1), 1.0);
+    EXPECT_GT(z0, 4.0);
+    EXPECT_LT(z0, 7.0);
+    window.viewPanel()->setFollowLeadingPantograph(true);
+    EXPECT_TRUE(view->followsLeadingPantograph());
+    settle(200);
+    const QImage image = view->renderImage();
+    EXPECT_GT(distinctColours(image), 40);
+    // red pixels of the collector strip are in the picture
+    int red = 0;
+    const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+    for (int y = 0; y < rgb.height(); ++y) {
+        for (int x = 0; x < rgb.width(); ++x) {
+            const QRgb p = rgb.pixel(x, y);
+            red += (qRed(p) > 120 && qGreen(p) < 60 && qBlue(p) < 60) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(red, 50);
+    image.save(QStringLiteral("view3d-pantograph-test.png"));
 }

@@ -1,0 +1,93 @@
+#include "ReportCommand.h"
+
+#include "ReportWriter.h"
+
+#include "io/ModelError.h"
+#include "io/ModelIO.h"
+#include "run/Job.h"
+
+#include <QApplication>
+#include <QSurfaceFormat>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+namespace catenary::cli {
+
+namespace {
+
+// One line per stage and per 25 %.
+class StageProgress : public ProgressObserver {
+public:
+    explicit StageProgress(bool quiet) : m_quiet(quiet) {}
+    void progress(std::string_view stage, double fraction, double) override {
+        if (m_quiet) {
+            return;
+        }
+        const int quarter = static_cast<int>(std::floor(fraction * 4.0));
+        if (stage != m_stage || quarter != m_quarter) {
+            m_stage = std::string(stage);
+            m_quarter = quarter;
+            std::fprintf(stderr, "%s: %d%%\n", m_stage.c_str(), 25 * quarter);
+        }
+    }
+
+private:
+    bool m_quiet;
+    std::string m_stage;
+    int m_quarter = -1;
+};
+
+bool haveDisplay() {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    return (display && *display) || (wayland && *wayland);
+}
+
+} // namespace
+
+int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
+    // The charts are rendered by widgets: a QApplication, on the offscreen platform without a display.
+    if (!haveDisplay() && !std::getenv("QT_QPA_PLATFORM")) {
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    }
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+
+    const Model model = loadModel(options.model);
+    StageProgress progress(options.quiet);
+    const auto result =
+        std::make_shared<const JobResult>(runJob(model, !options.staticOnly && model.dynamics.enabled, &progress));
+
+    ui::ReportOptions report;
+    report.modelFile = QString::fromStdString(options.model);
+    report.rangesFile = QString::fromStdString(options.ranges);
+    report.caseName = QString::fromStdString(options.caseName);
+    if (ui::canRender3D()) {
+        report.view3D = ui::render3DPicture(model, result, QSize(1200, 700));
+    }
+    if (report.view3D.isNull()) {
+        report.view3DNote = QStringLiteral("The picture of the 3D view is omitted: no display for OpenGL rendering "
+                                           "(run with a display, or under xvfb-run, to include it).");
+    }
+    QString error;
+    if (!ui::writeReport(QString::fromStdString(options.out), model, *result, report, &error)) {
+        std::fprintf(stderr, "catenary-cli: error: %s\n", qPrintable(error));
+        return 1;
+    }
+    if (!options.quiet) {
+        std::printf("report written to %s%s\n", options.out.c_str(),
+                    report.view3D.isNull() ? " (without the 3D picture: no display)" : "");
+    }
+    return 0;
+}
+
+} // namespace catenary::cli

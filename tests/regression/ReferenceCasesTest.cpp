@@ -1,0 +1,94 @@
+// Regression of the reference samples against stored results (docs/validation.md). The stored
+// values are this program's own results; the tolerances are tight enough to see any change of
+// the numerics (a faster solver must give the same answer) and loose enough for round-off.
+#include "io/ModelIO.h"
+#include "run/Job.h"
+
+#include <gtest/gtest.h>
+#include <string>
+
+using namespace catenary;
+
+namespace {
+
+struct Expected {
+    const char* pantograph;
+    double mean, std, max, min; // N, 0-20 Hz, analysis section
+    double contactLoss;         // %
+};
+
+JobResult runSample(const std::string& name) {
+    const Model model = loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/" + name + ".json");
+    return runJob(model, true);
+}
+
+void check(const JobResult& r, const std::vector<Expected>& expected, double upliftMm) {
+    ASSERT_TRUE(r.contact);
+    ASSERT_EQ(r.contact->pantographs.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const post::PantographAnalysis& p = r.contact->pantographs[i];
+        const Expected& e = expected[i];
+        EXPECT_EQ(p.name, e.pantograph);
+        EXPECT_NEAR(p.statistics.mean, e.mean, 0.1) << e.pantograph;
+        EXPECT_NEAR(p.statistics.std, e.std, 0.1) << e.pantograph;
+        EXPECT_NEAR(p.statistics.max, e.max, 0.5) << e.pantograph;
+        EXPECT_NEAR(p.statistics.min, e.min, 0.5) << e.pantograph;
+        EXPECT_NEAR(p.contactLossPercent, e.contactLoss, 0.02) << e.pantograph;
+    }
+    EXPECT_NEAR(1000.0 * r.contact->maxUpliftAtSupports, upliftMm, 0.2);
+}
+
+} // namespace
+
+TEST(ReferenceCases, En50318_2002At250) {
+    check(runSample("en50318-2002-250"), {{"pantograph", 118.552, 28.065, 171.734, 55.037, 0.0}}, 52.796);
+}
+
+TEST(ReferenceCases, En50318_2002At300) {
+    check(runSample("en50318-2002-300"), {{"pantograph", 116.428, 34.342, 207.705, 36.966, 0.0}}, 65.636);
+}
+
+TEST(ReferenceCases, SectionOverlapTouchesBothContactWires) {
+    const JobResult r = runSample("section-overlap");
+    check(r, {{"pantograph", 117.380, 31.292, 220.115, 8.001, 0.347}}, 60.268);
+    // In the overlap the strip carries both contact wires for a stretch around the crossing.
+    const post::PantographAnalysis& p = r.contact->pantographs[0];
+    ASSERT_EQ(p.wireNames.size(), 2u);
+    int both = 0;
+    double from = 1e9, to = -1e9;
+    for (std::size_t k = 0; k < p.position.size(); ++k) {
+        if (p.wireForce[0][k] > 0.0 && p.wireForce[1][k] > 0.0) {
+            ++both;
+            from = std::min(from, p.position[k]);
+            to = std::max(to, p.position[k]);
+        }
+        EXPECT_NEAR(p.wireForce[0][k] + p.wireForce[1][k], p.rawForce[k], 1e-9);
+    }
+    EXPECT_GT(both, 10);
+    EXPECT_GT(from, 400.0);
+    EXPECT_LT(to, 440.0);
+    // Before the overlap only section A's wire is touched, after it only B's.
+    for (std::size_t k = 0; k < p.position.size(); ++k) {
+        if (p.position[k] < 390.0) {
+            EXPECT_EQ(p.wireForce[1][k], 0.0);
+        }
+        if (p.position[k] > 450.0) {
+            EXPECT_EQ(p.wireForce[0][k], 0.0);
+        }
+    }
+}
+
+TEST(ReferenceCases, DcLineWithTwoContactWiresAndTwoPantographs) {
+    const JobResult r = runSample("dc-two-contact-wires");
+    check(r, {{"leading", 144.791, 21.066, 231.112, 91.073, 0.0}, {"trailing", 145.350, 24.895, 220.034, 82.886, 0.0}},
+          43.245);
+    // Both contact wires carry about half of the force.
+    const post::PantographAnalysis& p = r.contact->pantographs[0];
+    ASSERT_EQ(p.wireNames.size(), 2u);
+    double f1 = 0.0, f2 = 0.0;
+    for (std::size_t k = 0; k < p.position.size(); ++k) {
+        f1 += p.wireForce[0][k];
+        f2 += p.wireForce[1][k];
+    }
+    EXPECT_NEAR(f1 / (f1 + f2), 0.5, 0.05);
+}
