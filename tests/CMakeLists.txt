@@ -26,3 +26,4 @@ if(CATENARY_BUILD_GUI)
 endif()
 
 add_subdirectory(install)
+add_subdirectory(sweep)

@@ -148,6 +148,7 @@ bool AssessmentPanel::setRangesFile(const QString& path) {
         m_ranges = loadRangesFile(path);
         m_rangesFile = path;
         m_fileEdit->setText(path.isEmpty() ? tr("bundled: %1").arg(qs(m_ranges.name)) : path);
+        m_fileEdit->setCursorPosition(0);
         m_fileEdit->setToolTip(qs(m_ranges.signal));
         updateCases();
         return true;

@@ -259,6 +259,21 @@ bool writeDxf(const QString& file, const Model& model, const JobResult* result, 
     if (summary) {
         *summary = draw.summary;
     }
+    writer.reset();
+    // dxflib starts the file with a 999 comment naming itself; begin with the header section instead
+    QFile written(file);
+    if (written.open(QIODevice::ReadOnly)) {
+        QByteArray data = written.readAll();
+        written.close();
+        if (data.startsWith("999\n")) {
+            const qsizetype end = data.indexOf('\n', 4);
+            data.remove(0, end + 1);
+            if (written.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+                written.write(data);
+                written.close();
+            }
+        }
+    }
     if (QFileInfo(file).size() == 0) {
         if (error) {
             *error = tr("cannot write %1").arg(file);

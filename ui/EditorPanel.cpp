@@ -336,7 +336,13 @@ void EditorPanel::addTable(QFormLayout* form, const QString& label, const QStrin
     layout->setContentsMargins(0, 0, 0, 0);
     auto* table = new QTableWidget(0, static_cast<int>(columns.size()));
     table->setObjectName(key);
-    table->setHorizontalHeaderLabels(columns);
+    // a column title may carry its long form after a tab: "k [N/m]\tstiffness"
+    for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
+        const QStringList parts = columns[c].split(QLatin1Char('\t'));
+        auto* header = new QTableWidgetItem(parts.front());
+        header->setToolTip(parts.size() > 1 ? parts[1] + QStringLiteral(" ") + parts.front() : parts.front());
+        table->setHorizontalHeaderItem(c, header);
+    }
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table->verticalHeader()->setDefaultSectionSize(22);
     table->setMinimumHeight(110);
@@ -887,8 +893,9 @@ void EditorPanel::buildPantographModel(QFormLayout* form) {
               [access](Model& m, double v) { access(m).frictionSmoothing = v; });
     addTable(form, tr("Stages (first = head, last = frame on the roof)"), QStringLiteral("pantographModel.stages"),
              p + "/stages",
-             {tr("mass [kg]"), tr("stiffness [N/m]"), tr("damping [N s/m]"), tr("friction [N]"),
-              tr("lift coeff. [N s²/m²]")},
+             {tr("m [kg]\tmass"), tr("k [N/m]\tstiffness to the next stage down"),
+              tr("c [N s/m]\tviscous damping to the next stage down"), tr("Ff [N]\tdry friction force"),
+              tr("cL [N s²/m²]\taerodynamic lift coefficient, F = cL v²")},
              {10.0, 5000.0, 10.0, 0.0, 0.0}, 1,
              [get](const Model& m) {
                  Rows rows;

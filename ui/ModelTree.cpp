@@ -43,7 +43,7 @@ QString signatureOf(const Model& model) {
     }
     s += '|';
     for (const PantographModel& pantograph : model.pantographModels) {
-        s += qs(pantograph.name) + ';';
+        s += qs(pantograph.name) + QString::number(pantograph.stages.size()) + ';';
     }
     s += '|';
     for (const PantographSpec& pantograph : model.train.pantographs) {

@@ -2,6 +2,7 @@
 
 #include "ChartView.h"
 
+#include "model/Model.h"
 #include "run/Job.h"
 
 #include <QCoreApplication>
@@ -73,7 +74,7 @@ void fillDroppers(ChartView* chart, const JobResult* result, bool forces) {
     }
 }
 
-void fillContactForce(ChartView* chart, const JobResult* result) {
+void fillContactForce(ChartView* chart, const Model& model, const JobResult* result) {
     if (!result || !result->contact) {
         return;
     }
@@ -104,7 +105,9 @@ void fillContactForce(ChartView* chart, const JobResult* result) {
             series->setPen(bandPen);
         }
     }
-    if (!contact.pantographs.empty()) {
+    // the section is shaded only when the model limits it (else it is the whole run)
+    const bool limited = model.analysis.from.has_value() || model.analysis.to.has_value();
+    if (limited && !contact.pantographs.empty()) {
         const post::PantographAnalysis& first = contact.pantographs.front();
         if (first.to > first.from) {
             chart->addBand(tr("analysis section %1-%2 m").arg(first.from).arg(first.to), first.from, first.to);
@@ -155,7 +158,7 @@ void fillSpectrum(ChartView* chart, const JobResult* result) {
     }
 }
 
-void fillUplift(ChartView* chart, const JobResult* result) {
+void fillUplift(ChartView* chart, const Model& model, const JobResult* result) {
     if (!result || !result->contact) {
         return;
     }
@@ -168,7 +171,8 @@ void fillUplift(ChartView* chart, const JobResult* result) {
         chart->addSeries(qs(wire), points);
         chart->addScatter(tr("%1 supports").arg(qs(wire)), points);
     }
-    if (!result->contact->pantographs.empty()) {
+    const bool limited = model.analysis.from.has_value() || model.analysis.to.has_value();
+    if (limited && !result->contact->pantographs.empty()) {
         const post::PantographAnalysis& first = result->contact->pantographs.front();
         if (first.to > first.from) {
             chart->addBand(tr("analysis section"), first.from, first.to);
@@ -225,7 +229,6 @@ QString contactStatisticsText(const JobResult& result) {
 }
 
 void fillChart(ChartView* chart, ResultChart which, const Model& model, const JobResult* result) {
-    (void)model;
     switch (which) {
     case ResultChart::ProbeDisplacement:
         chart->clearSeries(tr("Probe displacement"), tr("time t [s]"), tr("vertical displacement uz [m]"));
@@ -250,7 +253,7 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
     case ResultChart::ContactForce:
         chart->clearSeries(tr("Contact force along the track"), tr("pantograph position x [m]"),
                            tr("contact force [N]"));
-        fillContactForce(chart, result);
+        fillContactForce(chart, model, result);
         break;
     case ResultChart::ForceHistogram:
         chart->clearSeries(tr("Contact force histogram (filtered, analysis section)"), tr("contact force [N]"),
@@ -264,7 +267,7 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
         break;
     case ResultChart::SupportUplift:
         chart->clearSeries(tr("Largest uplift at the contact-wire supports"), tr("x [m]"), tr("uplift [mm]"));
-        fillUplift(chart, result);
+        fillUplift(chart, model, result);
         break;
     case ResultChart::Count:
         break;

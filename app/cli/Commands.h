@@ -2,6 +2,7 @@
 // The subcommands of catenary-cli. Each returns the process exit code.
 
 #include <string>
+#include <vector>
 
 namespace catenary::cli {
 
@@ -26,5 +27,34 @@ int validateCommand(const ValidateOptions& options);
 // Runs the seed paper's model problems 1-3 for the three schemes and both damping models and
 // the refinement study; writes model-problems.md, model-problems.csv and the curves per case.
 int modelProblemsCommand(const std::string& samplesDir, const std::string& outDir, bool quick);
+
+struct SweepOptions {
+    std::string study;  // study file (JSON, docs/user-guide.md "Parameter studies")
+    std::string outDir;
+    int jobs = 0;       // threads per process; 0 = the hardware concurrency (shared among local MPI ranks)
+    bool quiet = false;
+};
+
+// Runs every case of a parameter study (threads, and processes under mpirun); writes sweep.csv,
+// sweep.json, sweep.md, sweep.svg and case-NNN/. Exit code 0, 4 when some case failed, 1 on error.
+int sweepCommand(const SweepOptions& options);
+
+struct BenchOptions {
+    std::string model;               // etalon file; empty = bundled samples/benchmark-ac-55m-320.json
+    std::vector<int> spans{22};
+    bool spansGiven = false;
+    std::string plane = "3d";        // "3d", "vertical" or "both"
+    double seconds = 1.0;            // s simulated per run
+    bool scaling = false;            // 10, 22, 50, 100 spans
+    double scalingSeconds = 0.25;    // s simulated per scaling run
+    bool noBaseline = false;         // skip the sparse LDL^T run
+    bool noSerial = false;           // skip the single-thread run
+    std::string outDir;
+    std::string commandLine;         // recorded in bench.json/bench.md
+};
+
+// Measures the dynamic run of the etalon (band solver, single thread, sparse LDL^T baseline)
+// and prints the table; writes bench.json and bench.md to outDir when given.
+int benchCommand(const BenchOptions& options);
 
 } // namespace catenary::cli

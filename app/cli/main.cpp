@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 int main(int argc, char** argv) {
     CLI::App app{"catenary-cli " CATENARY_VERSION
@@ -59,6 +60,38 @@ int main(int argc, char** argv) {
     mpCmd->add_option("--out,-o", mpOut, "Output folder (created if missing)")->required();
     mpCmd->add_flag("--quick", mpQuick, "Skip the finest refinement level");
 
+    catenary::cli::SweepOptions sweep;
+    auto* sweepCmd = app.add_subcommand(
+        "sweep", "Parameter study: runs the model of a study file for every combination of parameter values, "
+                 "in parallel (threads; processes under mpirun); writes sweep.csv, sweep.json, sweep.md, "
+                 "sweep.svg and case-NNN/ per case. Exit code 4: some case failed.\n"
+                 "Example: catenary-cli sweep samples/studies/sweep-speeds.json --out out/speeds");
+    sweepCmd->add_option("study", sweep.study, "Study file (JSON, docs/user-guide.md)")->required();
+    sweepCmd->add_option("--out,-o", sweep.outDir, "Output folder (created if missing)")->required();
+    sweepCmd->add_option("--jobs,-j", sweep.jobs, "Cases run at once per process (default: all cores)")
+        ->check(CLI::PositiveNumber);
+    sweepCmd->add_flag("--quiet,-q", sweep.quiet, "No progress output");
+
+    catenary::cli::BenchOptions bench;
+    auto* benchCmd = app.add_subcommand(
+        "bench", "Measures the dynamic run on the etalon (samples/benchmark-ac-55m-320.json, optionally with "
+                 "another span count): wall time, steps/s, real-time factor, peak memory, phase breakdown and "
+                 "the leading pantograph's contact force, against the sparse LDL^T baseline and OpenMP-parallel products.\n"
+                 "Example: catenary-cli bench --plane both --seconds 1 --out out/bench");
+    benchCmd->add_option("--model", bench.model, "Etalon model (default: the bundled benchmark-ac-55m-320.json)");
+    auto* spansOpt = benchCmd->add_option("--spans", bench.spans, "Span counts (default 22)")->expected(1, 16);
+    benchCmd->add_option("--plane", bench.plane, "3d, vertical or both (default 3d; --scaling: vertical)")
+        ->check(CLI::IsMember({"3d", "vertical", "both"}));
+    benchCmd->add_option("--seconds", bench.seconds, "Simulated seconds per run (default 1.0)")
+        ->check(CLI::PositiveNumber);
+    benchCmd->add_flag("--scaling", bench.scaling, "Runs 10, 22, 50 and 100 spans (band solver only)");
+    benchCmd->add_option("--scaling-seconds", bench.scalingSeconds, "Simulated seconds of the scaling runs "
+                                                                     "(default 0.25)")
+        ->check(CLI::PositiveNumber);
+    benchCmd->add_flag("--no-baseline", bench.noBaseline, "Skip the sparse LDL^T run");
+    benchCmd->add_flag("--no-serial", bench.noSerial, "Skip the run with OpenMP-parallel band products");
+    benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md");
+
 #ifdef CATENARY_HAVE_REPORT
     catenary::cli::ReportCommandOptions report;
     auto* reportCmd = app.add_subcommand(
@@ -85,6 +118,20 @@ int main(int argc, char** argv) {
         }
         if (mpCmd->parsed()) {
             return catenary::cli::modelProblemsCommand(mpSamples, mpOut, mpQuick);
+        }
+        if (sweepCmd->parsed()) {
+            return catenary::cli::sweepCommand(sweep);
+        }
+        if (benchCmd->parsed()) {
+            bench.spansGiven = spansOpt->count() > 0;
+            if (bench.scaling && benchCmd->get_option("--plane")->count() == 0) {
+                bench.plane = "vertical";
+            }
+            bench.commandLine = "catenary-cli";
+            for (int i = 1; i < argc; ++i) {
+                bench.commandLine += std::string(" ") + argv[i];
+            }
+            return catenary::cli::benchCommand(bench);
         }
         if (validateCmd->parsed()) {
             return catenary::cli::validateCommand(val);

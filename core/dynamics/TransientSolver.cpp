@@ -4,6 +4,8 @@
 #include "pantograph/PantographDynamics.h"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 #include <unordered_map>
 
 #include <algorithm>
@@ -55,6 +57,23 @@ struct DynDropper {
     int lastToggleLayer = -1;     // layer whose step last changed the state
 };
 
+// Accumulates the wall time of a scope into a phase counter (s).
+class PhaseClock {
+public:
+    explicit PhaseClock(double& total) : m_total(total), m_start(std::chrono::steady_clock::now()) {}
+    ~PhaseClock() { m_total += std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count(); }
+    PhaseClock(const PhaseClock&) = delete;
+    PhaseClock& operator=(const PhaseClock&) = delete;
+
+private:
+    double& m_total;
+    std::chrono::steady_clock::time_point m_start;
+};
+
+// Influence columns S^-1 e_d below this fraction of their largest entry are cut off: they lie
+// far below round-off of the contact forces and the updates they feed.
+constexpr double kColumnCutoff = 1e-20;
+
 double hermite(double theta, double dt, double y0, double d0, double y1, double d1) {
     const double t2 = theta * theta, t3 = t2 * theta;
     return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + theta) * dt * d0 + (-2 * t3 + 3 * t2) * y1 +
@@ -78,12 +97,15 @@ struct TransientSolver::Impl {
     BandMatrix M, K, S;        // mass, stiffness (current dropper states), effective matrix
     std::vector<double> C;     // diagonal viscous damping, N s/m
     BandCholesky Sfactor;
+    LinearSolverKind solverKind = LinearSolverKind::Band;
+    std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper>> ldlt;
+    PhaseTimes times;
     std::vector<DynDropper> droppers;
     std::vector<double> g;     // internal force offset of slack droppers (static force released)
 
     std::vector<double> U, V, A, P, R; // layer n: displacement, velocity, acceleration, M A, right-hand side
     std::vector<double> Uprev, Vprev, Aprev;
-    std::vector<double> Uhat, Vhat, work, rhs, F, contactFree;
+    std::vector<double> Uhat, Vhat, work, rhs, F;
 
     struct MovingLoad {
         int wire;
@@ -122,7 +144,14 @@ struct TransientSolver::Impl {
     };
     std::vector<PantographRun> pantographs;
     std::vector<int> contactWires;                  // mesh wires with the contact role
-    std::unordered_map<int, std::vector<double>> columns; // S^-1 e_d, valid until the next factorization
+    // S^-1 e_d over its range [first, last] (values[i - first]); valid until the next factorization.
+    struct Column {
+        int first = 0, last = -1;
+        std::vector<double> values;
+    };
+    std::unordered_map<int, Column> columns;
+    std::vector<Column> influence; // per contact point of the step: sum of w S^-1 e_d
+    std::vector<double> unit;      // scratch of size n
     std::vector<double> supportUplift;              // m, max vertical displacement per Mesh::supports entry
     std::vector<int> supportDof;
 
@@ -132,7 +161,9 @@ struct TransientSolver::Impl {
     int heldSlack = 0;
     int maxSlack = 0;
 
-    Impl(const Model& mo, const Mesh& me, const StaticResult& st) : model(mo), mesh(me), statics(st) {
+    Impl(const Model& mo, const Mesh& me, const StaticResult& st, LinearSolverKind kind)
+        : model(mo), mesh(me), statics(st), solverKind(kind) {
+        PhaseClock clock(times.assembly);
         const DynamicsSpec& spec = model.dynamics;
         c = coefficientsOf(spec.integrator);
         if (model.damping.model == DampingModel::Rayleigh) {
@@ -253,7 +284,7 @@ struct TransientSolver::Impl {
         }
     }
 
-    const std::vector<double>& column(int d) {
+    const Column& column(int d) {
         auto it = columns.find(d);
         if (it != columns.end()) {
             return it->second;
@@ -261,17 +292,48 @@ struct TransientSolver::Impl {
         if (columns.size() > 64) {
             columns.clear(); // the pantographs have moved on; keep memory bounded
         }
-        std::vector<double> e(static_cast<std::size_t>(n), 0.0);
-        e[static_cast<std::size_t>(d)] = 1.0;
-        Sfactor.solveInPlace(e.data());
-        return columns.emplace(d, std::move(e)).first->second;
+        unit.resize(static_cast<std::size_t>(n));
+        Column col;
+        if (solverKind == LinearSolverKind::Band) {
+            Sfactor.solveUnitInPlace(d, unit.data(), kColumnCutoff, col.first, col.last);
+        } else {
+            std::fill(unit.begin(), unit.end(), 0.0);
+            unit[static_cast<std::size_t>(d)] = 1.0;
+            solveEffective(unit.data());
+            double xMax = 0.0;
+            for (double v : unit) {
+                xMax = std::max(xMax, std::abs(v));
+            }
+            col.first = 0;
+            col.last = n - 1;
+            while (col.last > col.first && std::abs(unit[static_cast<std::size_t>(col.last)]) < kColumnCutoff * xMax) {
+                --col.last;
+            }
+            while (col.first < col.last && std::abs(unit[static_cast<std::size_t>(col.first)]) < kColumnCutoff * xMax) {
+                ++col.first;
+            }
+        }
+        col.values.assign(unit.begin() + col.first, unit.begin() + col.last + 1);
+        return columns.emplace(d, std::move(col)).first->second;
+    }
+
+    static double valueIn(const WirePoint& pt, const Column& col) {
+        double s = 0.0;
+        for (const auto& [dof, weight] : {std::pair{pt.dof1, pt.w1}, std::pair{pt.dof2, pt.w2}}) {
+            if (dof >= col.first && dof <= col.last) {
+                s += weight * col.values[static_cast<std::size_t>(dof - col.first)];
+            }
+        }
+        return s;
     }
 
     // Penalty contact forces F (N) of all contact points for the trial step: with the catenary's
     // contact-free trial a0, the pantographs' linearized head response and the catenary
     // flexibility G at the contact points, the contact forces solve the small complementarity
     // problem F_j = k_c max(0, penetration_j(F)). Active-set iteration; exact for this step.
-    void solveContacts(const std::vector<double>& a0, std::vector<double>& a) {
+    // `a` holds the contact-free trial a0 on entry and the acceleration with contact on return.
+    void solveContacts(std::vector<double>& a) {
+        const std::vector<double>& a0 = a; // read before the update at the end
         struct Ref {
             int pantograph;
             ContactPoint* cp;
@@ -282,7 +344,6 @@ struct TransientSolver::Impl {
                 refs.push_back({static_cast<int>(i), &cp});
             }
         }
-        a = a0;
         if (refs.empty()) {
             for (PantographRun& p : pantographs) {
                 p.dyn->trial(0.0);
@@ -292,26 +353,51 @@ struct TransientSolver::Impl {
         const int m = static_cast<int>(refs.size());
         const double bdt2 = c.beta * dt * dt;
         // Catenary: w_j = w0_j + sum_k G_jk F_k.
-        std::vector<std::vector<double>> y(static_cast<std::size_t>(m));
+        // y_j = sum_d w_d S^-1 e_d over the union of the columns' ranges (the rest is 0).
+        if (influence.size() < static_cast<std::size_t>(m)) {
+            influence.resize(static_cast<std::size_t>(m));
+        }
         Eigen::VectorXd w0(m);
         Eigen::MatrixXd G(m, m);
         for (int j = 0; j < m; ++j) {
             const WirePoint& pt = refs[static_cast<std::size_t>(j)].cp->point;
-            std::vector<double>& yj = y[static_cast<std::size_t>(j)];
-            yj.assign(static_cast<std::size_t>(n), 0.0);
+            Column& yj = influence[static_cast<std::size_t>(j)];
+            yj.first = n;
+            yj.last = -1;
+            const Column* cols[2] = {nullptr, nullptr};
+            const double weights[2] = {pt.w1, pt.w2};
+            int k = 0;
             for (const auto& [dof, weight] : {std::pair{pt.dof1, pt.w1}, std::pair{pt.dof2, pt.w2}}) {
                 if (dof >= 0 && weight != 0.0) {
-                    const std::vector<double>& col = column(dof);
-                    for (int i = 0; i < n; ++i) {
-                        yj[static_cast<std::size_t>(i)] += weight * col[static_cast<std::size_t>(i)];
-                    }
+                    cols[k] = &column(dof);
+                    yj.first = std::min(yj.first, cols[k]->first);
+                    yj.last = std::max(yj.last, cols[k]->last);
+                }
+                ++k;
+            }
+            if (yj.last < yj.first) {
+                yj.first = 0;
+                yj.last = -1;
+            }
+            yj.values.assign(static_cast<std::size_t>(yj.last - yj.first + 1), 0.0);
+            for (int q = 0; q < 2; ++q) {
+                if (cols[q] == nullptr) {
+                    continue;
+                }
+                double* dst = yj.values.data() + (cols[q]->first - yj.first);
+                const double* src = cols[q]->values.data();
+                const double w = weights[q];
+                const std::size_t len = cols[q]->values.size();
+                for (std::size_t i = 0; i < len; ++i) {
+                    dst[i] += w * src[i];
                 }
             }
             w0[j] = pt.value(Uhat) + bdt2 * pt.value(a0);
         }
         for (int j = 0; j < m; ++j) {
             for (int k = 0; k < m; ++k) {
-                G(j, k) = (1 - c.alphaF) * bdt2 * refs[static_cast<std::size_t>(j)].cp->point.value(y[static_cast<std::size_t>(k)]);
+                G(j, k) = (1 - c.alphaF) * bdt2 *
+                          valueIn(refs[static_cast<std::size_t>(j)].cp->point, influence[static_cast<std::size_t>(k)]);
             }
         }
         Eigen::VectorXd force = Eigen::VectorXd::Zero(m);
@@ -405,10 +491,12 @@ struct TransientSolver::Impl {
         }
         for (int j = 0; j < m; ++j) {
             refs[static_cast<std::size_t>(j)].cp->force = force[j];
-            const std::vector<double>& yj = y[static_cast<std::size_t>(j)];
+            const Column& yj = influence[static_cast<std::size_t>(j)];
             const double scale = (1 - c.alphaF) * force[j];
-            for (int i = 0; i < n; ++i) {
-                a[static_cast<std::size_t>(i)] += scale * yj[static_cast<std::size_t>(i)];
+            double* dst = a.data() + yj.first;
+            const std::size_t len = yj.values.size();
+            for (std::size_t i = 0; i < len; ++i) {
+                dst[i] += scale * yj.values[i];
             }
         }
     }
@@ -656,14 +744,15 @@ struct TransientSolver::Impl {
     }
 
     void internalForce(const std::vector<double>& u, const std::vector<double>& v, std::vector<double>& out) {
-        // out = B v + K u + g, with B = alpha M + beta K + C
+        // out = B v + K u + g, with B = alpha M + beta K + C; K and M in one pass over the band.
         for (std::size_t i = 0; i < out.size(); ++i) {
             work[i] = u[i] + betaR * v[i];
             out[i] = C[i] * v[i] + g[i];
         }
-        K.multiplyAdd(1.0, work.data(), out.data());
         if (alphaR != 0.0) {
-            M.multiplyAdd(alphaR, v.data(), out.data());
+            K.multiplyAddPair(work.data(), alphaR, M, v.data(), out.data());
+        } else {
+            K.multiplyAdd(1.0, work.data(), out.data());
         }
     }
 
@@ -679,6 +768,9 @@ struct TransientSolver::Impl {
         F.assign(sz, 0.0);
         Uhat.assign(sz, 0.0);
         Vhat.assign(sz, 0.0);
+        Uprev.assign(sz, 0.0);
+        Vprev.assign(sz, 0.0);
+        Aprev.assign(sz, 0.0);
         // Held forces: the initial state is their (linear) static response.
         std::vector<double> held(sz, 0.0);
         bool anyHeld = false;
@@ -736,10 +828,40 @@ struct TransientSolver::Impl {
 
     void factorize() {
         columns.clear();
-        if (Sfactor.factorize(S) != 0) {
+        bool ok = false;
+        if (solverKind == LinearSolverKind::Band) {
+            ok = Sfactor.factorize(S) == 0;
+        } else {
+            // Baseline: the same matrix as a general sparse one (upper triangle), AMD ordering.
+            std::vector<Eigen::Triplet<double>> entries;
+            entries.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(S.superDiagonals() + 1));
+            for (int j = 0; j < n; ++j) {
+                for (int i = std::max(0, j - S.superDiagonals()); i <= j; ++i) {
+                    const double v = S.at(i, j);
+                    if (v != 0.0) {
+                        entries.emplace_back(i, j, v);
+                    }
+                }
+            }
+            Eigen::SparseMatrix<double> sparse(n, n);
+            sparse.setFromTriplets(entries.begin(), entries.end());
+            ldlt = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper>>();
+            ldlt->compute(sparse);
+            ok = ldlt->info() == Eigen::Success && (ldlt->vectorD().array() > 0.0).all();
+        }
+        if (!ok) {
             throw Error("the effective matrix of the time integration is not positive definite");
         }
         ++factorizations;
+    }
+
+    void solveEffective(double* b) const {
+        if (solverKind == LinearSolverKind::Band) {
+            Sfactor.solveInPlace(b);
+            return;
+        }
+        Eigen::Map<Eigen::VectorXd> x(b, n);
+        x = ldlt->solve(x).eval();
     }
 
     void toggleDropper(DynDropper& d) {
@@ -765,39 +887,56 @@ struct TransientSolver::Impl {
 
     void step() {
         const std::size_t sz = static_cast<std::size_t>(n);
-        Uprev = U;
-        Vprev = V;
-        Aprev = A;
+        // The previous layer moves to *prev without copies; U, V, A are rewritten in full below.
+        std::swap(Uprev, U);
+        std::swap(Vprev, V);
+        std::swap(Aprev, A);
         const double tNext = (layer + 1) * dt;
-        externalForce(tNext, F);
         const double b = c.beta, gm = c.gamma;
-        for (std::size_t i = 0; i < sz; ++i) {
-            Uhat[i] = U[i] + dt * V[i] + dt * dt * (0.5 - b) * A[i];
-            Vhat[i] = V[i] + dt * (1 - gm) * A[i];
+        {
+            PhaseClock clock(times.rightHandSide);
+            externalForce(tNext, F);
+            for (std::size_t i = 0; i < sz; ++i) {
+                Uhat[i] = Uprev[i] + dt * Vprev[i] + dt * dt * (0.5 - b) * Aprev[i];
+                Vhat[i] = Vprev[i] + dt * (1 - gm) * Aprev[i];
+            }
         }
-        for (PantographRun& p : pantographs) {
-            p.dyn->beginStep();
-            findContacts(p, trainPosition(p, tNext));
+        {
+            PhaseClock clock(times.contact);
+            for (PantographRun& p : pantographs) {
+                p.dyn->beginStep();
+                findContacts(p, trainPosition(p, tNext));
+            }
         }
         const int maxIter = model.dynamics.dropperSlack ? model.dynamics.maxSlackIterations : 1;
         std::vector<double>& a = A; // solved in place
         for (int iter = 0;; ++iter) {
-            internalForce(Uhat, Vhat, rhs);
-            for (std::size_t i = 0; i < sz; ++i) {
-                a[i] = (1 - c.alphaF) * (F[i] - rhs[i]) + c.alphaF * R[i] - c.alphaM * P[i];
+            {
+                PhaseClock clock(times.rightHandSide);
+                internalForce(Uhat, Vhat, rhs);
+                for (std::size_t i = 0; i < sz; ++i) {
+                    a[i] = (1 - c.alphaF) * (F[i] - rhs[i]) + c.alphaF * R[i] - c.alphaM * P[i];
+                }
             }
-            Sfactor.solveInPlace(a.data());
+            {
+                PhaseClock clock(times.solve);
+                solveEffective(a.data());
+            }
             if (!pantographs.empty()) {
-                contactFree = a;
-                solveContacts(contactFree, a);
+                PhaseClock clock(times.contact);
+                solveContacts(a);
             }
-            for (std::size_t i = 0; i < sz; ++i) {
-                U[i] = Uhat[i] + b * dt * dt * a[i];
-                V[i] = Vhat[i] + gm * dt * a[i];
+            {
+                PhaseClock clock(times.rightHandSide);
+                for (std::size_t i = 0; i < sz; ++i) {
+                    U[i] = Uhat[i] + b * dt * dt * a[i];
+                    V[i] = Vhat[i] + gm * dt * a[i];
+                }
             }
             if (!model.dynamics.dropperSlack) {
                 break;
             }
+            PhaseClock clock(times.droppers);
             const bool lastTry = iter + 1 >= maxIter;
             bool changed = false;
             for (DynDropper& d : droppers) {
@@ -828,19 +967,28 @@ struct TransientSolver::Impl {
             }
             factorize();
         }
-        // New layer: P = M A, and the right-hand side from the balance equation itself.
-        std::vector<double>& pNew = work;
-        M.multiply(a.data(), pNew.data());
-        for (std::size_t i = 0; i < sz; ++i) {
-            const double rNew = ((1 - c.alphaM) * pNew[i] + c.alphaM * P[i] - c.alphaF * R[i]) / (1 - c.alphaF);
-            R[i] = rNew;
-            P[i] = pNew[i];
+        {
+            // New layer: P = M A, and the right-hand side from the balance equation itself.
+            PhaseClock clock(times.rightHandSide);
+            std::vector<double>& pNew = work;
+            M.multiply(a.data(), pNew.data());
+            for (std::size_t i = 0; i < sz; ++i) {
+                const double rNew = ((1 - c.alphaM) * pNew[i] + c.alphaM * P[i] - c.alphaF * R[i]) / (1 - c.alphaF);
+                R[i] = rNew;
+                P[i] = pNew[i];
+            }
         }
         ++layer;
-        for (PantographRun& p : pantographs) {
-            p.dyn->commit();
+        {
+            PhaseClock clock(times.contact);
+            for (PantographRun& p : pantographs) {
+                p.dyn->commit();
+            }
         }
-        recordPantographs();
+        {
+            PhaseClock clock(times.output);
+            recordPantographs();
+        }
         int slack = 0;
         for (const DynDropper& d : droppers) {
             slack += d.slack ? 1 : 0;
@@ -849,8 +997,21 @@ struct TransientSolver::Impl {
     }
 };
 
-TransientSolver::TransientSolver(const Model& model, const Mesh& mesh, const StaticResult& statics)
-    : m_impl(std::make_unique<Impl>(model, mesh, statics)) {}
+TransientSolver::TransientSolver(const Model& model, const Mesh& mesh, const StaticResult& statics,
+                                 LinearSolverKind solver)
+    : m_impl(std::make_unique<Impl>(model, mesh, statics, solver)) {}
+
+void TransientSolver::setLinearSolver(LinearSolverKind kind) {
+    if (kind == m_impl->solverKind) {
+        return;
+    }
+    m_impl->solverKind = kind;
+    m_impl->factorize();
+    --m_impl->factorizations; // the same matrix again: not a factorization of the run
+}
+
+LinearSolverKind TransientSolver::linearSolver() const { return m_impl->solverKind; }
+const PhaseTimes& TransientSolver::phaseTimes() const { return m_impl->times; }
 TransientSolver::~TransientSolver() = default;
 
 int TransientSolver::dofCount() const { return m_impl->n; }
@@ -999,6 +1160,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         const double tPrev = s.layer * s.dt;
         s.step();
         const double tNow = s.layer * s.dt;
+        PhaseClock clock(s.times.output);
         while (nextSample < samples) {
             const double ts = nextSample / rate;
             if (ts > tNow + 1e-12 * s.dt) {
@@ -1063,6 +1225,8 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
     result.unsettledSteps = s.unsettled;
     result.heldSlack = s.heldSlack;
     result.maxSlackDroppers = s.maxSlack;
+    result.phases = s.times;
+    result.linearSolver = s.solverKind == LinearSolverKind::Band ? "band" : "sparse-ldlt";
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;
 }

@@ -55,6 +55,20 @@ struct SupportUplift {
     double maxUplift = 0.0; // m, largest upward displacement from the static state during the run
 };
 
+// Wall-clock seconds spent in the phases of a run (steady clock, accumulated over the steps).
+struct PhaseTimes {
+    double assembly = 0.0;      // s, matrices, initial state and the first factorization
+    double rightHandSide = 0.0; // s, external/internal forces, predictors and layer updates
+    double solve = 0.0;         // s, solves with the effective matrix (contact-free trial)
+    double droppers = 0.0;      // s, dropper slack checks and re-factorizations
+    double contact = 0.0;       // s, pantograph contact incl. the influence columns
+    double output = 0.0;        // s, probes, snapshots, frames and pantograph records
+};
+
+// Factorization of the effective matrix: LAPACK band Cholesky (default) or, as a baseline for
+// measurements, Eigen's sparse LDL^T of the same matrix.
+enum class LinearSolverKind { Band, SparseLdlt };
+
 struct DynamicResult {
     int dofs = 0;
     int bandwidth = 0;
@@ -79,11 +93,14 @@ struct DynamicResult {
     int frameNodes = 0;
     std::vector<double> frameTimes;   // s
     std::vector<float> frameUz;
+    PhaseTimes phases;
+    std::string linearSolver;         // "band" or "sparse-ldlt"
 };
 
 class TransientSolver {
 public:
-    TransientSolver(const Model& model, const Mesh& mesh, const StaticResult& statics);
+    TransientSolver(const Model& model, const Mesh& mesh, const StaticResult& statics,
+                    LinearSolverKind solver = LinearSolverKind::Band);
     ~TransientSolver();
     TransientSolver(const TransientSolver&) = delete;
     TransientSolver& operator=(const TransientSolver&) = delete;
@@ -94,6 +111,10 @@ public:
     int stepCount() const;  // steps needed for the model's duration
     double time() const;    // s, time of the current layer
     void step();            // advances one time step
+    // Switches the factorization of the effective matrix (refactorizes the current matrix).
+    void setLinearSolver(LinearSolverKind kind);
+    LinearSolverKind linearSolver() const;
+    const PhaseTimes& phaseTimes() const;
 
     // Vertical displacement/velocity at x on a wire (m, m/s), current layer.
     double verticalDisplacement(int wire, double x) const;

@@ -33,12 +33,20 @@ public:
     void multiply(const double* x, double* y) const;
     // y += a A x
     void multiplyAdd(double a, const double* x, double* y) const;
+    // y += A x + b B v in one pass over both bands (B: same size, kd equal to A's or 0). The
+    // right-hand side of a time step needs K u + alpha M v; one pass halves the traffic of x/y.
+    void multiplyAddPair(const double* x, double b, const BandMatrix& B, const double* v, double* y) const;
 
     // this = a A + b B (same size; B's band may be narrower)
     void assignCombination(double a, const BandMatrix& A, double b, const BandMatrix& B);
     void addScaled(double a, const BandMatrix& B);
 
     const std::vector<double>& data() const { return m_ab; }
+
+    // Products of large matrices over OpenMP threads (off by default: on 2 shared cores the
+    // parallel region cost more than it saved, see docs/performance.md).
+    static void setParallelProducts(bool on);
+    static bool parallelProducts();
 
 private:
     friend class BandCholesky;
@@ -57,6 +65,10 @@ public:
     bool valid() const { return m_valid; }
     // Solves A x = b in place (b holds x on return); `columns` right-hand sides stored one after another.
     void solveInPlace(double* b, int columns = 1) const;
+    // As solveInPlace for the unit vector e_d: returns [first, last] of the entries above
+    // `relativeCutoff` times the largest one (the rest of x is set to 0). The inverse of a band
+    // matrix decays exponentially away from d; far entries are below round-off of any use.
+    void solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last) const;
     int size() const { return m_factor.m_n; }
 
 private:

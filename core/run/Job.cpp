@@ -354,7 +354,13 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                           {"unsettled_steps", d.unsettledSteps},
                           {"held_slack", d.heldSlack},
                           {"max_slack_droppers", d.maxSlackDroppers},
-                          {"output_rate_Hz", model.dynamics.outputRate}};
+                          {"output_rate_Hz", model.dynamics.outputRate},
+                          {"phases_s", {{"assembly", d.phases.assembly},
+                                        {"right_hand_side", d.phases.rightHandSide},
+                                        {"solve", d.phases.solve},
+                                        {"droppers", d.phases.droppers},
+                                        {"contact", d.phases.contact},
+                                        {"output", d.phases.output}}}};
         json probes = json::array();
         for (const ProbeSeries& p : d.probes) {
             const auto [mn, mx] = std::minmax_element(p.displacement.begin(), p.displacement.end());

@@ -25,6 +25,9 @@
 #include <QTextDocument>
 #include <QUndoStack>
 
+#include <dxflib/dl_creationadapter.h>
+#include <dxflib/dl_dxf.h>
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -246,12 +249,27 @@ TEST_F(TrainTest, RunGivesContactChartsAssessmentReportAndDrawing) {
     EXPECT_TRUE(dxfData.trimmed().startsWith("0\nSECTION\n  2\nHEADER"));
     const int droppers = static_cast<int>(result->mesh.droppers.size());
     // side view: one polyline per wire; plan view: one per contact wire
-    EXPECT_EQ(countOf(dxfData, "\nPOLYLINE\n"), 3);
+    EXPECT_EQ(countOf(dxfData, "\nLWPOLYLINE\n") + countOf(dxfData, "\nPOLYLINE\n"), 3);
     // droppers, masts (side), support marks (plan), two track lines
     EXPECT_GE(countOf(dxfData, "\nLINE\n"), droppers + 2 * 11 + 2);
     EXPECT_GE(countOf(dxfData, "\nTEXT\n"), droppers);
     EXPECT_TRUE(dxfData.contains("DROPPER SCHEDULE"));
 }
+
+namespace {
+
+// Counts the entities of a DXF file as dxflib reads them back.
+class EntityCounter : public DL_CreationAdapter {
+public:
+    void addLine(const DL_LineData&) override { ++lines; }
+    void addPolyline(const DL_PolylineData&) override { ++polylines; }
+    void addVertex(const DL_VertexData&) override { ++vertices; }
+    void addText(const DL_TextData&) override { ++texts; }
+    void addLayer(const DL_LayerData&) override { ++layers; }
+    int lines = 0, polylines = 0, vertices = 0, texts = 0, layers = 0;
+};
+
+} // namespace
 
 TEST(DxfExportTest, DesignGeometryWithoutResults) {
     QTemporaryDir dir;
@@ -261,6 +279,19 @@ TEST(DxfExportTest, DesignGeometryWithoutResults) {
     ASSERT_TRUE(writeDxf(dxf, MainWindow::newModelTemplate(), nullptr, DxfOptions{}, &summary, &error))
         << error.toStdString();
     EXPECT_EQ(summary.polylines, 3); // MW, CW side view; CW plan view
+    QFile file(dxf);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QByteArray data = file.readAll();
+    EXPECT_TRUE(data.trimmed().startsWith("0\nSECTION\n  2\nHEADER")) << data.left(120).toStdString();
+    // dxflib reads it back with the entities written
+    EntityCounter counter;
+    DL_Dxf reader;
+    ASSERT_TRUE(reader.in(QFile::encodeName(dxf).toStdString(), &counter));
+    EXPECT_EQ(counter.polylines, summary.polylines);
+    EXPECT_EQ(counter.lines, summary.lines);
+    EXPECT_EQ(counter.texts, summary.texts);
+    EXPECT_GT(counter.vertices, 100);
+    EXPECT_GE(counter.layers, 6);
     EXPECT_GE(summary.lines, 10 + 6 + 2);
     EXPECT_FALSE(writeDxf(QStringLiteral("/nonexistent-dir/x.dxf"), MainWindow::newModelTemplate(), nullptr));
 }

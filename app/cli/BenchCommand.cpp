@@ -1,0 +1,83 @@
+// catenary-cli bench: wall time, phases and memory of the dynamic run on the etalon case.
+#include "Commands.h"
+
+#include "bench/Bench.h"
+#include "io/ModelError.h"
+#include "io/ModelIO.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace catenary::cli {
+
+namespace {
+
+std::filesystem::path etalonPath(const std::string& given) {
+    namespace fs = std::filesystem;
+    if (!given.empty()) {
+        return given;
+    }
+    const std::string relative = "samples/benchmark-ac-55m-320.json";
+    std::vector<fs::path> roots;
+    if (const char* env = std::getenv("CATENARY_DATA_DIR")) {
+        roots.emplace_back(env);
+    }
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        roots.push_back(exe.parent_path().parent_path() / "share" / "catenary-studio");
+    }
+    roots.emplace_back(CATENARY_SOURCE_ROOT);
+    for (const fs::path& r : roots) {
+        if (fs::exists(r / relative)) {
+            return r / relative;
+        }
+    }
+    throw IoError("cannot find " + relative + " (give it with --model)");
+}
+
+} // namespace
+
+int benchCommand(const BenchOptions& options) {
+    const Model etalon = loadModel(etalonPath(options.model));
+    bench::BenchOptions bo;
+    bo.baseline = !options.noBaseline;
+    bo.serial = !options.noSerial;
+    std::vector<Plane> planes;
+    if (options.plane == "3d" || options.plane == "both") {
+        planes.push_back(Plane::Full3D);
+    }
+    if (options.plane == "vertical" || options.plane == "both") {
+        planes.push_back(Plane::Vertical);
+    }
+    std::vector<bench::CaseMeasurement> cases, scaling;
+    if (!options.scaling || options.spansGiven) {
+        for (int spans : options.spans) {
+            for (Plane plane : planes) {
+                const Model m = bench::benchmarkCase(etalon, spans, plane, options.seconds);
+                cases.push_back(bench::measureCase(m, spans, bo));
+            }
+        }
+        std::printf("%s\n", bench::formatTable(cases).c_str());
+    }
+    if (options.scaling) {
+        // Only the band solver: the growth of the time per step with the line's length.
+        bench::BenchOptions so;
+        so.baseline = false;
+        so.serial = false;
+        const Plane plane = options.plane == "3d" ? Plane::Full3D : Plane::Vertical;
+        for (int spans : {10, 22, 50, 100}) {
+            const Model m = bench::benchmarkCase(etalon, spans, plane, options.scalingSeconds);
+            scaling.push_back(bench::measureCase(m, spans, so));
+        }
+        std::printf("%s\n", bench::formatScaling(scaling).c_str());
+    }
+    if (!options.outDir.empty()) {
+        bench::writeReports(cases, scaling, options.commandLine, options.outDir);
+        std::printf("results    %s/bench.json, bench.md\n", options.outDir.c_str());
+    }
+    return 0;
+}
+
+} // namespace catenary::cli

@@ -1,0 +1,216 @@
+// `catenary-cli sweep`: a parameter study on the threads of one machine, or on several processes
+// under mpirun (each process runs every size-th case on its own threads; rank 0 gathers the
+// results and writes the summary files).
+#include "Commands.h"
+
+#include "io/ModelError.h"
+#include "study/Study.h"
+#include "study/SweepReport.h"
+#include "study/SweepRunner.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#ifdef CATENARY_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace catenary::cli {
+namespace {
+
+// The MPI world when launched by mpirun, else a single process. MPI is initialized only here,
+// so plain runs need no MPI environment.
+class World {
+public:
+    World() {
+#ifdef CATENARY_HAVE_MPI
+        if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE")) {
+            int provided = 0;
+            // Only the main thread calls MPI; the worker threads only compute.
+            MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+            m_mpi = true;
+            MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
+            MPI_Comm_size(MPI_COMM_WORLD, &m_size);
+        }
+#endif
+    }
+    ~World() {
+#ifdef CATENARY_HAVE_MPI
+        if (m_mpi) {
+            MPI_Finalize();
+        }
+#endif
+    }
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    int rank() const { return m_rank; }
+    int size() const { return m_size; }
+
+    // True when every process reports ok (a collective call).
+    bool allOk(bool ok) const {
+#ifdef CATENARY_HAVE_MPI
+        if (m_mpi) {
+            int mine = ok ? 1 : 0;
+            int all = 0;
+            MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+            return all == 1;
+        }
+#endif
+        return ok;
+    }
+
+    // Rank 0 receives the encoded results of every other rank; the others send theirs.
+    std::vector<std::string> gather(const std::vector<std::string>& mine) const {
+        std::vector<std::string> all = mine;
+#ifdef CATENARY_HAVE_MPI
+        if (m_mpi && m_size > 1) {
+            std::string packed;
+            for (const std::string& s : mine) {
+                packed += s + '\n'; // encoded results are single-line JSON
+            }
+            constexpr int kLengthTag = 1, kDataTag = 2;
+            if (m_rank != 0) {
+                const auto length = static_cast<unsigned long long>(packed.size());
+                MPI_Send(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, kLengthTag, MPI_COMM_WORLD);
+                MPI_Send(packed.data(), static_cast<int>(packed.size()), MPI_CHAR, 0, kDataTag, MPI_COMM_WORLD);
+                return {};
+            }
+            for (int source = 1; source < m_size; ++source) {
+                unsigned long long length = 0;
+                MPI_Recv(&length, 1, MPI_UNSIGNED_LONG_LONG, source, kLengthTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                std::string data(static_cast<std::size_t>(length), '\0');
+                MPI_Recv(data.data(), static_cast<int>(length), MPI_CHAR, source, kDataTag, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                std::size_t begin = 0;
+                for (std::size_t end = data.find('\n'); end != std::string::npos; end = data.find('\n', begin)) {
+                    all.push_back(data.substr(begin, end - begin));
+                    begin = end + 1;
+                }
+            }
+        }
+#endif
+        return all;
+    }
+
+private:
+    bool m_mpi = false;
+    int m_rank = 0;
+    int m_size = 1;
+};
+
+unsigned processesOnThisMachine() {
+    if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) {
+        const int n = std::atoi(local);
+        return n > 0 ? static_cast<unsigned>(n) : 1u;
+    }
+    return 1u;
+}
+
+std::string describeValues(const study::PreparedStudy& s, const study::StudyCase& c) {
+    std::string text;
+    for (std::size_t p = 0; p < s.spec.parameters.size(); ++p) {
+        text += (p > 0 ? ", " : "") + s.spec.parameters[p].path + " = " +
+                s.spec.parameters[p].values[c.valueIndex[p]].label();
+    }
+    return text;
+}
+
+} // namespace
+
+int sweepCommand(const SweepOptions& options) {
+    namespace fs = std::filesystem;
+    World world;
+
+    // Every process prepares (and so validates) all cases: an invalid study fails everywhere
+    // before any computing, and only rank 0 says why.
+    study::PreparedStudy prepared;
+    std::string error;
+    try {
+        prepared = study::prepareStudy(study::loadStudy(options.study));
+        fs::create_directories(options.outDir);
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    if (!world.allOk(error.empty())) {
+        if (world.rank() == 0) {
+            std::fprintf(stderr, "catenary-cli: error: %s\n",
+                         error.empty() ? "another process could not prepare the study" : error.c_str());
+        }
+        return 1;
+    }
+
+    const unsigned threads = options.jobs > 0 ? static_cast<unsigned>(options.jobs)
+                                              : study::defaultThreads(processesOnThisMachine());
+    std::vector<std::size_t> mine;
+    for (std::size_t i = static_cast<std::size_t>(world.rank()); i < prepared.cases.size();
+         i += static_cast<std::size_t>(world.size())) {
+        mine.push_back(i); // static round-robin: neighbouring (similar) cases go to different ranks
+    }
+    if (world.rank() == 0 && !options.quiet) {
+        std::fprintf(stderr, "sweep: %zu cases of %s, %d process%s x %u thread%s\n", prepared.cases.size(),
+                     prepared.spec.model.string().c_str(), world.size(), world.size() > 1 ? "es" : "", threads,
+                     threads > 1 ? "s" : "");
+    }
+
+    const std::size_t total = prepared.cases.size();
+    const std::string rankTag = world.size() > 1 ? " [rank " + std::to_string(world.rank()) + "]" : "";
+    const auto onFinished = [&](const study::CaseResult& r, std::size_t finished, std::size_t count) {
+        if (options.quiet) {
+            return;
+        }
+        const study::StudyCase& c = prepared.cases[r.number - 1];
+        std::string line = "case " + std::to_string(r.number) + "/" + std::to_string(total) + rankTag + " (" +
+                           std::to_string(finished) + "/" + std::to_string(count) + " here): " +
+                           describeValues(prepared, c) + ": ";
+        if (r.ok && !r.pantographs.empty()) {
+            char buf[128];
+            std::snprintf(buf, sizeof buf, "Fm %.1f N, sigma %.1f N, ", r.pantographs.front().mean,
+                          r.pantographs.front().std);
+            line += buf;
+        }
+        line += r.status + " (" + std::to_string(r.wallSeconds).substr(0, 5) + " s)";
+        std::fprintf(stderr, "%s\n", line.c_str());
+        std::fflush(stderr);
+    };
+    // Each process writes its case folders itself: the output folder must be shared by all.
+    const std::vector<study::CaseResult> results =
+        study::runCases(prepared, mine, threads, options.outDir, onFinished);
+
+    std::vector<std::string> encoded;
+    for (const study::CaseResult& r : results) {
+        encoded.push_back(study::encodeResult(r));
+    }
+    const std::vector<std::string> gathered = world.gather(encoded);
+    if (world.rank() != 0) {
+        return 0;
+    }
+    std::vector<study::CaseResult> all;
+    for (const std::string& text : gathered) {
+        all.push_back(study::decodeResult(text));
+    }
+    if (all.size() != total) {
+        std::fprintf(stderr, "catenary-cli: error: gathered %zu results of %zu cases\n", all.size(), total);
+        return 1;
+    }
+    study::writeSweepOutputs(prepared, all, options.outDir);
+    std::size_t failed = 0;
+    for (const study::CaseResult& r : all) {
+        failed += r.ok ? 0 : 1;
+    }
+    if (!options.quiet) {
+        std::printf("%s\n", study::sweepMarkdown(prepared, all).c_str());
+    }
+    std::printf("results    %s (sweep.csv, sweep.json, sweep.md, sweep.svg, case-*/)\n", options.outDir.c_str());
+    if (failed > 0) {
+        std::fprintf(stderr, "sweep: %zu of %zu cases failed (see the status column)\n", failed, total);
+        return 4;
+    }
+    return 0;
+}
+
+} // namespace catenary::cli

@@ -1,0 +1,259 @@
+#include "bench/Bench.h"
+
+#include "fem/BandMatrix.h"
+#include "fem/Mesh.h"
+#include "statics/StaticSolver.h"
+#include "util/AtomicFile.h"
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#ifdef CATENARY_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace catenary::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string format(const char* fmt, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+double percent(double part, double whole) { return whole > 0.0 ? 100.0 * part / whole : 0.0; }
+
+RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResult& statics, LinearSolverKind kind,
+                          const std::string& label, CaseMeasurement& c) {
+    RunMeasurement r;
+    r.label = label;
+    r.threads = BandMatrix::parallelProducts() ? threadCount() : 1;
+    const auto t0 = Clock::now();
+    TransientSolver solver(model, mesh, statics, kind);
+    r.setupSeconds = secondsSince(t0);
+    const DynamicResult d = solver.run();
+    r.wallSeconds = d.wallSeconds;
+    r.phases = d.phases;
+    r.peakMemoryKiB = peakMemoryKiB();
+    r.factorizations = d.factorizations;
+    if (!d.pantographs.empty() && !d.pantographs.front().force.empty()) {
+        const std::vector<double>& f = d.pantographs.front().force;
+        double sum = 0.0;
+        for (double v : f) {
+            sum += v;
+        }
+        const double count = static_cast<double>(f.size());
+        r.contactMean = sum / count;
+        double sq = 0.0;
+        for (double v : f) {
+            sq += (v - r.contactMean) * (v - r.contactMean);
+        }
+        r.contactStd = std::sqrt(sq / count);
+    }
+    c.dofs = d.dofs;
+    c.bandwidth = d.bandwidth;
+    c.steps = d.steps;
+    c.timeStep = d.timeStep;
+    c.simulated = d.simulated;
+    return r;
+}
+
+} // namespace
+
+Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds) {
+    if (etalon.sections.empty() || etalon.sections.front().spanLengths.empty()) {
+        throw std::invalid_argument("benchmark: the etalon has no spans");
+    }
+    if (spans < 2 || !(seconds > 0.0)) {
+        throw std::invalid_argument("benchmark: needs at least 2 spans and a positive duration");
+    }
+    Model m = etalon;
+    SectionSpec& section = m.sections.front();
+    const double span = section.spanLengths.front(); // m
+    section.spanLengths.assign(static_cast<std::size_t>(spans), span);
+    const double length = span * spans;              // m
+    const double speed = m.train.speed;              // m/s
+    const double from = m.train.start;               // m, leading pantograph at t = 0
+    const double to = from + speed * seconds;
+    if (to > section.start + length) {
+        throw std::invalid_argument("benchmark: the leading pantograph leaves the line within " +
+                                    format("%.3g", seconds) + " s; use more spans or fewer seconds");
+    }
+    m.dynamics.duration = seconds;
+    m.dynamics.plane = plane;
+    m.analysis.from = from;
+    m.analysis.to = to;
+    const double middle = section.start + 0.5 * length;
+    for (std::size_t i = 0; i < m.probes.size(); ++i) {
+        // Mid-span of the two middle spans, as in the etalon.
+        m.probes[i].x = middle + (i % 2 == 0 ? -0.5 : 0.5) * span;
+    }
+    m.name = "etalon " + std::to_string(spans) + " spans, " + (plane == Plane::Vertical ? "vertical" : "3d") + ", " +
+             format("%g", seconds) + " s";
+    return m;
+}
+
+int threadCount() {
+#ifdef CATENARY_HAVE_OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+void setThreadCount(int threads) {
+#ifdef CATENARY_HAVE_OPENMP
+    omp_set_num_threads(std::max(1, threads));
+#else
+    (void)threads;
+#endif
+}
+
+long peakMemoryKiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss; // KiB on Linux
+}
+
+CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& options) {
+    CaseMeasurement c;
+    c.name = model.name;
+    c.spans = spans;
+    c.plane = model.dynamics.plane == Plane::Vertical ? "vertical" : "3d";
+    const auto t0 = Clock::now();
+    Mesh mesh = buildMesh(model);
+    const StaticResult statics = solveStatics(model, mesh);
+    if (!statics.converged) {
+        throw std::runtime_error("benchmark: static analysis failed: " + statics.message);
+    }
+    c.staticSeconds = secondsSince(t0);
+    auto note = [&](const RunMeasurement& r) {
+        if (options.progress) {
+            std::fprintf(stderr, "  %-28s %-14s %2d thread(s) %8.2f s\n", c.name.c_str(), r.label.c_str(), r.threads,
+                         r.wallSeconds);
+        }
+    };
+    // Reference: the default configuration (serial products, one thread).
+    const int threads = threadCount();
+    const bool parallel = BandMatrix::parallelProducts();
+    BandMatrix::setParallelProducts(false);
+    setThreadCount(1);
+    c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band", c));
+    note(c.runs.back());
+    setThreadCount(threads);
+    if (options.serial && threads > 1) {
+        BandMatrix::setParallelProducts(true);
+        c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band,
+                                    "band-omp-" + std::to_string(threads), c));
+        BandMatrix::setParallelProducts(parallel);
+        note(c.runs.back());
+    }
+    setThreadCount(1);
+    if (options.baseline) {
+        c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::SparseLdlt, "sparse-ldlt", c));
+        note(c.runs.back());
+    }
+    setThreadCount(threads);
+    return c;
+}
+
+std::string formatTable(const std::vector<CaseMeasurement>& cases) {
+    std::string out = "| case | run | thr | DOFs | kd | steps | wall s | steps/s | real time | peak MiB | rhs % | "
+                      "solve % | droppers % | contact % | output % | Fm N | std N | wall / band |\n"
+                      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+    for (const CaseMeasurement& c : cases) {
+        const double ref = c.runs.empty() ? 0.0 : c.runs.front().wallSeconds;
+        for (const RunMeasurement& r : c.runs) {
+            const double w = r.wallSeconds;
+            out += "| " + c.name + " | " + r.label + " | " + std::to_string(r.threads) + " | " +
+                   std::to_string(c.dofs) + " | " + std::to_string(c.bandwidth) + " | " + std::to_string(c.steps) +
+                   " | " + format("%.2f", w) + " | " + format("%.0f", w > 0 ? c.steps / w : 0.0) + " | " +
+                   format("%.3fx", w > 0 ? c.simulated / w : 0.0) + " | " +
+                   format("%.0f", static_cast<double>(r.peakMemoryKiB) / 1024.0) + " | " +
+                   format("%.1f", percent(r.phases.rightHandSide, w)) + " | " +
+                   format("%.1f", percent(r.phases.solve, w)) + " | " + format("%.1f", percent(r.phases.droppers, w)) +
+                   " | " + format("%.1f", percent(r.phases.contact, w)) + " | " +
+                   format("%.1f", percent(r.phases.output, w)) + " | " + format("%.4f", r.contactMean) + " | " +
+                   format("%.4f", r.contactStd) + " | " + format("%.2f", ref > 0 ? w / ref : 0.0) + " |\n";
+        }
+    }
+    return out;
+}
+
+std::string formatScaling(const std::vector<CaseMeasurement>& cases) {
+    std::string out = "| spans | plane | DOFs | kd | steps | wall s | ms/step | ns/(DOF step) | real time |\n"
+                      "|--:|---|--:|--:|--:|--:|--:|--:|--:|\n";
+    for (const CaseMeasurement& c : cases) {
+        if (c.runs.empty() || c.steps == 0) {
+            continue;
+        }
+        const double w = c.runs.front().wallSeconds;
+        const double perStep = w / c.steps; // s
+        out += "| " + std::to_string(c.spans) + " | " + c.plane + " | " + std::to_string(c.dofs) + " | " +
+               std::to_string(c.bandwidth) + " | " + std::to_string(c.steps) + " | " + format("%.2f", w) + " | " +
+               format("%.3f", 1e3 * perStep) + " | " + format("%.1f", 1e9 * perStep / c.dofs) + " | " +
+               format("%.3fx", c.simulated / w) + " |\n";
+    }
+    return out;
+}
+
+void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<CaseMeasurement>& scaling,
+                  const std::string& command, const std::filesystem::path& dir) {
+    using nlohmann::json;
+    auto caseJson = [](const CaseMeasurement& c) {
+        json runs = json::array();
+        for (const RunMeasurement& r : c.runs) {
+            runs.push_back({{"label", r.label},
+                            {"threads", r.threads},
+                            {"wall_s", r.wallSeconds},
+                            {"setup_s", r.setupSeconds},
+                            {"steps_per_s", r.wallSeconds > 0 ? c.steps / r.wallSeconds : 0.0},
+                            {"real_time_factor", r.wallSeconds > 0 ? c.simulated / r.wallSeconds : 0.0},
+                            {"peak_memory_KiB", r.peakMemoryKiB},
+                            {"factorizations", r.factorizations},
+                            {"phases_s", {{"assembly", r.phases.assembly},
+                                          {"right_hand_side", r.phases.rightHandSide},
+                                          {"solve", r.phases.solve},
+                                          {"droppers", r.phases.droppers},
+                                          {"contact", r.phases.contact},
+                                          {"output", r.phases.output}}},
+                            {"leading_contact_force_N", {{"mean", r.contactMean}, {"std", r.contactStd}}}});
+        }
+        return json{{"case", c.name},   {"spans", c.spans},         {"plane", c.plane},
+                    {"dofs", c.dofs},   {"bandwidth", c.bandwidth}, {"steps", c.steps},
+                    {"time_step_s", c.timeStep}, {"simulated_s", c.simulated}, {"static_s", c.staticSeconds},
+                    {"runs", runs}};
+    };
+    json j = {{"command", command}, {"threads", threadCount()}, {"cases", json::array()}, {"scaling", json::array()}};
+    for (const CaseMeasurement& c : cases) {
+        j["cases"].push_back(caseJson(c));
+    }
+    for (const CaseMeasurement& c : scaling) {
+        j["scaling"].push_back(caseJson(c));
+    }
+    std::filesystem::create_directories(dir);
+    writeFileAtomically(dir / "bench.json", j.dump(2) + "\n");
+    std::string md = "# catenary-cli bench\n\n`" + command + "`\n\n";
+    if (!cases.empty()) {
+        md += "Wall time of the time loop; phases in % of it; Fm and std: contact force of the leading "
+              "pantograph over the whole run; wall / band: against the first run of the case (band solver, serial).\n\n" +
+              formatTable(cases) + "\n";
+    }
+    if (!scaling.empty()) {
+        md += "## Scaling\n\n" + formatScaling(scaling) + "\n";
+    }
+    writeFileAtomically(dir / "bench.md", md);
+}
+
+} // namespace catenary::bench

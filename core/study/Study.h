@@ -1,0 +1,99 @@
+#pragma once
+// Parameter studies ("sweeps"): a study file names a model and the values of some of its fields
+// (JSON pointers into the model's canonical JSON); every combination (grid) or every position
+// (zip) of the values is a case. All cases are built and validated before any computing.
+// Study file format: docs/user-guide.md, "Parameter studies".
+
+#include "model/Model.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace catenary::study {
+
+inline constexpr int kStudyFormatVersion = 1;
+inline constexpr const char* kStudyFormatName = "catenary-studio-study";
+
+enum class StudyMode { Grid, Zip };
+
+// One value of a parameter, kept as JSON text so that strings ("trapezoidal") and booleans can
+// be swept as well as numbers.
+struct ParameterValue {
+    std::string json;             // compact JSON text of the value: 250, "trapezoidal", true
+    std::optional<double> number; // set for numbers
+    std::string label() const;    // for tables: the number, or a string without its quotes
+};
+
+struct ParameterSpec {
+    std::string path;                   // JSON pointer into the canonical model JSON
+    std::vector<ParameterValue> values; // at least one
+};
+
+struct StudySpec {
+    std::filesystem::path model; // resolved against the study file's folder
+    std::vector<ParameterSpec> parameters;
+    StudyMode mode = StudyMode::Grid;
+};
+
+// Throws ModelError naming the JSON path of the first problem ("/parameters/1/range/step: ...").
+// A relative model path is resolved against baseDir.
+StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& baseDir);
+StudySpec loadStudy(const std::filesystem::path& file); // IoError when the file cannot be read
+
+// Value index per parameter, one entry per case. Grid: the last parameter varies fastest.
+// Zip: all parameters need the same number of values (else ModelError at /parameters/i/values).
+std::vector<std::vector<std::size_t>> expandCases(const StudySpec& spec);
+
+// The canonical JSON text of `canonicalModel` (serializeModel output) with each pointer set to
+// its value. Throws ModelError at /parameters/i/path when a pointer is malformed or names no
+// existing field.
+std::string applyParameters(const std::string& canonicalModel, const std::vector<std::string>& paths,
+                            const std::vector<std::string>& jsonValues);
+
+struct StudyCase {
+    std::size_t number = 0;              // 1-based; the output folder is caseFolder(number)
+    std::vector<std::size_t> valueIndex; // per parameter
+    Model model;
+};
+
+struct PreparedStudy {
+    StudySpec spec;
+    Model base;
+    std::vector<StudyCase> cases;
+    std::vector<std::string> pantographs; // names, from the base model
+    std::size_t folderDigits = 3;
+};
+
+// Loads the model and builds and validates every case. Throws ModelError: a case whose model
+// does not load is reported as "case N (/train/speed_km_h = 0): /train/speed_km_h: ...".
+PreparedStudy prepareStudy(const StudySpec& spec);
+
+std::string caseFolder(const PreparedStudy& study, std::size_t number); // "case-001"
+
+struct PantographRow {
+    std::string name;
+    double mean = 0.0, std = 0.0, statMax = 0.0, statMin = 0.0, max = 0.0, min = 0.0; // N
+    double contactLossPercent = 0.0;
+};
+
+struct CaseResult {
+    std::size_t number = 0;
+    bool ok = false;
+    std::string status;                   // "ok" or the error message
+    double wallSeconds = 0.0;
+    std::vector<PantographRow> pantographs; // empty when failed or without a train
+    std::optional<double> maxUpliftAtSupports; // m
+};
+
+// Runs one case and, when outDir is not empty, writes its results to outDir/case-NNN. Never
+// throws for a failing case: the error message goes to status.
+CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const std::filesystem::path& outDir);
+
+// Compact text form of a result (JSON), to pass results between processes.
+std::string encodeResult(const CaseResult& result);
+CaseResult decodeResult(const std::string& text);
+
+} // namespace catenary::study

@@ -1,0 +1,410 @@
+#include "study/SweepReport.h"
+
+#include "util/AtomicFile.h"
+#include "util/Csv.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace catenary::study {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr double kMillimetresPerMetre = 1000.0;
+
+// The statistics columns per pantograph, in the order of the CSV.
+constexpr std::array<const char*, 7> kStatColumns = {"mean_N",  "std_N", "stat_max_N", "stat_min_N",
+                                                     "max_N",   "min_N", "contact_loss_percent"};
+
+std::array<double, 7> statValues(const PantographRow& p) {
+    return {p.mean, p.std, p.statMax, p.statMin, p.max, p.min, p.contactLossPercent};
+}
+
+std::vector<const CaseResult*> byNumber(const std::vector<CaseResult>& results) {
+    std::vector<const CaseResult*> sorted;
+    for (const CaseResult& r : results) {
+        sorted.push_back(&r);
+    }
+    std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) { return a->number < b->number; });
+    return sorted;
+}
+
+const StudyCase& caseOf(const PreparedStudy& study, const CaseResult& r) {
+    return study.cases.at(r.number - 1);
+}
+
+// Statistics of pantograph `name` in a result (nullptr when absent, e.g. a failed case).
+const PantographRow* rowOf(const CaseResult& r, const std::string& name) {
+    for (const PantographRow& p : r.pantographs) {
+        if (p.name == name) {
+            return &p;
+        }
+    }
+    return nullptr;
+}
+
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos) {
+        return text;
+    }
+    std::string quoted = "\"";
+    for (char c : text) {
+        quoted += c;
+        if (c == '"') {
+            quoted += '"';
+        }
+    }
+    return quoted + "\"";
+}
+
+std::string number(double v) {
+    std::string s;
+    if (std::isfinite(v)) {
+        appendNumber(s, v);
+    }
+    return s;
+}
+
+std::string fixed(double v, int decimals) {
+    if (!std::isfinite(v)) {
+        return "-";
+    }
+    std::array<char, 64> buffer{};
+    std::snprintf(buffer.data(), buffer.size(), "%.*f", decimals, v);
+    return buffer.data();
+}
+
+Json jsonNumber(double v) {
+    return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+std::string xmlEscaped(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string markdownCell(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '|') {
+            out += "\\|";
+        } else if (c == '\n' || c == '\r') {
+            out += ' ';
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+// Evenly spaced round ticks (steps 1, 2 or 5 times a power of ten) covering [lo, hi].
+std::vector<double> niceTicks(double lo, double hi, double& axisLo, double& axisHi) {
+    const double span = hi - lo;
+    const double raw = span / 5.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = magnitude;
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+        step = m * magnitude;
+        if (span / step <= 6.0) {
+            break;
+        }
+    }
+    axisLo = std::floor(lo / step) * step;
+    axisHi = std::ceil(hi / step) * step;
+    std::vector<double> ticks;
+    for (double t = axisLo; t <= axisHi + 0.5 * step; t += step) {
+        ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+    }
+    return ticks;
+}
+
+std::string tickLabel(double v) {
+    std::array<char, 32> buffer{};
+    std::snprintf(buffer.data(), buffer.size(), "%g", v);
+    return buffer.data();
+}
+
+} // namespace
+
+std::string sweepCsv(const PreparedStudy& study, const std::vector<CaseResult>& results) {
+    std::string csv = "case";
+    for (const ParameterSpec& p : study.spec.parameters) {
+        csv += "," + csvField(p.path);
+    }
+    for (const std::string& name : study.pantographs) {
+        for (const char* column : kStatColumns) {
+            csv += "," + csvField(name + ":" + column);
+        }
+    }
+    csv += ",max_uplift_at_supports_mm,wall_s,status\n";
+    for (const CaseResult* r : byNumber(results)) {
+        const StudyCase& c = caseOf(study, *r);
+        csv += std::to_string(r->number);
+        for (std::size_t p = 0; p < study.spec.parameters.size(); ++p) {
+            csv += "," + csvField(study.spec.parameters[p].values[c.valueIndex[p]].label());
+        }
+        for (const std::string& name : study.pantographs) {
+            const PantographRow* row = rowOf(*r, name);
+            for (std::size_t k = 0; k < kStatColumns.size(); ++k) {
+                csv += "," + (row ? number(statValues(*row)[k]) : std::string());
+            }
+        }
+        csv += "," + (r->maxUpliftAtSupports ? number(kMillimetresPerMetre * *r->maxUpliftAtSupports) : std::string());
+        csv += "," + fixed(r->wallSeconds, 3) + "," + csvField(r->status) + "\n";
+    }
+    return csv;
+}
+
+std::string sweepJson(const PreparedStudy& study, const std::vector<CaseResult>& results) {
+    Json root;
+    root["format"] = "catenary-studio-sweep";
+    root["version"] = 1;
+    root["model"] = study.spec.model.string();
+    root["model_name"] = study.base.name;
+    root["mode"] = study.spec.mode == StudyMode::Grid ? "grid" : "zip";
+    Json params = Json::array();
+    for (const ParameterSpec& p : study.spec.parameters) {
+        Json values = Json::array();
+        for (const ParameterValue& v : p.values) {
+            values.push_back(Json::parse(v.json));
+        }
+        params.push_back({{"path", p.path}, {"values", values}});
+    }
+    root["parameters"] = params;
+    Json cases = Json::array();
+    for (const CaseResult* r : byNumber(results)) {
+        const StudyCase& c = caseOf(study, *r);
+        Json item;
+        item["case"] = r->number;
+        item["folder"] = caseFolder(study, r->number);
+        Json values = Json::object();
+        for (std::size_t p = 0; p < study.spec.parameters.size(); ++p) {
+            values[study.spec.parameters[p].path] = Json::parse(study.spec.parameters[p].values[c.valueIndex[p]].json);
+        }
+        item["values"] = values;
+        Json rows = Json::array();
+        for (const PantographRow& p : r->pantographs) {
+            Json row;
+            row["name"] = p.name;
+            const auto stats = statValues(p);
+            for (std::size_t k = 0; k < kStatColumns.size(); ++k) {
+                row[kStatColumns[k]] = jsonNumber(stats[k]);
+            }
+            rows.push_back(row);
+        }
+        item["pantographs"] = rows;
+        item["max_uplift_at_supports_mm"] =
+            r->maxUpliftAtSupports ? jsonNumber(kMillimetresPerMetre * *r->maxUpliftAtSupports) : Json(nullptr);
+        item["wall_s"] = r->wallSeconds;
+        item["status"] = r->status;
+        cases.push_back(item);
+    }
+    root["cases"] = cases;
+    return root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+std::string sweepMarkdown(const PreparedStudy& study, const std::vector<CaseResult>& results) {
+    std::string header = "| Case |";
+    std::string rule = "|---:|";
+    for (const ParameterSpec& p : study.spec.parameters) {
+        header += " " + markdownCell(p.path) + " |";
+        rule += "---:|";
+    }
+    const bool several = study.pantographs.size() > 1;
+    for (const std::string& name : study.pantographs) {
+        const std::string prefix = several ? markdownCell(name) + " " : "";
+        for (const char* column : {"Fm (N)", "σ (N)", "Fm+3σ (N)", "Fm−3σ (N)", "max (N)", "min (N)", "loss (%)"}) {
+            header += " " + prefix + column + " |";
+            rule += "---:|";
+        }
+    }
+    header += " Uplift (mm) | Wall (s) | Status |\n";
+    rule += "---:|---:|---|\n";
+    std::string md = "Parameter study of " + markdownCell(study.base.name) + " (" + study.spec.model.filename().string() +
+                     ", mode " + (study.spec.mode == StudyMode::Grid ? "grid" : "zip") + ")\n\n" + header + rule;
+    for (const CaseResult* r : byNumber(results)) {
+        const StudyCase& c = caseOf(study, *r);
+        md += "| " + std::to_string(r->number) + " |";
+        for (std::size_t p = 0; p < study.spec.parameters.size(); ++p) {
+            md += " " + markdownCell(study.spec.parameters[p].values[c.valueIndex[p]].label()) + " |";
+        }
+        for (const std::string& name : study.pantographs) {
+            const PantographRow* row = rowOf(*r, name);
+            for (std::size_t k = 0; k < kStatColumns.size(); ++k) {
+                md += " " + (row ? fixed(statValues(*row)[k], k + 1 == kStatColumns.size() ? 2 : 1) : "-") + " |";
+            }
+        }
+        md += " " + (r->maxUpliftAtSupports ? fixed(kMillimetresPerMetre * *r->maxUpliftAtSupports, 1) : "-") + " | " +
+              fixed(r->wallSeconds, 2) + " | " + markdownCell(r->status) + " |\n";
+    }
+    return md;
+}
+
+std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& results) {
+    constexpr double width = 640.0, height = 400.0;
+    constexpr double left = 70.0, right = 20.0, top = 40.0, bottom = 60.0;
+    constexpr double plotW = width - left - right, plotH = height - top - bottom;
+    char buf[256];
+    std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"400\" viewBox=\"0 0 640 400\" "
+                      "font-family=\"sans-serif\" font-size=\"12\">\n"
+                      "<rect width=\"640\" height=\"400\" fill=\"white\"/>\n";
+    const auto text = [&](double x, double y, const std::string& s, const char* anchor, const char* extra = "") {
+        std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\"%s>", x, y, anchor, extra);
+        svg += buf + xmlEscaped(s) + "</text>\n";
+    };
+
+    const ParameterSpec& param = study.spec.parameters.front();
+    const bool numeric = std::all_of(param.values.begin(), param.values.end(),
+                                     [](const ParameterValue& v) { return v.number.has_value(); });
+    const std::string pantograph = study.pantographs.empty() ? std::string() : study.pantographs.front();
+
+    // The cases along the first parameter, the others held at the values of case 1.
+    struct Point {
+        double x, mean, std;
+    };
+    std::vector<Point> points;
+    for (const CaseResult& r : results) {
+        const StudyCase& c = caseOf(study, r);
+        bool onLine = true;
+        for (std::size_t p = 1; p < c.valueIndex.size(); ++p) {
+            onLine = onLine && c.valueIndex[p] == study.cases.front().valueIndex[p];
+        }
+        const PantographRow* row = r.ok ? rowOf(r, pantograph) : nullptr;
+        if (onLine && row && std::isfinite(row->mean) && std::isfinite(row->std)) {
+            const std::size_t k = c.valueIndex[0];
+            points.push_back({numeric ? *param.values[k].number : static_cast<double>(k), row->mean, row->std});
+        }
+    }
+    std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
+
+    text(width / 2, 22, "Contact force of " + (pantograph.empty() ? std::string("-") : pantograph) + " against " +
+                            param.path, "middle", " font-size=\"14\"");
+    if (points.empty()) {
+        text(width / 2, height / 2, "no finished case with a pantograph to plot", "middle");
+        return svg + "</svg>\n";
+    }
+
+    double xLo = points.front().x, xHi = points.back().x;
+    if (!numeric) {
+        xLo = 0.0;
+        xHi = static_cast<double>(param.values.size() - 1);
+    }
+    double yLo = std::numeric_limits<double>::infinity(), yHi = -yLo;
+    for (const Point& p : points) {
+        yLo = std::min(yLo, p.mean - 3.0 * p.std);
+        yHi = std::max(yHi, p.mean + 3.0 * p.std);
+    }
+    // A single value or a flat line still needs an axis of some extent.
+    const auto widen = [](double& lo, double& hi) {
+        if (hi - lo <= 1e-9 * std::max(1.0, std::abs(hi))) {
+            const double pad = std::max(1.0, 0.1 * std::abs(hi));
+            lo -= pad;
+            hi += pad;
+        }
+    };
+    widen(xLo, xHi);
+    widen(yLo, yHi);
+    double axisXLo = xLo, axisXHi = xHi, axisYLo = 0.0, axisYHi = 0.0;
+    std::vector<double> xTicks;
+    if (numeric) {
+        xTicks = niceTicks(xLo, xHi, axisXLo, axisXHi);
+    } else {
+        axisXLo = -0.5;
+        axisXHi = static_cast<double>(param.values.size()) - 0.5;
+        for (std::size_t k = 0; k < param.values.size(); ++k) {
+            xTicks.push_back(static_cast<double>(k));
+        }
+    }
+    const std::vector<double> yTicks = niceTicks(yLo, yHi, axisYLo, axisYHi);
+    const auto px = [&](double x) { return left + (x - axisXLo) / (axisXHi - axisXLo) * plotW; };
+    const auto py = [&](double y) { return top + plotH - (y - axisYLo) / (axisYHi - axisYLo) * plotH; };
+
+    // Grid, ticks and labels.
+    for (double t : yTicks) {
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#dddddd\"/>\n"
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n",
+                      left, py(t), left + plotW, py(t), left - 5, py(t), left, py(t));
+        svg += buf;
+        text(left - 8, py(t) + 4, tickLabel(t), "end");
+    }
+    for (std::size_t k = 0; k < xTicks.size(); ++k) {
+        const double t = xTicks[k];
+        std::snprintf(buf, sizeof buf,
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#dddddd\"/>\n"
+                      "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n",
+                      px(t), top, px(t), top + plotH, px(t), top + plotH, px(t), top + plotH + 5);
+        svg += buf;
+        text(px(t), top + plotH + 18, numeric ? tickLabel(t) : param.values[k].label(), "middle");
+    }
+    std::snprintf(buf, sizeof buf, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
+                                   "stroke=\"black\"/>\n", left, top, plotW, plotH);
+    svg += buf;
+    text(left + plotW / 2, height - 15, param.path, "middle");
+    // text() formats into buf itself: the rotation needs its own storage.
+    const std::string rotation = " transform=\"rotate(-90 18 " + tickLabel(top + plotH / 2) + ")\"";
+    text(18, top + plotH / 2, "contact force (N)", "middle", rotation.c_str());
+
+    // Curves: mean solid, statistical extremes dashed.
+    struct Curve {
+        double sigmas;
+        const char* colour;
+        const char* dash;
+        const char* label;
+    };
+    const std::array<Curve, 3> curves = {{{3.0, "#c0392b", "6 4", "Fm + 3σ"},
+                                          {0.0, "#1f5fa8", "", "Fm"},
+                                          {-3.0, "#c0392b", "2 3", "Fm − 3σ"}}};
+    for (const Curve& c : curves) {
+        std::string pts;
+        for (const Point& p : points) {
+            std::snprintf(buf, sizeof buf, "%s%.1f,%.1f", pts.empty() ? "" : " ", px(p.x), py(p.mean + c.sigmas * p.std));
+            pts += buf;
+        }
+        svg += std::string("<polyline fill=\"none\" stroke=\"") + c.colour + "\" stroke-width=\"2\"" +
+               (*c.dash ? std::string(" stroke-dasharray=\"") + c.dash + "\"" : std::string()) + " points=\"" + pts +
+               "\"/>\n";
+        for (const Point& p : points) {
+            std::snprintf(buf, sizeof buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>\n", px(p.x),
+                          py(p.mean + c.sigmas * p.std), c.colour);
+            svg += buf;
+        }
+    }
+    // Legend, top right inside the plot.
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+        const double y = top + 16 + 16 * static_cast<double>(k);
+        const double x = left + plotW - 110;
+        std::snprintf(buf, sizeof buf, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                                       "stroke-width=\"2\"%s/>\n", x, y - 4, x + 24, y - 4, curves[k].colour,
+                      *curves[k].dash ? (std::string(" stroke-dasharray=\"") + curves[k].dash + "\"").c_str() : "");
+        svg += buf;
+        text(x + 30, y, curves[k].label, "start");
+    }
+    return svg + "</svg>\n";
+}
+
+void writeSweepOutputs(const PreparedStudy& study, const std::vector<CaseResult>& results,
+                       const std::filesystem::path& outDir) {
+    std::filesystem::create_directories(outDir);
+    writeFileAtomically(outDir / "sweep.csv", sweepCsv(study, results));
+    writeFileAtomically(outDir / "sweep.json", sweepJson(study, results));
+    writeFileAtomically(outDir / "sweep.md", sweepMarkdown(study, results));
+    writeFileAtomically(outDir / "sweep.svg", sweepSvg(study, results));
+}
+
+} // namespace catenary::study

@@ -1,0 +1,52 @@
+#include "study/SweepRunner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+namespace catenary::study {
+
+unsigned defaultThreads(unsigned processes) {
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    return std::max(1u, hardware / std::max(1u, processes));
+}
+
+std::vector<CaseResult> runCases(const PreparedStudy& study, const std::vector<std::size_t>& indices,
+                                 unsigned threads, const std::filesystem::path& outDir,
+                                 const CaseFinished& onFinished) {
+    std::vector<CaseResult> results(indices.size());
+    if (indices.empty()) {
+        return results;
+    }
+    if (threads == 0) {
+        threads = defaultThreads();
+    }
+    threads = static_cast<unsigned>(std::min<std::size_t>(threads, indices.size()));
+
+    std::atomic<std::size_t> next{0};
+    std::mutex reportMutex;
+    std::size_t finished = 0;
+    // Threads take the next case as they become free: cases of unequal length balance themselves.
+    auto worker = [&] {
+        for (std::size_t k = next++; k < indices.size(); k = next++) {
+            CaseResult r = runCase(study, study.cases.at(indices[k]), outDir);
+            const std::lock_guard lock(reportMutex);
+            results[k] = std::move(r);
+            ++finished;
+            if (onFinished) {
+                onFinished(results[k], finished, indices.size());
+            }
+        }
+    };
+    {
+        std::vector<std::jthread> pool;
+        for (unsigned t = 1; t < threads; ++t) {
+            pool.emplace_back(worker);
+        }
+        worker(); // the calling thread works too
+    } // joins
+    return results;
+}
+
+} // namespace catenary::study
