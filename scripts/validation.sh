@@ -31,7 +31,8 @@ done
 
 echo "| Sample | Pantograph | Section (m) | Fm (N) | σ (N) | Fm+3σ (N) | Fm−3σ (N) | max (N) | min (N) | loss (%) | uplift (mm) | DOFs | wall (s) |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-for s in en50318-2002-250 en50318-2002-300 en50318-2002-250-soft-droppers benchmark-ac-55m-320 dc-two-contact-wires section-overlap; do
+for s in en50318-2002-250 en50318-2002-300 en50318-2002-250-soft-droppers benchmark-ac-55m-320 benchmark-ac-55m-275 \
+         benchmark-ac-55m-320-one-pantograph benchmark-ac-55m-275-one-pantograph dc-two-contact-wires section-overlap; do
     [ -f "$out/$s/summary.json" ] || "$cli" run "$root/samples/$s.json" --out "$out/$s" -q >/dev/null
     summary "$out/$s/summary.json" "$s"
 done

@@ -600,7 +600,7 @@ void MainWindow::exportDxfInteractive() {
 QStringList MainWindow::tabNames() {
     return {QStringLiteral("3d"), QStringLiteral("results"), QStringLiteral("assessment"), QStringLiteral("problems"),
             QStringLiteral("displacement"), QStringLiteral("velocity"), QStringLiteral("heights"),
-            QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("contact"),
+            QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("elasticity"), QStringLiteral("contact"),
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift")};
 }
 

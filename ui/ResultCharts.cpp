@@ -74,6 +74,19 @@ void fillDroppers(ChartView* chart, const JobResult* result, bool forces) {
     }
 }
 
+void fillElasticity(ChartView* chart, const JobResult* result) {
+    if (!result) {
+        return;
+    }
+    for (const ElasticityCurve& c : result->elasticity) {
+        QList<QPointF> points;
+        for (std::size_t i = 0; i < c.x.size(); ++i) {
+            points.append(QPointF(c.x[i], 1000.0 * c.elasticity[i]));
+        }
+        chart->addSeries(qs(c.wire), points);
+    }
+}
+
 void fillContactForce(ChartView* chart, const Model& model, const JobResult* result) {
     if (!result || !result->contact) {
         return;
@@ -191,6 +204,7 @@ QString chartTabName(ResultChart which) {
     case ResultChart::WireHeights: return tr("Wire heights");
     case ResultChart::DropperLengths: return tr("Dropper lengths");
     case ResultChart::DropperForces: return tr("Dropper forces");
+    case ResultChart::Elasticity: return tr("Elasticity");
     case ResultChart::ContactForce: return tr("Contact force");
     case ResultChart::ForceHistogram: return tr("Histogram");
     case ResultChart::ForceSpectrum: return tr("Spectrum");
@@ -249,6 +263,10 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
     case ResultChart::DropperForces:
         chart->clearSeries(tr("Static dropper forces"), tr("x [m]"), tr("force [N]"));
         fillDroppers(chart, result, true);
+        break;
+    case ResultChart::Elasticity:
+        chart->clearSeries(tr("Static elasticity (uplift per unit force)"), tr("x [m]"), tr("elasticity [mm/N]"));
+        fillElasticity(chart, result);
         break;
     case ResultChart::ContactForce:
         chart->clearSeries(tr("Contact force along the track"), tr("pantograph position x [m]"),

@@ -15,6 +15,7 @@ class ChartView;
 
 enum class ResultChart {
     ProbeDisplacement, ProbeVelocity, WireHeights, DropperLengths, DropperForces,
+    Elasticity,     // static uplift per unit force along the contact wires
     ContactForce,   // raw and 0-20 Hz filtered contact force along the track, analysis section shaded
     ForceHistogram, // of the filtered force in the analysis section, statistics on the chart
     ForceSpectrum,  // Welch PSD of the contact force, log scale

@@ -29,7 +29,8 @@ public:
     explicit ResultsPanel(ModelDocument* document, QWidget* parent = nullptr);
 
     enum Chart {
-        ProbeDisplacement, ProbeVelocity, WireHeights, DropperLengths, DropperForces,
+        // Same order as ResultChart.
+        ProbeDisplacement, ProbeVelocity, WireHeights, DropperLengths, DropperForces, Elasticity,
         ContactForce, ForceHistogram, ForceSpectrum, SupportUplift, ChartCount
     };
     ChartView* chart(Chart which) const { return m_charts[which]; }

@@ -289,9 +289,6 @@ struct TransientSolver::Impl {
         if (it != columns.end()) {
             return it->second;
         }
-        if (columns.size() > 64) {
-            columns.clear(); // the pantographs have moved on; keep memory bounded
-        }
         unit.resize(static_cast<std::size_t>(n));
         Column col;
         if (solverKind == LinearSolverKind::Band) {
@@ -333,6 +330,11 @@ struct TransientSolver::Impl {
     // problem F_j = k_c max(0, penetration_j(F)). Active-set iteration; exact for this step.
     // `a` holds the contact-free trial a0 on entry and the acceleration with contact on return.
     void solveContacts(std::vector<double>& a) {
+        // Columns of earlier positions are dropped here, before any is referenced in this step
+        // (column() hands out references into the cache).
+        if (columns.size() > 64) {
+            columns.clear();
+        }
         const std::vector<double>& a0 = a; // read before the update at the end
         struct Ref {
             int pantograph;

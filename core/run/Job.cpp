@@ -18,6 +18,7 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
     if (!result.statics.converged) {
         throw Error("static analysis failed: " + result.statics.message);
     }
+    result.elasticity = staticElasticity(model, result.mesh, result.statics);
     if (withDynamics && model.dynamics.enabled) {
         TransientSolver solver(model, result.mesh, result.statics);
         result.dynamics = solver.run(observer, stop);
@@ -338,6 +339,17 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
     writeFileAtomically(dir / "static_droppers.csv", droppersCsv(model, result));
     writeFileAtomically(dir / "static_spans.csv", spansCsv(model, result));
     writeFileAtomically(dir / "static_supports.csv", supportsCsv(model, result));
+    std::string elasticity = "wire,x,elasticity_mm_per_N\n";
+    for (const ElasticityCurve& c : result.elasticity) {
+        for (std::size_t i = 0; i < c.x.size(); ++i) {
+            elasticity += c.wire + ',';
+            appendNumber(elasticity, c.x[i]);
+            elasticity += ',';
+            appendNumber(elasticity, 1000.0 * c.elasticity[i]);
+            elasticity += '\n';
+        }
+    }
+    writeFileAtomically(dir / "static_elasticity.csv", elasticity);
     if (result.dynamics) {
         const DynamicResult& d = *result.dynamics;
         summary["run"] = {{"dofs", d.dofs},

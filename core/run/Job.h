@@ -18,6 +18,7 @@ struct JobResult {
     StaticResult statics;
     std::optional<DynamicResult> dynamics;
     std::optional<post::ContactAnalysis> contact; // when the run has pantographs
+    std::vector<ElasticityCurve> elasticity;      // static uplift per unit force of the contact wires
 };
 
 // Throws ModelError for bad input and Error when the statics do not converge (the message

@@ -397,4 +397,59 @@ StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* obse
     return result;
 }
 
+std::vector<ElasticityCurve> staticElasticity(const Model& model, Mesh& mesh, const StaticResult& statics,
+                                              double spacing, int maxPoints) {
+    std::vector<ElasticityCurve> curves;
+    const Equilibrium eq(model, mesh, Phase::Loaded, std::vector<double>(mesh.supports.size(), 0.0));
+    std::vector<Vector3d> u(mesh.nodes.size());
+    for (std::size_t n = 0; n < u.size(); ++n) {
+        u[n] = statics.positions[n] - mesh.nodes[n].design;
+    }
+    BandMatrix K(eq.dofs().count, eq.dofs().bandwidth);
+    std::vector<Vector3d> r;
+    eq.evaluate(u, r, &K, nullptr);
+    BandCholesky chol;
+    if (chol.factorize(K) != 0) {
+        throw Error("elasticity: the stiffness of the static state is singular");
+    }
+    std::vector<double> rhs(static_cast<std::size_t>(eq.dofs().count));
+    for (std::size_t w = 0; w < mesh.wires.size(); ++w) {
+        const MeshWire& wire = mesh.wires[w];
+        if (wire.role != WireRole::Contact) {
+            continue;
+        }
+        ElasticityCurve curve;
+        curve.wire = wire.name;
+        const double length = wire.xEnd - wire.xStart;
+        const int points = std::clamp(static_cast<int>(std::ceil(length / std::max(spacing, 1e-3))), 1, maxPoints);
+        for (int k = 0; k <= points; ++k) {
+            const double x = wire.xStart + length * k / points;
+            int seg = 0;
+            double w2 = 0.0;
+            mesh.locate(static_cast<int>(w), x, seg, w2);
+            const int d1 = eq.dofs().dof(wire.nodes[static_cast<std::size_t>(seg)], 2);
+            const int d2 = eq.dofs().dof(wire.nodes[static_cast<std::size_t>(seg) + 1], 2);
+            std::fill(rhs.begin(), rhs.end(), 0.0);
+            if (d1 >= 0) {
+                rhs[static_cast<std::size_t>(d1)] += 1.0 - w2;
+            }
+            if (d2 >= 0) {
+                rhs[static_cast<std::size_t>(d2)] += w2;
+            }
+            chol.solveInPlace(rhs.data());
+            double up = 0.0; // m per N
+            if (d1 >= 0) {
+                up += (1.0 - w2) * rhs[static_cast<std::size_t>(d1)];
+            }
+            if (d2 >= 0) {
+                up += w2 * rhs[static_cast<std::size_t>(d2)];
+            }
+            curve.x.push_back(x);
+            curve.elasticity.push_back(up);
+        }
+        curves.push_back(std::move(curve));
+    }
+    return curves;
+}
+
 } // namespace catenary

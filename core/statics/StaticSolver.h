@@ -35,6 +35,20 @@ struct StaticResult {
     double wallSeconds = 0.0;
 };
 
+// Elasticity of a contact wire: the static uplift per unit upward force at x (m/N), from the
+// tangent stiffness of the static state with the spring supports elastic (the small-force
+// limit: droppers stay taut).
+struct ElasticityCurve {
+    std::string wire;
+    std::vector<double> x;          // m
+    std::vector<double> elasticity; // m/N
+};
+
+// Computes the elasticity of every contact wire at points no further apart than `spacing` (m;
+// at most `maxPoints` per wire). `mesh` must hold the rest lengths of `statics`.
+std::vector<ElasticityCurve> staticElasticity(const Model& model, Mesh& mesh, const StaticResult& statics,
+                                              double spacing = 1.0, int maxPoints = 200);
+
 // Solves the static equilibrium of the model's mesh. Updates the rest lengths of the mesh's
 // elements (tension adjustment of automatically tensioned wires, form-finding of droppers).
 StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* observer = nullptr,

@@ -177,3 +177,36 @@ TEST(Statics, TrussSupportHoldsTheWireThroughItsMember) {
     const double drop = 5.3 - r.positions[static_cast<std::size_t>(e.node1)].z();
     EXPECT_NEAR(drop, force * 1.5 / 2.0e6, 1e-6);
 }
+
+// Elasticity of a taut wire: the uplift per unit force at x is x (L - x) / (T L); of a simple
+// catenary it is largest at mid-span and smallest at the supports.
+TEST(Statics, ElasticityOfATautWireAndOfASimpleCatenary) {
+    Model wireModel = test::singleWire(50.0, 20000.0, 1.0, 1.5e7, 0.0, 0.25);
+    Mesh wireMesh = buildMesh(wireModel);
+    const StaticResult wireStatics = solveStatics(wireModel, wireMesh);
+    const auto curves = staticElasticity(wireModel, wireMesh, wireStatics, 1.0);
+    ASSERT_EQ(curves.size(), 1u);
+    for (std::size_t i = 0; i < curves[0].x.size(); ++i) {
+        const double x = curves[0].x[i];
+        EXPECT_NEAR(curves[0].elasticity[i], x * (50.0 - x) / (20000.0 * 50.0), 1e-9) << x;
+    }
+    Model model = test::simpleCatenary(3, 50.0, 0.0);
+    Mesh mesh = buildMesh(model);
+    const StaticResult statics = solveStatics(model, mesh);
+    const auto cat = staticElasticity(model, mesh, statics, 1.0);
+    ASSERT_EQ(cat.size(), 1u);
+    double atSupport = 0.0, atMid = 0.0;
+    for (std::size_t i = 0; i < cat[0].x.size(); ++i) {
+        if (std::abs(cat[0].x[i] - 50.0) < 1e-9) {
+            atSupport = cat[0].elasticity[i];
+        }
+        if (std::abs(cat[0].x[i] - 75.0) < 1e-9) {
+            atMid = cat[0].elasticity[i];
+        }
+    }
+    EXPECT_GT(atSupport, 0.0);
+    EXPECT_GT(atMid, 1.5 * atSupport);
+    // Of the order of a simple catenary's 0.3-0.6 mm/N at mid-span.
+    EXPECT_GT(atMid, 0.2e-3);
+    EXPECT_LT(atMid, 1.0e-3);
+}
