@@ -14,27 +14,14 @@ namespace catenary::cli {
 namespace {
 
 std::filesystem::path etalonPath(const std::string& given) {
-    namespace fs = std::filesystem;
     if (!given.empty()) {
         return given;
     }
-    const std::string relative = "samples/benchmark-ac-55m-320.json";
-    std::vector<fs::path> roots;
-    if (const char* env = std::getenv("CATENARY_DATA_DIR")) {
-        roots.emplace_back(env);
+    const std::filesystem::path found = bundledData("samples/benchmark-ac-55m-320.json");
+    if (found.empty()) {
+        throw IoError("cannot find samples/benchmark-ac-55m-320.json (give it with --model)");
     }
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        roots.push_back(exe.parent_path().parent_path() / "share" / "catenary-studio");
-    }
-    roots.emplace_back(CATENARY_SOURCE_ROOT);
-    for (const fs::path& r : roots) {
-        if (fs::exists(r / relative)) {
-            return r / relative;
-        }
-    }
-    throw IoError("cannot find " + relative + " (give it with --model)");
+    return found;
 }
 
 } // namespace

@@ -77,9 +77,11 @@ namespace {
 
 void printSummary(const Model& model, const JobResult& result, const RunOptions& options);
 
+} // namespace
+
 // Bundled data (ranges/, samples/): $CATENARY_DATA_DIR, <prefix>/share/catenary-studio next to
 // the executable, or the source tree.
-std::filesystem::path bundled(const std::string& relative) {
+std::filesystem::path bundledData(const std::string& relative) {
     namespace fs = std::filesystem;
     std::vector<fs::path> roots;
     if (const char* env = std::getenv("CATENARY_DATA_DIR")) {
@@ -100,8 +102,6 @@ std::filesystem::path bundled(const std::string& relative) {
     return {};
 }
 
-} // namespace
-
 int runCommand(const RunOptions& options, bool withDynamics) {
     const Model model = loadModel(options.model);
     ConsoleProgress progress(options.quiet);
@@ -116,7 +116,7 @@ int validateCommand(const ValidateOptions& options) {
     namespace fs = std::filesystem;
     fs::path rangesFile = options.ranges;
     if (!fs::exists(rangesFile)) {
-        rangesFile = bundled("ranges/" + options.ranges + (options.ranges.ends_with(".json") ? "" : ".json"));
+        rangesFile = bundledData("ranges/" + options.ranges + (options.ranges.ends_with(".json") ? "" : ".json"));
         if (rangesFile.empty()) {
             throw IoError("cannot find the ranges file '" + options.ranges + "'");
         }
@@ -159,7 +159,7 @@ int validateCommand(const ValidateOptions& options) {
 
 int modelProblemsCommand(const std::string& samplesDir, const std::string& outDir, bool quick) {
     namespace fs = std::filesystem;
-    const fs::path dir = samplesDir.empty() ? bundled("samples/model-problem-1.json").parent_path() : fs::path(samplesDir);
+    const fs::path dir = samplesDir.empty() ? bundledData("samples/model-problem-1.json").parent_path() : fs::path(samplesDir);
     if (dir.empty() || !fs::exists(dir / "model-problem-1.json")) {
         throw IoError("cannot find model-problem-1.json (give the folder with --samples)");
     }

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of catenary-cli. Each returns the process exit code.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ struct RunOptions {
 };
 
 int runCommand(const RunOptions& options, bool withDynamics);
+
+// Bundled data (ranges/, samples/): $CATENARY_DATA_DIR, <prefix>/share/catenary-studio next to the
+// executable, or the source tree. Empty when not found.
+std::filesystem::path bundledData(const std::string& relative);
 
 struct ValidateOptions {
     RunOptions run;

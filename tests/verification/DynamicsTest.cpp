@@ -38,6 +38,28 @@ Prepared prepare(Model model) {
     return p;
 }
 
+// Natural frequencies (rad/s, increasing) of the modes that move mostly vertically.
+std::vector<double> verticalFrequencies(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
+                                        const TransientSolver& solver, const Mesh& mesh) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
+    EXPECT_EQ(eig.info(), Eigen::Success);
+    std::vector<double> vertical;
+    for (int i = 0; i < eig.eigenvalues().size(); ++i) {
+        const Eigen::VectorXd v = eig.eigenvectors().col(i);
+        double zNorm = 0.0;
+        for (std::size_t node = 0; node < mesh.nodes.size(); ++node) {
+            const int d = solver.dofs().dof(static_cast<int>(node), 2);
+            if (d >= 0) {
+                zNorm += v[d] * v[d];
+            }
+        }
+        if (zNorm > 0.5 * v.squaredNorm()) {
+            vertical.push_back(std::sqrt(eig.eigenvalues()[i]));
+        }
+    }
+    return vertical;
+}
+
 } // namespace
 
 // Vertical modes of the discretized string are sin(n pi x / L) exactly; their frequencies follow
@@ -48,22 +70,7 @@ TEST(Dynamics, StringFrequenciesMatchNPiCOverL) {
     Prepared p = prepare(model);
     TransientSolver solver(p.model, p.mesh, p.statics);
     const Eigen::MatrixXd M = dense(solver.massMatrix()), K = dense(solver.stiffnessMatrix());
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
-    ASSERT_EQ(eig.info(), Eigen::Success);
-    std::vector<double> vertical;
-    for (int i = 0; i < eig.eigenvalues().size(); ++i) {
-        const Eigen::VectorXd v = eig.eigenvectors().col(i);
-        double zNorm = 0.0;
-        for (std::size_t node = 0; node < p.mesh.nodes.size(); ++node) {
-            const int d = solver.dofs().dof(static_cast<int>(node), 2);
-            if (d >= 0) {
-                zNorm += v[d] * v[d];
-            }
-        }
-        if (zNorm > 0.5 * v.squaredNorm()) {
-            vertical.push_back(std::sqrt(eig.eigenvalues()[i]));
-        }
-    }
+    const std::vector<double> vertical = verticalFrequencies(M, K, solver, p.mesh);
     ASSERT_GE(vertical.size(), 10u);
     const double c = std::sqrt(20000.0 / 1.0), L = 50.0, h = 0.25;
     for (int n = 1; n <= 10; ++n) {
@@ -310,21 +317,7 @@ TEST(Dynamics, BendingStiffnessRaisesTheFrequenciesAsABeamString) {
     Prepared p = prepare(model);
     TransientSolver solver(p.model, p.mesh, p.statics);
     const Eigen::MatrixXd M = dense(solver.massMatrix()), K = dense(solver.stiffnessMatrix());
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
-    std::vector<double> vertical;
-    for (int i = 0; i < eig.eigenvalues().size(); ++i) {
-        const Eigen::VectorXd v = eig.eigenvectors().col(i);
-        double zNorm = 0.0;
-        for (std::size_t node = 0; node < p.mesh.nodes.size(); ++node) {
-            const int d = solver.dofs().dof(static_cast<int>(node), 2);
-            if (d >= 0) {
-                zNorm += v[d] * v[d];
-            }
-        }
-        if (zNorm > 0.5 * v.squaredNorm()) {
-            vertical.push_back(std::sqrt(eig.eigenvalues()[i]));
-        }
-    }
+    const std::vector<double> vertical = verticalFrequencies(M, K, solver, p.mesh);
     ASSERT_GE(vertical.size(), 40u);
     for (int n : {1, 5, 20, 40}) {
         const double k = n * M_PI / L, kh = k * h;
