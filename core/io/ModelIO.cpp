@@ -1,5 +1,7 @@
 #include "io/ModelIO.h"
 
+#include "util/JsonText.h"
+
 #include "io/ModelError.h"
 #include "util/AtomicFile.h"
 
@@ -100,24 +102,9 @@ std::string inQuotes(std::string_view text) {
     return "'" + std::string(text) + "'";
 }
 
-// One JSON pointer reference token (RFC 6901): '~' -> "~0", '/' -> "~1".
-std::string pointerToken(std::string_view key) {
-    std::string token;
-    token.reserve(key.size());
-    for (const char c : key) {
-        if (c == '~') {
-            token += "~0";
-        } else if (c == '/') {
-            token += "~1";
-        } else {
-            token += c;
-        }
-    }
-    return token;
-}
 
 std::string child(const std::string& path, std::string_view key) {
-    return path + "/" + pointerToken(key);
+    return path + "/" + jsonPointerToken(key);
 }
 
 std::string child(const std::string& path, std::size_t index) {
@@ -151,17 +138,6 @@ const char* describeType(const Json& value) {
     return "an unsupported value";
 }
 
-// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
-std::string withoutExceptionId(const char* what) {
-    std::string text(what);
-    if (!text.empty() && text.front() == '[') {
-        const std::size_t end = text.find("] ");
-        if (end != std::string::npos) {
-            text.erase(0, end + 2);
-        }
-    }
-    return text;
-}
 
 // ------------------------------------------------------------------------------------------------
 // Value ranges
@@ -780,7 +756,7 @@ private:
             return {};
         }
         const Frame& parent = m_frames.back();
-        return parent.isArray ? "/" + std::to_string(parent.items) : "/" + pointerToken(parent.lastKey);
+        return parent.isArray ? "/" + std::to_string(parent.items) : "/" + jsonPointerToken(parent.lastKey);
     }
 
     std::string path() const {
@@ -801,11 +777,11 @@ Json parseJson(const std::string& text) {
             return guard(event, parsed);
         });
     } catch (const Json::parse_error& e) {
-        throw ModelError("", "invalid JSON: " + withoutExceptionId(e.what()) + " (byte " +
+        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()) + " (byte " +
                                  std::to_string(e.byte) + ")");
     } catch (const Json::exception& e) {
         // e.g. a number too large for a double
-        throw ModelError("", "invalid JSON: " + withoutExceptionId(e.what()));
+        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
     }
 }
 
@@ -2051,7 +2027,7 @@ std::string serializeModel(const Model& model) {
         printPretty(text, root, 0, 0);
     } catch (const Json::exception& e) {
         // invalid UTF-8 in a name or the description
-        throw ModelError("", "cannot write the model: " + withoutExceptionId(e.what()));
+        throw ModelError("", "cannot write the model: " + withoutJsonExceptionId(e.what()));
     }
     text += '\n';
     return text;

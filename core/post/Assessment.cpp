@@ -1,5 +1,7 @@
 #include "post/Assessment.h"
 
+#include "util/JsonText.h"
+
 #include "io/ModelError.h"
 
 #include <algorithm>
@@ -17,26 +19,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-// One JSON pointer reference token (RFC 6901): '~' -> "~0", '/' -> "~1" (case names contain '/').
-std::string child(const std::string& path, std::string_view key) {
-    std::string out = path + "/";
-    for (const char c : key) {
-        if (c == '~') {
-            out += "~0";
-        } else if (c == '/') {
-            out += "~1";
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
-std::string withoutExceptionId(const std::string& what) {
-    // nlohmann prefixes "[json.exception.parse_error.101] "; the id means nothing to a user.
-    const auto pos = what.find("] ");
-    return what.starts_with("[json.exception.") && pos != std::string::npos ? what.substr(pos + 2) : what;
-}
+// Case names contain '/': escaped as JSON pointer tokens.
+std::string child(const std::string& path, std::string_view key) { return path + "/" + jsonPointerToken(key); }
 
 // nlohmann keeps the last of duplicate keys; a ranges file with a case or quantity given twice is
 // an error instead, since one of the two would be ignored silently.
@@ -83,9 +67,9 @@ Json parseJson(const std::string& text) {
             return guard(event, parsed);
         });
     } catch (const Json::parse_error& e) {
-        throw ModelError("", "invalid JSON: " + withoutExceptionId(e.what()));
+        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
     } catch (const Json::exception& e) {
-        throw ModelError("", "invalid JSON: " + withoutExceptionId(e.what()));
+        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
     }
 }
 

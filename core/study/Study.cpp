@@ -1,5 +1,7 @@
 #include "study/Study.h"
 
+#include "util/JsonText.h"
+
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
@@ -25,18 +27,6 @@ std::string formatNumber(double value) {
     std::array<char, 32> buffer{};
     const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
     return std::string(buffer.data(), result.ptr);
-}
-
-// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
-std::string withoutExceptionId(const char* what) {
-    std::string text(what);
-    if (!text.empty() && text.front() == '[') {
-        const std::size_t end = text.find("] ");
-        if (end != std::string::npos) {
-            text.erase(0, end + 2);
-        }
-    }
-    return text;
 }
 
 std::string typeName(const Json& j) {
@@ -168,7 +158,7 @@ StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& b
     try {
         root = Json::parse(jsonText);
     } catch (const Json::parse_error& e) {
-        throw ModelError("", "invalid JSON: " + withoutExceptionId(e.what()));
+        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
     }
     if (!root.is_object()) {
         throw ModelError("", "expected an object, got " + typeName(root));
@@ -316,7 +306,7 @@ std::string applyParameters(const std::string& canonicalModel, const std::vector
         try {
             pointer = Json::json_pointer(paths[i]);
         } catch (const Json::exception& e) {
-            throw ModelError(where, "invalid JSON pointer \"" + paths[i] + "\": " + withoutExceptionId(e.what()));
+            throw ModelError(where, "invalid JSON pointer \"" + paths[i] + "\": " + withoutJsonExceptionId(e.what()));
         }
         // contains() is false for a missing key and for an array index out of range; a
         // non-numeric index into an array throws.
