@@ -5,7 +5,7 @@ add_library(Catenary::core ALIAS catenary_core)
 target_include_directories(catenary_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catenary_core
   PUBLIC Eigen3::Eigen
-  PRIVATE catenary_warnings nlohmann_json::nlohmann_json LAPACK::LAPACK Threads::Threads)
+  PRIVATE catenary_warnings nlohmann_json::nlohmann_json Threads::Threads)
 # Post-processing: FFTW (spectra) via pkg-config, liquid-dsp (IIR design) has no CMake or pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -18,6 +18,8 @@ function(catenary_test_tier name dir)
 endfunction()
 
 catenary_test_tier(catenary_unit_tests unit)
+# The band factorization is checked against LAPACK's dpbtrf.
+target_link_libraries(catenary_unit_tests PRIVATE LAPACK::LAPACK)
 catenary_test_tier(catenary_verification_tests verification)
 catenary_test_tier(catenary_regression_tests regression)
 

@@ -289,10 +289,13 @@ struct TransientSolver::Impl {
         if (it != columns.end()) {
             return it->second;
         }
-        unit.resize(static_cast<std::size_t>(n));
+        unit.resize(static_cast<std::size_t>(n), 0.0); // all zeros between calls
         Column col;
         if (solverKind == LinearSolverKind::Band) {
             Sfactor.solveUnitInPlace(d, unit.data(), kColumnCutoff, col.first, col.last);
+            col.values.assign(unit.begin() + col.first, unit.begin() + col.last + 1);
+            std::fill(unit.begin() + col.first, unit.begin() + col.last + 1, 0.0);
+            return columns.emplace(d, std::move(col)).first->second;
         } else {
             std::fill(unit.begin(), unit.end(), 0.0);
             unit[static_cast<std::size_t>(d)] = 1.0;
@@ -311,6 +314,7 @@ struct TransientSolver::Impl {
             }
         }
         col.values.assign(unit.begin() + col.first, unit.begin() + col.last + 1);
+        std::fill(unit.begin(), unit.end(), 0.0);
         return columns.emplace(d, std::move(col)).first->second;
     }
 
@@ -752,7 +756,7 @@ struct TransientSolver::Impl {
             out[i] = C[i] * v[i] + g[i];
         }
         if (alphaR != 0.0) {
-            K.multiplyAddPair(work.data(), alphaR, M, v.data(), out.data());
+            K.multiplyAddPair(1.0, work.data(), alphaR, M, v.data(), out.data());
         } else {
             K.multiplyAdd(1.0, work.data(), out.data());
         }
@@ -813,6 +817,8 @@ struct TransientSolver::Impl {
         M.multiply(A.data(), P.data());
     }
 
+    bool generalizedAlpha() const { return c.alphaF != 0.0 || c.alphaM != 0.0; }
+
     double effectiveCoefficientM() const { return (1 - c.alphaM) + (1 - c.alphaF) * c.gamma * dt * alphaR; }
     double effectiveCoefficientK() const { return (1 - c.alphaF) * (c.gamma * dt * betaR + c.beta * dt * dt); }
     double effectiveCoefficientC() const { return (1 - c.alphaF) * c.gamma * dt; }
@@ -828,11 +834,13 @@ struct TransientSolver::Impl {
         factorize();
     }
 
-    void factorize() {
+    // firstColumn > 0: S changed only from that row/column on (dropper toggles), and the band
+    // factor is recomputed from there; the columns before it are unchanged.
+    void factorize(int firstColumn = 0) {
         columns.clear();
         bool ok = false;
         if (solverKind == LinearSolverKind::Band) {
-            ok = Sfactor.factorize(S) == 0;
+            ok = (firstColumn > 0 ? Sfactor.refactorize(S, firstColumn) : Sfactor.factorize(S)) == 0;
         } else {
             // Baseline: the same matrix as a general sparse one (upper triangle), AMD ordering.
             std::vector<Eigen::Triplet<double>> entries;
@@ -876,6 +884,19 @@ struct TransientSolver::Impl {
         ++stateChanges;
     }
 
+    int lowestDof(const DynDropper& d) const {
+        int lowest = n;
+        for (int comp = 0; comp < 3; ++comp) {
+            for (const int node : {d.node1, d.node2}) {
+                const int dof = node >= 0 ? dofs.dof(node, comp) : -1;
+                if (dof >= 0) {
+                    lowest = std::min(lowest, dof);
+                }
+            }
+        }
+        return lowest;
+    }
+
     double dropperForce(const DynDropper& d, const std::vector<double>& u) const {
         double elongation = 0.0; // m, lower minus upper along the static direction
         for (int comp = 0; comp < 3; ++comp) {
@@ -901,6 +922,7 @@ struct TransientSolver::Impl {
             for (std::size_t i = 0; i < sz; ++i) {
                 Uhat[i] = Uprev[i] + dt * Vprev[i] + dt * dt * (0.5 - b) * Aprev[i];
                 Vhat[i] = Vprev[i] + dt * (1 - gm) * Aprev[i];
+                work[i] = Uhat[i] + betaR * Vhat[i];
             }
         }
         {
@@ -915,9 +937,22 @@ struct TransientSolver::Impl {
         for (int iter = 0;; ++iter) {
             {
                 PhaseClock clock(times.rightHandSide);
-                internalForce(Uhat, Vhat, rhs);
-                for (std::size_t i = 0; i < sz; ++i) {
-                    a[i] = (1 - c.alphaF) * (F[i] - rhs[i]) + c.alphaF * R[i] - c.alphaM * P[i];
+                // a = (1 - alpha_f)(F - C v^ - g - K (u^ + beta_R v^) - alpha_R M v^)
+                //     + alpha_f R - alpha_m P, the products accumulated into a in one pass.
+                const double af = 1 - c.alphaF;
+                if (generalizedAlpha()) {
+                    for (std::size_t i = 0; i < sz; ++i) {
+                        a[i] = af * (F[i] - C[i] * Vhat[i] - g[i]) + c.alphaF * R[i] - c.alphaM * P[i];
+                    }
+                } else {
+                    for (std::size_t i = 0; i < sz; ++i) {
+                        a[i] = F[i] - C[i] * Vhat[i] - g[i];
+                    }
+                }
+                if (alphaR != 0.0) {
+                    K.multiplyAddPair(-af, work.data(), -af * alphaR, M, Vhat.data(), a.data());
+                } else {
+                    K.multiplyAdd(-af, work.data(), a.data());
                 }
             }
             {
@@ -941,6 +976,7 @@ struct TransientSolver::Impl {
             PhaseClock clock(times.droppers);
             const bool lastTry = iter + 1 >= maxIter;
             bool changed = false;
+            int firstChanged = n; // lowest DOF of a toggled dropper
             for (DynDropper& d : droppers) {
                 const bool slackNow = dropperForce(d, U) < 0.0;
                 if (slackNow == d.slack) {
@@ -959,6 +995,7 @@ struct TransientSolver::Impl {
                 }
                 toggleDropper(d);
                 d.lastToggleLayer = layer;
+                firstChanged = std::min(firstChanged, lowestDof(d));
             }
             if (!changed) {
                 break;
@@ -967,12 +1004,13 @@ struct TransientSolver::Impl {
                 ++unsettled; // accept the step with the states of the last solve
                 break;
             }
-            factorize();
+            factorize(firstChanged);
         }
-        {
+        if (generalizedAlpha()) {
             // New layer: P = M A, and the right-hand side from the balance equation itself.
+            // (Newmark, alpha_m = alpha_f = 0, needs neither.)
             PhaseClock clock(times.rightHandSide);
-            std::vector<double>& pNew = work;
+            std::vector<double>& pNew = rhs;
             M.multiply(a.data(), pNew.data());
             for (std::size_t i = 0; i < sz; ++i) {
                 const double rNew = ((1 - c.alphaM) * pNew[i] + c.alphaM * P[i] - c.alphaF * R[i]) / (1 - c.alphaF);

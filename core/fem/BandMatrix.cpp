@@ -4,42 +4,262 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
-extern "C" {
-// OpenBLAS-specific; weak so that any other LAPACK/BLAS links as well.
-void openblas_set_num_threads(int threads) __attribute__((weak));
-void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info);
-}
+// The hot kernels are compiled twice, for x86-64-v3 (AVX2 + FMA) and the baseline, and the
+// loader picks one for the machine at hand: the package stays portable.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define CATENARY_MULTIVERSION __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define CATENARY_MULTIVERSION
+#endif
 
 namespace catenary {
 
 namespace {
 
-// The band factorizations and solves here are small and called at every time step: BLAS
-// threads only add synchronization (measured: a 10x slower static analysis on 2 busy cores).
-void useSingleThreadedBlas() {
-    static const bool once = [] {
-        if (openblas_set_num_threads) {
-            openblas_set_num_threads(1);
+std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+std::atomic<bool> s_parallelProducts{false};
+constexpr int kParallelRows = 20000; // below this a parallel region costs more than the product
+
+// t[k] = (A x)_{lo + k} for the rows of one storage block. `seg` is the block's storage (diagonal
+// r of its rows at seg[r B ..]), `prev` the previous block's (nullptr for the first block): the
+// lower part of row j needs A(j - r, j), which for the first r rows sits in the previous block.
+CATENARY_MULTIVERSION
+void blockProduct(const double* __restrict seg, const double* __restrict prev, int n, int kd, int lo, int hi,
+                  const double* __restrict x, double* __restrict t) {
+    constexpr int B = BandMatrix::kBlockRows;
+    const int len = hi - lo;
+    const double* x0 = x + sz(lo);
+    for (int k = 0; k < len; ++k) {
+        t[k] = seg[k] * x0[k];
+    }
+    for (int r = 1; r <= kd; ++r) {
+        const double* dr = seg + sz(r) * B;
+        // Upper part: A(j, j + r) x_{j + r}.
+        const int upperLen = std::min(hi, n - r) - lo;
+        const double* xu = x0 + r;
+        for (int k = 0; k < upperLen; ++k) {
+            t[k] += dr[k] * xu[k];
         }
-        return true;
-    }();
-    (void)once;
+        // Lower part: A(j - r, j) x_{j - r}, rows j < lo + r from the previous block.
+        if (prev != nullptr) {
+            const double* pr = prev + sz(r) * B + (B - r); // A(lo - r + k, lo + k), k < r
+            const double* xp = x0 - r;
+            const int m = std::min(r, len);
+            for (int k = 0; k < m; ++k) {
+                t[k] += pr[k] * xp[k];
+            }
+        }
+        double* tl = t + r;
+        for (int k = 0; k < len - r; ++k) {
+            tl[k] += dr[k] * x0[k];
+        }
+    }
+}
+
+// y_j += a t_j (+ b s_j)
+CATENARY_MULTIVERSION
+void blockCombine(double* __restrict y, int len, double a, const double* __restrict t, double b,
+                  const double* __restrict s) {
+    if (s == nullptr) {
+        for (int k = 0; k < len; ++k) {
+            y[k] += a * t[k];
+        }
+        return;
+    }
+    for (int k = 0; k < len; ++k) {
+        y[k] += a * t[k] + b * s[k];
+    }
 }
 
 } // namespace
 
-BandMatrix::BandMatrix(int size, int superDiagonals)
-    : m_n(size), m_kd(superDiagonals), m_ld(static_cast<std::size_t>(superDiagonals) + 1),
-      m_ab(static_cast<std::size_t>(size) * m_ld, 0.0) {
-    if (size < 0 || superDiagonals < 0) {
-        throw std::invalid_argument("BandMatrix: negative size");
+// y += a A x (+ b B v), block by block; each block writes only its own rows of y, so blocks can
+// run on several threads without a reduction.
+void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatrix* Bm, double b, const double* v,
+                 double* y) {
+    constexpr int B = BandMatrix::kBlockRows;
+    const int n = A.m_n;
+    const int blocks = (n + B - 1) / B;
+    const std::size_t strideA = sz(A.m_kd + 1) * B;
+    const std::size_t strideB = Bm != nullptr ? sz(Bm->m_kd + 1) * B : 0;
+#ifdef CATENARY_HAVE_OPENMP
+#pragma omp parallel for schedule(static) if (n > kParallelRows && s_parallelProducts.load(std::memory_order_relaxed))
+#endif
+    for (int blk = 0; blk < blocks; ++blk) {
+        const int lo = blk * B;
+        const int hi = std::min(n, lo + B);
+        double t[B];
+        double s[B];
+        const double* segA = A.m_d.data() + sz(blk) * strideA;
+        blockProduct(segA, blk > 0 ? segA - strideA : nullptr, n, A.m_kd, lo, hi, x, t);
+        if (Bm != nullptr) {
+            const double* segB = Bm->m_d.data() + sz(blk) * strideB;
+            blockProduct(segB, blk > 0 ? segB - strideB : nullptr, n, Bm->m_kd, lo, hi, v, s);
+        }
+        blockCombine(y + sz(lo), hi - lo, a, t, b, Bm != nullptr ? s : nullptr);
     }
 }
 
-void BandMatrix::setZero() { std::fill(m_ab.begin(), m_ab.end(), 0.0); }
+namespace {
+
+// Forward solve U^T y = b in place: row j of U^T is column j of U, contiguous in ab. The terms
+// with x_{j-kd} .. x_{j-2} are summed in four independent partial sums; x_{j-1}, computed just
+// before, enters last, so consecutive rows overlap in the pipeline.
+template <int Kd>
+__attribute__((always_inline)) inline void forwardRows(const double* __restrict ab, const double* __restrict inv, int n, int kdRun, double* __restrict x) {
+    const int kd = Kd == 0 ? kdRun : Kd;
+    const std::size_t ld = sz(kd) + 1;
+    const int head = std::min(n, kd);
+    for (int j = 0; j < head; ++j) {
+        const double* col = ab + sz(j) * ld + sz(kd);
+        double s = x[j];
+        for (int i = 0; i < j; ++i) {
+            s -= col[i - j] * x[i];
+        }
+        x[j] = s * inv[j];
+    }
+    for (int j = head; j < n; ++j) {
+        const double* c = ab + sz(j) * ld; // c[i] = U(j - kd + i, j), i = 0 .. kd
+        const double* xx = x + sz(j) - sz(kd);
+        double acc[4] = {0.0, 0.0, 0.0, 0.0};
+        for (int i = 0; i < kd - 1; ++i) {
+            acc[i % 4] += c[i] * xx[i];
+        }
+        const double older = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        x[j] = (x[j] - older - c[kd - 1] * xx[kd - 1]) * inv[j];
+    }
+}
+
+// Backward solve U x = y in place, column by column from the end: x_j is final once the
+// columns right of it are done, and its column updates the kd entries above it (unit stride).
+template <int Kd>
+__attribute__((always_inline)) inline void backwardColumns(const double* __restrict ab, const double* __restrict inv, int n, int kdRun,
+                     double* __restrict x) {
+    const int kd = Kd == 0 ? kdRun : Kd;
+    const std::size_t ld = sz(kd) + 1;
+    for (int j = n - 1; j >= kd; --j) {
+        const double* c = ab + sz(j) * ld; // c[i] = U(j - kd + i, j)
+        const double xj = x[j] * inv[j];
+        x[j] = xj;
+        double* xx = x + sz(j) - sz(kd);
+        for (int i = 0; i < kd; ++i) {
+            xx[i] -= c[i] * xj;
+        }
+    }
+    for (int j = std::min(n, kd) - 1; j >= 0; --j) {
+        const double* col = ab + sz(j) * ld + sz(kd);
+        const double xj = x[j] * inv[j];
+        x[j] = xj;
+        for (int i = 0; i < j; ++i) {
+            x[i] -= col[i - j] * xj;
+        }
+    }
+}
+
+using SolveFn = void (*)(const double*, const double*, int, int, double*);
+
+template <int Kd>
+CATENARY_MULTIVERSION void forwardKernel(const double* ab, const double* inv, int n, int kd, double* x) {
+    forwardRows<Kd>(ab, inv, n, kd, x);
+}
+template <int Kd>
+CATENARY_MULTIVERSION void backwardKernel(const double* ab, const double* inv, int n, int kd, double* x) {
+    backwardColumns<Kd>(ab, inv, n, kd, x);
+}
+
+// Right-looking band Cholesky (as LAPACK's dpbtf2), column `first` on: column j is final once
+// the columns left of it have updated it; row j of U then updates the kd x kd block below-right.
+// Within that block each column is a unit-stride update, and nothing is a library call.
+template <int Kd>
+__attribute__((always_inline)) inline int eliminateRows(double* __restrict ab, double* __restrict inv, int n,
+                                                         int kdRun, int first) {
+    const int kd = Kd == 0 ? kdRun : Kd;
+    const std::size_t ld = sz(kd) + 1;
+    double u[Kd == 0 ? 64 : Kd + 1];
+    for (int j = first; j < n; ++j) {
+        double* diag = ab + sz(j) * ld + sz(kd);
+        const double ajj = *diag;
+        if (!(ajj > 0.0)) {
+            return j + 1; // 1-based, as LAPACK
+        }
+        const double ujj = std::sqrt(ajj);
+        *diag = ujj;
+        const double rinv = 1.0 / ujj;
+        inv[j] = rinv;
+        const int kn = std::min(kd, n - 1 - j);
+        for (int r = 1; r <= kn; ++r) {
+            double& e = ab[sz(j + r) * ld + sz(kd - r)]; // A(j, j + r)
+            e *= rinv;
+            u[r] = e;
+        }
+        for (int q = 1; q <= kn; ++q) {
+            double* base = ab + sz(j + q) * ld + sz(kd - q); // base[p] = A(j + p, j + q)
+            const double uq = u[q];
+            for (int p = 1; p <= q; ++p) {
+                base[p] -= u[p] * uq;
+            }
+        }
+    }
+    return 0;
+}
+
+// Before a restart at column `first`: the rows j < first of U are final and unchanged, and those
+// within kd of `first` still owe their update to the block from `first` on.
+void restartUpdates(double* ab, int n, int kd, int first) {
+    const std::size_t ld = sz(kd) + 1;
+    for (int j = std::max(0, first - kd); j < first; ++j) {
+        const int kn = std::min(kd, n - 1 - j);
+        for (int q = first - j; q <= kn; ++q) {
+            const double uq = ab[sz(j + q) * ld + sz(kd - q)];
+            double* base = ab + sz(j + q) * ld + sz(kd - q);
+            for (int p = first - j; p <= q; ++p) {
+                base[p] -= ab[sz(j + p) * ld + sz(kd - p)] * uq;
+            }
+        }
+    }
+}
+
+using RestartFn = void (*)(double*, int, int, int);
+using EliminateFn = int (*)(double*, double*, int, int, int);
+
+template <int Kd>
+CATENARY_MULTIVERSION int eliminateKernel(double* ab, double* inv, int n, int kd, int first) {
+    return eliminateRows<Kd>(ab, inv, n, kd, first);
+}
+
+template <int... Kds> std::pair<RestartFn, EliminateFn> eliminationFor(int kd, std::integer_sequence<int, Kds...>) {
+    std::pair<RestartFn, EliminateFn> f{&restartUpdates, &eliminateKernel<0>};
+    ((kd == Kds ? (f.second = &eliminateKernel<Kds>, true) : false) || ...);
+    if (kd > 63) {
+        throw std::invalid_argument("BandCholesky: more than 63 superdiagonals");
+    }
+    return f;
+}
+
+template <int... Kds> std::pair<SolveFn, SolveFn> solversFor(int kd, std::integer_sequence<int, Kds...>) {
+    std::pair<SolveFn, SolveFn> f{&forwardKernel<0>, &backwardKernel<0>};
+    ((kd == Kds ? (f = {&forwardKernel<Kds>, &backwardKernel<Kds>}, true) : false) || ...);
+    return f;
+}
+
+// kd of a catenary numbered along the track is about 5..16; Kd = 0 is the run-time fallback.
+using UnrolledKds = std::integer_sequence<int, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16>;
+
+} // namespace
+
+BandMatrix::BandMatrix(int size, int superDiagonals) : m_n(size), m_kd(superDiagonals) {
+    if (size < 0 || superDiagonals < 0) {
+        throw std::invalid_argument("BandMatrix: negative size");
+    }
+    const std::size_t blocks = (sz(size) + kBlockRows - 1) / kBlockRows;
+    m_d.assign(blocks * sz(superDiagonals + 1) * kBlockRows, 0.0); // the last block is padded with zeros
+}
+
+void BandMatrix::setZero() { std::fill(m_d.begin(), m_d.end(), 0.0); }
 
 double BandMatrix::at(int i, int j) const {
     if (i > j) {
@@ -48,7 +268,7 @@ double BandMatrix::at(int i, int j) const {
     if (j - i > m_kd) {
         return 0.0;
     }
-    return m_ab[static_cast<std::size_t>(m_kd + i - j) + static_cast<std::size_t>(j) * m_ld];
+    return m_d[index(i, j - i)];
 }
 
 void BandMatrix::multiply(const double* x, double* y) const {
@@ -56,133 +276,24 @@ void BandMatrix::multiply(const double* x, double* y) const {
     multiplyAdd(1.0, x, y);
 }
 
-namespace {
-
-// The kernels below are templated on the number of superdiagonals so that the short inner loops
-// (kd is about 10 for a catenary numbered along the track) are unrolled; Kd = 0 stands for "use
-// the run-time value". Rows/columns closer than kd to either end take the generic path.
-constexpr int kRuntimeKd = 0;
-
-std::atomic<bool> s_parallelProducts{false};
-constexpr int kParallelRows = 20000; // below this a parallel region costs more than the product
-
-// Row j of a symmetric band matrix times x: column j of the storage holds A(j-kd..j, j)
-// contiguously, row j right of the diagonal is A(j, j+r) at stride kd in the storage.
-template <int Kd>
-inline double rowTimes(const double* __restrict ab, std::size_t ld, int kdRun, int n, int j,
-                       const double* __restrict x) {
-    const int kd = Kd == kRuntimeKd ? kdRun : Kd;
-    const double* col = ab + static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(kd); // col[i - j] = A(i, j)
-    double s = col[0] * x[j];
-    if (j >= kd && j + kd < n) {
-        const double* up = col + ld - 1; // A(j, j + 1); A(j, j + r) = up[(r - 1) kd]
-        double lower = 0.0, upper = 0.0;
-        for (int r = 1; r <= kd; ++r) {
-            lower += col[-r] * x[j - r];
-            upper += up[static_cast<std::ptrdiff_t>(r - 1) * kd] * x[j + r];
-        }
-        return s + lower + upper;
-    }
-    for (int i = std::max(0, j - kd); i < j; ++i) {
-        s += col[i - j] * x[i];
-    }
-    const int last = std::min(n - 1, j + kd);
-    for (int k = j + 1; k <= last; ++k) {
-        s += ab[static_cast<std::size_t>(k) * ld + static_cast<std::size_t>(kd + j - k)] * x[k];
-    }
-    return s;
-}
-
-template <int Kd>
-void productKernel(const double* ab, std::size_t ld, int kd, int n, double a, const double* x, const double* bb,
-                   std::size_t bld, int bkd, double b, const double* v, double* y) {
-    // Rows are independent (each writes only y_j): a parallel loop needs no reduction.
-#ifdef CATENARY_HAVE_OPENMP
-#pragma omp parallel for schedule(static) if (n > kParallelRows && s_parallelProducts.load(std::memory_order_relaxed))
-#endif
-    for (int j = 0; j < n; ++j) {
-        double s = a * rowTimes<Kd>(ab, ld, kd, n, j, x);
-        if (bb != nullptr) {
-            s += b * (bkd == 0 ? bb[static_cast<std::size_t>(j) * bld] * v[j] : rowTimes<Kd>(bb, bld, bkd, n, j, v));
-        }
-        y[j] += s;
-    }
-}
-
-using ProductFn = void (*)(const double*, std::size_t, int, int, double, const double*, const double*, std::size_t,
-                           int, double, const double*, double*);
-
-template <int... Kds> ProductFn productFor(int kd, std::integer_sequence<int, Kds...>) {
-    ProductFn f = &productKernel<kRuntimeKd>;
-    ((kd == Kds ? (f = &productKernel<Kds>, true) : false) || ...);
-    return f;
-}
-
-// Solves U^T U x = b in place for one right-hand side; U in upper band storage.
-template <int Kd>
-void choleskySolveKernel(const double* __restrict ab, std::size_t ld, int kdRun, int n, double* __restrict x) {
-    const int kd = Kd == kRuntimeKd ? kdRun : Kd;
-    // U^T y = b: column j holds U(j-kd..j, j), so row j of U^T is contiguous.
-    for (int j = 0; j < n; ++j) {
-        const double* col = ab + static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(kd);
-        double s = x[j];
-        if (j >= kd) {
-            for (int r = 1; r <= kd; ++r) {
-                s -= col[-r] * x[j - r];
-            }
-        } else {
-            for (int i = 0; i < j; ++i) {
-                s -= col[i - j] * x[i];
-            }
-        }
-        x[j] = s / col[0];
-    }
-    // U x = y, column by column from the end.
-    for (int j = n - 1; j >= 0; --j) {
-        const double* col = ab + static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(kd);
-        const double xj = x[j] / col[0];
-        x[j] = xj;
-        if (j >= kd) {
-            for (int r = 1; r <= kd; ++r) {
-                x[j - r] -= col[-r] * xj;
-            }
-        } else {
-            for (int i = 0; i < j; ++i) {
-                x[i] -= col[i - j] * xj;
-            }
-        }
-    }
-}
-
-using SolveFn = void (*)(const double*, std::size_t, int, int, double*);
-
-template <int... Kds> SolveFn solveFor(int kd, std::integer_sequence<int, Kds...>) {
-    SolveFn f = &choleskySolveKernel<kRuntimeKd>;
-    ((kd == Kds ? (f = &choleskySolveKernel<Kds>, true) : false) || ...);
-    return f;
-}
-
-using UnrolledKds = std::integer_sequence<int, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16>;
-
-} // namespace
-
 void BandMatrix::setParallelProducts(bool on) { s_parallelProducts = on; }
 bool BandMatrix::parallelProducts() { return s_parallelProducts; }
 
 void BandMatrix::multiplyAdd(double a, const double* x, double* y) const {
-    productFor(m_kd, UnrolledKds{})(m_ab.data(), m_ld, m_kd, m_n, a, x, nullptr, 1, 0, 0.0, nullptr, y);
+    bandProduct(*this, a, x, nullptr, 0.0, nullptr, y);
 }
 
-void BandMatrix::multiplyAddPair(const double* x, double b, const BandMatrix& B, const double* v, double* y) const {
+void BandMatrix::multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v,
+                                 double* y) const {
     if (B.m_n != m_n || (B.m_kd != m_kd && B.m_kd != 0)) {
         throw std::invalid_argument("BandMatrix::multiplyAddPair: incompatible matrices");
     }
-    productFor(m_kd, UnrolledKds{})(m_ab.data(), m_ld, m_kd, m_n, 1.0, x, B.m_ab.data(), B.m_ld, B.m_kd, b, v, y);
+    bandProduct(*this, a, x, &B, b, v, y);
 }
 
 void BandMatrix::assignCombination(double a, const BandMatrix& A, double b, const BandMatrix& B) {
     *this = A;
-    for (double& v : m_ab) {
+    for (double& v : m_d) {
         v *= a;
     }
     addScaled(b, B);
@@ -192,31 +303,50 @@ void BandMatrix::addScaled(double a, const BandMatrix& B) {
     if (B.m_n != m_n || B.m_kd > m_kd) {
         throw std::invalid_argument("BandMatrix::addScaled: incompatible matrices");
     }
-    const int shift = m_kd - B.m_kd;
-    for (int j = 0; j < m_n; ++j) {
-        const double* src = B.m_ab.data() + static_cast<std::size_t>(j) * B.m_ld;
-        double* dst = m_ab.data() + static_cast<std::size_t>(j) * m_ld + shift;
-        for (int r = 0; r <= B.m_kd; ++r) {
-            dst[r] += a * src[r];
+    const std::size_t blocks = (sz(m_n) + kBlockRows - 1) / kBlockRows;
+    const std::size_t own = sz(m_kd + 1) * kBlockRows, other = sz(B.m_kd + 1) * kBlockRows;
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+        double* dst = m_d.data() + blk * own; // diagonals 0..B.kd lead each block in both
+        const double* src = B.m_d.data() + blk * other;
+        for (std::size_t k = 0; k < other; ++k) {
+            dst[k] += a * src[k];
         }
     }
 }
 
 int BandCholesky::factorize(const BandMatrix& A) {
-    useSingleThreadedBlas();
-    m_factor = A;
+    m_n = A.size();
+    m_kd = A.superDiagonals();
+    m_ab.assign(sz(m_n) * (sz(m_kd) + 1), 0.0);
+    m_inverseDiagonal.assign(sz(m_n), 0.0);
+    return factorFrom(A, 0);
+}
+
+int BandCholesky::refactorize(const BandMatrix& A, int firstColumn) {
+    if (!m_valid || A.size() != m_n || A.superDiagonals() != m_kd) {
+        return factorize(A);
+    }
+    return factorFrom(A, std::clamp(firstColumn, 0, m_n));
+}
+
+int BandCholesky::factorFrom(const BandMatrix& A, int first) {
     m_valid = false;
-    if (A.m_n == 0) {
-        m_valid = true;
-        return 0;
+    const int n = m_n;
+    const int kd = m_kd;
+    const std::size_t ld = sz(kd) + 1;
+    double* ab = m_ab.data();
+    // Rows and columns first.. of A into the factor's storage (column j: A(j - kd .. j, j)). The
+    // rows above `first` keep U: A changed only in rows and columns from `first` on, so U(i, j),
+    // i < first, is as before.
+    for (int j = first; j < n; ++j) {
+        double* col = ab + sz(j) * ld + sz(kd);
+        for (int r = 0; r <= kd && j - r >= first; ++r) {
+            col[-r] = A.upper(j - r, r);
+        }
     }
-    const char uplo = 'U';
-    const int ld = static_cast<int>(m_factor.m_ld);
-    int info = 0;
-    dpbtrf_(&uplo, &m_factor.m_n, &m_factor.m_kd, m_factor.m_ab.data(), &ld, &info);
-    if (info < 0) {
-        throw std::logic_error("dpbtrf: invalid argument");
-    }
+    const auto [restart, eliminate] = eliminationFor(kd, UnrolledKds{});
+    restart(ab, n, kd, first);
+    const int info = eliminate(ab, m_inverseDiagonal.data(), n, kd, first);
     m_valid = info == 0;
     return info;
 }
@@ -225,15 +355,16 @@ void BandCholesky::solveInPlace(double* b, int columns) const {
     if (!m_valid) {
         throw std::logic_error("BandCholesky::solveInPlace without a valid factorization");
     }
-    if (m_factor.m_n == 0) {
+    if (m_n == 0) {
         return;
     }
-    // Own kernel instead of dpbtrs: for kd ~ 10 the BLAS tbsv calls a dot/axpy routine per
+    // Own kernels instead of dpbtrs: for kd ~ 10 the BLAS tbsv calls a dot/axpy routine per
     // column, whose call overhead dominates the 2 kd flops of work.
-    const SolveFn solve = solveFor(m_factor.m_kd, UnrolledKds{});
+    const auto [forward, backward] = solversFor(m_kd, UnrolledKds{});
     for (int c = 0; c < columns; ++c) {
-        solve(m_factor.m_ab.data(), m_factor.m_ld, m_factor.m_kd, m_factor.m_n,
-              b + static_cast<std::size_t>(c) * static_cast<std::size_t>(m_factor.m_n));
+        double* x = b + sz(c) * sz(m_n);
+        forward(m_ab.data(), m_inverseDiagonal.data(), m_n, m_kd, x);
+        backward(m_ab.data(), m_inverseDiagonal.data(), m_n, m_kd, x);
     }
 }
 
@@ -241,24 +372,23 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
     if (!m_valid) {
         throw std::logic_error("BandCholesky::solveUnitInPlace without a valid factorization");
     }
-    const int n = m_factor.m_n;
-    const int kd = m_factor.m_kd;
-    const std::size_t ld = m_factor.m_ld;
-    const double* ab = m_factor.m_ab.data();
-    std::fill(x, x + n, 0.0);
+    const int n = m_n;
+    const int kd = m_kd;
+    const std::size_t ld = sz(kd) + 1;
+    const double* ab = m_ab.data();
     // U^T y = e_d: y is 0 before d; past d it decays, and the sweep stops once kd entries in a
     // row are below the cutoff (what follows would be smaller still).
-    x[d] = 1.0 / ab[static_cast<std::size_t>(d) * ld + static_cast<std::size_t>(kd)];
+    x[d] = m_inverseDiagonal[sz(d)];
     const double yRef = std::abs(x[d]);
     int end = n; // one past the last entry computed
     int small = 0;
     for (int j = d + 1; j < n; ++j) {
-        const double* col = ab + static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(kd);
+        const double* col = ab + sz(j) * ld + sz(kd);
         double s = 0.0;
         for (int i = std::max(d, j - kd); i < j; ++i) {
             s -= col[i - j] * x[i];
         }
-        x[j] = s / col[0];
+        x[j] = s * m_inverseDiagonal[sz(j)];
         small = std::abs(x[j]) < relativeCutoff * yRef ? small + 1 : 0;
         if (small >= kd) {
             end = j + 1;
@@ -270,8 +400,8 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
     first = 0;
     small = 0;
     for (int j = end - 1; j >= 0; --j) {
-        const double* col = ab + static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(kd);
-        const double xj = x[j] / col[0];
+        const double* col = ab + sz(j) * ld + sz(kd);
+        const double xj = x[j] * m_inverseDiagonal[sz(j)];
         x[j] = xj;
         xMax = std::max(xMax, std::abs(xj));
         for (int i = std::max(0, j - kd); i < j; ++i) {
@@ -280,7 +410,7 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
         if (j < d) {
             small = std::abs(xj) < relativeCutoff * xMax ? small + 1 : 0;
             if (small >= kd) {
-                std::fill(x, x + j, 0.0); // partial updates of the cut-off part
+                std::fill(x + std::max(0, j - kd), x + j, 0.0); // partial updates of the cut-off part
                 first = j;
                 break;
             }

@@ -1,8 +1,13 @@
 #pragma once
-// Symmetric band matrix in LAPACK's upper band storage ('U', column-major, kd superdiagonals),
-// with the Cholesky factorization and solve of LAPACK (dpbtrf/dpbtrs). The cost of a product
-// or a solve is O(n kd), of a factorization O(n kd^2): with DOFs numbered along the track, kd
-// stays small and independent of the line's length.
+// Symmetric band matrix stored by diagonals, with its Cholesky factorization and solves (own
+// kernels, checked against LAPACK's dpbtrf in the unit tests). A product or a solve costs
+// O(n kd), a factorization O(n kd^2): with DOFs numbered along the track, kd stays small and
+// independent of the line's length.
+//
+// Storage by diagonals (diagonal r holds A(j, j + r), contiguously within a block of rows) makes
+// the product a set of unit-stride loops that the compiler vectorizes; LAPACK's column layout,
+// where a row is read at stride kd, left the product bound by the latency of one long dot
+// product per row.
 
 #include <cstddef>
 #include <vector>
@@ -25,54 +30,74 @@ public:
             i = j;
             j = t;
         }
-        m_ab[static_cast<std::size_t>(m_kd + i - j) + static_cast<std::size_t>(j) * m_ld] += v;
+        m_d[index(i, j - i)] += v;
     }
     double at(int i, int j) const;
+    // A(i, i + r), 0 <= r <= kd (0 past the end).
+    double upper(int i, int r) const { return m_d[index(i, r)]; }
+
+    // Rows per storage block (see m_d).
+    static constexpr int kBlockRows = 512;
 
     // y = A x
     void multiply(const double* x, double* y) const;
     // y += a A x
     void multiplyAdd(double a, const double* x, double* y) const;
-    // y += A x + b B v in one pass over both bands (B: same size, kd equal to A's or 0). The
+    // y += a A x + b B v in one pass over both bands (B: same size, kd equal to A's or 0). The
     // right-hand side of a time step needs K u + alpha M v; one pass halves the traffic of x/y.
-    void multiplyAddPair(const double* x, double b, const BandMatrix& B, const double* v, double* y) const;
+    void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y) const;
 
     // this = a A + b B (same size; B's band may be narrower)
     void assignCombination(double a, const BandMatrix& A, double b, const BandMatrix& B);
     void addScaled(double a, const BandMatrix& B);
 
-    const std::vector<double>& data() const { return m_ab; }
-
-    // Products of large matrices over OpenMP threads (off by default: on 2 shared cores the
-    // parallel region cost more than it saved, see docs/performance.md).
+    // Products of large matrices over OpenMP threads (off by default, see docs/performance.md).
     static void setParallelProducts(bool on);
     static bool parallelProducts();
 
 private:
-    friend class BandCholesky;
     int m_n = 0;
     int m_kd = 0;
-    std::size_t m_ld = 1;
-    std::vector<double> m_ab;
+    // By diagonals, in blocks of kBlockRows rows: block b holds, for r = 0..kd, the entries
+    // A(j, j + r) of its rows j one after another. A product then reads the storage as one
+    // sequential stream (a layout with kd + 1 separate diagonals had 2 (kd + 1) streams in
+    // flight for a pair product, more than the hardware prefetchers follow).
+    std::vector<double> m_d;
+    std::size_t index(int i, int r) const {
+        const std::size_t block = static_cast<std::size_t>(i / kBlockRows);
+        return (block * static_cast<std::size_t>(m_kd + 1) + static_cast<std::size_t>(r)) * kBlockRows +
+               static_cast<std::size_t>(i % kBlockRows);
+    }
+    friend void bandProduct(const BandMatrix&, double, const double*, const BandMatrix*, double, const double*, double*);
 };
 
-// Cholesky factor of a symmetric positive definite band matrix.
+// Cholesky factor A = U^T U of a symmetric positive definite band matrix.
 class BandCholesky {
 public:
     // Factorizes a copy of A. Returns 0 on success, else the 1-based index of the first
     // non-positive pivot (the matrix is not positive definite there).
     int factorize(const BandMatrix& A);
+    // After A changed only in rows and columns >= firstColumn (a dropper or support toggled):
+    // recomputes the factor from that column on; the columns before it are unchanged. Falls back
+    // to factorize() without a valid factor of a matrix of the same shape.
+    int refactorize(const BandMatrix& A, int firstColumn);
     bool valid() const { return m_valid; }
     // Solves A x = b in place (b holds x on return); `columns` right-hand sides stored one after another.
     void solveInPlace(double* b, int columns = 1) const;
     // As solveInPlace for the unit vector e_d: returns [first, last] of the entries above
-    // `relativeCutoff` times the largest one (the rest of x is set to 0). The inverse of a band
-    // matrix decays exponentially away from d; far entries are below round-off of any use.
+    // `relativeCutoff` times the largest one. x must be all zeros on entry and is zero outside
+    // [first, last] on return, so that only the column's own range costs time. The inverse of a
+    // band matrix decays exponentially away from d; far entries are below round-off of any use.
     void solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last) const;
-    int size() const { return m_factor.m_n; }
+    int size() const { return m_n; }
 
 private:
-    BandMatrix m_factor;
+    int factorFrom(const BandMatrix& A, int first);
+    int m_n = 0;
+    int m_kd = 0;
+    // U in LAPACK's upper band layout: column j holds U(j - kd .. j, j) at ab[j (kd + 1) ..].
+    std::vector<double> m_ab;
+    std::vector<double> m_inverseDiagonal; // 1 / U(j, j)
     bool m_valid = false;
 };
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <random>
+#include <vector>
 
 using catenary::BandCholesky;
 using catenary::BandMatrix;
@@ -82,4 +83,87 @@ TEST(BandMatrix, AddScaledCombinesNarrowerBands) {
     EXPECT_DOUBLE_EQ(wide.at(3, 3), 1.0);
     EXPECT_DOUBLE_EQ(wide.at(1, 3), 1.0);
     EXPECT_DOUBLE_EQ(wide.at(5, 5), 2.0); // its own 1.0 (i = 5 -> (5,5)) plus 0.5 * 2
+}
+
+extern "C" void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info);
+
+TEST(BandMatrix, FactorMatchesLapackAndSolvesAcrossBlockBoundaries) {
+    // n spans several storage blocks and ends in a partial one; kd = 14 is the 3D catenary's.
+    for (const int kd : {1, 9, 14, 20}) {
+        const int n = 3 * BandMatrix::kBlockRows + 77;
+        Eigen::MatrixXd dense;
+        const BandMatrix a = randomSpd(n, kd, dense, 7u + static_cast<unsigned>(kd));
+        // The product across block boundaries.
+        const Eigen::VectorXd x = Eigen::VectorXd::Random(n);
+        Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+        a.multiplyAdd(1.0, x.data(), y.data());
+        EXPECT_LT((y - dense * x).norm(), 1e-13 * (dense * x).norm()) << "kd " << kd;
+        // LAPACK's factor of the same matrix, upper band storage.
+        const int ld = kd + 1;
+        std::vector<double> ab(static_cast<std::size_t>(n) * static_cast<std::size_t>(ld), 0.0);
+        for (int j = 0; j < n; ++j) {
+            for (int i = std::max(0, j - kd); i <= j; ++i) {
+                ab[static_cast<std::size_t>(kd + i - j) + static_cast<std::size_t>(j) * static_cast<std::size_t>(ld)] =
+                    dense(i, j);
+            }
+        }
+        int info = 0;
+        const char uplo = 'U';
+        dpbtrf_(&uplo, &n, &kd, ab.data(), &ld, &info);
+        ASSERT_EQ(info, 0);
+        BandCholesky chol;
+        ASSERT_EQ(chol.factorize(a), 0);
+        // Same factor => same solution of U^T U x = b as a dense solve with LAPACK's U.
+        Eigen::MatrixXd u = Eigen::MatrixXd::Zero(n, n);
+        for (int j = 0; j < n; ++j) {
+            for (int i = std::max(0, j - kd); i <= j; ++i) {
+                u(i, j) = ab[static_cast<std::size_t>(kd + i - j) + static_cast<std::size_t>(j) * static_cast<std::size_t>(ld)];
+            }
+        }
+        const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+        Eigen::VectorXd mine = b;
+        chol.solveInPlace(mine.data());
+        const Eigen::VectorXd lapack = u.triangularView<Eigen::Upper>().solve(
+            u.transpose().triangularView<Eigen::Lower>().solve(b));
+        EXPECT_LT((mine - lapack).norm(), 1e-13 * lapack.norm()) << "kd " << kd;
+        EXPECT_LT((dense * mine - b).norm(), 1e-12 * b.norm()) << "kd " << kd;
+    }
+}
+
+TEST(BandMatrix, RefactorizingFromAColumnEqualsAFullFactorization) {
+    const int n = 2 * BandMatrix::kBlockRows + 31, kd = 14;
+    Eigen::MatrixXd dense;
+    BandMatrix a = randomSpd(n, kd, dense, 11);
+    BandCholesky partial;
+    ASSERT_EQ(partial.factorize(a), 0);
+    // A dropper toggle: a rank-1 link block on two nodes, in rows/columns from `first` on.
+    const int first = 600;
+    const int dofs[4] = {first, first + 3, first + 5, first + 8};
+    const double w[4] = {0.8, -0.4, -0.8, 0.4};
+    for (int p = 0; p < 4; ++p) {
+        for (int q = p; q < 4; ++q) {
+            a.add(dofs[p], dofs[q], -0.9 * w[p] * w[q]);
+        }
+    }
+    ASSERT_EQ(partial.refactorize(a, first), 0);
+    BandCholesky full;
+    ASSERT_EQ(full.factorize(a), 0);
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    Eigen::VectorXd x1 = b, x2 = b;
+    partial.solveInPlace(x1.data());
+    full.solveInPlace(x2.data());
+    EXPECT_LT((x1 - x2).lpNorm<Eigen::Infinity>(), 1e-14 * x2.lpNorm<Eigen::Infinity>());
+    // And back: the toggle undone, refactorized from the same column.
+    for (int p = 0; p < 4; ++p) {
+        for (int q = p; q < 4; ++q) {
+            a.add(dofs[p], dofs[q], 0.9 * w[p] * w[q]);
+        }
+    }
+    ASSERT_EQ(partial.refactorize(a, first), 0);
+    ASSERT_EQ(full.factorize(a), 0);
+    x1 = b;
+    x2 = b;
+    partial.solveInPlace(x1.data());
+    full.solveInPlace(x2.data());
+    EXPECT_LT((x1 - x2).lpNorm<Eigen::Infinity>(), 1e-14 * x2.lpNorm<Eigen::Infinity>());
 }
