@@ -13,7 +13,7 @@ bash scripts/install-deps.sh core tools gui
 
 echo "== Release build with the GUI, warnings as errors =="
 cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=Release -DCATENARY_WARNINGS_AS_ERRORS=ON \
-      -DCATENARY_BUILD_GUI=ON >/dev/null
+      -DCATENARY_BUILD_GUI=ON -DCATENARY_BUILD_BENCH=ON >/dev/null
 cmake --build build/test -j "$jobs"
 (cd build/test && ctest --output-on-failure -j "$jobs")
 

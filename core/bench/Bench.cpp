@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,6 +33,12 @@ std::string format(const char* fmt, double v) {
     return buf;
 }
 
+double processCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double percent(double part, double whole) { return whole > 0.0 ? 100.0 * part / whole : 0.0; }
 
 RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResult& statics, LinearSolverKind kind,
@@ -42,7 +49,9 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
     const auto t0 = Clock::now();
     TransientSolver solver(model, mesh, statics, kind);
     r.setupSeconds = secondsSince(t0);
+    const double cpu0 = processCpuSeconds();
     const DynamicResult d = solver.run();
+    r.cpuSeconds = processCpuSeconds() - cpu0;
     r.wallSeconds = d.wallSeconds;
     r.phases = d.phases;
     r.peakMemoryKiB = peakMemoryKiB();
@@ -104,6 +113,37 @@ Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds)
     return m;
 }
 
+double stepTraffic(int dofs, int bandwidth, bool lumpedMass) {
+    const double n = dofs, band = 8.0 * n * (bandwidth + 1); // B
+    const double mass = lumpedMass ? 8.0 * n : band;
+    constexpr double kVectorPasses = 12.0; // predictors, effective load, update, in and out
+    return band + mass + 2.0 * band + kVectorPasses * 8.0 * n;
+}
+
+double streamReadBandwidth() {
+    const std::size_t count = std::size_t{256} << 17; // 256 MiB of doubles
+    std::vector<double> buffer(count, 1.0);
+    double best = 0.0, sink = 0.0;
+    for (int pass = 0; pass < 4; ++pass) {
+        const auto t0 = Clock::now();
+        double s[8] = {0, 0, 0, 0, 0, 0, 0, 0}; // independent sums: bound by memory, not by add latency
+        for (std::size_t i = 0; i + 8 <= count; i += 8) {
+            for (int k = 0; k < 8; ++k) {
+                s[k] += buffer[i + static_cast<std::size_t>(k)];
+            }
+        }
+        const double t = secondsSince(t0);
+        for (double v : s) {
+            sink += v;
+        }
+        best = std::max(best, 8.0 * static_cast<double>(count) / t);
+    }
+    if (sink != 4.0 * static_cast<double>(count)) {
+        throw std::logic_error("streamReadBandwidth: wrong sum");
+    }
+    return best;
+}
+
 int threadCount() {
 #ifdef CATENARY_HAVE_OPENMP
     return omp_get_max_threads();
@@ -150,7 +190,15 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
     BandMatrix::setParallelProducts(false);
     setThreadCount(1);
     c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band", c));
+    c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, model.discretization.mass == MassMatrix::Lumped);
     note(c.runs.back());
+    if (options.lumped && model.discretization.mass != MassMatrix::Lumped) {
+        // Same run with a diagonal mass matrix: less to stream per step, a slightly different model.
+        Model lumped = model;
+        lumped.discretization.mass = MassMatrix::Lumped;
+        c.runs.push_back(measureRun(lumped, mesh, statics, LinearSolverKind::Band, "band-lumped", c));
+        note(c.runs.back());
+    }
     setThreadCount(threads);
     if (options.serial && threads > 1) {
         BandMatrix::setParallelProducts(true);
@@ -169,16 +217,17 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
 }
 
 std::string formatTable(const std::vector<CaseMeasurement>& cases) {
-    std::string out = "| case | run | thr | DOFs | kd | steps | wall s | steps/s | real time | peak MiB | rhs % | "
+    std::string out = "| case | run | thr | DOFs | kd | steps | wall s | cpu s | steps/s | real time | peak MiB | rhs % | "
                       "solve % | droppers % | contact % | output % | Fm N | std N | wall / band |\n"
-                      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+                      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
     for (const CaseMeasurement& c : cases) {
         const double ref = c.runs.empty() ? 0.0 : c.runs.front().wallSeconds;
         for (const RunMeasurement& r : c.runs) {
             const double w = r.wallSeconds;
             out += "| " + c.name + " | " + r.label + " | " + std::to_string(r.threads) + " | " +
                    std::to_string(c.dofs) + " | " + std::to_string(c.bandwidth) + " | " + std::to_string(c.steps) +
-                   " | " + format("%.2f", w) + " | " + format("%.0f", w > 0 ? c.steps / w : 0.0) + " | " +
+                   " | " + format("%.2f", w) + " | " + format("%.2f", r.cpuSeconds) + " | " +
+                   format("%.0f", w > 0 ? c.steps / w : 0.0) + " | " +
                    format("%.3fx", w > 0 ? c.simulated / w : 0.0) + " | " +
                    format("%.0f", static_cast<double>(r.peakMemoryKiB) / 1024.0) + " | " +
                    format("%.1f", percent(r.phases.rightHandSide, w)) + " | " +
@@ -208,8 +257,24 @@ std::string formatScaling(const std::vector<CaseMeasurement>& cases) {
     return out;
 }
 
+std::string formatTraffic(const std::vector<CaseMeasurement>& cases, double bandwidth) {
+    std::string out = "| case | MB/step | ms/step (band) | GB/s achieved | stream GB/s | floor ms/step | "
+                      "floor real time |\n|---|--:|--:|--:|--:|--:|--:|\n";
+    for (const CaseMeasurement& c : cases) {
+        if (c.runs.empty() || c.steps == 0 || bandwidth <= 0.0) {
+            continue;
+        }
+        const double perStep = c.runs.front().wallSeconds / c.steps; // s
+        const double floor = c.bytesPerStep / bandwidth;             // s
+        out += "| " + c.name + " | " + format("%.1f", c.bytesPerStep / 1e6) + " | " + format("%.3f", 1e3 * perStep) +
+               " | " + format("%.1f", c.bytesPerStep / perStep / 1e9) + " | " + format("%.1f", bandwidth / 1e9) +
+               " | " + format("%.3f", 1e3 * floor) + " | " + format("%.2fx", c.timeStep / floor) + " |\n";
+    }
+    return out;
+}
+
 void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<CaseMeasurement>& scaling,
-                  const std::string& command, const std::filesystem::path& dir) {
+                  const std::string& command, const std::filesystem::path& dir, double bandwidth) {
     using nlohmann::json;
     auto caseJson = [](const CaseMeasurement& c) {
         json runs = json::array();
@@ -217,6 +282,7 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
             runs.push_back({{"label", r.label},
                             {"threads", r.threads},
                             {"wall_s", r.wallSeconds},
+                            {"cpu_s", r.cpuSeconds},
                             {"setup_s", r.setupSeconds},
                             {"steps_per_s", r.wallSeconds > 0 ? c.steps / r.wallSeconds : 0.0},
                             {"real_time_factor", r.wallSeconds > 0 ? c.simulated / r.wallSeconds : 0.0},
@@ -233,9 +299,12 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
         return json{{"case", c.name},   {"spans", c.spans},         {"plane", c.plane},
                     {"dofs", c.dofs},   {"bandwidth", c.bandwidth}, {"steps", c.steps},
                     {"time_step_s", c.timeStep}, {"simulated_s", c.simulated}, {"static_s", c.staticSeconds},
+                    {"bytes_per_step", c.bytesPerStep},
                     {"runs", runs}};
     };
-    json j = {{"command", command}, {"threads", threadCount()}, {"cases", json::array()}, {"scaling", json::array()}};
+    json j = {{"command", command},          {"threads", threadCount()},
+              {"cases", json::array()},      {"scaling", json::array()},
+              {"stream_read_B_per_s", bandwidth}};
     for (const CaseMeasurement& c : cases) {
         j["cases"].push_back(caseJson(c));
     }
@@ -249,6 +318,11 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
         md += "Wall time of the time loop; phases in % of it; Fm and std: contact force of the leading "
               "pantograph over the whole run; wall / band: against the first run of the case (band solver, serial).\n\n" +
               formatTable(cases) + "\n";
+    }
+    if (!cases.empty() && bandwidth > 0.0) {
+        md += "## Memory traffic\n\nMB/step: data a band step streams at least (K and M bands, the factor "
+              "twice, 12 vectors); floor: that over the measured streaming read bandwidth of one core.\n\n" +
+              formatTraffic(cases, bandwidth) + "\n";
     }
     if (!scaling.empty()) {
         md += "## Scaling\n\n" + formatScaling(scaling) + "\n";

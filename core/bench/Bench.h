@@ -23,9 +23,10 @@ void setThreadCount(int threads);
 long peakMemoryKiB(); // getrusage ru_maxrss of the process
 
 struct RunMeasurement {
-    std::string label;               // "band", "band-omp-N" (parallel products), "sparse-ldlt"
+    std::string label;               // "band", "band-lumped", "band-omp-N" (parallel products), "sparse-ldlt"
     int threads = 1;
     double wallSeconds = 0.0;        // s, the time loop (TransientSolver::run)
+    double cpuSeconds = 0.0;         // s, CPU time of the process during the time loop (all threads)
     double setupSeconds = 0.0;       // s, constructor: assembly and the first factorization
     PhaseTimes phases;               // s
     long peakMemoryKiB = 0;          // process peak after the run
@@ -44,21 +45,33 @@ struct CaseMeasurement {
     double timeStep = 0.0;           // s
     double simulated = 0.0;          // s
     double staticSeconds = 0.0;      // s, mesh and statics (not part of the runs)
+    double bytesPerStep = 0.0;       // B, data a band step must stream at least (see stepTraffic)
     std::vector<RunMeasurement> runs; // runs[0] is the reference (band, all threads)
 };
 
 struct BenchOptions {
     bool baseline = true;            // also the sparse LDL^T run
     bool serial = true;              // also a run with parallel products (when OpenMP has > 1 thread)
+    bool lumped = true;              // also a run with the lumped (diagonal) mass matrix
     bool progress = true;            // one line per run on stderr
 };
+
+// Bytes one time step of the band path reads or writes at least: the bands of K and M once
+// (right-hand side), the factor twice (forward and backward solve) and about 12 vectors of n
+// doubles. Cache reuse across steps aside, this over the machine's streaming bandwidth is the
+// floor of the time per step.
+double stepTraffic(int dofs, int bandwidth, bool lumpedMass);
+// Sustained read bandwidth of one core, B/s: the best of a few sums over a 256 MiB buffer.
+double streamReadBandwidth();
 
 CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& options);
 
 // Text table for the terminal, Markdown and JSON of a set of measurements.
 std::string formatTable(const std::vector<CaseMeasurement>& cases);
 std::string formatScaling(const std::vector<CaseMeasurement>& cases);
+// Time per step against the floor stepTraffic / bandwidth.
+std::string formatTraffic(const std::vector<CaseMeasurement>& cases, double bandwidth);
 void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<CaseMeasurement>& scaling,
-                  const std::string& command, const std::filesystem::path& dir);
+                  const std::string& command, const std::filesystem::path& dir, double bandwidth = 0.0);
 
 } // namespace catenary::bench

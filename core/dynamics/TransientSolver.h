@@ -65,7 +65,7 @@ struct PhaseTimes {
     double output = 0.0;        // s, probes, snapshots, frames and pantograph records
 };
 
-// Factorization of the effective matrix: LAPACK band Cholesky (default) or, as a baseline for
+// Factorization of the effective matrix: the band Cholesky (default) or, as a baseline for
 // measurements, Eigen's sparse LDL^T of the same matrix.
 enum class LinearSolverKind { Band, SparseLdlt };
 

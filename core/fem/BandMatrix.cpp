@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <utility>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 // The hot kernels are compiled twice, for x86-64-v3 (AVX2 + FMA) and the baseline, and the
 // loader picks one for the machine at hand: the package stays portable.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
@@ -16,6 +20,28 @@
 #endif
 
 namespace catenary {
+
+template <class T> T* HugePageAllocator<T>::allocate(std::size_t count) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    const std::size_t bytes = count * sizeof(T);
+    if (bytes < kHuge) {
+        if (void* p = std::malloc(std::max<std::size_t>(bytes, 1))) {
+            return static_cast<T*>(p);
+        }
+        throw std::bad_alloc();
+    }
+    const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+    void* p = std::aligned_alloc(kHuge, rounded);
+    if (p == nullptr) {
+        throw std::bad_alloc();
+    }
+#ifdef __linux__
+    madvise(p, rounded, MADV_HUGEPAGE); // a hint: without THP the memory is simply 4 KiB pages
+#endif
+    return static_cast<T*>(p);
+}
+
+template struct HugePageAllocator<double>;
 
 namespace {
 

@@ -10,9 +10,24 @@
 // product per row.
 
 #include <cstddef>
+#include <cstdlib>
+#include <new>
 #include <vector>
 
 namespace catenary {
+
+// Allocator for the large band arrays: 2 MiB aligned and, on Linux, marked for transparent huge
+// pages, so that streaming 10-20 MB per time step does not miss the TLB at every 4 KiB page.
+template <class T> struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
+    T* allocate(std::size_t count);
+    void deallocate(T* p, std::size_t) { std::free(p); }
+    template <class U> bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
+using BandStorage = std::vector<double, HugePageAllocator<double>>;
 
 class BandMatrix {
 public:
@@ -62,7 +77,7 @@ private:
     // A(j, j + r) of its rows j one after another. A product then reads the storage as one
     // sequential stream (a layout with kd + 1 separate diagonals had 2 (kd + 1) streams in
     // flight for a pair product, more than the hardware prefetchers follow).
-    std::vector<double> m_d;
+    BandStorage m_d;
     std::size_t index(int i, int r) const {
         const std::size_t block = static_cast<std::size_t>(i / kBlockRows);
         return (block * static_cast<std::size_t>(m_kd + 1) + static_cast<std::size_t>(r)) * kBlockRows +
@@ -96,7 +111,7 @@ private:
     int m_n = 0;
     int m_kd = 0;
     // U in LAPACK's upper band layout: column j holds U(j - kd .. j, j) at ab[j (kd + 1) ..].
-    std::vector<double> m_ab;
+    BandStorage m_ab;
     std::vector<double> m_inverseDiagonal; // 1 / U(j, j)
     bool m_valid = false;
 };
