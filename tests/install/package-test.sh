@@ -81,7 +81,7 @@ depends_on() { # depends_on NAME...: one of the names is a dependency
 }
 depends_on libc6 || fail "Depends lacks libc6"
 depends_on libstdc++6 || fail "Depends lacks libstdc++6"
-depends_on libopenblas0 libopenblas0-pthread liblapack3 || fail "Depends lacks a LAPACK"
+depends_on libgomp1 || fail "Depends lacks libgomp1 (OpenMP)"
 if [[ $gui == 1 ]]; then
     for lib in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6openglwidgets6 libqt6svg6 libvtk9.1; do
         depends_on "$lib" || fail "Depends lacks $lib"
@@ -102,6 +102,10 @@ expect=(
     /usr/share/doc/catenary-studio/LICENSE
     /usr/share/doc/catenary-studio/README.md
     /usr/share/doc/catenary-studio/copyright
+    /usr/share/doc/catenary-studio/changelog.gz
+    /usr/share/doc/catenary-studio/changelog.Debian.gz
+    /usr/share/man/man1/catenary-cli.1.gz
+    /usr/share/lintian/overrides/catenary-studio
 )
 for sample in "$source_dir"/samples/*.json; do
     expect+=("/usr/share/catenary-studio/samples/$(basename "$sample")")
@@ -115,6 +119,7 @@ desktop_files=(
     /usr/share/icons/hicolor/scalable/apps/catenary-studio.svg
     /usr/share/icons/hicolor/256x256/apps/catenary-studio.png
     /usr/share/metainfo/org.catenarystudio.CatenaryStudio.metainfo.xml
+    /usr/share/man/man1/catenary-studio.1.gz
 )
 if [[ $gui == 1 ]]; then
     expect+=("${desktop_files[@]}")
@@ -170,10 +175,42 @@ check_cli() { # check_cli CLI DATA_DIR LABEL
 }
 check_cli "$cli" "$data" deb
 
+# ---- Man pages and changelogs: gzip'ed without name or time stamp, one page per program ----
+for gz in "$root"/usr/share/man/man1/*.gz "$root"/usr/share/doc/catenary-studio/*.gz; do
+    gzip -t "$gz" || fail "$gz is not a valid gzip file"
+    # byte 3: flags (FNAME = 8), bytes 4-7: modification time
+    header=$(head -c 8 "$gz" | od -An -tx1 | tr -d ' \n')
+    [[ ${header:6:2} != 08 && ${header:8:8} == 00000000 ]] || fail "$(basename "$gz") has a name or time stamp in its gzip header"
+done
+grep -q "catenary-studio (${version}-" <(zcat "$root/usr/share/doc/catenary-studio/changelog.Debian.gz") ||
+    fail "changelog.Debian.gz has no entry for $version"
+programs=(catenary-cli)
+[[ $gui == 1 ]] && programs+=(catenary-studio)
+for program in "${programs[@]}"; do
+    page="$root/usr/share/man/man1/$program.1.gz"
+    [[ -f $page ]] || continue
+    zcat "$page" > "$work/$program.1"
+    grep -q "^\.TH ${program^^} 1 " "$work/$program.1" || fail "$program.1 has no .TH ${program^^} 1 line"
+    grep -qF -- "$program \\- " "$work/$program.1" || fail "$program.1: the NAME section does not name $program"
+    grep -qF "$version" "$work/$program.1" || fail "$program.1 does not name version $version"
+    if command -v man > /dev/null; then
+        warnings=$(LC_ALL=C.UTF-8 MANWIDTH=80 man --warnings -l "$work/$program.1" 2>&1 > /dev/null || true)
+        [[ -z $warnings ]] || fail "man $program.1: $warnings"
+    fi
+done
+# Every subcommand of catenary-cli --help has its section in the page.
+if [[ -f $work/catenary-cli.1 ]]; then
+    subcommands=$("$cli" --help | sed -n '/^Subcommands:/,$p' | awk '/^  [a-z]/ {print $1}')
+    [[ -n $subcommands ]] || fail "no subcommands in catenary-cli --help"
+    for sub in $subcommands; do
+        grep -q "^\.SS $sub\b" "$work/catenary-cli.1" || fail "catenary-cli.1 lacks the '$sub' command"
+    done
+fi
+
 if [[ $gui == 1 ]]; then
-    # Loads every linked library and the offscreen platform plugin, then exits.
+    # Loads every linked library and the offscreen platform plugin (part of libqt6gui6), then exits.
     if command -v dpkg-query > /dev/null &&
-        [[ $(dpkg-query -W -f '${db:Status-Status}' qt6-qpa-plugins 2> /dev/null) == installed ]]; then
+        [[ $(dpkg-query -W -f '${db:Status-Status}' libqt6gui6 2> /dev/null) == installed ]]; then
         out=$(QT_QPA_PLATFORM=offscreen "$root/usr/bin/catenary-studio" --version 2>&1) ||
             fail "catenary-studio --version failed: $out"
         [[ $out == *"$version"* ]] || fail "catenary-studio --version says '$out'"
