@@ -364,10 +364,20 @@ int BandCholesky::factorFrom(const BandMatrix& A, int first) {
     // Rows and columns first.. of A into the factor's storage (column j: A(j - kd .. j, j)). The
     // rows above `first` keep U: A changed only in rows and columns from `first` on, so U(i, j),
     // i < first, is as before.
-    for (int j = first; j < n; ++j) {
-        double* col = ab + sz(j) * ld + sz(kd);
-        for (int r = 0; r <= kd && j - r >= first; ++r) {
-            col[-r] = A.upper(j - r, r);
+    // Block by block of A's storage: each diagonal's run is read contiguously and written at
+    // stride ld into a few cache lines' worth of the factor (the block's columns).
+    constexpr int B = BandMatrix::kBlockRows;
+    const std::size_t blockStride = sz(kd + 1) * B;
+    for (int blk = first / B; blk * B < n; ++blk) {
+        const int lo = std::max(first, blk * B);
+        const int hi = std::min(n, (blk + 1) * B);
+        const double* seg = A.m_d.data() + sz(blk) * blockStride;
+        for (int r = 0; r <= kd; ++r) {
+            const double* src = seg + sz(r) * B;
+            const int end = std::min(hi, n - r); // row i + r must exist
+            for (int i = lo; i < end; ++i) {
+                ab[sz(i + r) * ld + sz(kd - r)] = src[i - blk * B]; // A(i, i + r)
+            }
         }
     }
     const auto [restart, eliminate] = eliminationFor(kd, UnrolledKds{});

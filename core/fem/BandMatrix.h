@@ -83,6 +83,7 @@ private:
         return (block * static_cast<std::size_t>(m_kd + 1) + static_cast<std::size_t>(r)) * kBlockRows +
                static_cast<std::size_t>(i % kBlockRows);
     }
+    friend class BandCholesky;
     friend void bandProduct(const BandMatrix&, double, const double*, const BandMatrix*, double, const double*, double*);
 };
 
