@@ -17,6 +17,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
+#include <QScreen>
 #include <QTextDocument>
 #include <QTimer>
 #include <QUrl>
@@ -30,10 +31,26 @@ namespace catenary::ui {
 namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("ReportWriter", text); }
+
+// "1 span", "10 spans".
+QString counted(std::size_t n, const char* one, const char* many) {
+    return QStringLiteral("%1 %2").arg(n).arg(tr(n == 1 ? one : many));
+}
 QString qs(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
 QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
 const QSize kChartSize(1100, 560);
+
+// QTextDocument::print lays an unpaginated document out with margins of 2 cm of its own (and
+// writes the page numbers into them); the PDF page itself has no margins. Pictures are given in
+// pixels of the screen's logical resolution: 165 mm leave room inside the 170 mm text width.
+constexpr double kPictureWidthMm = 165.0;
+
+int pictureWidthPixels() {
+    const QScreen* screen = QGuiApplication::primaryScreen();
+    const double dpi = screen ? screen->logicalDotsPerInchX() : 96.0;
+    return static_cast<int>(kPictureWidthMm / 25.4 * dpi);
+}
 
 QString row(const QStringList& cells, bool header = false) {
     QString html = QStringLiteral("<tr>");
@@ -70,9 +87,10 @@ QString modelSummary(const Model& model, const JobResult& result) {
                      lengths.join(QStringLiteral(", ")), num(section.contactHeight, 3), num(section.encumbrance, 3)});
     }
     html += QStringLiteral("</table><p>%1</p>")
-                .arg(tr("%1 sections, %2 spans, %3 m of line (x = %4 to %5 m).")
-                         .arg(model.sections.size()).arg(spans).arg(num(lineEnd - lineStart, 1))
-                         .arg(num(lineStart, 1), num(lineEnd, 1)));
+                .arg(tr("%1, %2, %3 m of line (x = %4 to %5 m).")
+                         .arg(counted(model.sections.size(), "section", "sections"),
+                              counted(static_cast<std::size_t>(spans), "span", "spans"), num(lineEnd - lineStart, 1),
+                              num(lineStart, 1), num(lineEnd, 1)));
     html += QStringLiteral("<h3>%1</h3>").arg(tr("Wires"));
     html += tableStart() + row({tr("Section"), tr("Wire"), tr("Role"), tr("Design tension [N]"),
                                 tr("Static horizontal tension [N]"), tr("Mass [kg/m]"), tr("EA [N]")}, true);
@@ -95,12 +113,15 @@ QString modelSummary(const Model& model, const JobResult& result) {
         patterns += static_cast<int>(section.droppers.size());
     }
     html += QStringLiteral("<p>%1</p>")
-                .arg(tr("Droppers: %1 in %2 patterns. Pantograph models: %3. Train: %4.")
-                         .arg(result.mesh.droppers.size()).arg(patterns).arg(model.pantographModels.size())
+                .arg(tr("Droppers: %1 in %2. Pantograph models: %3. Train: %4.")
+                         .arg(result.mesh.droppers.size())
+                         .arg(counted(static_cast<std::size_t>(patterns), "pattern", "patterns"))
+                         .arg(model.pantographModels.size())
                          .arg(model.train.pantographs.empty()
                                   ? tr("none")
-                                  : tr("%1 pantographs at %2 km/h").arg(model.train.pantographs.size())
-                                        .arg(num(model.train.speed * 3.6, 1))));
+                                  : tr("%1 at %2 km/h")
+                                        .arg(counted(model.train.pantographs.size(), "pantograph", "pantographs"),
+                                             num(model.train.speed * 3.6, 1))));
     return html;
 }
 
@@ -218,7 +239,11 @@ void buildReportDocument(QTextDocument& document, const Model& model, const JobR
                          const ReportOptions& options) {
     QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
     html += QStringLiteral("<h1>%1</h1>").arg(tr("Catenary Studio report"));
-    html += QStringLiteral("<p><b>%1</b><br/>%2</p>").arg(qs(model.name), qs(model.description).left(600));
+    QString description = qs(model.description);
+    if (description.size() > 600) { // the start of a long description, cut at a word
+        description = description.left(description.lastIndexOf(QLatin1Char(' '), 600)) + QStringLiteral(" …");
+    }
+    html += QStringLiteral("<p><b>%1</b><br/>%2</p>").arg(qs(model.name).toHtmlEscaped(), description.toHtmlEscaped());
     html += QStringLiteral("<p>%1</p>")
                 .arg(tr("Model file: %1<br/>Written %2 by Catenary Studio %3.")
                          .arg(options.modelFile.isEmpty() ? tr("(not saved)") : options.modelFile.toHtmlEscaped(),
@@ -243,12 +268,12 @@ void buildReportDocument(QTextDocument& document, const Model& model, const JobR
         }
         const QString name = QStringLiteral("chart%1.png").arg(index++);
         document.addResource(QTextDocument::ImageResource, QUrl(name), chart.renderImage(kChartSize));
-        html += QStringLiteral("<p><img src=\"%1\" width=\"680\"/></p>").arg(name);
+        html += QStringLiteral("<p><img src=\"%1\" width=\"%2\"/></p>").arg(name).arg(pictureWidthPixels());
     }
     html += QStringLiteral("<h2>%1</h2>").arg(tr("3D view"));
     if (!options.view3D.isNull()) {
         document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("view3d.png")), options.view3D);
-        html += QStringLiteral("<p><img src=\"view3d.png\" width=\"680\"/></p>");
+        html += QStringLiteral("<p><img src=\"view3d.png\" width=\"%1\"/></p>").arg(pictureWidthPixels());
     } else {
         html += QStringLiteral("<p>%1</p>").arg(options.view3DNote.isEmpty()
                                                     ? tr("No picture of the 3D view is available.")
@@ -273,7 +298,7 @@ bool writeReport(const QString& pdfFile, const Model& model, const JobResult& re
         buildReportDocument(document, model, result, options);
         QPdfWriter writer(&out);
         writer.setPageSize(QPageSize(QPageSize::A4));
-        writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter); // print() adds 2 cm
         writer.setResolution(300);
         writer.setTitle(QString::fromStdString(model.name));
         writer.setCreator(QStringLiteral("Catenary Studio " CATENARY_VERSION));

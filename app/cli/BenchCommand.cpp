@@ -28,9 +28,13 @@ std::filesystem::path etalonPath(const std::string& given) {
 
 int benchCommand(const BenchOptions& options) {
     const Model etalon = loadModel(etalonPath(options.model));
+    if (!options.outDir.empty()) {
+        prepareOutputFolder(options.outDir);
+    }
     bench::BenchOptions bo;
     bo.baseline = !options.noBaseline;
     bo.serial = !options.noSerial;
+    bo.lumped = !options.noLumped;
     std::vector<Plane> planes;
     if (options.plane == "3d" || options.plane == "both") {
         planes.push_back(Plane::Full3D);
@@ -39,6 +43,7 @@ int benchCommand(const BenchOptions& options) {
         planes.push_back(Plane::Vertical);
     }
     std::vector<bench::CaseMeasurement> cases, scaling;
+    double bandwidth = 0.0; // B/s, streaming read bandwidth (the floor of the memory-traffic table)
     if (!options.scaling || options.spansGiven) {
         for (int spans : options.spans) {
             for (Plane plane : planes) {
@@ -47,12 +52,15 @@ int benchCommand(const BenchOptions& options) {
             }
         }
         std::printf("%s\n", bench::formatTable(cases).c_str());
+        bandwidth = bench::streamReadBandwidth();
+        std::printf("%s\n", bench::formatTraffic(cases, bandwidth).c_str());
     }
     if (options.scaling) {
         // Only the band solver: the growth of the time per step with the line's length.
         bench::BenchOptions so;
         so.baseline = false;
         so.serial = false;
+        so.lumped = false;
         const Plane plane = options.plane == "3d" ? Plane::Full3D : Plane::Vertical;
         for (int spans : {10, 22, 50, 100}) {
             const Model m = bench::benchmarkCase(etalon, spans, plane, options.scalingSeconds);
@@ -61,7 +69,7 @@ int benchCommand(const BenchOptions& options) {
         std::printf("%s\n", bench::formatScaling(scaling).c_str());
     }
     if (!options.outDir.empty()) {
-        bench::writeReports(cases, scaling, options.commandLine, options.outDir);
+        bench::writeReports(cases, scaling, options.commandLine, options.outDir, bandwidth);
         std::printf("results    %s/bench.json, bench.md\n", options.outDir.c_str());
     }
     return 0;

@@ -7,8 +7,10 @@
 #include "util/AtomicFile.h"
 #include "run/Job.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
@@ -50,7 +52,16 @@ public:
             m_open = true;
         } else if (percent / 10 != m_lastDecile) {
             m_lastDecile = percent / 10;
-            std::fprintf(stderr, "%s: %d%% (t = %.3f s, ETA %.0f s)\n", m_stage.c_str(), percent, simulated, eta);
+            // the statics have no simulated time, and a remaining time is only worth a word after a while
+            char detail[1024] = "";
+            if (simulated > 0.0 && elapsed >= 2.0 && fraction < 1.0) {
+                std::snprintf(detail, sizeof detail, " (t = %.3f s, ETA %.0f s)", simulated, eta);
+            } else if (simulated > 0.0) {
+                std::snprintf(detail, sizeof detail, " (t = %.3f s)", simulated);
+            } else if (elapsed >= 2.0 && fraction < 1.0) {
+                std::snprintf(detail, sizeof detail, " (ETA %.0f s)", eta);
+            }
+            std::fprintf(stderr, "%s: %d%%%s\n", m_stage.c_str(), percent, detail);
         }
         std::fflush(stderr);
     }
@@ -102,12 +113,68 @@ std::filesystem::path bundledData(const std::string& relative) {
     return {};
 }
 
+bool prepareOutputFolder(const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
+    if (dir.empty()) {
+        throw IoError("no output folder given (--out)");
+    }
+    std::error_code ec;
+    const fs::file_status status = fs::status(dir, ec);
+    if (fs::exists(status) && !fs::is_directory(status)) {
+        throw IoError("output folder " + dir.string() + " exists and is not a folder");
+    }
+    fs::create_directories(dir, ec);
+    if (ec) {
+        throw IoError("cannot create output folder " + dir.string() + ": " + ec.message());
+    }
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+        throw IoError("cannot write to output folder " + dir.string() + ": " + std::strerror(errno));
+    }
+    return fs::exists(dir / "summary.json", ec);
+}
+
+void checkOutputFile(const std::filesystem::path& file) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) {
+        throw IoError("output file " + file.string() + " is a folder");
+    }
+    const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+    if (!fs::is_directory(dir, ec)) {
+        throw IoError("cannot write " + file.string() + ": the folder " + dir.string() + " does not exist");
+    }
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+        throw IoError("cannot write " + file.string() + ": " + std::strerror(errno));
+    }
+}
+
+void removeStaleResults(const std::filesystem::path& dir, bool withDynamics, bool withContact, bool withAssessment) {
+    std::vector<const char*> stale;
+    if (!withDynamics) {
+        stale.insert(stale.end(), {"probes.csv", "snapshots.csv"});
+    }
+    if (!withContact) {
+        stale.insert(stale.end(), {"contact.csv", "uplift.csv", "psd.csv"});
+    }
+    if (!withAssessment) {
+        stale.insert(stale.end(), {"assessment.json", "assessment.md"});
+    }
+    for (const char* name : stale) {
+        std::error_code ec;
+        std::filesystem::remove(dir / name, ec);
+    }
+}
+
 int runCommand(const RunOptions& options, bool withDynamics) {
     const Model model = loadModel(options.model);
+    const bool earlier = prepareOutputFolder(options.outDir);
     ConsoleProgress progress(options.quiet);
     const JobResult result = runJob(model, withDynamics, &progress);
     progress.finishLine();
     writeResults(model, result, options.outDir);
+    if (earlier) {
+        removeStaleResults(options.outDir, result.dynamics.has_value(), result.contact.has_value(), false);
+    }
     printSummary(model, result, options);
     return 0;
 }
@@ -138,10 +205,14 @@ int validateCommand(const ValidateOptions& options) {
     if (!ranges.cases.contains(caseName)) {
         throw Error("the ranges file has no case '" + caseName + "'");
     }
+    const bool earlier = prepareOutputFolder(options.run.outDir);
     ConsoleProgress progress(options.run.quiet);
     const JobResult result = runJob(model, true, &progress);
     progress.finishLine();
     writeResults(model, result, options.run.outDir);
+    if (earlier) {
+        removeStaleResults(options.run.outDir, result.dynamics.has_value(), result.contact.has_value(), true);
+    }
     std::vector<std::pair<std::string, post::AssessedValues>> values;
     for (const post::PantographAnalysis& p : result.contact->pantographs) {
         values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));
@@ -163,7 +234,7 @@ int modelProblemsCommand(const std::string& samplesDir, const std::string& outDi
     if (dir.empty() || !fs::exists(dir / "model-problem-1.json")) {
         throw IoError("cannot find model-problem-1.json (give the folder with --samples)");
     }
-    fs::create_directories(outDir);
+    prepareOutputFolder(outDir);
     const char* schemes[] = {"generalized-alpha-0.1", "newmark-0.3025-0.6", "trapezoidal"};
     const DampingModel dampings[] = {DampingModel::Viscous, DampingModel::Rayleigh};
     std::string md = "| Problem | Damping | Scheme | Displacement error | Velocity error | Shape error |\n"

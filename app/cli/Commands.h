@@ -19,6 +19,22 @@ int runCommand(const RunOptions& options, bool withDynamics);
 // executable, or the source tree. Empty when not found.
 std::filesystem::path bundledData(const std::string& relative);
 
+// Creates the output folder when it is missing and checks that files can be written in it, so
+// that a bad --out fails at once and not after the computation. An existing folder is reused.
+// Throws IoError naming the folder and the reason. True when the folder holds the results of an
+// earlier run (a summary.json).
+bool prepareOutputFolder(const std::filesystem::path& dir);
+
+// The same for an output file (the report's PDF): its folder must exist and be writable, and the
+// file must not be a folder.
+void checkOutputFile(const std::filesystem::path& file);
+
+// Removes the result files of an earlier run in `dir` that the run just written did not
+// replace (contact.csv of a dynamic run after a static one, assessment.* after a plain run), so
+// the folder holds one consistent set of results. Call it only for a folder that held results
+// (prepareOutputFolder returned true).
+void removeStaleResults(const std::filesystem::path& dir, bool withDynamics, bool withContact, bool withAssessment);
+
 struct ValidateOptions {
     RunOptions run;
     std::string ranges;   // ranges file, or the name of a bundled one ("en50318-2002")
@@ -54,6 +70,7 @@ struct BenchOptions {
     double scalingSeconds = 0.25;    // s simulated per scaling run
     bool noBaseline = false;         // skip the sparse LDL^T run
     bool noSerial = false;           // skip the single-thread run
+    bool noLumped = false;           // skip the lumped-mass run
     std::string outDir;
     std::string commandLine;         // recorded in bench.json/bench.md
 };

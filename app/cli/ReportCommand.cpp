@@ -1,5 +1,7 @@
 #include "ReportCommand.h"
 
+#include "AssessmentPanel.h"
+#include "Commands.h"
 #include "ReportWriter.h"
 
 #include "io/ModelError.h"
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -63,13 +66,31 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     QApplication app(argc, argv);
 
     const Model model = loadModel(options.model);
+    checkOutputFile(options.out);
+    // --ranges takes a file or a bundled name, as for validate; a bad file or --case fails here,
+    // before the run, instead of leaving a note in the report.
+    std::string rangesFile = options.ranges;
+    if (!rangesFile.empty() && !std::filesystem::exists(rangesFile)) {
+        const std::filesystem::path bundled =
+            bundledData("ranges/" + rangesFile + (rangesFile.ends_with(".json") ? "" : ".json"));
+        if (bundled.empty()) {
+            throw IoError("cannot find the ranges file '" + rangesFile + "'");
+        }
+        rangesFile = bundled.string();
+    }
+    if (!rangesFile.empty() || !options.caseName.empty()) {
+        const post::RangeSpec ranges = ui::loadRangesFile(QString::fromStdString(rangesFile));
+        if (!options.caseName.empty() && !ranges.cases.contains(options.caseName)) {
+            throw Error("--case: the ranges file has no case '" + options.caseName + "'");
+        }
+    }
     StageProgress progress(options.quiet);
     const auto result =
         std::make_shared<const JobResult>(runJob(model, !options.staticOnly && model.dynamics.enabled, &progress));
 
     ui::ReportOptions report;
     report.modelFile = QString::fromStdString(options.model);
-    report.rangesFile = QString::fromStdString(options.ranges);
+    report.rangesFile = QString::fromStdString(rangesFile);
     report.caseName = QString::fromStdString(options.caseName);
     if (ui::canRender3D()) {
         report.view3D = ui::render3DPicture(model, result, QSize(1200, 700));

@@ -132,7 +132,7 @@ int sweepCommand(const SweepOptions& options) {
     std::string error;
     try {
         prepared = study::prepareStudy(study::loadStudy(options.study));
-        fs::create_directories(options.outDir);
+        prepareOutputFolder(options.outDir);
     } catch (const std::exception& e) {
         error = e.what();
     }

@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     benchCmd->add_flag("--no-baseline", bench.noBaseline, "Skip the sparse LDL^T run");
     benchCmd->add_flag("--no-serial", bench.noSerial, "Skip the run with OpenMP-parallel band products");
+    benchCmd->add_flag("--no-lumped", bench.noLumped, "Skip the run with the lumped (diagonal) mass matrix");
     benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md");
 
 #ifdef CATENARY_HAVE_REPORT
@@ -105,6 +106,13 @@ int main(int argc, char** argv) {
     reportCmd->add_option("--case,-c", report.caseName, "Case of the ranges file (default: from the train speed)");
     reportCmd->add_flag("--static", report.staticOnly, "Static analysis only");
     reportCmd->add_flag("--quiet,-q", report.quiet, "No progress output");
+#else
+    // Listed in every build, so that a build without the desktop application says why.
+    auto* reportCmd = app.add_subcommand(
+        "report", "PDF report: only in builds with the desktop application (cmake -DCATENARY_BUILD_GUI=ON; "
+                  "scripts/test.sh builds one in build/test).\n"
+                  "Example: catenary-cli report samples/simple-catenary.json --out report.pdf");
+    reportCmd->allow_extras();
 #endif
 
     try {
@@ -136,11 +144,15 @@ int main(int argc, char** argv) {
         if (validateCmd->parsed()) {
             return catenary::cli::validateCommand(val);
         }
-#ifdef CATENARY_HAVE_REPORT
         if (reportCmd->parsed()) {
+#ifdef CATENARY_HAVE_REPORT
             return catenary::cli::reportCommand(report, argc, argv);
-        }
+#else
+            std::fprintf(stderr, "catenary-cli: error: this catenary-cli was built without the desktop application, "
+                                 "so it has no report command: configure with -DCATENARY_BUILD_GUI=ON\n");
+            return 1;
 #endif
+        }
         return catenary::cli::runCommand(stat, false);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "catenary-cli: error: %s\n", e.what());

@@ -1,14 +1,16 @@
 // catenary-studio [MODEL.json] [--run] [--tab NAME] [--select ITEM] [--frame F] [--follow]
-//                 [--size WxH] [--screenshot FILE.png]
+//                 [--size WxH] [--screenshot FILE.png] [--report FILE.pdf] [--dxf FILE.dxf]
 #include "LineView3D.h"
 #include "MainWindow.h"
 #include "ModelDocument.h"
 #include "ModelTree.h"
+#include "ReportWriter.h"
 #include "ViewPanel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
+#include <QGuiApplication>
 #include <QMap>
 #include <QMessageBox>
 #include <QSurfaceFormat>
@@ -16,7 +18,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string_view>
 
 int main(int argc, char* argv[]) {
     // VTK renders into the Qt OpenGL widget: a 3.2 core profile with a depth buffer.
@@ -28,6 +32,29 @@ int main(int argc, char* argv[]) {
     format.setStencilBufferSize(8);
     QSurfaceFormat::setDefaultFormat(format);
 
+    // Without a display Qt aborts in the QApplication constructor. --help and --version need
+    // none; anything else gets a one-line hint instead of the abort.
+    const auto env = [](const char* name) {
+        const char* value = std::getenv(name);
+        return value != nullptr && *value != '\0';
+    };
+    if (!env("DISPLAY") && !env("WAYLAND_DISPLAY") && !env("QT_QPA_PLATFORM")) {
+        bool onlyInformation = false, platformGiven = false;
+        for (int i = 1; i < argc; ++i) {
+            const std::string_view arg(argv[i]);
+            onlyInformation = onlyInformation || arg == "-h" || arg == "--help" || arg == "--help-all" ||
+                              arg == "-v" || arg == "--version";
+            platformGiven = platformGiven || arg == "-platform" || arg == "--platform";
+        }
+        if (onlyInformation) {
+            setenv("QT_QPA_PLATFORM", "offscreen", 1);
+        } else if (!platformGiven) {
+            std::fprintf(stderr, "catenary-studio: no display (DISPLAY is not set): run it on a desktop or under "
+                                 "xvfb-run -a (for a report without the window: catenary-cli report)\n");
+            return 2;
+        }
+    }
+
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("CatenaryStudio"));
     QApplication::setApplicationName(QStringLiteral("catenary-studio"));
@@ -35,7 +62,12 @@ int main(int argc, char* argv[]) {
     QApplication::setApplicationVersion(QStringLiteral(CATENARY_VERSION));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Design and dynamic simulation of overhead contact lines"));
+    parser.setApplicationDescription(
+        QStringLiteral("Design and dynamic simulation of overhead contact lines\n"
+                       "Examples:\n"
+                       "  catenary-studio samples/en50318-2002-250.json\n"
+                       "  xvfb-run -a catenary-studio samples/en50318-2002-250.json --run --tab contact "
+                       "--screenshot contact.png --report en250.pdf --dxf en250.dxf"));
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("model"), QStringLiteral("Model file (.json) to open"),
@@ -60,6 +92,13 @@ int main(int argc, char* argv[]) {
                                           QStringLiteral("3D view: follow the leading pantograph"));
     const QCommandLineOption sizeOption(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1200x700"),
                                         QStringLiteral("WxH"));
+    const QCommandLineOption reportOption(
+        QStringLiteral("report"),
+        QStringLiteral("Export the PDF report (File > Export report) once loaded and run, then exit; needs --run"),
+        QStringLiteral("FILE.pdf"));
+    const QCommandLineOption dxfOption(
+        QStringLiteral("dxf"), QStringLiteral("Export the DXF drawing (File > Export DXF) once loaded (and run), then exit"),
+        QStringLiteral("FILE.dxf"));
     parser.addOption(runOption);
     parser.addOption(tabOption);
     parser.addOption(selectOption);
@@ -67,12 +106,30 @@ int main(int argc, char* argv[]) {
     parser.addOption(followOption);
     parser.addOption(sizeOption);
     parser.addOption(screenshotOption);
+    parser.addOption(reportOption);
+    parser.addOption(dxfOption);
     parser.process(app);
+    if (!catenary::ui::canRender3D()) {
+        // The 3D view is an OpenGL widget: the offscreen and minimal platforms crash in Qt when it is shown.
+        std::fprintf(stderr, "catenary-studio: the '%s' platform has no OpenGL for the 3D view: run under xvfb-run -a "
+                             "instead (for a report without the window: catenary-cli report)\n",
+                     qPrintable(QGuiApplication::platformName()));
+        return 2;
+    }
 
     try {
         catenary::ui::MainWindow window;
-        const bool batch = parser.isSet(screenshotOption);
+        const bool batch = parser.isSet(screenshotOption) || parser.isSet(reportOption) || parser.isSet(dxfOption);
         window.setInteractive(!batch);
+        // Errors go to the terminal too, on one line: in batch use there is no message box to read them in.
+        bool errorPrinted = false;
+        QObject::connect(&window, &catenary::ui::MainWindow::errorReported, &window,
+                         [&errorPrinted](const QString& message) {
+                             QString line = message;
+                             line.replace(QLatin1Char('\n'), QStringLiteral("; "));
+                             std::fprintf(stderr, "catenary-studio: %s\n", qPrintable(line));
+                             errorPrinted = true;
+                         });
         if (parser.isSet(sizeOption)) {
             const QStringList parts = parser.value(sizeOption).split(QLatin1Char('x'));
             if (parts.size() == 2 && parts[0].toInt() > 100 && parts[1].toInt() > 100) {
@@ -90,6 +147,9 @@ int main(int argc, char* argv[]) {
         const QStringList files = parser.positionalArguments();
         if (!files.isEmpty()) {
             ok = window.openFile(files.front());
+            if (!ok && batch) {
+                return 1; // the error is printed; a picture or report of the empty model would mislead
+            }
         }
         if (ok && parser.isSet(runOption)) {
             QEventLoop loop;
@@ -103,8 +163,11 @@ int main(int argc, char* argv[]) {
                 loop.exec();
             }
             ok = succeeded;
-            if (!ok) {
+            if (!ok && !errorPrinted) {
                 std::fprintf(stderr, "catenary-studio: the run did not succeed\n");
+            }
+            if (!ok && batch) {
+                return 1;
             }
         }
         if (parser.isSet(selectOption)) {
@@ -141,9 +204,23 @@ int main(int argc, char* argv[]) {
             QEventLoop settle;
             QTimer::singleShot(300, &settle, &QEventLoop::quit);
             settle.exec();
-            const QString file = parser.value(screenshotOption);
-            if (!window.saveScreenshot(file)) {
-                std::fprintf(stderr, "catenary-studio: cannot write %s\n", qPrintable(file));
+            if (parser.isSet(screenshotOption)) {
+                const QString file = parser.value(screenshotOption);
+                if (!window.saveScreenshot(file)) {
+                    std::fprintf(stderr, "catenary-studio: cannot write %s\n", qPrintable(file));
+                    return 2;
+                }
+            }
+            if (parser.isSet(reportOption)) {
+                if (!window.document()->results()) {
+                    std::fprintf(stderr, "catenary-studio: --report needs results: add --run\n");
+                    return 2;
+                }
+                if (!window.exportReport(parser.value(reportOption))) {
+                    return 2; // the reason is printed
+                }
+            }
+            if (parser.isSet(dxfOption) && !window.exportDxf(parser.value(dxfOption))) {
                 return 2;
             }
             return ok ? 0 : 1;

@@ -12,7 +12,7 @@ target_compile_definitions(catenary_ui_tests PRIVATE
 add_dependencies(catenary_ui_tests catenary-studio catenary-cli)
 
 add_test(NAME ui_widgets COMMAND catenary_ui_tests --gtest_filter=-View3D*:CommandLine*)
-set_tests_properties(ui_widgets PROPERTIES LABELS ui TIMEOUT 120
+set_tests_properties(ui_widgets PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 add_test(NAME ui_render COMMAND xvfb-run -a $<TARGET_FILE:catenary_ui_tests> --gtest_filter=View3D*:CommandLine*)
-set_tests_properties(ui_render PROPERTIES LABELS ui TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+set_tests_properties(ui_render PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -17,10 +17,13 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QProcess>
 #include <QPushButton>
 #include <QProcessEnvironment>
+#include <QScreen>
 #include <QTableWidget>
+#include <QTextBlock>
 #include <QTemporaryDir>
 #include <QTextDocument>
 #include <QUndoStack>
@@ -238,6 +241,24 @@ TEST_F(TrainTest, RunGivesContactChartsAssessmentReportAndDrawing) {
     EXPECT_TRUE(text.contains(QStringLiteral("Assessment")));
     EXPECT_TRUE(text.contains(QStringLiteral("Mean contact force")));
     EXPECT_TRUE(text.contains(QStringLiteral("Degrees of freedom")));
+    // one section and one pantograph: singular words
+    EXPECT_TRUE(text.contains(QStringLiteral("1 section, 10 spans,"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("in 1 pattern.")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Train: 1 pantograph at 250.0 km/h.")));
+    EXPECT_TRUE(text.contains(QStringLiteral(" …\n"))); // the long description, cut at a word
+    // every picture fits the printed text width: A4 less the 2 cm margins QTextDocument::print adds
+    const double dpi = QGuiApplication::primaryScreen()->logicalDotsPerInchX();
+    int pictures = 0;
+    for (QTextBlock block = document.begin(); block.isValid(); block = block.next()) {
+        for (auto it = block.begin(); !it.atEnd(); ++it) {
+            const QTextCharFormat format = it.fragment().charFormat();
+            if (format.isImageFormat()) {
+                ++pictures;
+                EXPECT_LE(format.toImageFormat().width() / dpi * 25.4, 170.0);
+            }
+        }
+    }
+    EXPECT_GE(pictures, 4);
 
     // DXF drawing
     const QString dxf = dir.filePath(QStringLiteral("line.dxf"));
