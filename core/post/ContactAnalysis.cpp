@@ -4,11 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace catenary::post {
 
 namespace {
+
+std::string shortNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
 
 // Value of a step-rate signal (layer j at j dt) at time t, linearly interpolated.
 double at(const std::vector<double>& v, double dt, double t) {
@@ -83,8 +90,9 @@ ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) 
         const std::vector<double>& main = a.bands.empty() ? a.meanForce : a.bands.front().force;
         const std::vector<double> inSection = select(main, a.position, a.from, a.to);
         if (inSection.size() < 2) {
-            throw Error("analysis section " + std::to_string(a.from) + ".." + std::to_string(a.to) +
-                        " m holds no samples of pantograph '" + h.name + "'");
+            throw Error("analysis section " + shortNumber(a.from) + ".." + shortNumber(a.to) +
+                        " m holds fewer than 2 samples of pantograph '" + h.name +
+                        "' (analysis.from_m/to_m, dynamics.duration_s)");
         }
         a.statistics = forceStatistics(inSection);
         // Contact loss from the raw force at every time step in the section.
@@ -136,6 +144,34 @@ ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) 
         }
     }
     return out;
+}
+
+void checkAnalysisSection(const Model& model) {
+    const double fs = model.analysis.sampleRate; // Hz
+    if (model.train.pantographs.empty() || !(fs > 0.0) || !(model.dynamics.duration > 0.0)) {
+        return; // other checks name those fields
+    }
+    const double speed = model.train.speed; // m/s
+    const long samples = static_cast<long>(std::floor(model.dynamics.duration * fs + 1e-9)) + 1;
+    for (const PantographSpec& p : model.train.pantographs) {
+        const double x0 = model.train.start + p.offset; // m at t = 0
+        const double x1 = x0 + speed * model.dynamics.duration;
+        const double from = model.analysis.from.value_or(std::min(x0, x1));
+        const double to = model.analysis.to.value_or(std::max(x0, x1));
+        long inside = 0;
+        for (long k = 0; k < samples && inside < 2; ++k) {
+            const double x = x0 + speed * static_cast<double>(k) / fs;
+            inside += (x >= from && x <= to) ? 1 : 0;
+        }
+        if (inside < 2) {
+            throw ModelError("/analysis", "pantograph '" + p.name + "' travels " + shortNumber(x0) + ".." +
+                                              shortNumber(x1) + " m in dynamics.duration_s = " +
+                                              shortNumber(model.dynamics.duration) +
+                                              " s and so never covers the analysis section " + shortNumber(from) +
+                                              ".." + shortNumber(to) +
+                                              " m; lengthen the run or move analysis.from_m/to_m");
+        }
+    }
 }
 
 } // namespace catenary::post

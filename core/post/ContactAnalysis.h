@@ -51,4 +51,9 @@ struct ContactAnalysis {
 
 ContactAnalysis analyseContact(const Model& model, const DynamicResult& result);
 
+// Before a run: throws ModelError (path /analysis) when a pantograph would spend fewer than two
+// contact-force samples in the analysis section, so that analyseContact could not give its
+// statistics; the user learns it before waiting for the run, not after.
+void checkAnalysisSection(const Model& model);
+
 } // namespace catenary::post

@@ -13,6 +13,9 @@ namespace catenary {
 
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer, std::stop_token stop) {
     JobResult result;
+    if (withDynamics && model.dynamics.enabled) {
+        post::checkAnalysisSection(model); // before minutes of computing, not after
+    }
     result.mesh = buildMesh(model);
     result.statics = solveStatics(model, result.mesh, observer, stop);
     if (!result.statics.converged) {
