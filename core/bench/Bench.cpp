@@ -72,6 +72,9 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
     }
     c.dofs = d.dofs;
     c.bandwidth = d.bandwidth;
+    if (label == "band") {
+        c.massBandwidth = d.massBandwidth;
+    }
     c.steps = d.steps;
     c.timeStep = d.timeStep;
     c.simulated = d.simulated;
@@ -113,9 +116,9 @@ Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds)
     return m;
 }
 
-double stepTraffic(int dofs, int bandwidth, bool lumpedMass) {
+double stepTraffic(int dofs, int bandwidth, int massBandwidth) {
     const double n = dofs, band = 8.0 * n * (bandwidth + 1); // B
-    const double mass = lumpedMass ? 8.0 * n : band;
+    const double mass = 8.0 * n * (massBandwidth + 1);
     constexpr double kVectorPasses = 12.0; // predictors, effective load, update, in and out
     return band + mass + 2.0 * band + kVectorPasses * 8.0 * n;
 }
@@ -190,7 +193,7 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
     BandMatrix::setParallelProducts(false);
     setThreadCount(1);
     c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band", c));
-    c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, model.discretization.mass == MassMatrix::Lumped);
+    c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, c.massBandwidth);
     note(c.runs.back());
     if (options.lumped && model.discretization.mass != MassMatrix::Lumped) {
         // Same run with a diagonal mass matrix: less to stream per step, a slightly different model.
@@ -297,7 +300,8 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
                             {"leading_contact_force_N", {{"mean", r.contactMean}, {"std", r.contactStd}}}});
         }
         return json{{"case", c.name},   {"spans", c.spans},         {"plane", c.plane},
-                    {"dofs", c.dofs},   {"bandwidth", c.bandwidth}, {"steps", c.steps},
+                    {"dofs", c.dofs},   {"bandwidth", c.bandwidth}, {"mass_bandwidth", c.massBandwidth},
+                    {"steps", c.steps},
                     {"time_step_s", c.timeStep}, {"simulated_s", c.simulated}, {"static_s", c.staticSeconds},
                     {"bytes_per_step", c.bytesPerStep},
                     {"runs", runs}};

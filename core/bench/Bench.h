@@ -41,6 +41,7 @@ struct CaseMeasurement {
     std::string plane;               // "3d" or "vertical"
     int dofs = 0;
     int bandwidth = 0;
+    int massBandwidth = 0;
     int steps = 0;
     double timeStep = 0.0;           // s
     double simulated = 0.0;          // s
@@ -60,7 +61,7 @@ struct BenchOptions {
 // (right-hand side), the factor twice (forward and backward solve) and about 12 vectors of n
 // doubles. Cache reuse across steps aside, this over the machine's streaming bandwidth is the
 // floor of the time per step.
-double stepTraffic(int dofs, int bandwidth, bool lumpedMass);
+double stepTraffic(int dofs, int bandwidth, int massBandwidth);
 // Sustained read bandwidth of one core, B/s: the best of a few sums over a 256 MiB buffer.
 double streamReadBandwidth();
 

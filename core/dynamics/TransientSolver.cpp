@@ -611,6 +611,9 @@ struct TransientSolver::Impl {
                 break;
             }
         }
+        // M couples only neighbours on a wire: its own band is about half of K's, and every step
+        // streams it once (docs/performance.md).
+        M = M.narrowed(M.occupiedBandwidth());
         addBending();
         for (const MeshSupport& s : mesh.supports) {
             if (s.spec.kind == SupportKind::Spring) {
@@ -1098,6 +1101,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
     DynamicResult result;
     result.dofs = s.n;
     result.bandwidth = s.dofs.bandwidth;
+    result.massBandwidth = s.M.superDiagonals();
     result.timeStep = s.dt;
     result.integrator = model.dynamics.integrator.name;
     result.coefficients = s.c;

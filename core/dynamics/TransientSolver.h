@@ -71,7 +71,8 @@ enum class LinearSolverKind { Band, SparseLdlt };
 
 struct DynamicResult {
     int dofs = 0;
-    int bandwidth = 0;
+    int bandwidth = 0;                // superdiagonals of K and of the effective matrix
+    int massBandwidth = 0;            // superdiagonals of M (0: lumped)
     int steps = 0;
     double timeStep = 0.0;            // s
     double simulated = 0.0;           // s

@@ -297,6 +297,30 @@ double BandMatrix::at(int i, int j) const {
     return m_d[index(i, j - i)];
 }
 
+int BandMatrix::occupiedBandwidth() const {
+    for (int r = m_kd; r > 0; --r) {
+        for (int i = 0; i + r < m_n; ++i) {
+            if (m_d[index(i, r)] != 0.0) {
+                return r;
+            }
+        }
+    }
+    return 0;
+}
+
+BandMatrix BandMatrix::narrowed(int kd) const {
+    if (kd < occupiedBandwidth()) {
+        throw std::invalid_argument("BandMatrix::narrowed: the band holds entries beyond kd");
+    }
+    BandMatrix out(m_n, kd);
+    for (int r = 0; r <= std::min(kd, m_kd); ++r) {
+        for (int i = 0; i + r < m_n; ++i) {
+            out.m_d[out.index(i, r)] = m_d[index(i, r)];
+        }
+    }
+    return out;
+}
+
 void BandMatrix::multiply(const double* x, double* y) const {
     std::fill(y, y + m_n, 0.0);
     multiplyAdd(1.0, x, y);
@@ -311,7 +335,7 @@ void BandMatrix::multiplyAdd(double a, const double* x, double* y) const {
 
 void BandMatrix::multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v,
                                  double* y) const {
-    if (B.m_n != m_n || (B.m_kd != m_kd && B.m_kd != 0)) {
+    if (B.m_n != m_n || B.m_kd > m_kd) {
         throw std::invalid_argument("BandMatrix::multiplyAddPair: incompatible matrices");
     }
     bandProduct(*this, a, x, &B, b, v, y);

@@ -54,11 +54,16 @@ public:
     // Rows per storage block (see m_d).
     static constexpr int kBlockRows = 512;
 
+    // Largest r with a nonzero entry on diagonal r (0 for a diagonal matrix).
+    int occupiedBandwidth() const;
+    // The same matrix stored with kd superdiagonals (kd >= occupiedBandwidth()).
+    BandMatrix narrowed(int kd) const;
+
     // y = A x
     void multiply(const double* x, double* y) const;
     // y += a A x
     void multiplyAdd(double a, const double* x, double* y) const;
-    // y += a A x + b B v in one pass over both bands (B: same size, kd equal to A's or 0). The
+    // y += a A x + b B v in one pass over both bands (B: same size, kd not above A's). The
     // right-hand side of a time step needs K u + alpha M v; one pass halves the traffic of x/y.
     void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y) const;
 
