@@ -9,7 +9,7 @@ model="${1:-samples/simple-catenary.json}"
 
 bash scripts/install-deps.sh core
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCATENARY_BUILD_TESTS=OFF >/dev/null
-cmake --build build --target catenary-cli -j "$(nproc)"
+cmake --build build --target catenary-cli -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 
 out="out/$(basename "${model%.json}")"
 ./build/app/catenary-cli run "$model" --out "$out"

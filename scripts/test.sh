@@ -7,7 +7,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-jobs="$(nproc)"
+jobs="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}" # CMAKE_BUILD_PARALLEL_LEVEL=1 for one core
 
 bash scripts/install-deps.sh core tools gui
 

@@ -102,6 +102,50 @@ std::string inQuotes(std::string_view text) {
     return "'" + std::string(text) + "'";
 }
 
+// Edit distance of two short keys (insertions, deletions, substitutions).
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// " (did you mean "tension_N"?)" for a typo or a missing unit suffix, else the keys allowed here.
+std::string keyHint(const std::string& key, const std::vector<std::string_view>& allowed) {
+    std::string_view best;
+    std::size_t bestDistance = 3; // at most 2 edits
+    for (std::string_view candidate : allowed) {
+        const bool unitSuffix = candidate.size() > key.size() && candidate.substr(0, key.size()) == key &&
+                                candidate[key.size()] == '_';
+        const std::size_t d = unitSuffix ? 1 : editDistance(key, candidate);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = candidate;
+        }
+    }
+    if (!best.empty()) {
+        return " (did you mean " + inQuotes(std::string(best)) + "?)";
+    }
+    if (allowed.empty() || allowed.size() > 16) {
+        return {};
+    }
+    std::string list;
+    for (std::string_view candidate : allowed) {
+        list += (list.empty() ? "" : ", ") + std::string(candidate);
+    }
+    return " (allowed here: " + list + ")";
+}
+
 
 std::string child(const std::string& path, std::string_view key) {
     return path + "/" + jsonPointerToken(key);
@@ -386,7 +430,10 @@ public:
                 continue;
             }
             const std::string keyPath = child(path(), it.key());
-            throw ModelError(keyPath, has(known, it.key()) ? "not allowed for " + variant : "unknown key");
+            if (has(known, it.key())) {
+                throw ModelError(keyPath, "not allowed for " + variant);
+            }
+            throw ModelError(keyPath, "unknown key" + keyHint(it.key(), allowed));
         }
     }
 

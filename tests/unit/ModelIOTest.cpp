@@ -758,6 +758,14 @@ TEST(ModelIOTrain, ExplicitFiltersReplaceTheDefaults) {
     EXPECT_EQ(parseModel(with(minimal(), "/analysis/to_m", 30).dump()).analysis.to, 30.0);
 }
 
+TEST(ModelIOTrain, UnknownKeysGetAHint) {
+    // A missing unit suffix and a typo point to the key meant.
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/speed", 300), "/train/speed", "did you mean 'speed_km_h'?"));
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/sped_km_h", 300), "/train/sped_km_h", "did you mean 'speed_km_h'?"));
+    // Nothing close: the keys allowed there.
+    EXPECT_TRUE(failsWith(with(trainDoc(), "/train/colour", 1), "/train/colour", "(allowed here: "));
+}
+
 TEST(ModelIOTrain, KeysAndTypes) {
     EXPECT_TRUE(failsWith(with(trainDoc(), "/train/colour", 1), "/train/colour", "unknown key"));
     EXPECT_TRUE(
@@ -1045,7 +1053,9 @@ TEST(ModelIOErrors, Pantographs) {
 TEST(ModelIOErrors, UnknownKeys) {
     EXPECT_TRUE(failsWith(with(minimal(), "/colour", "red"), "/colour", "unknown key"));
     EXPECT_EQ(errorOf(with(minimal(), "/sections/0/wires/0/colour", "red")),
-              "/sections/0/wires/0/colour: unknown key");
+              "/sections/0/wires/0/colour: unknown key (allowed here: name, role, tensioning, stagger_m, "
+              "support_height_offsets_m, tension_N, mass_kg_per_m, EA_N, EI_Nm2, height_m, presag_m, "
+              "viscous_damping_per_s)");
     EXPECT_TRUE(failsWith(with(minimal(), "/statics/tolerance", 1), "/statics/tolerance", "unknown key"));
     EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/spans/0/width_m", 1), "/sections/0/spans/0/width_m",
                           "unknown key"));
