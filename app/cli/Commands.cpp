@@ -148,18 +148,8 @@ void checkOutputFile(const std::filesystem::path& file) {
     }
 }
 
-void removeStaleResults(const std::filesystem::path& dir, bool withDynamics, bool withContact, bool withAssessment) {
-    std::vector<const char*> stale;
-    if (!withDynamics) {
-        stale.insert(stale.end(), {"probes.csv", "snapshots.csv"});
-    }
-    if (!withContact) {
-        stale.insert(stale.end(), {"contact.csv", "uplift.csv", "psd.csv"});
-    }
-    if (!withAssessment) {
-        stale.insert(stale.end(), {"assessment.json", "assessment.md"});
-    }
-    for (const char* name : stale) {
+void removeStaleAssessment(const std::filesystem::path& dir) {
+    for (const char* name : {"assessment.json", "assessment.md"}) {
         std::error_code ec;
         std::filesystem::remove(dir / name, ec);
     }
@@ -173,7 +163,7 @@ int runCommand(const RunOptions& options, bool withDynamics) {
     progress.finishLine();
     writeResults(model, result, options.outDir);
     if (earlier) {
-        removeStaleResults(options.outDir, result.dynamics.has_value(), result.contact.has_value(), false);
+        removeStaleAssessment(options.outDir);
     }
     printSummary(model, result, options);
     return 0;
@@ -205,14 +195,11 @@ int validateCommand(const ValidateOptions& options) {
     if (!ranges.cases.contains(caseName)) {
         throw Error("the ranges file has no case '" + caseName + "'");
     }
-    const bool earlier = prepareOutputFolder(options.run.outDir);
+    prepareOutputFolder(options.run.outDir);
     ConsoleProgress progress(options.run.quiet);
     const JobResult result = runJob(model, true, &progress);
     progress.finishLine();
     writeResults(model, result, options.run.outDir);
-    if (earlier) {
-        removeStaleResults(options.run.outDir, result.dynamics.has_value(), result.contact.has_value(), true);
-    }
     std::vector<std::pair<std::string, post::AssessedValues>> values;
     for (const post::PantographAnalysis& p : result.contact->pantographs) {
         values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));

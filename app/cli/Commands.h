@@ -29,11 +29,9 @@ bool prepareOutputFolder(const std::filesystem::path& dir);
 // file must not be a folder.
 void checkOutputFile(const std::filesystem::path& file);
 
-// Removes the result files of an earlier run in `dir` that the run just written did not
-// replace (contact.csv of a dynamic run after a static one, assessment.* after a plain run), so
-// the folder holds one consistent set of results. Call it only for a folder that held results
-// (prepareOutputFolder returned true).
-void removeStaleResults(const std::filesystem::path& dir, bool withDynamics, bool withContact, bool withAssessment);
+// Removes assessment.* of an earlier `validate` in `dir` after a plain run (writeResults removes
+// its own files that a run did not write), so the folder holds one consistent set of results.
+void removeStaleAssessment(const std::filesystem::path& dir);
 
 struct ValidateOptions {
     RunOptions run;

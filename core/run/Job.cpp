@@ -395,6 +395,18 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         writeFileAtomically(dir / "probes.csv", probesCsv(d));
         writeFileAtomically(dir / "snapshots.csv", snapshotsCsv(d));
     }
+    // Files of an earlier job in the same folder that this one does not write would mix two runs
+    // (a static job after a dynamic one, the GUI saving into an old folder, a sweep's case folder).
+    std::vector<const char*> stale;
+    if (!result.dynamics) {
+        stale.insert(stale.end(), {"probes.csv", "snapshots.csv"});
+    }
+    if (!result.contact) {
+        stale.insert(stale.end(), {"contact.csv", "uplift.csv", "psd.csv"});
+    }
+    for (const char* name : stale) {
+        std::filesystem::remove(dir / name, ec); // absent is fine
+    }
     // The summary goes last: its presence marks a complete set of results.
     writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
 }
