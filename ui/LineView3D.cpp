@@ -422,8 +422,21 @@ struct LineView3D::Impl {
         // oblique view from the side and above, looking along the line at an angle
         camera->SetPosition(cx - 0.25 * length, cy - 0.9 * length, cz + 0.35 * length);
         camera->SetViewUp(0.0, 0.0, 1.0);
-        renderer->ResetCamera(bounds);
-        camera->Dolly(1.6);
+        renderer->ResetCamera(bounds); // fits the bounding sphere: far too small for a long line
+        // Zoom until the bounding box's corners span 92 % of the view in the tighter direction
+        // (two passes: with perspective the first one is approximate).
+        for (int pass = 0; pass < 2; ++pass) {
+            renderer->ResetCameraClippingRange();
+            double extent = 0.0;
+            for (int corner = 0; corner < 8; ++corner) {
+                double vx = bounds[(corner & 1) ? 1 : 0], vy = bounds[(corner & 2) ? 3 : 2], vz = bounds[(corner & 4) ? 5 : 4];
+                renderer->WorldToView(vx, vy, vz);
+                extent = std::max({extent, std::abs(vx), std::abs(vy)});
+            }
+            if (extent > 1e-9) {
+                camera->Dolly(0.92 / extent);
+            }
+        }
         renderer->ResetCameraClippingRange();
         cameraPending = false;
     }
