@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -205,7 +206,9 @@ __attribute__((always_inline)) inline int eliminateRows(double* __restrict ab, d
                                                          int kdRun, int first) {
     const int kd = Kd == 0 ? kdRun : Kd;
     const std::size_t ld = sz(kd) + 1;
-    double u[Kd == 0 ? 64 : Kd + 1];
+    double fixedRow[Kd + 1];
+    std::vector<double> runtimeRow(Kd == 0 ? sz(kd) + 1 : 0);
+    double* u = Kd == 0 ? runtimeRow.data() : fixedRow;
     for (int j = first; j < n; ++j) {
         double* diag = ab + sz(j) * ld + sz(kd);
         const double ajj = *diag;
@@ -260,9 +263,6 @@ CATENARY_MULTIVERSION int eliminateKernel(double* ab, double* inv, int n, int kd
 template <int... Kds> std::pair<RestartFn, EliminateFn> eliminationFor(int kd, std::integer_sequence<int, Kds...>) {
     std::pair<RestartFn, EliminateFn> f{&restartUpdates, &eliminateKernel<0>};
     ((kd == Kds ? (f.second = &eliminateKernel<Kds>, true) : false) || ...);
-    if (kd > 63) {
-        throw std::invalid_argument("BandCholesky: more than 63 superdiagonals");
-    }
     return f;
 }
 
