@@ -1,6 +1,7 @@
 #include "io/ModelIO.h"
 
 #include "util/JsonText.h"
+#include "io/JsonParse.h"
 
 #include "io/ModelError.h"
 #include "util/AtomicFile.h"
@@ -34,7 +35,6 @@ using Json = nlohmann::ordered_json;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxSpansPerSection = 10000;  // guards the span expansion against absurd counts
-constexpr std::size_t kMaxNesting = 64;     // no valid model nests deeper than about 8 levels
 constexpr double kPositionTolerance = 1e-6; // m, dropper positions closer than this coincide
 constexpr double kHeightTolerance = 1e-9;   // m, allowance for rounding in the height checks
 constexpr double kDefaultCourant = 0.5;
@@ -746,90 +746,6 @@ bool sameParameters(const IntegratorSpec& a, const IntegratorSpec& b, double tol
     return near(a.alphaM, b.alphaM) && near(a.alphaF, b.alphaF) && near(a.beta, b.beta) &&
            near(a.gamma, b.gamma) && a.rhoInf.has_value() == b.rhoInf.has_value() &&
            (!a.rhoInf || near(*a.rhoInf, *b.rhoInf));
-}
-
-// ------------------------------------------------------------------------------------------------
-// JSON text -> DOM, rejecting duplicate keys (the DOM would silently keep the last one)
-
-class DuplicateKeyGuard {
-public:
-    bool operator()(Json::parse_event_t event, const Json& parsed) {
-        switch (event) {
-        case Json::parse_event_t::object_start:
-        case Json::parse_event_t::array_start:
-            if (m_frames.size() >= kMaxNesting) {
-                throw ModelError(path(), "nested deeper than " + std::to_string(kMaxNesting) + " levels");
-            }
-            m_frames.push_back({event == Json::parse_event_t::array_start, 0, nextSegment(), {}, {}});
-            break;
-        case Json::parse_event_t::key: {
-            Frame& frame = m_frames.back();
-            const std::string& key = parsed.get_ref<const std::string&>();
-            if (!frame.keys.insert(key).second) {
-                throw ModelError(child(path(), key), "duplicate key");
-            }
-            frame.lastKey = key;
-            break;
-        }
-        case Json::parse_event_t::value:
-            countItem();
-            break;
-        case Json::parse_event_t::object_end:
-        case Json::parse_event_t::array_end:
-            m_frames.pop_back();
-            countItem();
-            break;
-        }
-        return true;
-    }
-
-private:
-    struct Frame {
-        bool isArray = false;
-        std::size_t items = 0; // arrays: items completed so far
-        std::string segment;   // "/key" or "/index" of this container in its parent
-        std::set<std::string> keys;
-        std::string lastKey;
-    };
-
-    void countItem() {
-        if (!m_frames.empty() && m_frames.back().isArray) {
-            ++m_frames.back().items;
-        }
-    }
-
-    std::string nextSegment() const {
-        if (m_frames.empty()) {
-            return {};
-        }
-        const Frame& parent = m_frames.back();
-        return parent.isArray ? "/" + std::to_string(parent.items) : "/" + jsonPointerToken(parent.lastKey);
-    }
-
-    std::string path() const {
-        std::string result;
-        for (const Frame& frame : m_frames) {
-            result += frame.segment;
-        }
-        return result;
-    }
-
-    std::vector<Frame> m_frames;
-};
-
-Json parseJson(const std::string& text) {
-    DuplicateKeyGuard guard;
-    try {
-        return Json::parse(text, [&guard](int /*depth*/, Json::parse_event_t event, Json& parsed) {
-            return guard(event, parsed);
-        });
-    } catch (const Json::parse_error& e) {
-        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()) + " (byte " +
-                                 std::to_string(e.byte) + ")");
-    } catch (const Json::exception& e) {
-        // e.g. a number too large for a double
-        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
-    }
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -1974,7 +1890,7 @@ void printPretty(std::string& out, const Json& value, std::size_t indent, std::s
 } // namespace
 
 Model parseModel(const std::string& jsonText) {
-    const Json root = parseJson(jsonText);
+    const Json root = parseStrictJson(jsonText);
     const ObjectReader r(Node(root, ""));
     Model model;
 

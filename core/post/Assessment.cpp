@@ -1,6 +1,7 @@
 #include "post/Assessment.h"
 
 #include "util/JsonText.h"
+#include "io/JsonParse.h"
 
 #include "io/ModelError.h"
 
@@ -21,57 +22,6 @@ using Json = nlohmann::json;
 
 // Case names contain '/': escaped as JSON pointer tokens.
 std::string child(const std::string& path, std::string_view key) { return path + "/" + jsonPointerToken(key); }
-
-// nlohmann keeps the last of duplicate keys; a ranges file with a case or quantity given twice is
-// an error instead, since one of the two would be ignored silently.
-class DuplicateKeyGuard {
-public:
-    bool operator()(Json::parse_event_t event, const Json& parsed) {
-        switch (event) {
-        case Json::parse_event_t::object_start:
-        case Json::parse_event_t::array_start:
-            m_frames.push_back({{}, m_frames.empty() ? std::string() : m_frames.back().childPath, {}});
-            break;
-        case Json::parse_event_t::object_end:
-        case Json::parse_event_t::array_end:
-            m_frames.pop_back();
-            break;
-        case Json::parse_event_t::key: {
-            const auto& key = parsed.get_ref<const std::string&>();
-            Frame& f = m_frames.back();
-            f.childPath = child(f.path, key);
-            if (!f.keys.insert(key).second) {
-                throw ModelError(f.childPath, "duplicate key");
-            }
-            break;
-        }
-        case Json::parse_event_t::value:
-            break;
-        }
-        return true;
-    }
-
-private:
-    struct Frame {
-        std::set<std::string> keys;
-        std::string path;
-        std::string childPath; // path of the member being parsed
-    };
-    std::vector<Frame> m_frames;
-};
-
-Json parseJson(const std::string& text) {
-    DuplicateKeyGuard guard;
-    try {
-        return Json::parse(text, [&guard](int /*depth*/, Json::parse_event_t event, Json& parsed) {
-            return guard(event, parsed);
-        });
-    } catch (const Json::parse_error& e) {
-        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
-    } catch (const Json::exception& e) {
-        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
-    }
-}
 
 bool knownQuantity(std::string_view q) {
     return std::find(kQuantities.begin(), kQuantities.end(), q) != kQuantities.end();
@@ -111,7 +61,7 @@ std::string formatLimit(double v) {
 } // namespace
 
 RangeSpec parseRanges(const std::string& json) {
-    const Json root = parseJson(json);
+    const Json root(parseStrictJson(json));
     if (!root.is_object()) {
         throw ModelError("", "a ranges file must be a JSON object");
     }

@@ -1,6 +1,7 @@
 #include "study/Study.h"
 
 #include "util/JsonText.h"
+#include "io/JsonParse.h"
 
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
@@ -154,12 +155,7 @@ std::string ParameterValue::label() const {
 }
 
 StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& baseDir) {
-    Json root;
-    try {
-        root = Json::parse(jsonText);
-    } catch (const Json::parse_error& e) {
-        throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
-    }
+    const Json root = parseStrictJson(jsonText); // a parameter given twice is an error, not the last one
     if (!root.is_object()) {
         throw ModelError("", "expected an object, got " + typeName(root));
     }

@@ -50,6 +50,8 @@ TEST(Sweep, StudyErrorsNameTheJsonPath) {
     EXPECT_EQ(errorPath(R"({"format": "catenary-studio-study", "version": 2})"), "/version");
     EXPECT_EQ(errorPath(R"({"format": "catenary-studio-study", "version": 1, "parameters": []})"), "/model");
     EXPECT_EQ(errorPath(studyText("[]")), "/parameters");
+    // A key given twice is an error (the second would silently win), named with its path.
+    EXPECT_EQ(errorPath(studyText(R"([{"path": "/a", "values": [1], "values": [2]}])")), "/parameters/0/values");
     EXPECT_EQ(errorPath(studyText(R"([{"path": "train/speed_km_h", "values": [1]}])")), "/parameters/0/path");
     EXPECT_EQ(errorPath(studyText(R"([{"path": "/train/speed_km_h"}])")), "/parameters/0");
     EXPECT_EQ(errorPath(studyText(R"([{"path": "/a", "values": [1]}, {"path": "/b", "values": [1, [2]]}])")),
