@@ -4,6 +4,7 @@
 #include "run/Job.h"
 
 #include <QMouseEvent>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <vtkActor.h>
@@ -441,6 +442,16 @@ struct LineView3D::Impl {
         cameraPending = false;
     }
 };
+
+void LineView3D::setDefaultSurfaceFormat() {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    QSurfaceFormat::setDefaultFormat(format);
+}
 
 LineView3D::LineView3D(QWidget* parent) : QOpenGLWidget(parent), m_impl(std::make_unique<Impl>()) {
     setObjectName(QStringLiteral("lineView3D"));

@@ -24,6 +24,10 @@ public:
     explicit LineView3D(QWidget* parent = nullptr);
     ~LineView3D() override;
 
+    // VTK renders into this widget: an OpenGL 3.2 core profile with depth and stencil buffers.
+    // Call before the QApplication is made (every program that shows or renders the view).
+    static void setDefaultSurfaceFormat();
+
     // Shows `result` (static positions, frames) or, when null, the design geometry of `model`.
     void setScene(const Model& model, std::shared_ptr<const JobResult> result);
     bool hasScene() const;

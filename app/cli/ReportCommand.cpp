@@ -9,7 +9,7 @@
 #include "run/Job.h"
 
 #include <QApplication>
-#include <QSurfaceFormat>
+#include "LineView3D.h"
 
 #include <cmath>
 #include <cstdio>
@@ -57,12 +57,7 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     if (!haveDisplay() && !std::getenv("QT_QPA_PLATFORM")) {
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
     }
-    QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
+    ui::LineView3D::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
 
     const Model model = loadModel(options.model);

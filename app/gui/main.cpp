@@ -13,7 +13,6 @@
 #include <QGuiApplication>
 #include <QMap>
 #include <QMessageBox>
-#include <QSurfaceFormat>
 #include <QTimer>
 
 #include <algorithm>
@@ -23,14 +22,7 @@
 #include <string_view>
 
 int main(int argc, char* argv[]) {
-    // VTK renders into the Qt OpenGL widget: a 3.2 core profile with a depth buffer.
-    QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setStencilBufferSize(8);
-    QSurfaceFormat::setDefaultFormat(format);
+    catenary::ui::LineView3D::setDefaultSurfaceFormat();
 
     // Without a display Qt aborts in the QApplication constructor. --help and --version need
     // none; anything else gets a one-line hint instead of the abort.

@@ -2,17 +2,12 @@
 // data directories isolated from the user's (QStandardPaths test mode).
 #include <QApplication>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
+#include "LineView3D.h"
 
 #include <gtest/gtest.h>
 
 int main(int argc, char* argv[]) {
-    QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
+    catenary::ui::LineView3D::setDefaultSurfaceFormat();
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("CatenaryStudioTests"));
