@@ -22,4 +22,4 @@ cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATENARY_S
       -DCATENARY_BUILD_GUI=OFF >/dev/null
 cmake --build build/asan -j "$jobs"
 (cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure -j "$jobs" -L 'unit|verification')
+     ctest --output-on-failure -j "$jobs" -L 'unit|verification|fuzz')

@@ -12,6 +12,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
@@ -98,8 +99,26 @@ double kilometresPerHour(double speed) {
     return guess;
 }
 
+// A value quoted in a message, control characters escaped so that the message stays one line.
 std::string inQuotes(std::string_view text) {
-    return "'" + std::string(text) + "'";
+    std::string out = "'";
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (u < 0x20 || u == 0x7f) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", u);
+            out += hex;
+        } else {
+            out += c;
+        }
+    }
+    return out + "'";
 }
 
 // Edit distance of two short keys (insertions, deletions, substitutions).

@@ -403,6 +403,9 @@ std::string joined(const std::vector<std::string>& parts) {
     if (what != (e.path().empty() ? "/" : e.path()) + ": " + e.problem() || e.problem().empty()) {
         return ::testing::AssertionFailure() << "message is not '<path>: <problem>': " << what;
     }
+    if (what.find_first_of("\n\r") != std::string::npos) {
+        return ::testing::AssertionFailure() << "message is not one line: " << what;
+    }
     return ::testing::AssertionSuccess();
 }
 
@@ -449,6 +452,22 @@ TEST(ModelFuzz, MutatedModelsLoadOrFailWithModelError) {
     // both outcomes must be well represented, or the mutations miss the parser's interesting parts
     EXPECT_GT(accepted, kCases / 20);
     EXPECT_GT(rejected, kCases / 2);
+}
+
+// A value quoted in a message keeps the message on one line (a name may hold a newline).
+TEST(ModelFuzz, QuotedValuesWithControlCharactersStayOnOneLine) {
+    std::string text = readText(kSourceDir / "samples" / "simple-catenary.json");
+    const std::string role = "\"role\": \"messenger\"";
+    const std::size_t at = text.find(role);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, role.size(), "\"role\": \"line\\nbreak\\u0001\"");
+    try {
+        parseModel(text);
+        FAIL() << "an unknown role was accepted";
+    } catch (const ModelError& e) {
+        EXPECT_TRUE(wellFormed(e));
+        EXPECT_NE(std::string(e.what()).find("'line\\nbreak\\x01'"), std::string::npos) << e.what();
+    }
 }
 
 TEST(ModelFuzz, EveryTruncationIsRejectedCleanly) {
