@@ -10,6 +10,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QPushButton>
 #include <QSpinBox>
@@ -77,6 +78,8 @@ QString formatNumberList(const std::vector<double>& values) {
 EditorPanel::EditorPanel(ModelDocument* document, QWidget* parent) : QScrollArea(parent), m_document(document) {
     setObjectName(QStringLiteral("editorPanel"));
     setWidgetResizable(true);
+    // Fields wrap below their labels when the panel is narrow; the form never scrolls sideways.
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     connect(m_document, &ModelDocument::modelChanged, this, [this] {
         if (!refValid()) {
             showItem({ItemRef::Model});
@@ -144,6 +147,7 @@ void EditorPanel::build() {
     m_form = new QWidget;
     auto* form = new QFormLayout(m_form);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     switch (m_ref.kind) {
     case ItemRef::Model: buildModel(form); break;
     case ItemRef::Section: buildSection(form); break;
@@ -212,6 +216,37 @@ void EditorPanel::addText(QFormLayout* form, const QString& label, const QString
         }
     });
     m_bindings.push_back({edit, path, [this, edit, get] { edit->setText(qs(get(m_document->model()))); }});
+}
+
+void EditorPanel::addTextArea(QFormLayout* form, const QString& label, const QString& key, const QString& path,
+                              std::function<std::string(const Model&)> get,
+                              std::function<void(Model&, const std::string&)> set) {
+    auto* edit = new QPlainTextEdit;
+    edit->setObjectName(key);
+    edit->setTabChangesFocus(true);
+    edit->setMinimumHeight(6 * edit->fontMetrics().lineSpacing());
+    auto* pause = new QTimer(edit);
+    pause->setSingleShot(true);
+    pause->setInterval(700);
+    form->addRow(new QLabel(label));
+    form->addRow(edit);
+    connect(edit, &QPlainTextEdit::textChanged, pause, [this, pause] {
+        if (!m_refreshing) {
+            pause->start();
+        }
+    });
+    connect(pause, &QTimer::timeout, this, [this, edit, get, set, label] {
+        const std::string value = edit->toPlainText().toStdString();
+        if (value != get(m_document->model())) {
+            apply(tr("Change %1").arg(label), [set, value](Model& m) { set(m, value); });
+        }
+    });
+    m_bindings.push_back({edit, path, [this, edit, get] {
+                              const QString text = qs(get(m_document->model()));
+                              if (edit->toPlainText() != text) { // keeps the cursor while typing
+                                  edit->setPlainText(text);
+                              }
+                          }});
 }
 
 void EditorPanel::addDouble(QFormLayout* form, const QString& label, const QString& key, const QString& path,
@@ -339,11 +374,14 @@ void EditorPanel::addTable(QFormLayout* form, const QString& label, const QStrin
     // a column title may carry its long form after a tab: "k [N/m]\tstiffness"
     for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
         const QStringList parts = columns[c].split(QLatin1Char('\t'));
-        auto* header = new QTableWidgetItem(parts.front());
+        QString title = parts.front();
+        title.replace(QStringLiteral(" ["), QStringLiteral("\n[")); // the unit on a line of its own
+        auto* header = new QTableWidgetItem(title);
         header->setToolTip(parts.size() > 1 ? parts[1] + QStringLiteral(" ") + parts.front() : parts.front());
         table->setHorizontalHeaderItem(c, header);
     }
-    table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->horizontalHeader()->setStretchLastSection(true);
     table->verticalHeader()->setDefaultSectionSize(22);
     table->setMinimumHeight(110);
     table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
@@ -416,7 +454,7 @@ void EditorPanel::buildModel(QFormLayout* form) {
     form->addRow(heading(tr("Model")));
     addText(form, tr("Name"), QStringLiteral("model.name"), QStringLiteral("/name"),
             [](const Model& m) { return m.name; }, [](Model& m, const std::string& v) { m.name = v; });
-    addText(form, tr("Description"), QStringLiteral("model.description"), QStringLiteral("/description"),
+    addTextArea(form, tr("Description"), QStringLiteral("model.description"), QStringLiteral("/description"),
             [](const Model& m) { return m.description; },
             [](Model& m, const std::string& v) { m.description = v; });
     addDouble(form, tr("Gravity"), QStringLiteral("model.gravity"), QStringLiteral("/gravity_m_per_s2"),

@@ -40,6 +40,10 @@ private:
     // Field builders. Getters read the current model; setters change a copy inside an edit.
     void addText(QFormLayout* form, const QString& label, const QString& key, const QString& path,
                  std::function<std::string(const Model&)> get, std::function<void(Model&, const std::string&)> set);
+    // Several lines of free text (the model's description), committed after a pause in typing.
+    void addTextArea(QFormLayout* form, const QString& label, const QString& key, const QString& path,
+                     std::function<std::string(const Model&)> get,
+                     std::function<void(Model&, const std::string&)> set);
     void addDouble(QFormLayout* form, const QString& label, const QString& key, const QString& path,
                    const QString& suffix, double minimum, double maximum, int decimals,
                    std::function<double(const Model&)> get, std::function<void(Model&, double)> set);

@@ -238,7 +238,7 @@ void MainWindow::createDocks() {
     auto* modelDock = new QDockWidget(tr("Model"), this);
     modelDock->setObjectName(QStringLiteral("modelDock"));
     modelDock->setWidget(left);
-    modelDock->setMinimumWidth(380);
+    modelDock->setMinimumWidth(400); // the editor's fields beside their labels
     addDockWidget(Qt::LeftDockWidgetArea, modelDock);
 
     connect(m_tree, &ModelTree::currentRefChanged, m_editor, &EditorPanel::showItem);

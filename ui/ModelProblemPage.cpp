@@ -53,12 +53,6 @@ ModelProblemPage::ModelProblemPage(QWidget* parent) : QWidget(parent) {
     m_problem->addItems({tr("1: released force"), tr("2: impulse"), tr("3: moving force")});
     bar->addWidget(new QLabel(tr("Problem")));
     bar->addWidget(m_problem);
-    const QString labels[3] = {tr("trapezoidal"), tr("Newmark 0.3025/0.6"), tr("generalized-α 0.1")};
-    for (int i = 0; i < 3; ++i) {
-        m_schemes[i] = new QCheckBox(labels[i]);
-        m_schemes[i]->setChecked(true);
-        bar->addWidget(m_schemes[i]);
-    }
     m_damping = new QComboBox;
     m_damping->addItems({tr("viscous (2D/m)"), tr("Rayleigh (EN 50318)")});
     bar->addWidget(new QLabel(tr("Damping")));
@@ -68,7 +62,19 @@ ModelProblemPage::ModelProblemPage(QWidget* parent) : QWidget(parent) {
     bar->addWidget(m_run);
     bar->addStretch();
     layout->addLayout(bar);
-    auto* splitter = new QSplitter(Qt::Vertical);
+    // The integrators on a row of their own: the page fits beside the model panel at 1024 px.
+    bar = new QHBoxLayout;
+    bar->addWidget(new QLabel(tr("Integrators")));
+    const QString labels[3] = {tr("trapezoidal"), tr("Newmark 0.3025/0.6"), tr("generalized-α 0.1")};
+    for (int i = 0; i < 3; ++i) {
+        m_schemes[i] = new QCheckBox(labels[i]);
+        m_schemes[i]->setChecked(true);
+        bar->addWidget(m_schemes[i]);
+    }
+    bar->addStretch();
+    layout->addLayout(bar);
+    // Side by side: at 1280 x 720 two charts stacked leave no height for their axis labels.
+    auto* splitter = new QSplitter(Qt::Horizontal);
     m_displacement = new ChartView;
     m_velocity = new ChartView;
     splitter->addWidget(m_displacement);

@@ -36,7 +36,7 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     m_play->setCheckable(true);
     m_slider = new QSlider(Qt::Horizontal);
     m_slider->setObjectName(QStringLiteral("timeSlider"));
-    m_slider->setMinimumWidth(220);
+    m_slider->setMinimumWidth(160);
     m_time = new QLabel(tr("static"));
     m_time->setMinimumWidth(90);
     m_speed = new QDoubleSpinBox;
@@ -71,12 +71,16 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     bar->addWidget(new QLabel(tr("Speed")));
     bar->addWidget(m_speed);
     layout->addLayout(bar);
+    // Two rows of view settings, so that the window fits 1024 px beside the model panel.
     bar = new QHBoxLayout;
     bar->addWidget(new QLabel(tr("Exaggeration")));
     bar->addWidget(m_exaggeration);
     bar->addWidget(new QLabel(tr("Scale y/z")));
     bar->addWidget(m_lateral);
     bar->addWidget(m_vertical);
+    bar->addStretch();
+    layout->addLayout(bar);
+    bar = new QHBoxLayout;
     bar->addWidget(m_colour);
     bar->addWidget(m_follow);
     bar->addWidget(reset);

@@ -1,8 +1,9 @@
-// catenary-studio [MODEL.json] [--run] [--tab NAME] [--select ITEM] [--frame F] [--follow]
+// catenary-studio [MODEL.json] [--run] [--model-problem N] [--tab NAME] [--select ITEM] [--frame F] [--follow]
 //                 [--size WxH] [--screenshot FILE.png] [--report FILE.pdf] [--dxf FILE.dxf]
 #include "LineView3D.h"
 #include "MainWindow.h"
 #include "ModelDocument.h"
+#include "ModelProblemPage.h"
 #include "ModelTree.h"
 #include "ReportWriter.h"
 #include "ViewPanel.h"
@@ -91,6 +92,11 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption dxfOption(
         QStringLiteral("dxf"), QStringLiteral("Export the DXF drawing (File > Export DXF) once loaded (and run), then exit"),
         QStringLiteral("FILE.dxf"));
+    const QCommandLineOption modelProblemOption(
+        QStringLiteral("model-problem"),
+        QStringLiteral("Run model problem N (1-3) with the three integrators on the model-problems page and show it"),
+        QStringLiteral("N"));
+    parser.addOption(modelProblemOption);
     parser.addOption(runOption);
     parser.addOption(tabOption);
     parser.addOption(selectOption);
@@ -175,6 +181,34 @@ int main(int argc, char* argv[]) {
                                               {QStringLiteral("dynamics"), {ItemRef::Dynamics}}};
             if (!refs.contains(item) || !window.tree()->select(refs.value(item))) {
                 std::fprintf(stderr, "catenary-studio: cannot select '%s'\n", qPrintable(item));
+            }
+        }
+        if (parser.isSet(modelProblemOption)) {
+            bool valid = false;
+            const int problem = parser.value(modelProblemOption).toInt(&valid);
+            if (!valid || problem < 1 || problem > 3) {
+                std::fprintf(stderr, "catenary-studio: --model-problem expects 1, 2 or 3\n");
+                return 2;
+            }
+            catenary::ui::ModelProblemPage* page = window.modelProblems();
+            page->setProblem(problem);
+            window.showTab(QStringLiteral("problems"));
+            QEventLoop loop;
+            bool solved = false;
+            QObject::connect(page, &catenary::ui::ModelProblemPage::finished, &loop, [&] {
+                solved = true;
+                loop.quit();
+            });
+            QObject::connect(page, &catenary::ui::ModelProblemPage::failed, &loop, [&](const QString& message) {
+                std::fprintf(stderr, "catenary-studio: model problem %d: %s\n", problem, qPrintable(message));
+                loop.quit();
+            });
+            page->run();
+            if (page->isRunning()) {
+                loop.exec();
+            }
+            if (!solved && batch) {
+                return 1;
             }
         }
         if (parser.isSet(tabOption) && !window.showTab(parser.value(tabOption))) {

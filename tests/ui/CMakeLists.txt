@@ -11,8 +11,8 @@ target_compile_definitions(catenary_ui_tests PRIVATE
   CATENARY_CLI_PATH="$<TARGET_FILE:catenary-cli>")
 add_dependencies(catenary_ui_tests catenary-studio catenary-cli)
 
-add_test(NAME ui_widgets COMMAND catenary_ui_tests --gtest_filter=-View3D*:CommandLine*)
+add_test(NAME ui_widgets COMMAND catenary_ui_tests --gtest_filter=-View3D*:CommandLine*:Layout*)
 set_tests_properties(ui_widgets PROPERTIES LABELS ui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-add_test(NAME ui_render COMMAND xvfb-run -a $<TARGET_FILE:catenary_ui_tests> --gtest_filter=View3D*:CommandLine*)
+add_test(NAME ui_render COMMAND xvfb-run -a $<TARGET_FILE:catenary_ui_tests> --gtest_filter=View3D*:CommandLine*:Layout*)
 set_tests_properties(ui_render PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

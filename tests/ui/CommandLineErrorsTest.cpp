@@ -252,3 +252,19 @@ TEST(CommandLineTest, StudioExportsReportAndDrawing) {
     ASSERT_TRUE(drawing.open(QIODevice::ReadOnly));
     EXPECT_TRUE(drawing.readAll().contains("DROPPERS"));
 }
+
+TEST(CommandLineTest, StudioRunsAModelProblemUnattended) {
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("mp2.png"));
+    const Outcome out = studio({QStringLiteral("--model-problem"), QStringLiteral("2"), QStringLiteral("--size"),
+                                QStringLiteral("1280x720"), QStringLiteral("--screenshot"), png},
+                               90000);
+    EXPECT_EQ(out.exitCode, 0) << out.errors.toStdString();
+    const QImage image(png);
+    EXPECT_EQ(image.size(), QSize(1280, 720));
+    EXPECT_GT(distinctColours(image), 50);
+    const Outcome bad = studio({QStringLiteral("--model-problem"), QStringLiteral("4"), QStringLiteral("--screenshot"),
+                                dir.filePath(QStringLiteral("bad.png"))});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(bad.errors.endsWith(QStringLiteral("--model-problem expects 1, 2 or 3"))) << bad.errors.toStdString();
+}
