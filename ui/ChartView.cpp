@@ -3,8 +3,10 @@
 #include <QAreaSeries>
 #include <QFile>
 #include <QGraphicsLayout>
+#include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QLabel>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QMouseEvent>
@@ -13,6 +15,7 @@
 #include <QTextStream>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace catenary::ui {
@@ -30,7 +33,10 @@ ChartView::ChartView(QWidget* parent) : QChartView(new QChart, parent) {
     m_note = new QGraphicsTextItem(chart());
     m_note->setZValue(20.0);
     m_note->hide();
-    connect(chart(), &QChart::plotAreaChanged, this, [this] { placeNote(); });
+    connect(chart(), &QChart::plotAreaChanged, this, [this] {
+        placeNote();
+        placeTopLabels();
+    });
 }
 
 void ChartView::clearSeries(const QString& title, const QString& xTitle, const QString& yTitle, bool logY) {
@@ -40,11 +46,21 @@ void ChartView::clearSeries(const QString& title, const QString& xTitle, const Q
         delete axis;
     }
     m_bands.clear();
+    m_lines.clear();
+    m_overlays.clear();
+    for (const TopLabel& label : m_topLabels) {
+        delete label.item;
+    }
+    m_topLabels.clear();
+    m_preferredX.reset();
+    m_preferredY.reset();
+    m_yFromZero = false;
     setNote(QString());
     chart()->setTitle(title);
     m_axisX = new QValueAxis;
     m_axisX->setTitleText(xTitle);
     chart()->addAxis(m_axisX, Qt::AlignBottom);
+    connect(m_axisX, &QValueAxis::rangeChanged, this, &ChartView::placeTopLabels);
     m_axisY = nullptr;
     m_logAxisY = nullptr;
     if (logY) {
@@ -57,6 +73,95 @@ void ChartView::clearSeries(const QString& title, const QString& xTitle, const Q
         m_axisY = new QValueAxis;
         m_axisY->setTitleText(yTitle);
         chart()->addAxis(m_axisY, Qt::AlignLeft);
+    }
+    if (m_axisY) {
+        connect(m_axisY, &QValueAxis::rangeChanged, this, &ChartView::updateOverlays);
+    } else {
+        connect(m_logAxisY, &QLogValueAxis::rangeChanged, this, &ChartView::updateOverlays);
+    }
+}
+
+void ChartView::addVerticalLines(const QString& name, const std::vector<double>& xs, const QColor& colour,
+                                 Qt::PenStyle style) {
+    m_lines.push_back({name, xs, colour, style, false});
+}
+
+void ChartView::addBottomTicks(const QString& name, const std::vector<double>& xs, const QColor& colour) {
+    m_lines.push_back({name, xs, colour, Qt::SolidLine, true});
+}
+
+void ChartView::setTopLabels(const std::vector<double>& bounds, const QStringList& labels) {
+    if (bounds.size() < 2) {
+        return;
+    }
+    addVerticalLines(QString(), bounds, QColor(90, 90, 90, 170), Qt::DashLine);
+    for (std::size_t i = 1; i < bounds.size() && i - 1 < static_cast<std::size_t>(labels.size()); ++i) {
+        auto* item = new QGraphicsSimpleTextItem(labels[static_cast<qsizetype>(i - 1)], chart());
+        item->setZValue(15.0);
+        item->setBrush(QColor(60, 60, 60));
+        m_topLabels.push_back({item, 0.5 * (bounds[i - 1] + bounds[i])});
+    }
+}
+
+void ChartView::placeTopLabels() {
+    const QRectF area = chart()->plotArea();
+    for (const TopLabel& label : m_topLabels) {
+        const QPointF at = chart()->mapToPosition(QPointF(label.x, 0.0), chart()->series().isEmpty()
+                                                                              ? nullptr
+                                                                              : chart()->series().back());
+        const QRectF box = label.item->boundingRect();
+        // inside the plot, just above the bottom ticks: a force chart has no data near its floor
+        label.item->setPos(at.x() - 0.5 * box.width(), area.bottom() - 0.05 * area.height() - box.height());
+        label.item->setVisible(at.x() >= area.left() && at.x() <= area.right());
+    }
+}
+
+void ChartView::setPreferredRange(std::optional<std::pair<double, double>> x,
+                                  std::optional<std::pair<double, double>> y) {
+    m_preferredX = x;
+    m_preferredY = y;
+}
+
+void ChartView::setShowAll(bool all) {
+    m_showAll = all;
+    resetZoom();
+}
+
+QRectF ChartView::preferredRange() const { return m_preferredRange; }
+
+QAbstractSeries* ChartView::addOverlay(QAbstractSeries* series, bool inLegend) {
+    series->setProperty("overlay", true);
+    attachAxes(series);
+    if (!inLegend) {
+        for (QLegendMarker* marker : chart()->legend()->markers(series)) {
+            marker->setVisible(false);
+        }
+    }
+    m_overlays.push_back(series);
+    return series;
+}
+
+void ChartView::updateOverlays() {
+    if (m_overlays.empty()) {
+        return;
+    }
+    const double lo = m_axisY ? m_axisY->min() : m_logAxisY->min();
+    const double hi = m_axisY ? m_axisY->max() : m_logAxisY->max();
+    std::size_t k = 0;
+    for (const Band& band : m_bands) {
+        auto* area = qobject_cast<QAreaSeries*>(m_overlays[k++]);
+        area->upperSeries()->replace({QPointF(band.x0, hi), QPointF(band.x1, hi)});
+        area->lowerSeries()->replace({QPointF(band.x0, lo), QPointF(band.x1, lo)});
+    }
+    for (const Lines& lines : m_lines) {
+        auto* series = qobject_cast<QLineSeries*>(m_overlays[k++]);
+        // one polyline for all: up and down at each x, joined along the bottom edge (hidden by the axis)
+        const double top = lines.ticks ? (m_logAxisY ? lo * std::pow(hi / lo, 0.04) : lo + 0.04 * (hi - lo)) : hi;
+        QList<QPointF> points;
+        for (double x : lines.xs) {
+            points << QPointF(x, lo) << QPointF(x, top) << QPointF(x, lo);
+        }
+        series->replace(points);
     }
 }
 
@@ -114,6 +219,22 @@ void ChartView::placeNote() {
     m_note->setPos(area.left() + 6.0, area.top() + 4.0);
 }
 
+void ChartView::addArea(const QString& name, const QList<QPointF>& outline) {
+    auto* upper = new QLineSeries;
+    upper->replace(outline);
+    auto* lower = new QLineSeries;
+    if (!outline.isEmpty()) {
+        lower->replace({QPointF(outline.front().x(), 0.0), QPointF(outline.back().x(), 0.0)});
+    }
+    auto* area = new QAreaSeries(upper, lower);
+    area->setName(name);
+    attachAxes(area); // the theme gives the colour
+    QColor fill = area->color();
+    area->setBorderColor(fill.darker(130));
+    fill.setAlpha(120);
+    area->setColor(fill);
+}
+
 void ChartView::addScatter(const QString& name, const QList<QPointF>& points) {
     auto* series = new QScatterSeries;
     series->setName(name);
@@ -126,6 +247,9 @@ void ChartView::finish() {
     double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
     for (QAbstractSeries* abstract : chart()->series()) {
         auto* series = qobject_cast<QXYSeries*>(abstract);
+        if (auto* area = qobject_cast<QAreaSeries*>(abstract)) {
+            series = area->upperSeries();
+        }
         if (!series) {
             continue;
         }
@@ -142,44 +266,50 @@ void ChartView::finish() {
     if (x1 - x0 <= 0.0) {
         x0 -= 0.5, x1 += 0.5;
     }
-    if (m_logAxisY) {
-        y0 = std::max(y0, 1e-300);
-        y1 = std::max(y1, y0 * 10.0);
-        y0 /= 2.0;
-        y1 *= 2.0;
-    } else {
-        const double pad = 0.05 * std::max(y1 - y0, 1e-12 + 1e-6 * std::abs(y1));
-        y0 -= pad;
-        y1 += pad;
+    auto padded = [this](double lo, double hi) {
+        if (m_logAxisY) {
+            lo = std::max(lo, 1e-300);
+            hi = std::max(hi, lo * 10.0);
+            return std::pair(lo / 2.0, hi * 2.0);
+        }
+        const double pad = 0.05 * std::max(hi - lo, 1e-12 + 1e-6 * std::abs(hi));
+        return std::pair(m_yFromZero && lo >= 0.0 ? 0.0 : lo - pad, hi + pad);
+    };
+    std::tie(y0, y1) = padded(y0, y1);
+    for (const Band& band : m_bands) {
+        x0 = std::min(x0, band.x0);
+        x1 = std::max(x1, band.x1);
     }
-    // bands first, so that the data is drawn over them
+    m_fullRange = QRectF(QPointF(x0, y0), QPointF(x1, y1));
+    const auto [px0, px1] = m_preferredX.value_or(std::pair(x0, x1));
+    const auto [py0, py1] = m_preferredY ? padded(m_preferredY->first, m_preferredY->second) : std::pair(y0, y1);
+    m_preferredRange = QRectF(QPointF(px0, py0), QPointF(px1, py1));
+    // overlays first, so that the data is drawn over them
     const QList<QAbstractSeries*> dataSeries = chart()->series();
-    if (!m_bands.empty()) {
+    const bool overlays = !m_bands.empty() || !m_lines.empty();
+    if (overlays) {
         for (QAbstractSeries* series : dataSeries) {
             chart()->removeSeries(series);
         }
     }
     for (const Band& band : m_bands) {
-        auto* upper = new QLineSeries;
-        upper->append(band.x0, y1);
-        upper->append(band.x1, y1);
-        auto* lower = new QLineSeries;
-        lower->append(band.x0, y0);
-        lower->append(band.x1, y0);
-        auto* area = new QAreaSeries(upper, lower);
+        auto* area = new QAreaSeries(new QLineSeries, new QLineSeries);
         area->setName(band.name);
         area->setColor(QColor(255, 210, 90, 55));
         area->setBorderColor(QColor(200, 140, 0, 160));
-        attachAxes(area);
-        x0 = std::min(x0, band.x0);
-        x1 = std::max(x1, band.x1);
+        addOverlay(area, true);
     }
-    if (!m_bands.empty()) {
+    for (const Lines& lines : m_lines) {
+        auto* series = new QLineSeries;
+        series->setName(lines.name);
+        series->setPen(QPen(lines.colour, lines.ticks ? 1.5 : 1.2, lines.style));
+        addOverlay(series, !lines.name.isEmpty());
+    }
+    if (overlays) {
         for (QAbstractSeries* series : dataSeries) {
             attachAxes(series);
         }
     }
-    m_fullRange = QRectF(QPointF(x0, y0), QPointF(x1, y1));
     resetZoom();
 }
 
@@ -188,7 +318,12 @@ int ChartView::seriesCount() const { return static_cast<int>(chart()->series().s
 qsizetype ChartView::pointCount() const {
     qsizetype count = 0;
     for (QAbstractSeries* abstract : chart()->series()) {
-        if (auto* series = qobject_cast<QXYSeries*>(abstract)) {
+        if (abstract->property("overlay").toBool()) {
+            continue; // marks, not data
+        }
+        if (auto* area = qobject_cast<QAreaSeries*>(abstract)) {
+            count += area->upperSeries()->count();
+        } else if (auto* series = qobject_cast<QXYSeries*>(abstract)) {
             count += series->count();
         }
     }
@@ -200,14 +335,21 @@ void ChartView::resetZoom() {
         return;
     }
     chart()->zoomReset();
-    m_axisX->setRange(m_fullRange.left(), m_fullRange.right());
-    m_axisX->applyNiceNumbers();
+    applyRange(m_showAll ? m_fullRange : m_preferredRange);
+}
+
+void ChartView::applyRange(const QRectF& range) {
+    m_axisX->setRange(range.left(), range.right());
+    if (!m_preferredX || m_showAll) {
+        m_axisX->applyNiceNumbers();
+    }
     if (m_axisY) {
-        m_axisY->setRange(m_fullRange.top(), m_fullRange.bottom());
+        m_axisY->setRange(range.top(), range.bottom());
         m_axisY->applyNiceNumbers();
     } else if (m_logAxisY) {
-        m_logAxisY->setRange(m_fullRange.top(), m_fullRange.bottom());
+        m_logAxisY->setRange(range.top(), range.bottom());
     }
+    updateOverlays();
 }
 
 QImage ChartView::renderImage(const QSize& size) {
@@ -223,6 +365,7 @@ QImage ChartView::renderImage(const QSize& size) {
         layout->activate(); // lay out the axes and legend now, not at the next event loop pass
     }
     placeNote();
+    placeTopLabels();
     scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(size)));
     scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(QPointF(0, 0), QSizeF(size)));
     painter.end();
@@ -247,10 +390,13 @@ bool ChartView::exportCsv(const QString& file) const {
     stream << "series," << '"' << xTitle << "\",\"" << yAxisTitle() << "\"\n";
     for (QAbstractSeries* abstract : chart()->series()) {
         auto* series = qobject_cast<QXYSeries*>(abstract);
-        if (!series) {
-            continue; // shaded bands
+        if (auto* area = qobject_cast<QAreaSeries*>(abstract); area && !area->property("overlay").toBool()) {
+            series = area->upperSeries(); // histogram bars: their outline
         }
-        const QString name = series->name().replace('"', QStringLiteral("\"\""));
+        if (!series || abstract->property("overlay").toBool()) {
+            continue; // shaded bands, support lines, ticks
+        }
+        const QString name = abstract->name().replace('"', QStringLiteral("\"\""));
         for (const QPointF& p : series->points()) {
             stream << '"' << name << "\"," << QString::number(p.x(), 'g', 12) << ','
                    << QString::number(p.y(), 'g', 12) << '\n';

@@ -6,8 +6,11 @@
 #include <QChartView>
 #include <QValueAxis>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
+class QGraphicsSimpleTextItem;
 class QGraphicsTextItem;
 class QLabel;
 class QLogValueAxis;
@@ -26,16 +29,34 @@ public:
     void clearSeries(const QString& title, const QString& xTitle, const QString& yTitle, bool logY = false);
     QLineSeries* addSeries(const QString& name, const QList<QPointF>& points);
     void addScatter(const QString& name, const QList<QPointF>& points);
+    // A filled area between `outline` and y = 0 (histogram bars); exported as its outline.
+    void addArea(const QString& name, const QList<QPointF>& outline);
     // A shaded band from x0 to x1 over the full height (e.g. the analysis section), drawn when
     // the axes are fitted; it does not count in the fitted range.
     void addBand(const QString& name, double x0, double x1);
+    // Vertical lines over the full height at each x (e.g. supports), one legend entry for all.
+    void addVerticalLines(const QString& name, const std::vector<double>& xs, const QColor& colour,
+                          Qt::PenStyle style = Qt::DotLine);
+    // Short ticks up from the bottom edge at each x (e.g. droppers).
+    void addBottomTicks(const QString& name, const std::vector<double>& xs, const QColor& colour);
+    // Dashed lines at the bounds and labels between them along the bottom of the plot, above the
+    // ticks (supports and span numbers).
+    void setTopLabels(const std::vector<double>& bounds, const QStringList& labels);
+    // The range shown by default and by reset, instead of all the data (e.g. without an end
+    // spike); "show all" switches to the whole data range. Unset: all the data.
+    void setPreferredRange(std::optional<std::pair<double, double>> x, std::optional<std::pair<double, double>> y);
+    void setShowAll(bool all);
+    bool showAll() const { return m_showAll; }
+    QRectF preferredRange() const; // x: left/right, y: top (low) / bottom (high), as fitted
+    // y axis from 0 when no value is negative (shares, counts), without padding below.
+    void setYFromZero(bool fromZero) { m_yFromZero = fromZero; }
     // Text written in the upper left corner of the plot area (statistics); empty: none.
     void setNote(const QString& text);
     QString note() const;
     void finish(); // fits the axes to the data and remembers that range for reset
 
-    int seriesCount() const;
-    qsizetype pointCount() const; // over all series
+    int seriesCount() const;       // data and marks
+    qsizetype pointCount() const; // of the data series (histogram bars: their outline), without marks
 
     void resetZoom();
     QImage renderImage(const QSize& size); // the chart alone, at `size`
@@ -59,15 +80,38 @@ private:
     void placeNote();
     QString yAxisTitle() const;
 
+    void updateOverlays(); // bands, lines and ticks to the current y range
+    void placeTopLabels();
+    void applyRange(const QRectF& range);
+    QAbstractSeries* addOverlay(QAbstractSeries* series, bool inLegend);
+
     struct Band {
         QString name;
         double x0, x1;
+    };
+    struct Lines {
+        QString name;
+        std::vector<double> xs;
+        QColor colour;
+        Qt::PenStyle style;
+        bool ticks; // short ticks at the bottom instead of full-height lines
     };
 
     QValueAxis* m_axisX = nullptr;
     QValueAxis* m_axisY = nullptr;
     QLogValueAxis* m_logAxisY = nullptr;
     std::vector<Band> m_bands;
+    std::vector<Lines> m_lines;
+    std::vector<QAbstractSeries*> m_overlays; // drawn from the y range: bands, lines, ticks
+    struct TopLabel {
+        QGraphicsSimpleTextItem* item;
+        double x; // centre, in data units
+    };
+    std::vector<TopLabel> m_topLabels;
+    std::optional<std::pair<double, double>> m_preferredX, m_preferredY;
+    QRectF m_preferredRange;
+    bool m_showAll = false;
+    bool m_yFromZero = false;
     QGraphicsTextItem* m_note = nullptr;
     QRectF m_fullRange;
     bool m_panning = false;

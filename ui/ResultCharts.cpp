@@ -87,51 +87,150 @@ void fillElasticity(ChartView* chart, const JobResult* result) {
     }
 }
 
-void fillContactForce(ChartView* chart, const Model& model, const JobResult* result) {
+// Supports of the line (m, sorted, those closer than 0.5 m merged: sections that overlap).
+std::vector<double> supportPositions(const Mesh& mesh) {
+    std::vector<double> xs;
+    for (const std::vector<double>& section : mesh.sectionSupportX) {
+        xs.insert(xs.end(), section.begin(), section.end());
+    }
+    std::sort(xs.begin(), xs.end());
+    std::vector<double> merged;
+    for (double x : xs) {
+        if (merged.empty() || x - merged.back() > 0.5) {
+            merged.push_back(x);
+        }
+    }
+    return merged;
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+    return values[values.size() / 2];
+}
+
+// Typical dropper spacing (m): the median distance between neighbouring droppers on one wire.
+double dropperSpacing(const Mesh& mesh) {
+    std::map<int, std::vector<double>> byWire;
+    for (const MeshDropper& d : mesh.droppers) {
+        byWire[d.lowerWire].push_back(d.x);
+    }
+    std::vector<double> gaps;
+    for (auto& [wire, xs] : byWire) {
+        std::sort(xs.begin(), xs.end());
+        for (std::size_t i = 1; i < xs.size(); ++i) {
+            if (xs[i] - xs[i - 1] > 1e-6) {
+                gaps.push_back(xs[i] - xs[i - 1]);
+            }
+        }
+    }
+    return median(gaps);
+}
+
+// Span numbers between the supports on the top edge, dropper ticks on the bottom edge.
+void markLine(ChartView* chart, const Mesh& mesh) {
+    const std::vector<double> supports = supportPositions(mesh);
+    QStringList spans;
+    for (std::size_t i = 1; i < supports.size(); ++i) {
+        spans << QString::number(i);
+    }
+    chart->setTopLabels(supports, spans);
+    std::vector<double> droppers;
+    for (const MeshDropper& d : mesh.droppers) {
+        droppers.push_back(d.x);
+    }
+    chart->addBottomTicks(tr("droppers"), droppers, QColor(70, 70, 70));
+}
+
+// Low and high end of the y range to show by default: the values inside the analysis section
+// (without the spikes where a pantograph reaches an anchor) or, for a whole-run section, the
+// 0.5 % and 99.5 % quantiles; never above 0 at the low end, so that contact loss (0 N) shows.
+std::pair<double, double> robustRange(const std::vector<QList<QPointF>>& curves, double from, double to,
+                                      bool limited) {
+    std::vector<double> values;
+    for (const QList<QPointF>& curve : curves) {
+        for (const QPointF& p : curve) {
+            if (!limited || (p.x() >= from && p.x() <= to)) {
+                values.push_back(p.y());
+            }
+        }
+    }
+    if (values.empty()) {
+        return {0.0, 1.0};
+    }
+    std::sort(values.begin(), values.end());
+    const double q = limited ? 0.0 : 0.005;
+    const auto at = [&](double share) {
+        return values[static_cast<std::size_t>(share * static_cast<double>(values.size() - 1))];
+    };
+    const double lo = std::min(0.0, at(q));
+    return {lo, at(1.0 - q) + 0.1 * (at(1.0 - q) - lo)}; // room above the highest peak
+}
+
+void fillContactForce(ChartView* chart, const Model& model, const JobResult* result, const ChartOptions& options) {
     if (!result || !result->contact) {
         return;
     }
     const post::ContactAnalysis& contact = *result->contact;
-    for (const post::PantographAnalysis& p : contact.pantographs) {
-        const size_t n = std::min(p.position.size(), p.rawForce.size());
-        QList<QPointF> raw;
-        raw.reserve(static_cast<qsizetype>(n));
+    std::vector<QList<QPointF>> shown;
+    auto curve = [](const std::vector<double>& x, const std::vector<double>& y) {
+        const size_t n = std::min(x.size(), y.size());
+        QList<QPointF> points;
+        points.reserve(static_cast<qsizetype>(n));
         for (size_t i = 0; i < n; ++i) {
-            raw.append(QPointF(p.position[i], p.rawForce[i]));
+            points.append(QPointF(x[i], y[i]));
         }
-        QLineSeries* rawSeries = chart->addSeries(tr("%1 raw").arg(qs(p.name)), raw);
-        QPen pen = rawSeries->pen();
-        pen.setWidthF(1.0);
-        rawSeries->setPen(pen);
-        if (!p.bands.empty()) {
-            const post::BandSignal& band = p.bands.front();
-            const size_t m = std::min(p.position.size(), band.force.size());
-            QList<QPointF> filtered;
-            filtered.reserve(static_cast<qsizetype>(m));
-            for (size_t i = 0; i < m; ++i) {
-                filtered.append(QPointF(p.position[i], band.force[i]));
-            }
-            QLineSeries* series = chart->addSeries(
-                tr("%1 %2-%3 Hz").arg(qs(p.name)).arg(band.band.low).arg(band.band.high), filtered);
-            QPen bandPen = series->pen();
-            bandPen.setWidthF(2.0);
-            series->setPen(bandPen);
+        return points;
+    };
+    for (std::size_t k = 0; k < contact.pantographs.size(); ++k) {
+        if (options.pantograph >= 0 && static_cast<std::size_t>(options.pantograph) != k) {
+            continue;
+        }
+        const post::PantographAnalysis& p = contact.pantographs[k];
+        if (options.rawForce || p.bands.empty()) {
+            shown.push_back(curve(p.position, p.rawForce));
+            QLineSeries* raw = chart->addSeries(tr("%1 raw").arg(qs(p.name)), shown.back());
+            QPen pen = raw->pen();
+            pen.setWidthF(1.0);
+            raw->setPen(pen);
         }
     }
+    // the filtered curves last, so that they are drawn in front
+    for (std::size_t k = 0; k < contact.pantographs.size(); ++k) {
+        const post::PantographAnalysis& p = contact.pantographs[k];
+        if ((options.pantograph >= 0 && static_cast<std::size_t>(options.pantograph) != k) || p.bands.empty()) {
+            continue;
+        }
+        const post::BandSignal& band = p.bands.front();
+        shown.push_back(curve(p.position, band.force));
+        QLineSeries* series = chart->addSeries(
+            tr("%1 %2-%3 Hz").arg(qs(p.name)).arg(band.band.low).arg(band.band.high), shown.back());
+        QPen pen = series->pen();
+        pen.setWidthF(2.0);
+        series->setPen(pen);
+    }
+    markLine(chart, result->mesh);
+    chart->setYFromZero(true); // a force: 0 N is contact loss
     // the section is shaded only when the model limits it (else it is the whole run)
     const bool limited = model.analysis.from.has_value() || model.analysis.to.has_value();
-    if (limited && !contact.pantographs.empty()) {
-        const post::PantographAnalysis& first = contact.pantographs.front();
-        if (first.to > first.from) {
-            chart->addBand(tr("analysis section %1-%2 m").arg(first.from).arg(first.to), first.from, first.to);
-        }
+    double from = 0.0, to = 0.0;
+    if (!contact.pantographs.empty()) {
+        from = contact.pantographs.front().from;
+        to = contact.pantographs.front().to;
     }
+    if (limited && to > from) {
+        chart->addBand(tr("analysis section %1-%2 m").arg(from).arg(to), from, to);
+    }
+    chart->setPreferredRange(std::nullopt, robustRange(shown, from, to, limited && to > from));
 }
 
 void fillHistogram(ChartView* chart, const JobResult* result) {
     if (!result || !result->contact) {
         return;
     }
+    chart->setYFromZero(true);
     for (const post::PantographAnalysis& p : result->contact->pantographs) {
         const post::Histogram& h = p.histogram;
         size_t total = 0;
@@ -141,7 +240,7 @@ void fillHistogram(ChartView* chart, const JobResult* result) {
         if (total == 0) {
             continue;
         }
-        // outline of the bars: a step line
+        // the bars as one filled outline from 0
         QList<QPointF> points;
         double x = h.start;
         points.append(QPointF(x, 0.0));
@@ -152,12 +251,14 @@ void fillHistogram(ChartView* chart, const JobResult* result) {
             x += h.binWidth;
         }
         points.append(QPointF(x, 0.0));
-        chart->addSeries(qs(p.name), points);
+        chart->addArea(qs(p.name), points);
     }
     chart->setNote(contactStatisticsText(*result));
 }
 
-void fillSpectrum(ChartView* chart, const JobResult* result) {
+constexpr double kSpectrumShownHz = 30.0; // the default x range: the 0-20 Hz band and a margin
+
+void fillSpectrum(ChartView* chart, const Model& model, const JobResult* result) {
     if (!result || !result->contact) {
         return;
     }
@@ -169,6 +270,26 @@ void fillSpectrum(ChartView* chart, const JobResult* result) {
         }
         chart->addSeries(qs(p.name), points);
     }
+    // passing frequencies: v / span length and v / dropper spacing, with their harmonics
+    const double speed = model.train.speed; // m/s
+    std::vector<double> gaps;
+    const std::vector<double> supports = supportPositions(result->mesh);
+    for (std::size_t i = 1; i < supports.size(); ++i) {
+        gaps.push_back(supports[i] - supports[i - 1]);
+    }
+    const double span = median(gaps);
+    const double spacing = dropperSpacing(result->mesh);
+    if (speed > 0.0 && span > 0.0) {
+        chart->addVerticalLines(tr("span passing v/L = %1 Hz (L = %2 m)").arg(speed / span, 0, 'f', 2).arg(span, 0, 'f', 1),
+                                {speed / span}, QColor(40, 120, 40), Qt::DashLine);
+    }
+    if (speed > 0.0 && spacing > 0.0) {
+        chart->addVerticalLines(tr("dropper passing v/d = %1 Hz (d = %2 m)")
+                                    .arg(speed / spacing, 0, 'f', 2)
+                                    .arg(spacing, 0, 'f', 1),
+                                {speed / spacing}, QColor(170, 40, 40), Qt::DashLine);
+    }
+    chart->setPreferredRange(std::pair(0.0, kSpectrumShownHz), std::nullopt);
 }
 
 void fillUplift(ChartView* chart, const Model& model, const JobResult* result) {
@@ -242,7 +363,8 @@ QString contactStatisticsText(const JobResult& result) {
     return lines.join('\n');
 }
 
-void fillChart(ChartView* chart, ResultChart which, const Model& model, const JobResult* result) {
+void fillChart(ChartView* chart, ResultChart which, const Model& model, const JobResult* result,
+               const ChartOptions& options) {
     switch (which) {
     case ResultChart::ProbeDisplacement:
         chart->clearSeries(tr("Probe displacement"), tr("time t [s]"), tr("vertical displacement uz [m]"));
@@ -271,7 +393,7 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
     case ResultChart::ContactForce:
         chart->clearSeries(tr("Contact force along the track"), tr("pantograph position x [m]"),
                            tr("contact force [N]"));
-        fillContactForce(chart, model, result);
+        fillContactForce(chart, model, result, options);
         break;
     case ResultChart::ForceHistogram:
         chart->clearSeries(tr("Contact force histogram (filtered, analysis section)"), tr("contact force [N]"),
@@ -281,7 +403,7 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
     case ResultChart::ForceSpectrum:
         chart->clearSeries(tr("Contact force spectrum (Welch PSD, analysis section)"), tr("frequency f [Hz]"),
                            tr("PSD [N²/Hz]"), true);
-        fillSpectrum(chart, result);
+        fillSpectrum(chart, model, result);
         break;
     case ResultChart::SupportUplift:
         chart->clearSeries(tr("Largest uplift at the contact-wire supports"), tr("x [m]"), tr("uplift [mm]"));

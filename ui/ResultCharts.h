@@ -16,16 +16,24 @@ class ChartView;
 enum class ResultChart {
     ProbeDisplacement, ProbeVelocity, WireHeights, DropperLengths, DropperForces,
     Elasticity,     // static uplift per unit force along the contact wires
-    ContactForce,   // raw and 0-20 Hz filtered contact force along the track, analysis section shaded
+    ContactForce,   // filtered (and raw) contact force along the track: supports, span numbers, droppers,
+                    // analysis section shaded; y range of the analysis section, not of an end spike
     ForceHistogram, // of the filtered force in the analysis section, statistics on the chart
-    ForceSpectrum,  // Welch PSD of the contact force, log scale
+    ForceSpectrum,  // Welch PSD of the contact force, log scale, 0-30 Hz, span and dropper passing marked
     SupportUplift,  // largest uplift at each contact-wire support
     Count
 };
 
+// What the user chose to see in the contact-force chart.
+struct ChartOptions {
+    bool rawForce = false; // the unfiltered contact force behind the filtered one
+    int pantograph = -1;   // index into the train's pantographs; -1: all
+};
+
 QString chartTabName(ResultChart which);
 // Replaces the content of `chart` (result may be null: empty chart with titles).
-void fillChart(ChartView* chart, ResultChart which, const Model& model, const JobResult* result);
+void fillChart(ChartView* chart, ResultChart which, const Model& model, const JobResult* result,
+               const ChartOptions& options = {});
 // True when the result has data for the chart (static charts: always; probes: a dynamic run with
 // probes; contact charts: a run with pantographs).
 bool chartHasData(ResultChart which, const JobResult& result);

@@ -6,7 +6,10 @@
 
 #include "run/Job.h"
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDialog>
+#include <QDir>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -14,10 +17,12 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 
 namespace catenary::ui {
 
@@ -27,15 +32,38 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
     layout->setContentsMargins(2, 2, 2, 2);
     auto* bar = new QHBoxLayout;
     auto* reset = new QPushButton(tr("Reset zoom"));
+    reset->setToolTip(tr("Back to the default range (double click or Home in the chart)"));
+    m_showAll = new QCheckBox(tr("Show all"));
+    m_showAll->setObjectName(QStringLiteral("showAllData"));
+    m_showAll->setToolTip(tr("The whole range of the data, e.g. the contact force where a pantograph reaches an "
+                             "anchor, instead of the default range"));
     auto* png = new QPushButton(tr("Export PNG…"));
     auto* csv = new QPushButton(tr("Export CSV…"));
+    auto* all = new QPushButton(tr("Export all charts…"));
+    all->setObjectName(QStringLiteral("exportAllCharts"));
+    all->setToolTip(tr("Every chart as PNG and CSV into a folder"));
     m_readout = new QLabel;
+    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     bar->addWidget(reset);
+    bar->addWidget(m_showAll);
     bar->addWidget(png);
     bar->addWidget(csv);
-    bar->addStretch();
-    bar->addWidget(m_readout);
+    bar->addWidget(all);
+    bar->addWidget(m_readout, 1);
     layout->addLayout(bar);
+    // options of the contact-force chart
+    m_contactBar = new QWidget;
+    auto* contactBar = new QHBoxLayout(m_contactBar);
+    contactBar->setContentsMargins(0, 0, 0, 0);
+    m_pantograph = new QComboBox;
+    m_pantograph->setObjectName(QStringLiteral("contactPantograph"));
+    m_raw = new QCheckBox(tr("unfiltered force too"));
+    m_raw->setObjectName(QStringLiteral("contactRaw"));
+    contactBar->addWidget(new QLabel(tr("Pantograph")));
+    contactBar->addWidget(m_pantograph);
+    contactBar->addWidget(m_raw);
+    contactBar->addStretch();
+    layout->addWidget(m_contactBar);
     m_tabs = new QTabWidget;
     m_tabs->setObjectName(QStringLiteral("resultsTabs"));
     layout->addWidget(m_tabs, 1);
@@ -48,12 +76,40 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
     m_assessment = new AssessmentPanel(m_document);
     m_tabs->addTab(m_assessment, tr("Assessment"));
     auto enableChartButtons = [this, reset, png, csv] {
-        const bool chart = currentChart() != nullptr;
+        ChartView* chart = currentChart();
         reset->setEnabled(chart);
         png->setEnabled(chart);
         csv->setEnabled(chart);
+        m_showAll->setEnabled(chart);
+        const QSignalBlocker blocker(m_showAll);
+        m_showAll->setChecked(chart && chart->showAll());
+        updateContactControls();
     };
     connect(m_tabs, &QTabWidget::currentChanged, this, enableChartButtons);
+    connect(m_showAll, &QCheckBox::toggled, this, [this](bool checked) {
+        if (ChartView* chart = currentChart()) {
+            chart->setShowAll(checked);
+        }
+    });
+    connect(m_raw, &QCheckBox::toggled, this, [this](bool checked) {
+        setContactOptions(checked, m_options.pantograph);
+    });
+    connect(m_pantograph, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (index >= 0) {
+            setContactOptions(m_options.rawForce, index - 1);
+        }
+    });
+    connect(all, &QPushButton::clicked, this, [this] {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Export all charts into"));
+        if (folder.isEmpty()) {
+            return;
+        }
+        QString error;
+        const int written = exportAllCharts(folder, QSize(1600, 900), &error);
+        if (written < 0) {
+            QMessageBox::warning(this, tr("Export all charts"), error);
+        }
+    });
     connect(reset, &QPushButton::clicked, this, [this] {
         if (ChartView* chart = currentChart()) {
             chart->resetZoom();
@@ -71,11 +127,75 @@ void ResultsPanel::showChart(Chart which) { m_tabs->setCurrentIndex(which); }
 
 void ResultsPanel::showAssessment() { m_tabs->setCurrentWidget(m_assessment); }
 
+void ResultsPanel::setContactOptions(bool rawForce, int pantograph) {
+    m_options.rawForce = rawForce;
+    m_options.pantograph = pantograph;
+    const QSignalBlocker rawBlocker(m_raw);
+    m_raw->setChecked(rawForce);
+    const QSignalBlocker comboBlocker(m_pantograph);
+    m_pantograph->setCurrentIndex(std::clamp(pantograph + 1, 0, std::max(0, m_pantograph->count() - 1)));
+    fillChart(m_charts[ContactForce], ResultChart::ContactForce, m_document->model(), m_document->results().get(),
+              m_options);
+}
+
+void ResultsPanel::updateContactControls() {
+    m_contactBar->setVisible(m_tabs->currentIndex() == ContactForce);
+}
+
+int ResultsPanel::exportAllCharts(const QString& folder, const QSize& size, QString* error) {
+    const std::shared_ptr<const JobResult> result = m_document->results();
+    if (!result) {
+        if (error) {
+            *error = tr("There are no results to export: run the model first.");
+        }
+        return -1;
+    }
+    const QDir dir(folder);
+    if (!dir.exists() && !QDir().mkpath(folder)) {
+        if (error) {
+            *error = tr("Cannot create the folder %1.").arg(folder);
+        }
+        return -1;
+    }
+    int written = 0;
+    for (int i = 0; i < ChartCount; ++i) {
+        if (!chartHasData(static_cast<ResultChart>(i), *result)) {
+            continue;
+        }
+        QString name = chartTabName(static_cast<ResultChart>(i)).toLower();
+        name.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
+        const QString base = dir.filePath(QStringLiteral("%1-%2").arg(i + 1, 2, 10, QLatin1Char('0')).arg(name));
+        if (!m_charts[i]->exportPng(base + QStringLiteral(".png"), size) ||
+            !m_charts[i]->exportCsv(base + QStringLiteral(".csv"))) {
+            if (error) {
+                *error = tr("Could not write %1.png or .csv.").arg(base);
+            }
+            return -1;
+        }
+        ++written;
+    }
+    return written;
+}
+
 void ResultsPanel::updateCharts() {
     const std::shared_ptr<const JobResult> result = m_document->results();
-    for (int i = 0; i < ChartCount; ++i) {
-        fillChart(m_charts[i], static_cast<ResultChart>(i), m_document->model(), result.get());
+    {
+        // the pantograph choice of the contact-force chart follows the train
+        const QSignalBlocker blocker(m_pantograph);
+        m_pantograph->clear();
+        m_pantograph->addItem(tr("all"));
+        for (const PantographSpec& p : m_document->model().train.pantographs) {
+            m_pantograph->addItem(QString::fromStdString(p.name));
+        }
+        if (m_options.pantograph + 1 >= m_pantograph->count()) {
+            m_options.pantograph = -1;
+        }
+        m_pantograph->setCurrentIndex(m_options.pantograph + 1);
     }
+    for (int i = 0; i < ChartCount; ++i) {
+        fillChart(m_charts[i], static_cast<ResultChart>(i), m_document->model(), result.get(), m_options);
+    }
+    updateContactControls();
     // the contact charts are shown only for runs with a train
     const bool contact = result && result->contact && !result->contact->pantographs.empty();
     for (int i = ContactForce; i <= SupportUplift; ++i) {

@@ -10,8 +10,11 @@
 
 #include <memory>
 
-class QTabWidget;
+class QCheckBox;
+class QComboBox;
 class QLabel;
+class QSize;
+class QTabWidget;
 
 namespace catenary {
 struct JobResult;
@@ -42,15 +45,26 @@ public:
 
     void exportCurrentPng();  // asks for file and size
     void exportCurrentCsv();  // asks for file
+    // Every chart with data as NN-name.png (at `size`) and NN-name.csv into `folder`; the number
+    // of charts written, or -1 with `error` set.
+    int exportAllCharts(const QString& folder, const QSize& size, QString* error = nullptr);
+    // Contact-force chart: the unfiltered force too; one pantograph (-1: all).
+    void setContactOptions(bool rawForce, int pantograph);
 
 private:
     void updateCharts();
+    void updateContactControls();
 
     ModelDocument* m_document;
     QTabWidget* m_tabs = nullptr;
     ChartView* m_charts[ChartCount] = {};
     AssessmentPanel* m_assessment = nullptr;
     QLabel* m_readout = nullptr;
+    QCheckBox* m_showAll = nullptr;
+    QCheckBox* m_raw = nullptr;
+    QComboBox* m_pantograph = nullptr;
+    QWidget* m_contactBar = nullptr;
+    ChartOptions m_options;
 };
 
 } // namespace catenary::ui

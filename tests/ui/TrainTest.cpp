@@ -195,8 +195,8 @@ TEST_F(TrainTest, RunGivesContactChartsAssessmentReportAndDrawing) {
 
     ResultsPanel* results = m_window->results();
     ChartView* contact = results->chart(ResultsPanel::ContactForce);
-    EXPECT_GE(contact->seriesCount(), 3); // raw, filtered, analysis section
-    EXPECT_GT(contact->pointCount(), 300);
+    EXPECT_GE(contact->seriesCount(), 3); // filtered, analysis section, supports, droppers
+    EXPECT_GT(contact->pointCount(), 150); // the filtered force (the raw one is off by default)
     EXPECT_GT(results->chart(ResultsPanel::ForceHistogram)->pointCount(), 4);
     EXPECT_TRUE(results->chart(ResultsPanel::ForceHistogram)->note().contains(QStringLiteral("Fm")));
     EXPECT_GT(results->chart(ResultsPanel::ForceSpectrum)->pointCount(), 10);
