@@ -601,7 +601,8 @@ QStringList MainWindow::tabNames() {
     return {QStringLiteral("3d"), QStringLiteral("results"), QStringLiteral("assessment"), QStringLiteral("problems"),
             QStringLiteral("displacement"), QStringLiteral("velocity"), QStringLiteral("heights"),
             QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("elasticity"), QStringLiteral("contact"),
-            QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift")};
+            QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
+            QStringLiteral("statistics")};
 }
 
 bool MainWindow::showTab(const QString& name) {
@@ -621,6 +622,11 @@ bool MainWindow::showTab(const QString& name) {
     if (key == QLatin1String("assessment")) {
         m_tabs->setCurrentWidget(m_results);
         m_results->showAssessment();
+        return true;
+    }
+    if (key == QLatin1String("statistics")) {
+        m_tabs->setCurrentWidget(m_results);
+        m_results->showStatistics();
         return true;
     }
     const int chart = static_cast<int>(tabNames().indexOf(key)) - 4;

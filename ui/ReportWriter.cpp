@@ -4,6 +4,7 @@
 #include "ChartView.h"
 #include "LineView3D.h"
 #include "ResultCharts.h"
+#include "StatisticsTable.h"
 
 #include "run/Job.h"
 
@@ -183,14 +184,18 @@ QString dynamicSummary(const Model& model, const JobResult& result) {
     html += row({tr("Dropper slack/taut changes"), QString::number(d.dropperStateChanges)});
     html += QStringLiteral("</table>");
     if (result.contact && !result.contact->pantographs.empty()) {
-        html += QStringLiteral("<h3>%1</h3>").arg(tr("Contact force in the analysis section (first filter band)"));
-        html += tableStart() + row({tr("Pantograph"), tr("Section [m]"), tr("Fm [N]"), tr("σ [N]"), tr("Fm+3σ [N]"),
-                                    tr("Fm−3σ [N]"), tr("max [N]"), tr("min [N]"), tr("loss [%]")}, true);
-        for (const post::PantographAnalysis& p : result.contact->pantographs) {
-            const post::ForceStatistics& s = p.statistics;
-            html += row({qs(p.name), QStringLiteral("%1–%2").arg(num(p.from, 0), num(p.to, 0)), num(s.mean, 1),
-                         num(s.std, 1), num(s.statMax, 1), num(s.statMin, 1), num(s.max, 1), num(s.min, 1),
-                         num(p.contactLossPercent, 2)});
+        const post::PantographAnalysis& first = result.contact->pantographs.front();
+        html += QStringLiteral("<h3>%1</h3>")
+                    .arg(tr("Contact force in the analysis section %1–%2 m: every filter band, and every span on the "
+                            "first band")
+                             .arg(num(first.from, 0), num(first.to, 0)));
+        html += tableStart() + row(statisticsHeader(), true);
+        for (const StatisticsRow& r : statisticsRows(result)) {
+            QStringList cells = statisticsCells(r);
+            for (QString& cell : cells) {
+                cell = cell.toHtmlEscaped();
+            }
+            html += row(cells);
         }
         html += QStringLiteral("</table><p>%1</p>")
                     .arg(tr("Largest uplift at a contact-wire support in the section: %1 mm.")

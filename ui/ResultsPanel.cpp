@@ -3,6 +3,7 @@
 #include "AssessmentPanel.h"
 #include "ChartView.h"
 #include "ModelDocument.h"
+#include "StatisticsTable.h"
 
 #include "run/Job.h"
 
@@ -19,6 +20,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -73,6 +75,12 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
         m_tabs->addTab(m_charts[i], chartTabName(static_cast<ResultChart>(i)));
         connect(m_charts[i], &ChartView::readoutChanged, m_readout, &QLabel::setText);
     }
+    m_statistics = new QTableWidget;
+    m_statistics->setObjectName(QStringLiteral("statisticsTable"));
+    m_statistics->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_statistics->setToolTip(tr("Contact-force statistics over the analysis section: every filter band, and every "
+                                "span of the section on the first band"));
+    m_tabs->addTab(m_statistics, tr("Statistics"));
     m_assessment = new AssessmentPanel(m_document);
     m_tabs->addTab(m_assessment, tr("Assessment"));
     auto enableChartButtons = [this, reset, png, csv] {
@@ -126,6 +134,8 @@ ChartView* ResultsPanel::currentChart() const { return qobject_cast<ChartView*>(
 void ResultsPanel::showChart(Chart which) { m_tabs->setCurrentIndex(which); }
 
 void ResultsPanel::showAssessment() { m_tabs->setCurrentWidget(m_assessment); }
+
+void ResultsPanel::showStatistics() { m_tabs->setCurrentWidget(m_statistics); }
 
 void ResultsPanel::setContactOptions(bool rawForce, int pantograph) {
     m_options.rawForce = rawForce;
@@ -202,6 +212,8 @@ void ResultsPanel::updateCharts() {
         m_tabs->setTabVisible(i, contact);
     }
     m_tabs->setTabVisible(m_tabs->indexOf(m_assessment), contact);
+    m_tabs->setTabVisible(m_tabs->indexOf(m_statistics), contact);
+    fillStatisticsTable(m_statistics, result.get());
 }
 
 void ResultsPanel::exportCurrentPng() {

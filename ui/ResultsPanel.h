@@ -14,6 +14,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QSize;
+class QTableWidget;
 class QTabWidget;
 
 namespace catenary {
@@ -40,6 +41,8 @@ public:
     ChartView* currentChart() const; // null on the assessment tab
     void showChart(Chart which);
     void showAssessment();
+    void showStatistics();
+    QTableWidget* statistics() const { return m_statistics; }
     AssessmentPanel* assessment() const { return m_assessment; }
     QTabWidget* tabs() const { return m_tabs; }
 
@@ -59,6 +62,7 @@ private:
     QTabWidget* m_tabs = nullptr;
     ChartView* m_charts[ChartCount] = {};
     AssessmentPanel* m_assessment = nullptr;
+    QTableWidget* m_statistics = nullptr; // of every pantograph, band and span
     QLabel* m_readout = nullptr;
     QCheckBox* m_showAll = nullptr;
     QCheckBox* m_raw = nullptr;

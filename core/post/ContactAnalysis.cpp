@@ -95,6 +95,9 @@ ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) 
                         "' (analysis.from_m/to_m, dynamics.duration_s)");
         }
         a.statistics = forceStatistics(inSection);
+        for (const BandSignal& band : a.bands) {
+            a.bandStatistics.push_back(forceStatistics(select(band.force, a.position, a.from, a.to)));
+        }
         // Contact loss from the raw force at every time step in the section.
         int steps = 0, lost = 0;
         bool wasLost = false;
@@ -110,6 +113,9 @@ ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) 
         }
         a.contactLossPercent = steps > 0 ? 100.0 * lost / steps : 0.0;
         a.statistics.contactLossPercent = a.contactLossPercent;
+        for (ForceStatistics& b : a.bandStatistics) {
+            b.contactLossPercent = a.contactLossPercent; // of the raw force: the same in every band
+        }
         a.histogram = histogram(inSection, spec.histogramBin);
         // Per-span statistics for the spans of the first section the pantograph runs on.
         std::vector<double> supports;

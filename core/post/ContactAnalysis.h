@@ -33,6 +33,7 @@ struct PantographAnalysis {
     std::vector<std::vector<double>> wireForce; // N, instantaneous, per contact wire
     // Over the analysis section, on the first band (0-20 Hz by default):
     ForceStatistics statistics;
+    std::vector<ForceStatistics> bandStatistics; // over the section, one per band (first = statistics)
     double contactLossPercent = 0.0;  // % of time steps without contact (raw force)
     int contactLosses = 0;            // separate losses of contact
     Histogram histogram;

@@ -15,6 +15,7 @@
 #include <QDir>
 #include <QFile>
 #include <QLineSeries>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QValueAxis>
 
@@ -171,4 +172,26 @@ TEST(ResultCharts, ExportAllChartsWritesEveryChartWithData) {
     const QByteArray text = contact.readAll();
     EXPECT_TRUE(text.contains("pantograph 0-20 Hz"));
     EXPECT_FALSE(text.contains("droppers")) << "marks are not data";
+}
+
+TEST(ResultCharts, StatisticsTableHasEveryBandAndSpanWithoutARangesCase) {
+    const SampleRun& run = en50318Run();
+    ModelDocument document;
+    Model model = run.model;
+    model.train.speed = 160.0 / 3.6; // m/s: no case of the bundled ranges matches (the result is unchanged)
+    document.reset(model, QString());
+    document.setResults(run.result);
+    ResultsPanel panel(&document);
+    QTableWidget* table = panel.statistics();
+    ASSERT_NE(table, nullptr);
+    // 3 filter bands and the 2 spans of the 240-360 m section
+    ASSERT_EQ(table->rowCount(), 5);
+    EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("0-20 Hz"));
+    EXPECT_EQ(table->item(1, 1)->text(), QStringLiteral("0-5 Hz"));
+    EXPECT_EQ(table->item(2, 1)->text(), QStringLiteral("5-20 Hz"));
+    EXPECT_EQ(table->item(3, 1)->text(), QStringLiteral("span 240-300 m"));
+    const post::ForceStatistics& s = run.result->contact->pantographs.front().statistics;
+    EXPECT_EQ(table->item(0, 2)->text(), QString::number(s.mean, 'f', 1));
+    EXPECT_EQ(table->item(0, 3)->text(), QString::number(s.std, 'f', 1));
+    EXPECT_EQ(table->horizontalHeaderItem(3)->text(), QStringLiteral("σ [N]"));
 }

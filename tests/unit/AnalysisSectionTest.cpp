@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 using catenary::Model;
@@ -44,4 +45,28 @@ TEST(AnalysisSection, TwoSamplesInsideAreEnough) {
     m.analysis.from = m.train.start + m.train.speed * m.dynamics.duration; // m, reached at the last sample only
     m.analysis.to = *m.analysis.from + 10.0;
     EXPECT_THROW(catenary::post::checkAnalysisSection(m), ModelError);
+}
+
+// Statistics of every filter band over the section: the first is the assessed one; the 0-5 Hz
+// band keeps the mean and the 5-20 Hz band none of it; the parts of the variance add up to about
+// that of 0-20 Hz (the bands barely overlap, Butterworth edges aside).
+TEST(AnalysisSection, StatisticsOfEveryBand) {
+    Model m = catenary::loadModel(CATENARY_SOURCE_DIR "/samples/en50318-2002-250.json");
+    m.discretization.maxElementLength = 0.5; // m: a coarse mesh is enough for this bookkeeping
+    m.dynamics.timeStep = 1e-3;              // s
+    const catenary::JobResult r = catenary::runJob(m, true);
+    ASSERT_TRUE(r.contact.has_value());
+    const catenary::post::PantographAnalysis& p = r.contact->pantographs.front();
+    ASSERT_EQ(p.bandStatistics.size(), 3u);
+    EXPECT_EQ(p.bandStatistics[0].mean, p.statistics.mean);
+    EXPECT_EQ(p.bandStatistics[0].std, p.statistics.std);
+    EXPECT_EQ(p.bandStatistics[0].max, p.statistics.max);
+    EXPECT_NEAR(p.bandStatistics[1].mean, p.statistics.mean, 0.01 * p.statistics.mean); // 0-5 Hz
+    EXPECT_NEAR(p.bandStatistics[2].mean, 0.0, 0.02 * p.statistics.mean);               // 5-20 Hz
+    const double low = p.bandStatistics[1].std, high = p.bandStatistics[2].std;
+    EXPECT_NEAR(std::sqrt(low * low + high * high), p.statistics.std, 0.1 * p.statistics.std);
+    for (const catenary::post::ForceStatistics& s : p.bandStatistics) {
+        EXPECT_EQ(s.samples, p.statistics.samples);
+        EXPECT_NEAR(s.statMax, s.mean + 3.0 * s.std, 1e-9 * (1.0 + std::abs(s.statMax)));
+    }
 }

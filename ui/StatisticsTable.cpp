@@ -1,0 +1,77 @@
+#include "StatisticsTable.h"
+
+#include "run/Job.h"
+
+#include <QCoreApplication>
+#include <QHeaderView>
+#include <QTableWidget>
+
+namespace catenary::ui {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("StatisticsTable", text); }
+
+QString bandName(const post::FilterBand& band) {
+    return band.low > 0.0 ? tr("%1-%2 Hz").arg(band.low).arg(band.high) : tr("0-%1 Hz").arg(band.high);
+}
+
+} // namespace
+
+std::vector<StatisticsRow> statisticsRows(const JobResult& result) {
+    std::vector<StatisticsRow> rows;
+    if (!result.contact) {
+        return rows;
+    }
+    for (const post::PantographAnalysis& p : result.contact->pantographs) {
+        const QString name = QString::fromStdString(p.name);
+        for (std::size_t b = 0; b < p.bands.size() && b < p.bandStatistics.size(); ++b) {
+            rows.push_back({name, bandName(p.bands[b].band), p.bandStatistics[b]});
+        }
+        for (const post::SpanStatistics& span : p.spans) { // on the first band
+            rows.push_back({name, tr("span %1-%2 m").arg(span.from, 0, 'f', 0).arg(span.to, 0, 'f', 0),
+                            span.statistics});
+        }
+    }
+    return rows;
+}
+
+QStringList statisticsHeader() {
+    return {tr("Pantograph"), tr("Band / span"), tr("Fm [N]"),  tr("σ [N]"),   tr("Fm+3σ [N]"),
+            tr("Fm−3σ [N]"),  tr("max [N]"),     tr("min [N]"), tr("samples"), tr("contact loss [%]")};
+}
+
+QStringList statisticsCells(const StatisticsRow& row) {
+    const post::ForceStatistics& s = row.s;
+    auto n = [](double v, int decimals = 1) {
+        const QString text = QString::number(v, 'f', decimals);
+        return text.startsWith(QLatin1Char('-')) && text.toDouble() == 0.0 ? text.mid(1) : text; // no "-0.0"
+    };
+    return {row.pantograph, row.part,  n(s.mean), n(s.std),
+            n(s.statMax),   n(s.statMin), n(s.max), n(s.min),
+            QString::number(s.samples), n(s.contactLossPercent, 2)};
+}
+
+void fillStatisticsTable(QTableWidget* table, const JobResult* result) {
+    const QStringList header = statisticsHeader();
+    table->clear();
+    table->setColumnCount(static_cast<int>(header.size()));
+    table->setHorizontalHeaderLabels(header);
+    const std::vector<StatisticsRow> rows = result ? statisticsRows(*result) : std::vector<StatisticsRow>{};
+    table->setRowCount(static_cast<int>(rows.size()));
+    for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+        const QStringList cells = statisticsCells(rows[static_cast<std::size_t>(r)]);
+        for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+            if (c >= 2) {
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            }
+            table->setItem(r, c, item);
+        }
+    }
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->resizeColumnsToContents();
+}
+
+} // namespace catenary::ui
