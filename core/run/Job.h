@@ -26,7 +26,7 @@ struct JobResult {
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
                  std::stop_token stop = {});
 
-// Output contract (docs/output-format.md): summary.json, probes.csv, snapshots.csv, with
+// Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, probes.csv, snapshots.csv, with
 // pantographs contact.csv, uplift.csv and psd.csv, and the static results (static_nodes.csv,
 // static_droppers.csv, static_spans.csv, static_supports.csv), each written atomically.
 void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir);
