@@ -29,3 +29,4 @@ endif()
 
 add_subdirectory(install)
 add_subdirectory(sweep)
+add_subdirectory(csv)

@@ -1,5 +1,8 @@
 #include "ChartView.h"
 
+#include "util/AtomicFile.h"
+#include "util/Csv.h"
+
 #include <QAreaSeries>
 #include <QFile>
 #include <QGraphicsLayout>
@@ -10,7 +13,6 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScatterSeries>
-#include <QTextStream>
 
 #include <algorithm>
 #include <limits>
@@ -237,27 +239,26 @@ bool ChartView::exportPng(const QString& file, const QSize& size) {
 }
 
 bool ChartView::exportCsv(const QString& file) const {
-    QFile out(file);
-    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
-        return false;
-    }
-    QTextStream stream(&out);
     const QString xTitle = m_axisX ? m_axisX->titleText() : QStringLiteral("x");
     // long format: one row per point, so series of different lengths fit one table
-    stream << "series," << '"' << xTitle << "\",\"" << yAxisTitle() << "\"\n";
+    CsvWriter csv;
+    csv.field("series").field(xTitle.toStdString()).field(yAxisTitle().toStdString()).endRow();
     for (QAbstractSeries* abstract : chart()->series()) {
         auto* series = qobject_cast<QXYSeries*>(abstract);
         if (!series) {
             continue; // shaded bands
         }
-        const QString name = series->name().replace('"', QStringLiteral("\"\""));
+        const std::string name = series->name().toStdString();
         for (const QPointF& p : series->points()) {
-            stream << '"' << name << "\"," << QString::number(p.x(), 'g', 12) << ','
-                   << QString::number(p.y(), 'g', 12) << '\n';
+            csv.field(name).field(p.x()).field(p.y()).endRow();
         }
     }
-    stream.flush();
-    return out.error() == QFileDevice::NoError;
+    try {
+        writeFileAtomically(QFile::encodeName(file).toStdString(), csv.text());
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
 }
 
 void ChartView::mousePressEvent(QMouseEvent* event) {

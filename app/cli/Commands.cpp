@@ -5,6 +5,7 @@
 #include "io/ModelIO.h"
 #include "post/Assessment.h"
 #include "util/AtomicFile.h"
+#include "util/Csv.h"
 #include "run/Job.h"
 
 #include <cerrno>
@@ -87,6 +88,13 @@ private:
 namespace {
 
 void printSummary(const Model& model, const JobResult& result, const RunOptions& options);
+
+// One number in printf notation, for the model-problem tables (fixed precision, not round-trip).
+std::string formatted(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
 
 } // namespace
 
@@ -226,8 +234,8 @@ int modelProblemsCommand(const std::string& samplesDir, const std::string& outDi
     const DampingModel dampings[] = {DampingModel::Viscous, DampingModel::Rayleigh};
     std::string md = "| Problem | Damping | Scheme | Displacement error | Velocity error | Shape error |\n"
                      "|---|---|---|---|---|---|\n";
-    std::string csv = "problem,damping,scheme,element_m,time_step_s,displacement_error,velocity_error,"
-                      "velocity_rms_m_per_s,shape_error,dofs,steps,wall_s\n";
+    CsvWriter csv({"problem", "damping", "scheme", "element_m", "time_step_s", "displacement_error", "velocity_error",
+                   "velocity_rms_m_per_s", "shape_error", "dofs", "steps", "wall_s"});
     char buf[512];
     for (int problem = 1; problem <= 3; ++problem) {
         const Model base = loadModel(dir / ("model-problem-" + std::to_string(problem) + ".json"));
@@ -245,25 +253,29 @@ int modelProblemsCommand(const std::string& samplesDir, const std::string& outDi
                                            : std::to_string(r.velocityError).substr(0, 6).c_str(),
                               problem == 1 ? "-" : std::to_string(r.shapeError).substr(0, 6).c_str());
                 md += buf;
-                std::snprintf(buf, sizeof buf, "%d,%s,%s,%g,%g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.3f\n", problem, dname, scheme,
-                              settings.elementLength, settings.timeStep, r.displacementError, r.velocityError,
-                              r.velocityRmsError, r.shapeError, r.dofs, r.steps, r.wallSeconds);
-                csv += buf;
-                std::string curve = "t,u_fe,u_exact,v_fe,v_exact\n";
+                csv.field(problem).field(dname).field(scheme);
+                csv.rawField(formatted("%g", settings.elementLength)).rawField(formatted("%g", settings.timeStep));
+                for (double e : {r.displacementError, r.velocityError, r.velocityRmsError, r.shapeError}) {
+                    csv.rawField(formatted("%.6g", e));
+                }
+                csv.field(r.dofs).field(r.steps).rawField(formatted("%.3f", r.wallSeconds)).endRow();
+                CsvWriter curve({"t", "u_fe", "u_exact", "v_fe", "v_exact"});
                 for (std::size_t i = 0; i < r.times.size(); ++i) {
-                    std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g,%.9g,%.9g\n", r.times[i], r.displacement[i],
-                                  r.exactDisplacement[i], r.velocity[i], r.exactVelocity[i]);
-                    curve += buf;
+                    curve.rawField(formatted("%.6g", r.times[i]));
+                    for (double v : {r.displacement[i], r.exactDisplacement[i], r.velocity[i], r.exactVelocity[i]}) {
+                        curve.rawField(formatted("%.9g", v));
+                    }
+                    curve.endRow();
                 }
                 const std::string stem = "mp" + std::to_string(problem) + "-" + dname + "-" + scheme;
-                writeFileAtomically(fs::path(outDir) / (stem + "-history.csv"), curve);
+                writeFileAtomically(fs::path(outDir) / (stem + "-history.csv"), curve.text());
                 if (!r.shape.empty()) {
-                    std::string shape = "x,u_fe,u_exact\n";
+                    CsvWriter shape({"x", "u_fe", "u_exact"});
                     for (std::size_t i = 0; i < r.shape.size(); ++i) {
-                        std::snprintf(buf, sizeof buf, "%.6g,%.9g,%.9g\n", r.shapeX[i], r.shape[i], r.exactShape[i]);
-                        shape += buf;
+                        shape.rawField(formatted("%.6g", r.shapeX[i])).rawField(formatted("%.9g", r.shape[i]));
+                        shape.rawField(formatted("%.9g", r.exactShape[i])).endRow();
                     }
-                    writeFileAtomically(fs::path(outDir) / (stem + "-shape.csv"), shape);
+                    writeFileAtomically(fs::path(outDir) / (stem + "-shape.csv"), shape.text());
                 }
             }
         }
@@ -304,7 +316,7 @@ int modelProblemsCommand(const std::string& samplesDir, const std::string& outDi
         }
     }
     writeFileAtomically(fs::path(outDir) / "model-problems.md", md);
-    writeFileAtomically(fs::path(outDir) / "model-problems.csv", csv);
+    writeFileAtomically(fs::path(outDir) / "model-problems.csv", csv.text());
     std::printf("%s", md.c_str());
     return 0;
 }

@@ -64,84 +64,64 @@ json staticJson(const Model& model, const JobResult& r) {
 }
 
 std::string probesCsv(const DynamicResult& d) {
-    std::string out = "t";
+    CsvWriter csv;
+    csv.field("t");
     for (const ProbeSeries& p : d.probes) {
-        out += "," + p.name + "," + p.name + ".v";
+        csv.field(p.name).field(p.name + ".v");
     }
-    out += '\n';
+    csv.endRow();
     for (std::size_t i = 0; i < d.sampleTimes.size(); ++i) {
-        appendNumber(out, d.sampleTimes[i]);
+        csv.field(d.sampleTimes[i]);
         for (const ProbeSeries& p : d.probes) {
-            out += ',';
-            appendNumber(out, p.displacement[i]);
-            out += ',';
-            appendNumber(out, p.velocity[i]);
+            csv.field(p.displacement[i]).field(p.velocity[i]);
         }
-        out += '\n';
+        csv.endRow();
     }
-    return out;
+    return csv.take();
 }
 
 std::string snapshotsCsv(const DynamicResult& d) {
-    std::string out = "t,wire,x,uz\n";
+    CsvWriter csv({"t", "wire", "x", "uz"});
     for (const Snapshot& s : d.snapshots) {
         for (std::size_t i = 0; i < s.x.size(); ++i) {
-            appendNumber(out, s.time);
-            out += ',' + s.wire + ',';
-            appendNumber(out, s.x[i]);
-            out += ',';
-            appendNumber(out, s.uz[i]);
-            out += '\n';
+            csv.field(s.time).field(s.wire).field(s.x[i]).field(s.uz[i]).endRow();
         }
     }
-    return out;
+    return csv.take();
 }
 
 std::string nodesCsv(const JobResult& r) {
-    std::string out = "wire,x,y,z\n";
+    CsvWriter csv({"wire", "x", "y", "z"});
     for (const MeshWire& w : r.mesh.wires) {
         for (int n : w.nodes) {
             const auto& p = r.statics.positions[static_cast<std::size_t>(n)];
-            out += w.name + ',';
-            appendNumber(out, p.x());
-            out += ',';
-            appendNumber(out, p.y());
-            out += ',';
-            appendNumber(out, p.z());
-            out += '\n';
+            csv.field(w.name).field(p.x()).field(p.y()).field(p.z()).endRow();
         }
     }
-    return out;
+    return csv.take();
 }
 
 std::string droppersCsv(const Model& model, const JobResult& r) {
-    std::string out = "section,span,x,upper_wire,lower_wire,unstretched_length_m,length_m,force_N,"
-                      "contact_height_m,design_height_m\n";
+    CsvWriter csv({"section", "span", "x", "upper_wire", "lower_wire", "unstretched_length_m", "length_m", "force_N",
+                   "contact_height_m", "design_height_m"});
     for (const MeshDropper& d : r.mesh.droppers) {
         const MeshElement& e = r.mesh.elements[static_cast<std::size_t>(d.element)];
         const auto& p1 = r.statics.positions[static_cast<std::size_t>(d.upperNode)];
         const auto& p2 = r.statics.positions[static_cast<std::size_t>(d.lowerNode)];
-        out += model.sections[static_cast<std::size_t>(d.section)].name + ',' + std::to_string(d.span + 1) + ',';
-        appendNumber(out, d.x);
-        out += ',' + r.mesh.wires[static_cast<std::size_t>(r.mesh.nodes[static_cast<std::size_t>(d.upperNode)].wire)].name;
-        out += ',' + r.mesh.wires[static_cast<std::size_t>(d.lowerWire)].name + ',';
-        appendNumber(out, e.restLength);
-        out += ',';
-        appendNumber(out, (p1 - p2).norm());
-        out += ',';
-        appendNumber(out, r.statics.elementForce[static_cast<std::size_t>(d.element)]);
-        out += ',';
-        appendNumber(out, p2.z());
-        out += ',';
-        appendNumber(out, d.designLowerHeight);
-        out += '\n';
+        csv.field(model.sections[static_cast<std::size_t>(d.section)].name).field(d.span + 1).field(d.x);
+        csv.field(r.mesh.wires[static_cast<std::size_t>(r.mesh.nodes[static_cast<std::size_t>(d.upperNode)].wire)].name);
+        csv.field(r.mesh.wires[static_cast<std::size_t>(d.lowerWire)].name);
+        csv.field(e.restLength).field((p1 - p2).norm());
+        csv.field(r.statics.elementForce[static_cast<std::size_t>(d.element)]);
+        csv.field(p2.z()).field(d.designLowerHeight).endRow();
     }
-    return out;
+    return csv.take();
 }
 
 // Lowest and highest point of each wire in each span.
 std::string spansCsv(const Model& model, const JobResult& r) {
-    std::string out = "section,span,x_start_m,length_m,wire,min_height_m,max_height_m,mid_span_height_m\n";
+    CsvWriter csv({"section", "span", "x_start_m", "length_m", "wire", "min_height_m", "max_height_m",
+                   "mid_span_height_m"});
     for (const MeshWire& w : r.mesh.wires) {
         const auto& xs = r.mesh.sectionSupportX[static_cast<std::size_t>(w.section)];
         for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
@@ -162,34 +142,23 @@ std::string spansCsv(const Model& model, const JobResult& r) {
                 const auto& b = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg) + 1])];
                 zmid = (1 - w2) * a.z() + w2 * b.z();
             }
-            out += model.sections[static_cast<std::size_t>(w.section)].name + ',' + std::to_string(k + 1) + ',';
-            appendNumber(out, xs[k]);
-            out += ',';
-            appendNumber(out, xs[k + 1] - xs[k]);
-            out += ',' + w.name + ',';
-            appendNumber(out, zmin);
-            out += ',';
-            appendNumber(out, zmax);
-            out += ',';
-            appendNumber(out, zmid);
-            out += '\n';
+            csv.field(model.sections[static_cast<std::size_t>(w.section)].name).field(k + 1);
+            csv.field(xs[k]).field(xs[k + 1] - xs[k]).field(w.name);
+            csv.field(zmin).field(zmax).field(zmid).endRow();
         }
     }
-    return out;
+    return csv.take();
 }
 
 std::string supportsCsv(const Model& model, const JobResult& r) {
-    std::string out = "section,support,x,wire,type,vertical_reaction_N\n";
+    CsvWriter csv({"section", "support", "x", "wire", "type", "vertical_reaction_N"});
     for (std::size_t i = 0; i < r.mesh.supports.size(); ++i) {
         const MeshSupport& s = r.mesh.supports[i];
-        out += model.sections[static_cast<std::size_t>(s.section)].name + ',' + std::to_string(s.index + 1) + ',';
-        appendNumber(out, s.x);
-        out += ',' + r.mesh.wires[static_cast<std::size_t>(r.mesh.nodes[static_cast<std::size_t>(s.node)].wire)].name;
-        out += std::string(",") + toString(s.spec.kind) + ',';
-        appendNumber(out, r.statics.reactionZ[i]);
-        out += '\n';
+        csv.field(model.sections[static_cast<std::size_t>(s.section)].name).field(s.index + 1).field(s.x);
+        csv.field(r.mesh.wires[static_cast<std::size_t>(r.mesh.nodes[static_cast<std::size_t>(s.node)].wire)].name);
+        csv.field(toString(s.spec.kind)).field(r.statics.reactionZ[i]).endRow();
     }
-    return out;
+    return csv.take();
 }
 
 double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
@@ -231,75 +200,74 @@ json pantographsJson(const post::ContactAnalysis& c) {
 }
 
 std::string contactCsv(const post::ContactAnalysis& c) {
-    std::string out = "t";
+    CsvWriter csv;
+    csv.field("t");
     for (const post::PantographAnalysis& p : c.pantographs) {
-        out += "," + p.name + ".x," + p.name + ".F_raw," + p.name + ".F_filtered," + p.name + ".head_z," + p.name +
-               ".y";
+        for (const char* column : {".x", ".F_raw", ".F_filtered", ".head_z", ".y"}) {
+            csv.field(p.name + column);
+        }
         for (std::size_t b = 1; b < p.bands.size(); ++b) {
             char label[64];
             std::snprintf(label, sizeof label, ".F_%g-%gHz", p.bands[b].band.low, p.bands[b].band.high);
-            out += "," + p.name + label;
+            csv.field(p.name + label);
         }
         if (p.wireNames.size() > 1) {
             for (const std::string& w : p.wireNames) {
-                out += "," + p.name + ".F." + w;
+                csv.field(p.name + ".F." + w);
             }
         }
     }
-    out += '\n';
+    csv.endRow();
     for (std::size_t k = 0; k < c.time.size(); ++k) {
-        appendNumber(out, c.time[k]);
+        csv.field(c.time[k]);
         for (const post::PantographAnalysis& p : c.pantographs) {
-            const double values[] = {p.position[k], p.rawForce[k],
-                                     p.bands.empty() ? p.meanForce[k] : p.bands.front().force[k], p.headHeight[k]};
-            for (double v : values) {
-                out += ',';
-                appendNumber(out, v);
-            }
-            out += ',';
+            csv.field(p.position[k]).field(p.rawForce[k]);
+            csv.field(p.bands.empty() ? p.meanForce[k] : p.bands.front().force[k]).field(p.headHeight[k]);
             if (std::isfinite(p.lateral[k])) {
-                appendNumber(out, p.lateral[k]);
+                csv.field(p.lateral[k]);
+            } else {
+                csv.emptyField();
             }
             for (std::size_t b = 1; b < p.bands.size(); ++b) {
-                out += ',';
-                appendNumber(out, p.bands[b].force[k]);
+                csv.field(p.bands[b].force[k]);
             }
             if (p.wireNames.size() > 1) {
                 for (const auto& wf : p.wireForce) {
-                    out += ',';
-                    appendNumber(out, wf[k]);
+                    csv.field(wf[k]);
                 }
             }
         }
-        out += '\n';
+        csv.endRow();
     }
-    return out;
+    return csv.take();
 }
 
 std::string upliftCsv(const post::ContactAnalysis& c) {
-    std::string out = "section,support,x,wire,max_uplift_mm\n";
+    CsvWriter csv({"section", "support", "x", "wire", "max_uplift_mm"});
     for (const SupportUplift& u : c.supportUplift) {
-        out += u.section + ',' + std::to_string(u.support + 1) + ',';
-        appendNumber(out, u.x);
-        out += ',' + u.wire + ',';
-        appendNumber(out, 1000.0 * u.maxUplift);
-        out += '\n';
+        csv.field(u.section).field(u.support + 1).field(u.x).field(u.wire).field(1000.0 * u.maxUplift).endRow();
     }
-    return out;
+    return csv.take();
 }
 
 std::string psdCsv(const post::ContactAnalysis& c) {
-    std::string out = "pantograph,f_Hz,psd_N2_per_Hz\n";
+    CsvWriter csv({"pantograph", "f_Hz", "psd_N2_per_Hz"});
     for (const post::PantographAnalysis& p : c.pantographs) {
         for (std::size_t i = 0; i < p.psd.frequency.size(); ++i) {
-            out += p.name + ',';
-            appendNumber(out, p.psd.frequency[i]);
-            out += ',';
-            appendNumber(out, p.psd.value[i]);
-            out += '\n';
+            csv.field(p.name).field(p.psd.frequency[i]).field(p.psd.value[i]).endRow();
         }
     }
-    return out;
+    return csv.take();
+}
+
+std::string elasticityCsv(const JobResult& r) {
+    CsvWriter csv({"wire", "x", "elasticity_mm_per_N"});
+    for (const ElasticityCurve& c : r.elasticity) {
+        for (std::size_t i = 0; i < c.x.size(); ++i) {
+            csv.field(c.wire).field(c.x[i]).field(1000.0 * c.elasticity[i]).endRow();
+        }
+    }
+    return csv.take();
 }
 
 } // namespace
@@ -322,17 +290,7 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
     writeFileAtomically(dir / "static_droppers.csv", droppersCsv(model, result));
     writeFileAtomically(dir / "static_spans.csv", spansCsv(model, result));
     writeFileAtomically(dir / "static_supports.csv", supportsCsv(model, result));
-    std::string elasticity = "wire,x,elasticity_mm_per_N\n";
-    for (const ElasticityCurve& c : result.elasticity) {
-        for (std::size_t i = 0; i < c.x.size(); ++i) {
-            elasticity += c.wire + ',';
-            appendNumber(elasticity, c.x[i]);
-            elasticity += ',';
-            appendNumber(elasticity, 1000.0 * c.elasticity[i]);
-            elasticity += '\n';
-        }
-    }
-    writeFileAtomically(dir / "static_elasticity.csv", elasticity);
+    writeFileAtomically(dir / "static_elasticity.csv", elasticityCsv(result));
     if (result.dynamics) {
         const DynamicResult& d = *result.dynamics;
         summary["run"] = {{"dofs", d.dofs},

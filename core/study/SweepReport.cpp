@@ -48,20 +48,6 @@ const PantographRow* rowOf(const CaseResult& r, const std::string& name) {
     return nullptr;
 }
 
-std::string csvField(const std::string& text) {
-    if (text.find_first_of(",\"\n\r") == std::string::npos) {
-        return text;
-    }
-    std::string quoted = "\"";
-    for (char c : text) {
-        quoted += c;
-        if (c == '"') {
-            quoted += '"';
-        }
-    }
-    return quoted + "\"";
-}
-
 std::string number(double v) {
     std::string s;
     if (std::isfinite(v)) {
@@ -141,32 +127,33 @@ std::string tickLabel(double v) {
 } // namespace
 
 std::string sweepCsv(const PreparedStudy& study, const std::vector<CaseResult>& results) {
-    std::string csv = "case";
+    CsvWriter csv;
+    csv.field("case");
     for (const ParameterSpec& p : study.spec.parameters) {
-        csv += "," + csvField(p.path);
+        csv.field(p.path);
     }
     for (const std::string& name : study.pantographs) {
         for (const char* column : kStatColumns) {
-            csv += "," + csvField(name + ":" + column);
+            csv.field(name + ":" + column);
         }
     }
-    csv += ",max_uplift_at_supports_mm,wall_s,status\n";
+    csv.field("max_uplift_at_supports_mm").field("wall_s").field("status").endRow();
     for (const CaseResult* r : byNumber(results)) {
         const StudyCase& c = caseOf(study, *r);
-        csv += std::to_string(r->number);
+        csv.field(r->number);
         for (std::size_t p = 0; p < study.spec.parameters.size(); ++p) {
-            csv += "," + csvField(study.spec.parameters[p].values[c.valueIndex[p]].label());
+            csv.field(study.spec.parameters[p].values[c.valueIndex[p]].label());
         }
         for (const std::string& name : study.pantographs) {
             const PantographRow* row = rowOf(*r, name);
             for (std::size_t k = 0; k < kStatColumns.size(); ++k) {
-                csv += "," + (row ? number(statValues(*row)[k]) : std::string());
+                csv.rawField(row ? number(statValues(*row)[k]) : std::string());
             }
         }
-        csv += "," + (r->maxUpliftAtSupports ? number(kMillimetresPerMetre * *r->maxUpliftAtSupports) : std::string());
-        csv += "," + fixed(r->wallSeconds, 3) + "," + csvField(r->status) + "\n";
+        csv.rawField(r->maxUpliftAtSupports ? number(kMillimetresPerMetre * *r->maxUpliftAtSupports) : std::string());
+        csv.rawField(fixed(r->wallSeconds, 3)).field(r->status).endRow();
     }
-    return csv;
+    return csv.take();
 }
 
 std::string sweepJson(const PreparedStudy& study, const std::vector<CaseResult>& results) {
