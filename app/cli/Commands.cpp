@@ -156,23 +156,14 @@ void checkOutputFile(const std::filesystem::path& file) {
     }
 }
 
-void removeStaleAssessment(const std::filesystem::path& dir) {
-    for (const char* name : {"assessment.json", "assessment.md"}) {
-        std::error_code ec;
-        std::filesystem::remove(dir / name, ec);
-    }
-}
-
 int runCommand(const RunOptions& options, bool withDynamics) {
     const Model model = loadModel(options.model);
-    const bool earlier = prepareOutputFolder(options.outDir);
+    prepareOutputFolder(options.outDir);
+    checkResultFolder(options.outDir); // a folder that is not of results: refused before computing
     ConsoleProgress progress(options.quiet);
     const JobResult result = runJob(model, withDynamics, &progress);
     progress.finishLine();
-    writeResults(model, result, options.outDir);
-    if (earlier) {
-        removeStaleAssessment(options.outDir);
-    }
+    writeResults(model, result, options.outDir); // assessment.* of an earlier `validate` go with the old folder
     printSummary(model, result, options);
     return 0;
 }
@@ -204,18 +195,18 @@ int validateCommand(const ValidateOptions& options) {
         throw Error("the ranges file has no case '" + caseName + "'");
     }
     prepareOutputFolder(options.run.outDir);
+    checkResultFolder(options.run.outDir);
     ConsoleProgress progress(options.run.quiet);
     const JobResult result = runJob(model, true, &progress);
     progress.finishLine();
-    writeResults(model, result, options.run.outDir);
     std::vector<std::pair<std::string, post::AssessedValues>> values;
     for (const post::PantographAnalysis& p : result.contact->pantographs) {
         values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));
     }
     const post::Assessment assessment = post::assess(ranges, caseName, values);
-    const fs::path out(options.run.outDir);
-    writeFileAtomically(out / "assessment.json", post::toJson(assessment));
-    writeFileAtomically(out / "assessment.md", post::toMarkdown(assessment));
+    // the assessment is part of the result folder, replaced with it in one step
+    writeResults(model, result, options.run.outDir,
+                 {{"assessment.json", post::toJson(assessment)}, {"assessment.md", post::toMarkdown(assessment)}});
     printSummary(model, result, options.run);
     std::printf("\nassessment against %s, case %s\n%s\n", ranges.name.c_str(), caseName.c_str(),
                 post::toMarkdown(assessment).c_str());

@@ -29,10 +29,6 @@ bool prepareOutputFolder(const std::filesystem::path& dir);
 // file must not be a folder.
 void checkOutputFile(const std::filesystem::path& file);
 
-// Removes assessment.* of an earlier `validate` in `dir` after a plain run (writeResults removes
-// its own files that a run did not write), so the folder holds one consistent set of results.
-void removeStaleAssessment(const std::filesystem::path& dir);
-
 struct ValidateOptions {
     RunOptions run;
     std::string ranges;   // ranges file, or the name of a bundled one ("en50318-2002")

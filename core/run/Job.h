@@ -6,10 +6,13 @@
 #include "fem/Mesh.h"
 #include "post/ContactAnalysis.h"
 #include "statics/StaticSolver.h"
+#include "util/ResultFolder.h"
 
 #include <filesystem>
 #include <optional>
 #include <stop_token>
+#include <string_view>
+#include <vector>
 
 namespace catenary {
 
@@ -26,9 +29,21 @@ struct JobResult {
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
                  std::stop_token stop = {});
 
-// Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, probes.csv, snapshots.csv, with
-// pantographs contact.csv, uplift.csv and psd.csv, and the static results (static_nodes.csv,
-// static_droppers.csv, static_spans.csv, static_supports.csv), each written atomically.
-void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir);
+// Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, probes.csv,
+// snapshots.csv, with pantographs contact.csv, uplift.csv and psd.csv, and the static results
+// (static_nodes.csv, static_droppers.csv, static_spans.csv, static_supports.csv,
+// static_elasticity.csv), plus `extraFiles` (assessment.json, assessment.md of `validate`).
+// The folder is replaced as a whole (util/ResultFolder.h): a reader sees the old results or the
+// new ones, never a mix; files in it that are not results are kept. Throws IoError when `dir`
+// holds files and none of them is a result (checkResultFolder) or cannot be written.
+void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir,
+                  const std::vector<FolderFile>& extraFiles = {});
+
+// True for the names of the output contract's files (which a new write replaces or removes).
+bool isResultFile(std::string_view name);
+
+// Throws IoError when writeResults would refuse `dir`: not a folder, or a folder holding files
+// none of which is a result (such as the home folder). Missing and empty folders are fine.
+void checkResultFolder(const std::filesystem::path& dir);
 
 } // namespace catenary

@@ -4,8 +4,10 @@
 #include "io/ModelError.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
+#include "util/ResultFolder.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -270,14 +272,49 @@ std::string elasticityCsv(const JobResult& r) {
     return csv.take();
 }
 
+json runJson(const Model& model, const DynamicResult& d) {
+    return {{"dofs", d.dofs},
+            {"bandwidth", d.bandwidth},
+            {"steps", d.steps},
+            {"time_step_s", d.timeStep},
+            {"simulated_s", d.simulated},
+            {"wall_s", d.wallSeconds},
+            {"real_time_factor", d.wallSeconds > 0 ? d.simulated / d.wallSeconds : 0.0},
+            {"integrator", integratorJson(d)},
+            {"plane", model.dynamics.plane == Plane::Vertical ? "vertical" : "3d"},
+            {"factorizations", d.factorizations},
+            {"dropper_state_changes", d.dropperStateChanges},
+            {"unsettled_steps", d.unsettledSteps},
+            {"held_slack", d.heldSlack},
+            {"max_slack_droppers", d.maxSlackDroppers},
+            {"output_rate_Hz", model.dynamics.outputRate},
+            {"phases_s", {{"assembly", d.phases.assembly},
+                          {"right_hand_side", d.phases.rightHandSide},
+                          {"solve", d.phases.solve},
+                          {"droppers", d.phases.droppers},
+                          {"contact", d.phases.contact},
+                          {"output", d.phases.output}}}};
+}
+
+// The output contract: every file a result folder may hold (docs/output-format.md).
+constexpr std::array<std::string_view, 13> kResultFiles = {
+    "summary.json",        "static_nodes.csv",      "static_droppers.csv", "static_spans.csv",
+    "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
+    "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
+    "assessment.md"};
+
 } // namespace
 
-void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-        throw IoError("cannot create output folder " + dir.string() + ": " + ec.message());
-    }
+bool isResultFile(std::string_view name) {
+    return std::find(kResultFiles.begin(), kResultFiles.end(), name) != kResultFiles.end();
+}
+
+void checkResultFolder(const std::filesystem::path& dir) {
+    checkReplaceableFolder(dir, isResultFile);
+}
+
+void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir,
+                  const std::vector<FolderFile>& extraFiles) {
     json summary;
     summary["program"] = {{"name", "catenary-studio"}, {"version", CATENARY_VERSION}};
     summary["model"] = model.name;
@@ -286,34 +323,14 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                        {"wires", result.mesh.wires.size()},
                        {"droppers", result.mesh.droppers.size()}};
     summary["static"] = staticJson(model, result);
-    writeFileAtomically(dir / "static_nodes.csv", nodesCsv(result));
-    writeFileAtomically(dir / "static_droppers.csv", droppersCsv(model, result));
-    writeFileAtomically(dir / "static_spans.csv", spansCsv(model, result));
-    writeFileAtomically(dir / "static_supports.csv", supportsCsv(model, result));
-    writeFileAtomically(dir / "static_elasticity.csv", elasticityCsv(result));
+    std::vector<FolderFile> files = {{"static_nodes.csv", nodesCsv(result)},
+                                     {"static_droppers.csv", droppersCsv(model, result)},
+                                     {"static_spans.csv", spansCsv(model, result)},
+                                     {"static_supports.csv", supportsCsv(model, result)},
+                                     {"static_elasticity.csv", elasticityCsv(result)}};
     if (result.dynamics) {
         const DynamicResult& d = *result.dynamics;
-        summary["run"] = {{"dofs", d.dofs},
-                          {"bandwidth", d.bandwidth},
-                          {"steps", d.steps},
-                          {"time_step_s", d.timeStep},
-                          {"simulated_s", d.simulated},
-                          {"wall_s", d.wallSeconds},
-                          {"real_time_factor", d.wallSeconds > 0 ? d.simulated / d.wallSeconds : 0.0},
-                          {"integrator", integratorJson(d)},
-                          {"plane", model.dynamics.plane == Plane::Vertical ? "vertical" : "3d"},
-                          {"factorizations", d.factorizations},
-                          {"dropper_state_changes", d.dropperStateChanges},
-                          {"unsettled_steps", d.unsettledSteps},
-                          {"held_slack", d.heldSlack},
-                          {"max_slack_droppers", d.maxSlackDroppers},
-                          {"output_rate_Hz", model.dynamics.outputRate},
-                          {"phases_s", {{"assembly", d.phases.assembly},
-                                        {"right_hand_side", d.phases.rightHandSide},
-                                        {"solve", d.phases.solve},
-                                        {"droppers", d.phases.droppers},
-                                        {"contact", d.phases.contact},
-                                        {"output", d.phases.output}}}};
+        summary["run"] = runJson(model, d);
         json probes = json::array();
         for (const ProbeSeries& p : d.probes) {
             const auto [mn, mx] = std::minmax_element(p.displacement.begin(), p.displacement.end());
@@ -326,27 +343,23 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
             summary["pantographs"] = pantographsJson(*result.contact);
             summary["max_uplift_at_supports_mm"] = 1000.0 * result.contact->maxUpliftAtSupports;
             summary["train"] = {{"speed_km_h", model.train.speed * 3.6}, {"pantographs", model.train.pantographs.size()}};
-            writeFileAtomically(dir / "contact.csv", contactCsv(*result.contact));
-            writeFileAtomically(dir / "uplift.csv", upliftCsv(*result.contact));
-            writeFileAtomically(dir / "psd.csv", psdCsv(*result.contact));
+            files.push_back({"contact.csv", contactCsv(*result.contact)});
+            files.push_back({"uplift.csv", upliftCsv(*result.contact)});
+            files.push_back({"psd.csv", psdCsv(*result.contact)});
         }
-        writeFileAtomically(dir / "probes.csv", probesCsv(d));
-        writeFileAtomically(dir / "snapshots.csv", snapshotsCsv(d));
+        files.push_back({"probes.csv", probesCsv(d)});
+        files.push_back({"snapshots.csv", snapshotsCsv(d)});
     }
-    // Files of an earlier job in the same folder that this one does not write would mix two runs
-    // (a static job after a dynamic one, the GUI saving into an old folder, a sweep's case folder).
-    std::vector<const char*> stale;
-    if (!result.dynamics) {
-        stale.insert(stale.end(), {"probes.csv", "snapshots.csv"});
+    for (const FolderFile& f : extraFiles) {
+        if (!isResultFile(f.name) || f.name == "summary.json") {
+            throw IoError("not a file of the result folder: " + f.name);
+        }
+        files.push_back(f);
     }
-    if (!result.contact) {
-        stale.insert(stale.end(), {"contact.csv", "uplift.csv", "psd.csv"});
-    }
-    for (const char* name : stale) {
-        std::filesystem::remove(dir / name, ec); // absent is fine
-    }
-    // The summary goes last: its presence marks a complete set of results.
-    writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+    // The summary goes last: its presence marks a complete set of results. Result files of an
+    // earlier job that this one does not write are not carried into the new folder.
+    files.push_back({"summary.json", summary.dump(2) + "\n"});
+    replaceFolder(dir, files, isResultFile, "summary.json");
 }
 
 } // namespace catenary

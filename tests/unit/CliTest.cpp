@@ -129,3 +129,35 @@ TEST(Cli, ErrorsExitNonZeroWithOneLineNamingTheProblem) {
     CliRun unknownOption = cli("run " + kSamples + "model-problem-1.json --out /tmp/x --bogus");
     EXPECT_NE(unknownOption.exitCode, 0);
 }
+
+TEST(Cli, AFolderOfOtherFilesIsRefusedBeforeTheRunAndLeftAlone) {
+    const fs::path dir = scratch("not-results");
+    std::ofstream(dir / "thesis.tex") << "my thesis\n";
+    const CliRun r = cli("run " + kSamples + "simple-catenary.json --out " + dir.string() + " --quiet");
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.out.find("holds files that are not results"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("thesis.tex"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("static "), std::string::npos) << "refused after the computation: " << r.out;
+    EXPECT_EQ(slurp(dir / "thesis.tex"), "my thesis\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+    for (const auto& entry : fs::directory_iterator(dir.parent_path())) {
+        EXPECT_NE(entry.path().filename().string().rfind("." + dir.filename().string() + ".", 0), 0u) << entry.path();
+    }
+}
+
+TEST(Cli, ValidateThenRunReplacesTheWholeResultFolder) {
+    const fs::path dir = scratch("validate-then-static");
+    const std::string model = std::string(CATENARY_SOURCE_DIR) + "/tests/csv/odd-names.json";
+    const CliRun v = cli("validate " + model + " --ranges en50318-2002 --case '250 km/h' --out " + dir.string() + " --quiet");
+    ASSERT_TRUE(v.exitCode == 0 || v.exitCode == 3) << v.out;
+    EXPECT_TRUE(fs::exists(dir / "assessment.json"));
+    EXPECT_TRUE(fs::exists(dir / "contact.csv"));
+    std::ofstream(dir / "notes.txt") << "mine\n";
+    const CliRun s = cli("static " + model + " --out " + dir.string() + " --quiet");
+    ASSERT_EQ(s.exitCode, 0) << s.out;
+    for (const char* name : {"assessment.json", "assessment.md", "contact.csv", "probes.csv"}) {
+        EXPECT_FALSE(fs::exists(dir / name)) << name;
+    }
+    EXPECT_TRUE(fs::exists(dir / "summary.json"));
+    EXPECT_EQ(slurp(dir / "notes.txt"), "mine\n");
+}
