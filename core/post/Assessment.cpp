@@ -1,6 +1,7 @@
 #include "post/Assessment.h"
 
 #include "util/JsonText.h"
+#include "util/Markdown.h"
 #include "io/JsonParse.h"
 
 #include "io/ModelError.h"
@@ -231,7 +232,7 @@ std::string toMarkdown(const Assessment& assessment) {
     md << "| Pantograph | Quantity | Value | Accepted range | Result |\n";
     md << "|---|---|---:|---|---|\n";
     for (const AssessmentRow& r : assessment.rows) {
-        md << "| " << r.pantograph << " | " << quantityLabel(r.quantity) << " | " << formatNumber(r.value, 1)
+        md << "| " << markdownCell(r.pantograph) << " | " << quantityLabel(r.quantity) << " | " << formatNumber(r.value, 1)
            << " | " << formatLimit(r.lo) << " to " << formatLimit(r.hi) << " | " << (r.pass ? "pass" : "FAIL")
            << " |\n";
     }

@@ -2,6 +2,7 @@
 
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
+#include "util/Markdown.h"
 
 #include <algorithm>
 #include <array>
@@ -78,20 +79,6 @@ std::string xmlEscaped(const std::string& text) {
         case '>': out += "&gt;"; break;
         case '"': out += "&quot;"; break;
         default: out += c;
-        }
-    }
-    return out;
-}
-
-std::string markdownCell(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '|') {
-            out += "\\|";
-        } else if (c == '\n' || c == '\r') {
-            out += ' ';
-        } else {
-            out += c;
         }
     }
     return out;

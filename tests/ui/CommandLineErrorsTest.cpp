@@ -152,8 +152,16 @@ TEST(CliErrorsTest, ReusedFolderKeepsOneSetOfResults) {
     QFile own(QDir(out).filePath(QStringLiteral("notes.txt")));
     ASSERT_TRUE(own.open(QIODevice::WriteOnly));
     own.close();
+    // a folder of the user's files and no results is not taken over by results
+    const Outcome refused = cli({QStringLiteral("run"), model, QStringLiteral("--out"), out, QStringLiteral("--quiet")});
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_TRUE(refused.errors.contains(QStringLiteral("holds files that are not results"))) << refused.errors.toStdString();
+    EXPECT_EQ(QDir(out).entryList(QDir::Files | QDir::NoDotAndDotDot), QStringList{QStringLiteral("notes.txt")});
+    ASSERT_TRUE(own.remove());
     EXPECT_EQ(cli({QStringLiteral("run"), model, QStringLiteral("--out"), out, QStringLiteral("--quiet")}).exitCode, 0);
     EXPECT_TRUE(QFileInfo::exists(QDir(out).filePath(QStringLiteral("probes.csv"))));
+    ASSERT_TRUE(own.open(QIODevice::WriteOnly)); // the user's notes beside the results
+    own.close();
     // statics into the same folder: the dynamic results of the first run go, the user's file stays
     EXPECT_EQ(cli({QStringLiteral("static"), model, QStringLiteral("--out"), out, QStringLiteral("--quiet")}).exitCode,
               0);

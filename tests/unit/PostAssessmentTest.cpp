@@ -184,3 +184,18 @@ TEST(PostAssessment, RejectsBadRangesWithTheJsonPath) {
     }
     EXPECT_THROW(loadRanges("/nonexistent/ranges.json"), catenary::IoError);
 }
+
+TEST(PostAssessment, NamesWithPipesAndLineBreaksKeepTheMarkdownTable) {
+    const RangeSpec spec = loadRanges(kRanges);
+    const Assessment a = assess(spec, "250 km/h", {{"lead|A\nfront", published250()}});
+    const std::string md = toMarkdown(a);
+    EXPECT_NE(md.find("| lead\\|A front | Maximum uplift at supports (mm) | 52.2 | 48 to 55 | pass |"),
+              std::string::npos)
+        << md;
+    for (std::size_t start = 0, end = 0; (end = md.find('\n', start)) != std::string::npos; start = end + 1) {
+        const std::string line = md.substr(start, end - start);
+        if (line.rfind("| lead", 0) == 0) {
+            EXPECT_EQ(line.back(), '|') << line; // one row per line
+        }
+    }
+}
