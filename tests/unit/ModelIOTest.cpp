@@ -1983,3 +1983,30 @@ TEST(ModelSamples, SchemaMatchesTheFormat) {
 
 } // namespace
 } // namespace catenary
+
+namespace catenary {
+
+// Names are free text (docs/model-format.md): commas, quotes, CR and LF are accepted and survive
+// a save and a load.
+TEST(ModelIO, NamesWithCommasQuotesAndLineBreaksRoundTrip) {
+    const Model m = loadModel(CATENARY_SOURCE_DIR "/tests/csv/odd-names.json");
+    EXPECT_EQ(m.sections[0].name, "Sec, \"A\"\nline 2");
+    EXPECT_EQ(m.sections[0].wires[2].name, "CW2\nlower");
+    EXPECT_EQ(m.train.pantographs[1].name, "trail\r\ning");
+    const Model again = parseModel(serializeModel(m));
+    EXPECT_EQ(again.name, m.name);
+    EXPECT_EQ(again.sections[0].name, m.sections[0].name);
+    for (std::size_t i = 0; i < m.sections[0].wires.size(); ++i) {
+        EXPECT_EQ(again.sections[0].wires[i].name, m.sections[0].wires[i].name);
+    }
+    ASSERT_EQ(again.probes.size(), m.probes.size());
+    for (std::size_t i = 0; i < m.probes.size(); ++i) {
+        EXPECT_EQ(again.probes[i].name, m.probes[i].name);
+    }
+    for (std::size_t i = 0; i < m.train.pantographs.size(); ++i) {
+        EXPECT_EQ(again.train.pantographs[i].name, m.train.pantographs[i].name);
+    }
+    EXPECT_EQ(serializeModel(again), serializeModel(m));
+}
+
+} // namespace catenary
