@@ -30,10 +30,7 @@ public:
     CsvWriter& field(const char* text) { return field(std::string_view(text)); }
     CsvWriter& field(const std::string& text) { return field(std::string_view(text)); }
     CsvWriter& field(double v); // shortest round-trip representation (nan, inf as to_chars writes them)
-    template <std::integral T>
-    CsvWriter& field(T v) {
-        return field(std::string_view(std::to_string(v)));
-    }
+    template <std::integral T> CsvWriter& field(T v) { return field(std::string_view(std::to_string(v))); }
     CsvWriter& emptyField() { return field(std::string_view()); }
     // A field already formatted by the caller (a number with a fixed precision): written as is.
     CsvWriter& rawField(std::string_view text);
@@ -47,8 +44,8 @@ private:
     void separate();
 
     std::string m_text;
-    std::size_t m_fields = 0;   // fields in the current row
-    bool m_lastEmpty = false;   // the only field so far is empty (written as "" at the row's end)
+    std::size_t m_fields = 0; // fields in the current row
+    bool m_lastEmpty = false; // the only field so far is empty (written as "" at the row's end)
 };
 
 } // namespace catenary

@@ -42,7 +42,8 @@ bool isDirectoryEntry(const fs::path& p) {
 }
 
 bool sameFile(const fs::path& a, const fs::path& b) {
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     return ::lstat(a.c_str(), &sa) == 0 && ::lstat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
            sa.st_ino == sb.st_ino;
 }
@@ -210,7 +211,8 @@ fs::path resolveTarget(const fs::path& dir) {
 }
 
 bool isMountPoint(const fs::path& dir) {
-    struct stat a {}, b {};
+    struct stat a {
+    }, b{};
     return ::stat(dir.c_str(), &a) == 0 && ::stat(dir.parent_path().c_str(), &b) == 0 && a.st_dev != b.st_dev;
 }
 
@@ -245,9 +247,10 @@ void checkReplaceableFolder(const fs::path& dir, const OwnedName& owned) {
         }
     }
     if (!foreign.empty()) {
-        throw IoError("output folder " + dir.string() + " holds files that are not results (such as '" + foreign +
-                      "'); results replace the whole folder, so choose a new or empty folder or one of earlier "
-                      "results");
+        throw IoError(
+            "output folder " + dir.string() + " holds files that are not results (such as '" + foreign +
+            "'); results replace the whole folder, so choose a new or empty folder or one of earlier "
+            "results");
     }
 }
 

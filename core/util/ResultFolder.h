@@ -36,8 +36,8 @@ void checkReplaceableFolder(const std::filesystem::path& dir, const OwnedName& o
 // (see above). Creates `dir` (and its parents) when missing. When the parent of `dir` is not
 // writable or `dir` is a mount point, no staging folder can be made: the files are then written
 // in place, `lastFile` (the marker of a complete set) removed first and written last.
-void replaceFolder(const std::filesystem::path& dir, const std::vector<FolderFile>& files, const OwnedName& owned,
-                   const std::string& lastFile);
+void replaceFolder(const std::filesystem::path& dir, const std::vector<FolderFile>& files,
+                   const OwnedName& owned, const std::string& lastFile);
 
 // Cleans up after interrupted replacements of `dir`: restores `dir` from an old folder when the
 // process died between the two renames of the fallback, empties leftover staging and old folders

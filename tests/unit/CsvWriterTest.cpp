@@ -1,8 +1,7 @@
 #include "util/Csv.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 using catenary::CsvWriter;

@@ -1,18 +1,18 @@
 // The result folder is replaced all-or-nothing (docs/output-format.md, "The result folder"):
 // user files survive, folders of other files are refused, leftovers of interrupted writes are
 // cleaned up, and a writer killed at any moment leaves the old result or the new one.
+#include "util/ResultFolder.h"
+
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
-#include "util/ResultFolder.h"
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <random>
 #include <sstream>
@@ -101,7 +101,8 @@ const Jobs& jobs() {
         r.modelB.train.speed *= 0.95;
         r.a = runJob(r.modelA, true);
         r.b = runJob(r.modelB, true);
-        const fs::path ref = fs::temp_directory_path() / ("catenary-folder-ref-" + std::to_string(::getpid()));
+        const fs::path ref =
+            fs::temp_directory_path() / ("catenary-folder-ref-" + std::to_string(::getpid()));
         writeResults(r.modelA, r.a, ref / "a");
         writeResults(r.modelB, r.b, ref / "b");
         r.filesA = resultFiles(ref / "a");
@@ -115,8 +116,9 @@ const Jobs& jobs() {
 class ResultFolder : public ::testing::Test {
 protected:
     void SetUp() override {
-        m_parent = fs::temp_directory_path() / ("catenary-result-folder-" + std::to_string(::getpid()) + "-" +
-                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        m_parent =
+            fs::temp_directory_path() / ("catenary-result-folder-" + std::to_string(::getpid()) + "-" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(m_parent);
         fs::create_directories(m_parent);
         m_dir = m_parent / "result";
@@ -142,7 +144,8 @@ TEST_F(ResultFolder, UserFilesAndFoldersInAResultFolderAreKept) {
     EXPECT_EQ(readFile(m_dir / "notes.txt"), "my notes\n");
     EXPECT_EQ(readFile(m_dir / "plots" / "force.png"), "png");
     for (const char* name : {"probes.csv", "snapshots.csv", "contact.csv", "uplift.csv", "psd.csv"}) {
-        EXPECT_FALSE(fs::exists(m_dir / name)) << name; // files of the earlier run that this one does not write
+        EXPECT_FALSE(fs::exists(m_dir / name))
+            << name; // files of the earlier run that this one does not write
     }
     EXPECT_TRUE(fs::exists(m_dir / "summary.json"));
     EXPECT_TRUE(strays(m_parent, "result").empty());
@@ -233,7 +236,8 @@ namespace {
 
 // Starts writeResults of `job` into `dir` in a child process and kills it with SIGKILL after
 // `delay`; true when the child finished before the signal.
-bool writeAndKill(const Model& model, const JobResult& job, const fs::path& dir, std::chrono::microseconds delay) {
+bool writeAndKill(const Model& model, const JobResult& job, const fs::path& dir,
+                  std::chrono::microseconds delay) {
     const pid_t pid = ::fork();
     if (pid == 0) {
         try {
@@ -303,7 +307,8 @@ KillStats killWriters(const fs::path& parent, const fs::path& dir, int points, u
         holdsA = isA;
     }
     writeResults(j.modelA, j.a, dir);
-    EXPECT_EQ(strays(parent, dir.filename().string()), std::vector<std::string>{}) << "leftovers after a write";
+    EXPECT_EQ(strays(parent, dir.filename().string()), std::vector<std::string>{})
+        << "leftovers after a write";
     EXPECT_TRUE(temporaries(dir).empty());
     EXPECT_EQ(resultFiles(dir), j.filesA);
     return stats;
@@ -313,8 +318,8 @@ KillStats killWriters(const fs::path& parent, const fs::path& dir, int points, u
 
 TEST_F(ResultFolder, AWriterKilledAtRandomPointsLeavesTheOldResultOrTheNewOne) {
     const KillStats s = killWriters(m_parent, m_dir, 40, 20261216u, Mode::Exchange);
-    std::printf("40 kills: %d left the old result, %d the new one, %d left a staging folder behind\n", s.old, s.fresh,
-                s.leftovers);
+    std::printf("40 kills: %d left the old result, %d the new one, %d left a staging folder behind\n", s.old,
+                s.fresh, s.leftovers);
     // the kills fell before, inside and after the write phase
     EXPECT_GT(s.old, 0);
     EXPECT_GT(s.fresh, 0);
