@@ -108,10 +108,9 @@ void disposeLeftover(const fs::path& leftover, const fs::path& target, const Own
     }
     for (const fs::path& p : entries) {
         const fs::path there = target / p.filename();
-        if (isOwnedFile(p, owned)) {
-            ::unlink(p.c_str());
-        } else if (haveTarget && sameFile(p, there) && !isDirectoryEntry(p)) {
-            ::unlink(p.c_str()); // the user's file, linked into the new folder
+        const bool linkedThere = haveTarget && !isDirectoryEntry(p) && sameFile(p, there);
+        if (isOwnedFile(p, owned) || linkedThere) {
+            ::unlink(p.c_str()); // a result, or the user's file linked into the new folder
         } else if (haveTarget && !fs::exists(fs::symlink_status(there, ec))) {
             ::rename(p.c_str(), there.c_str()); // the user's entry goes back where it was
         }
@@ -149,7 +148,7 @@ fs::path swapIn(const fs::path& staging, const fs::path& target) {
         }
     }
 #endif
-    const fs::path old = target.parent_path() / ("." + target.filename().string() + ".old-" + uniqueSuffix());
+    fs::path old = target.parent_path() / ("." + target.filename().string() + ".old-" + uniqueSuffix());
     if (::rename(target.c_str(), old.c_str()) != 0) {
         failWith("cannot replace " + target.string(), errno);
     }
