@@ -29,4 +29,5 @@ endif()
 
 add_subdirectory(install)
 add_subdirectory(sweep)
+add_subdirectory(csv)
 add_subdirectory(fuzz)

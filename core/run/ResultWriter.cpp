@@ -1,0 +1,365 @@
+// writeResults: the output contract of a job (docs/output-format.md), the summary and every CSV.
+#include "run/Job.h"
+
+#include "io/ModelError.h"
+#include "util/AtomicFile.h"
+#include "util/Csv.h"
+#include "util/ResultFolder.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace catenary {
+
+namespace {
+
+using nlohmann::json;
+
+json integratorJson(const DynamicResult& d) {
+    return {{"name", d.integrator},
+            {"alpha_m", d.coefficients.alphaM},
+            {"alpha_f", d.coefficients.alphaF},
+            {"beta", d.coefficients.beta},
+            {"gamma", d.coefficients.gamma}};
+}
+
+json staticJson(const Model& model, const JobResult& r) {
+    const StaticResult& s = r.statics;
+    const Mesh& mesh = r.mesh;
+    json wires = json::array();
+    for (const WireTensionSummary& w : s.wires) {
+        wires.push_back({{"name", w.wire},
+                         {"design_tension_N", w.designTension},
+                         {"horizontal_tension_N", w.horizontalTension},
+                         {"min_force_N", w.minForce},
+                         {"max_force_N", w.maxForce}});
+    }
+    json droppers = {{"count", mesh.droppers.size()}, {"slack", s.slackDroppers}};
+    if (!mesh.droppers.empty()) {
+        double fmin = 1e300, fmax = -1e300, lmin = 1e300, lmax = -1e300;
+        for (const MeshDropper& d : mesh.droppers) {
+            const double f = s.elementForce[static_cast<std::size_t>(d.element)];
+            const double l0 = mesh.elements[static_cast<std::size_t>(d.element)].restLength;
+            fmin = std::min(fmin, f);
+            fmax = std::max(fmax, f);
+            lmin = std::min(lmin, l0);
+            lmax = std::max(lmax, l0);
+        }
+        droppers["min_force_N"] = fmin;
+        droppers["max_force_N"] = fmax;
+        droppers["min_unstretched_length_m"] = lmin;
+        droppers["max_unstretched_length_m"] = lmax;
+    }
+    (void)model;
+    return {{"converged", s.converged},
+            {"message", s.message},
+            {"iterations", s.iterations},
+            {"form_iterations", s.formIterations},
+            {"residual_N", s.residual},
+            {"max_contact_height_error_m", s.maxHeightError},
+            {"wall_s", s.wallSeconds},
+            {"wires", wires},
+            {"droppers", droppers}};
+}
+
+std::string probesCsv(const DynamicResult& d) {
+    CsvWriter csv;
+    csv.field("t");
+    for (const ProbeSeries& p : d.probes) {
+        csv.field(p.name).field(p.name + ".v");
+    }
+    csv.endRow();
+    for (std::size_t i = 0; i < d.sampleTimes.size(); ++i) {
+        csv.field(d.sampleTimes[i]);
+        for (const ProbeSeries& p : d.probes) {
+            csv.field(p.displacement[i]).field(p.velocity[i]);
+        }
+        csv.endRow();
+    }
+    return csv.take();
+}
+
+std::string snapshotsCsv(const DynamicResult& d) {
+    CsvWriter csv({"t", "wire", "x", "uz"});
+    for (const Snapshot& s : d.snapshots) {
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            csv.field(s.time).field(s.wire).field(s.x[i]).field(s.uz[i]).endRow();
+        }
+    }
+    return csv.take();
+}
+
+std::string nodesCsv(const JobResult& r) {
+    CsvWriter csv({"wire", "x", "y", "z"});
+    for (const MeshWire& w : r.mesh.wires) {
+        for (int n : w.nodes) {
+            const auto& p = r.statics.positions[static_cast<std::size_t>(n)];
+            csv.field(w.name).field(p.x()).field(p.y()).field(p.z()).endRow();
+        }
+    }
+    return csv.take();
+}
+
+std::string droppersCsv(const Model& model, const JobResult& r) {
+    CsvWriter csv({"section", "span", "x", "upper_wire", "lower_wire", "unstretched_length_m", "length_m", "force_N",
+                   "contact_height_m", "design_height_m"});
+    for (const MeshDropper& d : r.mesh.droppers) {
+        const MeshElement& e = r.mesh.elements[static_cast<std::size_t>(d.element)];
+        const auto& p1 = r.statics.positions[static_cast<std::size_t>(d.upperNode)];
+        const auto& p2 = r.statics.positions[static_cast<std::size_t>(d.lowerNode)];
+        csv.field(model.sections[static_cast<std::size_t>(d.section)].name).field(d.span + 1).field(d.x);
+        csv.field(r.mesh.wires[static_cast<std::size_t>(r.mesh.nodes[static_cast<std::size_t>(d.upperNode)].wire)].name);
+        csv.field(r.mesh.wires[static_cast<std::size_t>(d.lowerWire)].name);
+        csv.field(e.restLength).field((p1 - p2).norm());
+        csv.field(r.statics.elementForce[static_cast<std::size_t>(d.element)]);
+        csv.field(p2.z()).field(d.designLowerHeight).endRow();
+    }
+    return csv.take();
+}
+
+// Lowest and highest point of each wire in each span.
+std::string spansCsv(const Model& model, const JobResult& r) {
+    CsvWriter csv({"section", "span", "x_start_m", "length_m", "wire", "min_height_m", "max_height_m",
+                   "mid_span_height_m"});
+    for (const MeshWire& w : r.mesh.wires) {
+        const auto& xs = r.mesh.sectionSupportX[static_cast<std::size_t>(w.section)];
+        for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+            double zmin = 1e300, zmax = -1e300;
+            for (int n : w.nodes) {
+                const auto& p = r.statics.positions[static_cast<std::size_t>(n)];
+                if (p.x() >= xs[k] - 1e-9 && p.x() <= xs[k + 1] + 1e-9) {
+                    zmin = std::min(zmin, p.z());
+                    zmax = std::max(zmax, p.z());
+                }
+            }
+            int seg = 0;
+            double w2 = 0.0;
+            const double xm = 0.5 * (xs[k] + xs[k + 1]);
+            double zmid = 0.0;
+            if (r.mesh.locate(r.mesh.findWire(w.name), xm, seg, w2)) {
+                const auto& a = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg)])];
+                const auto& b = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg) + 1])];
+                zmid = (1 - w2) * a.z() + w2 * b.z();
+            }
+            csv.field(model.sections[static_cast<std::size_t>(w.section)].name).field(k + 1);
+            csv.field(xs[k]).field(xs[k + 1] - xs[k]).field(w.name);
+            csv.field(zmin).field(zmax).field(zmid).endRow();
+        }
+    }
+    return csv.take();
+}
+
+std::string supportsCsv(const Model& model, const JobResult& r) {
+    CsvWriter csv({"section", "support", "x", "wire", "type", "vertical_reaction_N"});
+    for (std::size_t i = 0; i < r.mesh.supports.size(); ++i) {
+        const MeshSupport& s = r.mesh.supports[i];
+        csv.field(model.sections[static_cast<std::size_t>(s.section)].name).field(s.index + 1).field(s.x);
+        csv.field(r.mesh.wires[static_cast<std::size_t>(r.mesh.nodes[static_cast<std::size_t>(s.node)].wire)].name);
+        csv.field(toString(s.spec.kind)).field(r.statics.reactionZ[i]).endRow();
+    }
+    return csv.take();
+}
+
+double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+
+json pantographsJson(const post::ContactAnalysis& c) {
+    json list = json::array();
+    for (const post::PantographAnalysis& p : c.pantographs) {
+        const post::ForceStatistics& s = p.statistics;
+        json spans = json::array();
+        for (const post::SpanStatistics& sp : p.spans) {
+            spans.push_back({{"from_m", sp.from},
+                             {"to_m", sp.to},
+                             {"mean_N", finiteOr(sp.statistics.mean, 0.0)},
+                             {"std_N", finiteOr(sp.statistics.std, 0.0)},
+                             {"max_N", finiteOr(sp.statistics.max, 0.0)},
+                             {"min_N", finiteOr(sp.statistics.min, 0.0)}});
+        }
+        json hist = {{"start_N", p.histogram.start}, {"bin_N", p.histogram.binWidth}, {"counts", p.histogram.counts}};
+        list.push_back({{"name", p.name},
+                        {"mean_N", s.mean},
+                        {"std_N", s.std},
+                        {"stat_max_N", s.statMax},
+                        {"stat_min_N", s.statMin},
+                        {"max_N", s.max},
+                        {"min_N", s.min},
+                        {"contact_loss_percent", p.contactLossPercent},
+                        {"contact_losses", p.contactLosses},
+                        {"samples", s.samples},
+                        {"static_contact_force_N", p.staticContactForce},
+                        {"analysis_from_m", p.from},
+                        {"analysis_to_m", p.to},
+                        {"filter_Hz", p.bands.empty() ? json(nullptr)
+                                                      : json::array({p.bands.front().band.low,
+                                                                     p.bands.front().band.high})},
+                        {"spans", spans},
+                        {"histogram", hist}});
+    }
+    return list;
+}
+
+std::string contactCsv(const post::ContactAnalysis& c) {
+    CsvWriter csv;
+    csv.field("t");
+    for (const post::PantographAnalysis& p : c.pantographs) {
+        for (const char* column : {".x", ".F_raw", ".F_filtered", ".head_z", ".y"}) {
+            csv.field(p.name + column);
+        }
+        for (std::size_t b = 1; b < p.bands.size(); ++b) {
+            char label[64];
+            std::snprintf(label, sizeof label, ".F_%g-%gHz", p.bands[b].band.low, p.bands[b].band.high);
+            csv.field(p.name + label);
+        }
+        if (p.wireNames.size() > 1) {
+            for (const std::string& w : p.wireNames) {
+                csv.field(p.name + ".F." + w);
+            }
+        }
+    }
+    csv.endRow();
+    for (std::size_t k = 0; k < c.time.size(); ++k) {
+        csv.field(c.time[k]);
+        for (const post::PantographAnalysis& p : c.pantographs) {
+            csv.field(p.position[k]).field(p.rawForce[k]);
+            csv.field(p.bands.empty() ? p.meanForce[k] : p.bands.front().force[k]).field(p.headHeight[k]);
+            if (std::isfinite(p.lateral[k])) {
+                csv.field(p.lateral[k]);
+            } else {
+                csv.emptyField();
+            }
+            for (std::size_t b = 1; b < p.bands.size(); ++b) {
+                csv.field(p.bands[b].force[k]);
+            }
+            if (p.wireNames.size() > 1) {
+                for (const auto& wf : p.wireForce) {
+                    csv.field(wf[k]);
+                }
+            }
+        }
+        csv.endRow();
+    }
+    return csv.take();
+}
+
+std::string upliftCsv(const post::ContactAnalysis& c) {
+    CsvWriter csv({"section", "support", "x", "wire", "max_uplift_mm"});
+    for (const SupportUplift& u : c.supportUplift) {
+        csv.field(u.section).field(u.support + 1).field(u.x).field(u.wire).field(1000.0 * u.maxUplift).endRow();
+    }
+    return csv.take();
+}
+
+std::string psdCsv(const post::ContactAnalysis& c) {
+    CsvWriter csv({"pantograph", "f_Hz", "psd_N2_per_Hz"});
+    for (const post::PantographAnalysis& p : c.pantographs) {
+        for (std::size_t i = 0; i < p.psd.frequency.size(); ++i) {
+            csv.field(p.name).field(p.psd.frequency[i]).field(p.psd.value[i]).endRow();
+        }
+    }
+    return csv.take();
+}
+
+std::string elasticityCsv(const JobResult& r) {
+    CsvWriter csv({"wire", "x", "elasticity_mm_per_N"});
+    for (const ElasticityCurve& c : r.elasticity) {
+        for (std::size_t i = 0; i < c.x.size(); ++i) {
+            csv.field(c.wire).field(c.x[i]).field(1000.0 * c.elasticity[i]).endRow();
+        }
+    }
+    return csv.take();
+}
+
+json runJson(const Model& model, const DynamicResult& d) {
+    return {{"dofs", d.dofs},
+            {"bandwidth", d.bandwidth},
+            {"steps", d.steps},
+            {"time_step_s", d.timeStep},
+            {"simulated_s", d.simulated},
+            {"wall_s", d.wallSeconds},
+            {"real_time_factor", d.wallSeconds > 0 ? d.simulated / d.wallSeconds : 0.0},
+            {"integrator", integratorJson(d)},
+            {"plane", model.dynamics.plane == Plane::Vertical ? "vertical" : "3d"},
+            {"factorizations", d.factorizations},
+            {"dropper_state_changes", d.dropperStateChanges},
+            {"unsettled_steps", d.unsettledSteps},
+            {"held_slack", d.heldSlack},
+            {"max_slack_droppers", d.maxSlackDroppers},
+            {"output_rate_Hz", model.dynamics.outputRate},
+            {"phases_s", {{"assembly", d.phases.assembly},
+                          {"right_hand_side", d.phases.rightHandSide},
+                          {"solve", d.phases.solve},
+                          {"droppers", d.phases.droppers},
+                          {"contact", d.phases.contact},
+                          {"output", d.phases.output}}}};
+}
+
+// The output contract: every file a result folder may hold (docs/output-format.md).
+constexpr std::array<std::string_view, 13> kResultFiles = {
+    "summary.json",        "static_nodes.csv",      "static_droppers.csv", "static_spans.csv",
+    "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
+    "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
+    "assessment.md"};
+
+} // namespace
+
+bool isResultFile(std::string_view name) {
+    return std::find(kResultFiles.begin(), kResultFiles.end(), name) != kResultFiles.end();
+}
+
+void checkResultFolder(const std::filesystem::path& dir) {
+    checkReplaceableFolder(dir, isResultFile);
+}
+
+void writeResults(const Model& model, const JobResult& result, const std::filesystem::path& dir,
+                  const std::vector<FolderFile>& extraFiles) {
+    json summary;
+    summary["program"] = {{"name", "catenary-studio"}, {"version", CATENARY_VERSION}};
+    summary["model"] = model.name;
+    summary["mesh"] = {{"nodes", result.mesh.nodes.size()},
+                       {"elements", result.mesh.elements.size()},
+                       {"wires", result.mesh.wires.size()},
+                       {"droppers", result.mesh.droppers.size()}};
+    summary["static"] = staticJson(model, result);
+    std::vector<FolderFile> files = {{"static_nodes.csv", nodesCsv(result)},
+                                     {"static_droppers.csv", droppersCsv(model, result)},
+                                     {"static_spans.csv", spansCsv(model, result)},
+                                     {"static_supports.csv", supportsCsv(model, result)},
+                                     {"static_elasticity.csv", elasticityCsv(result)}};
+    if (result.dynamics) {
+        const DynamicResult& d = *result.dynamics;
+        summary["run"] = runJson(model, d);
+        json probes = json::array();
+        for (const ProbeSeries& p : d.probes) {
+            const auto [mn, mx] = std::minmax_element(p.displacement.begin(), p.displacement.end());
+            probes.push_back({{"name", p.name},
+                              {"min_uz_m", p.displacement.empty() ? 0.0 : *mn},
+                              {"max_uz_m", p.displacement.empty() ? 0.0 : *mx}});
+        }
+        summary["probes"] = probes;
+        if (result.contact) {
+            summary["pantographs"] = pantographsJson(*result.contact);
+            summary["max_uplift_at_supports_mm"] = 1000.0 * result.contact->maxUpliftAtSupports;
+            summary["train"] = {{"speed_km_h", model.train.speed * 3.6}, {"pantographs", model.train.pantographs.size()}};
+            files.push_back({"contact.csv", contactCsv(*result.contact)});
+            files.push_back({"uplift.csv", upliftCsv(*result.contact)});
+            files.push_back({"psd.csv", psdCsv(*result.contact)});
+        }
+        files.push_back({"probes.csv", probesCsv(d)});
+        files.push_back({"snapshots.csv", snapshotsCsv(d)});
+    }
+    for (const FolderFile& f : extraFiles) {
+        if (!isResultFile(f.name) || f.name == "summary.json") {
+            throw IoError("not a file of the result folder: " + f.name);
+        }
+        files.push_back(f);
+    }
+    // The summary goes last: its presence marks a complete set of results. Result files of an
+    // earlier job that this one does not write are not carried into the new folder.
+    files.push_back({"summary.json", summary.dump(2) + "\n"});
+    replaceFolder(dir, files, isResultFile, "summary.json");
+}
+
+} // namespace catenary
