@@ -88,6 +88,25 @@ namespace {
 
 void printSummary(const Model& model, const JobResult& result, const RunOptions& options);
 
+// One line per warning on stderr, from index `from` of the list.
+void printWarnings(const std::vector<RunWarning>& warnings, std::size_t from = 0) {
+    for (std::size_t i = from; i < warnings.size(); ++i) {
+        std::fprintf(stderr, "warning: %s: %s\n", warnings[i].key.c_str(), warnings[i].message.c_str());
+    }
+    std::fflush(stderr);
+}
+
+// Runs the job with the model's warnings printed before it (so that they are read before a long
+// run) and those of the results after it.
+JobResult runWithWarnings(const Model& model, bool withDynamics, ConsoleProgress& progress) {
+    const std::vector<RunWarning> before = modelWarnings(model, withDynamics && model.dynamics.enabled);
+    printWarnings(before);
+    JobResult result = runJob(model, withDynamics, &progress);
+    progress.finishLine();
+    printWarnings(result.warnings, before.size());
+    return result;
+}
+
 } // namespace
 
 // Bundled data (ranges/, samples/): $CATENARY_DATA_DIR, <prefix>/share/catenary-studio next to
@@ -159,8 +178,7 @@ int runCommand(const RunOptions& options, bool withDynamics) {
     const Model model = loadModel(options.model);
     const bool earlier = prepareOutputFolder(options.outDir);
     ConsoleProgress progress(options.quiet);
-    const JobResult result = runJob(model, withDynamics, &progress);
-    progress.finishLine();
+    const JobResult result = runWithWarnings(model, withDynamics, progress);
     writeResults(model, result, options.outDir);
     if (earlier) {
         removeStaleAssessment(options.outDir);
@@ -197,8 +215,7 @@ int validateCommand(const ValidateOptions& options) {
     }
     prepareOutputFolder(options.run.outDir);
     ConsoleProgress progress(options.run.quiet);
-    const JobResult result = runJob(model, true, &progress);
-    progress.finishLine();
+    const JobResult result = runWithWarnings(model, true, progress);
     writeResults(model, result, options.run.outDir);
     std::vector<std::pair<std::string, post::AssessedValues>> values;
     for (const post::PantographAnalysis& p : result.contact->pantographs) {

@@ -1,5 +1,7 @@
 #include "dynamics/TransientSolver.h"
 
+#include "dynamics/StateCheck.h"
+
 #include "io/ModelError.h"
 #include "pantograph/PantographDynamics.h"
 
@@ -160,6 +162,8 @@ struct TransientSolver::Impl {
     int unsettled = 0;
     int heldSlack = 0;
     int maxSlack = 0;
+    std::unique_ptr<StateCheck> stateCheck; // divergence and dropper clearance, every step
+    std::vector<double> pantographState;    // contact force (N) and head displacement (m) per pantograph
 
     Impl(const Model& mo, const Mesh& me, const StaticResult& st, LinearSolverKind kind)
         : model(mo), mesh(me), statics(st), solverKind(kind) {
@@ -188,6 +192,16 @@ struct TransientSolver::Impl {
             }
         }
         recordPantographs();
+        stateCheck = std::make_unique<StateCheck>(model, mesh, statics, dofs, dt);
+    }
+
+    void checkState() {
+        pantographState.clear();
+        for (const PantographRun& p : pantographs) {
+            pantographState.push_back(p.force.back());
+            pantographState.push_back(p.dyn->headDisplacement());
+        }
+        stateCheck->check(layer * dt, U, pantographState);
     }
 
     double trainPosition(const PantographRun& p, double t) const {
@@ -993,9 +1007,6 @@ struct TransientSolver::Impl {
                     continue;
                 }
                 changed = true;
-                if (lastTry) {
-                    break;
-                }
                 toggleDropper(d);
                 d.lastToggleLayer = layer;
                 firstChanged = std::min(firstChanged, lowestDof(d));
@@ -1003,11 +1014,13 @@ struct TransientSolver::Impl {
             if (!changed) {
                 break;
             }
+            factorize(firstChanged);
             if (lastTry) {
-                ++unsettled; // accept the step with the states of the last solve
+                // The step keeps the last solve; the new states act from the next step on
+                // (max_slack_iterations = 1: every change one step late, docs/theory.md).
+                ++unsettled;
                 break;
             }
-            factorize(firstChanged);
         }
         if (generalizedAlpha()) {
             // New layer: P = M A, and the right-hand side from the balance equation itself.
@@ -1031,6 +1044,7 @@ struct TransientSolver::Impl {
         {
             PhaseClock clock(times.output);
             recordPantographs();
+            checkState();
         }
         int slack = 0;
         for (const DynDropper& d : droppers) {
@@ -1262,6 +1276,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         u.maxUplift = s.supportUplift[i];
         result.supportUplift.push_back(u);
     }
+    result.dropperClearance = s.stateCheck->clearance();
     result.steps = s.steps;
     result.simulated = s.steps * s.dt;
     result.factorizations = s.factorizations;

@@ -9,6 +9,7 @@
 #include "fem/Assembly.h"
 #include "statics/StaticSolver.h"
 
+#include <limits>
 #include <memory>
 #include <stop_token>
 #include <string>
@@ -55,6 +56,16 @@ struct SupportUplift {
     double maxUplift = 0.0; // m, largest upward displacement from the static state during the run
 };
 
+// Smallest vertical height of a dropper's upper end above its lower end during the run
+// (StateCheck). Negative: the droppers there are compressed past their length, the contact
+// wire above the messenger.
+struct DropperClearance {
+    double minimum = std::numeric_limits<double>::infinity(); // m (infinity: no droppers)
+    double staticGap = 0.0; // m, the same height in the static state
+    double x = 0.0;         // m, the dropper
+    double time = 0.0;      // s
+};
+
 // Wall-clock seconds spent in the phases of a run (steady clock, accumulated over the steps).
 struct PhaseTimes {
     double assembly = 0.0;      // s, matrices, initial state and the first factorization
@@ -89,6 +100,7 @@ struct DynamicResult {
     std::vector<Snapshot> snapshots;
     std::vector<PantographHistory> pantographs;
     std::vector<SupportUplift> supportUplift; // contact-wire supports
+    DropperClearance dropperClearance;
     // Animation frames at the model's frame rate: vertical displacement (m, from the static
     // state) of every mesh node, frame after frame (frameTimes.size() x frameNodes values).
     int frameNodes = 0;

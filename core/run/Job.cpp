@@ -15,7 +15,9 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
     JobResult result;
     if (withDynamics && model.dynamics.enabled) {
         post::checkAnalysisSection(model); // before minutes of computing, not after
+        checkTrainOnLine(model);
     }
+    result.warnings = modelWarnings(model, withDynamics && model.dynamics.enabled);
     result.mesh = buildMesh(model);
     result.statics = solveStatics(model, result.mesh, observer, stop);
     if (!result.statics.converged) {
@@ -29,6 +31,8 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
             result.contact = post::analyseContact(model, *result.dynamics);
         }
     }
+    const std::vector<RunWarning> after = resultWarnings(model, result);
+    result.warnings.insert(result.warnings.end(), after.begin(), after.end());
     return result;
 }
 
@@ -394,6 +398,10 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         }
         writeFileAtomically(dir / "probes.csv", probesCsv(d));
         writeFileAtomically(dir / "snapshots.csv", snapshotsCsv(d));
+    }
+    summary["warnings"] = json::array();
+    for (const RunWarning& w : result.warnings) {
+        summary["warnings"].push_back({{"key", w.key}, {"message", w.message}});
     }
     // Files of an earlier job in the same folder that this one does not write would mix two runs
     // (a static job after a dynamic one, the GUI saving into an old folder, a sweep's case folder).

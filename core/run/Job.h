@@ -5,6 +5,7 @@
 #include "dynamics/TransientSolver.h"
 #include "fem/Mesh.h"
 #include "post/ContactAnalysis.h"
+#include "run/Warnings.h"
 #include "statics/StaticSolver.h"
 
 #include <filesystem>
@@ -19,10 +20,12 @@ struct JobResult {
     std::optional<DynamicResult> dynamics;
     std::optional<post::ContactAnalysis> contact; // when the run has pantographs
     std::vector<ElasticityCurve> elasticity;      // static uplift per unit force of the contact wires
+    std::vector<RunWarning> warnings;             // modelWarnings, then resultWarnings (run/Warnings.h)
 };
 
-// Throws ModelError for bad input and Error when the statics do not converge (the message
-// says why); Cancelled when `stop` is requested.
+// Throws ModelError for bad input (also a train that never reaches the line), Error when the
+// statics do not converge or the dynamics diverge (the message says why); Cancelled when `stop`
+// is requested. Fills `warnings`.
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
                  std::stop_token stop = {});
 

@@ -1,0 +1,155 @@
+#include "dynamics/StateCheck.h"
+
+#include "io/ModelError.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace catenary {
+
+namespace {
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
+} // namespace
+
+std::string conditionalStability(const IntegratorCoefficients& c) {
+    const double gammaMin = 0.5 - c.alphaM + c.alphaF;
+    if (c.alphaM > c.alphaF) {
+        return "alpha_m = " + number(c.alphaM) + " > alpha_f = " + number(c.alphaF);
+    }
+    if (c.alphaF > 0.5) {
+        return "alpha_f = " + number(c.alphaF) + " > 1/2";
+    }
+    if (c.gamma < gammaMin - 1e-12) {
+        return "gamma = " + number(c.gamma) + " < " + number(gammaMin);
+    }
+    if (c.beta < 0.5 * c.gamma - 1e-12) {
+        return "beta = " + number(c.beta) + " < gamma/2 = " + number(0.5 * c.gamma);
+    }
+    return {};
+}
+
+std::string integratorKey(const Model& model) {
+    const IntegratorSpec& spec = model.dynamics.integrator;
+    if (spec.rhoInf) {
+        return "/dynamics/integrator/rho_inf";
+    }
+    if (spec.name == "newmark") {
+        const IntegratorCoefficients c = coefficientsOf(spec);
+        return c.gamma < 0.5 ? "/dynamics/integrator/gamma" : "/dynamics/integrator/beta";
+    }
+    return "/dynamics/integrator";
+}
+
+StateCheck::StateCheck(const Model& model, const Mesh& mesh, const StaticResult& statics, const DofMap& dofs,
+                       double timeStep)
+    : m_model(model), m_mesh(mesh), m_dofs(dofs), m_timeStep(timeStep) {
+    for (const MeshDropper& d : mesh.droppers) {
+        DropperEnds e;
+        e.upperDof = dofs.dof(d.upperNode, 2);
+        e.lowerDof = dofs.dof(d.lowerNode, 2);
+        e.staticGap = statics.positions[static_cast<std::size_t>(d.upperNode)].z() -
+                      statics.positions[static_cast<std::size_t>(d.lowerNode)].z();
+        e.x = d.x;
+        m_droppers.push_back(e);
+    }
+}
+
+void StateCheck::check(double t, const std::vector<double>& u, const std::vector<double>& pantograph) {
+    // One pass over the displacement: the first entry that is not finite or beyond the bound.
+    // `!(a <= bound)` is also true for NaN.
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        if (!(std::abs(u[i]) <= kDivergedDisplacement_m)) {
+            diverged(t, u, i);
+        }
+    }
+    for (std::size_t k = 0; k < pantograph.size(); ++k) {
+        if (!(std::abs(pantograph[k]) < 1e300)) { // non-finite contact force or head position
+            const std::string& name = m_model.train.pantographs[k / 2].name;
+            throw Error("the dynamic run diverged at t = " + number(t) + " s: the " +
+                        (k % 2 == 0 ? "contact force" : "head position") + " of pantograph '" + name +
+                        "' is not finite; likely cause: " + likelyCause());
+        }
+    }
+    for (const DropperEnds& e : m_droppers) {
+        const double up = e.upperDof >= 0 ? u[static_cast<std::size_t>(e.upperDof)] : 0.0;
+        const double low = e.lowerDof >= 0 ? u[static_cast<std::size_t>(e.lowerDof)] : 0.0;
+        const double gap = e.staticGap + up - low;
+        if (gap < m_clearance.minimum) {
+            m_clearance = {gap, e.staticGap, e.x, t};
+        }
+    }
+}
+
+void StateCheck::diverged(double t, const std::vector<double>& u, std::size_t worst) const {
+    // The largest displacement (the first non-finite one wins) and where it is.
+    for (std::size_t i = 0; i < u.size() && std::isfinite(u[worst]); ++i) {
+        if (!std::isfinite(u[i]) || std::abs(u[i]) > std::abs(u[worst])) {
+            worst = i;
+        }
+    }
+    std::string place = "an unknown DOF";
+    static const char* const kAxes[] = {"along the track", "lateral", "vertical"};
+    for (std::size_t node = 0; node < m_mesh.nodes.size(); ++node) {
+        for (int comp = 0; comp < 3; ++comp) {
+            if (m_dofs.dof(static_cast<int>(node), comp) == static_cast<int>(worst)) {
+                const MeshNode& mn = m_mesh.nodes[node];
+                place = std::string(kAxes[comp]) + ", wire " + m_mesh.wires[static_cast<std::size_t>(mn.wire)].name +
+                        " at x = " + number(mn.design.x()) + " m";
+            }
+        }
+    }
+    const double v = u[worst];
+    const std::string size = std::isfinite(v) ? "a displacement of " + number(v) + " m" : "a non-finite displacement";
+    throw Error("the dynamic run diverged at t = " + number(t) + " s: " + size + " (" + place + ")" +
+                " (bound " + number(kDivergedDisplacement_m) + " m); likely cause: " + likelyCause());
+}
+
+std::string StateCheck::likelyCause() const {
+    const IntegratorCoefficients c = coefficientsOf(m_model.dynamics.integrator);
+    if (const std::string why = conditionalStability(c); !why.empty()) {
+        return "the integrator is only conditionally stable (" + why + ") and the time step of " +
+               number(m_timeStep) + " s is too large for it; set " + integratorKey(m_model) +
+               " for an unconditionally stable scheme or reduce /dynamics/time_step_s";
+    }
+    // A point force larger than the tension of the wire it acts on kinks the wire by more than
+    // 26 degrees: far outside the small displacements of the linear dynamics.
+    double smallestTension = std::numeric_limits<double>::infinity();
+    for (const SectionSpec& s : m_model.sections) {
+        for (const WireSpec& w : s.wires) {
+            smallestTension = std::min(smallestTension, w.tension);
+        }
+    }
+    std::string key;
+    double largest = 0.0;
+    for (std::size_t i = 0; i < m_model.loads.size(); ++i) {
+        const LoadSpec& l = m_model.loads[i];
+        const double f = std::max(std::abs(l.force), std::abs(l.lateralForce));
+        if (f > largest) {
+            largest = f;
+            key = "/loads/" + std::to_string(i) + (std::abs(l.force) >= std::abs(l.lateralForce) ? "/force_N"
+                                                                                                : "/lateral_force_N");
+        }
+    }
+    for (std::size_t i = 0; i < m_model.pantographModels.size(); ++i) {
+        const double f = std::abs(m_model.pantographModels[i].staticForce);
+        if (f > largest) {
+            largest = f;
+            key = "/pantograph_models/" + std::to_string(i) + "/static_force_N";
+        }
+    }
+    if (largest > smallestTension) {
+        return "the force " + key + " = " + number(largest) + " N exceeds the smallest wire tension (" +
+               number(smallestTension) + " N), far beyond the small displacements of the linear dynamics";
+    }
+    return "the static state (look for slack or compressed wires in the static results) or too large a "
+           "time step (/dynamics/time_step_s = " + number(m_timeStep) + " s)";
+}
+
+} // namespace catenary

@@ -1,0 +1,254 @@
+#include "run/Warnings.h"
+
+#include "dynamics/StateCheck.h"
+#include "io/ModelError.h"
+#include "run/Job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace catenary {
+
+namespace {
+
+std::string number(double v, const char* format = "%.4g") {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+std::string sectionKey(std::size_t s) { return "/sections/" + std::to_string(s); }
+
+// x range of the section's wires (m).
+std::pair<double, double> sectionExtent(const SectionSpec& s) {
+    return {s.start, s.start + std::accumulate(s.spanLengths.begin(), s.spanLengths.end(), 0.0)};
+}
+
+bool hasContactWire(const SectionSpec& s) {
+    return std::any_of(s.wires.begin(), s.wires.end(), [](const WireSpec& w) { return w.role == WireRole::Contact; });
+}
+
+// The train against the wave speed of every wire, and moving loads against that of their wire.
+void speedWarnings(const Model& model, std::vector<RunWarning>& out) {
+    const double v = model.train.speed; // m/s
+    std::vector<std::pair<std::string, double>> seen; // a wire repeated in every section: one warning
+    for (std::size_t s = 0; s < model.sections.size(); ++s) {
+        const SectionSpec& section = model.sections[s];
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            const WireSpec& wire = section.wires[w];
+            if (!(wire.tension > 0.0) || !(wire.massPerLength > 0.0)) {
+                continue;
+            }
+            const double c = std::sqrt(wire.tension / wire.massPerLength); // m/s
+            if (std::find(seen.begin(), seen.end(), std::make_pair(wire.name, c)) != seen.end()) {
+                continue;
+            }
+            seen.emplace_back(wire.name, c);
+            const std::string wave = "the wave speed sqrt(T/m) = " + number(3.6 * c, "%.0f") + " km/h of wire " +
+                                     wire.name + " (section " + section.name + ")";
+            const bool contact = wire.role == WireRole::Contact;
+            if (!model.train.pantographs.empty() && v >= c) {
+                out.push_back({"/train/speed_km_h",
+                               "the train speed " + number(3.6 * v, "%.0f") + " km/h exceeds " + wave +
+                                   ": the pantograph outruns the waves it excites, a regime the model is not "
+                                   "validated for (EN 50119 allows 70 % of the contact wire's wave speed)"});
+            } else if (!model.train.pantographs.empty() && contact && v > kWaveSpeedFraction * c) {
+                out.push_back({"/train/speed_km_h",
+                               "the train speed " + number(3.6 * v, "%.0f") + " km/h is " +
+                                   number(100.0 * v / c, "%.0f") + " % of " + wave +
+                                   ", above the 70 % EN 50119 allows: expect large uplift and contact loss"});
+            }
+            for (std::size_t i = 0; i < model.loads.size(); ++i) {
+                const LoadSpec& l = model.loads[i];
+                if (l.kind == LoadKind::Moving && l.wire == wire.name && l.speed >= c) {
+                    out.push_back({"/loads/" + std::to_string(i) + "/speed_m_per_s",
+                                   "the moving load's speed " + number(l.speed) + " m/s exceeds " + wave});
+                }
+            }
+        }
+    }
+}
+
+void rangeWarning(std::vector<RunWarning>& out, const std::string& key, const std::string& what, double value,
+                  double low, double high, const char* unit) {
+    if (value >= low && value <= high) {
+        return;
+    }
+    out.push_back({key, what + " " + number(value) + " " + unit + " is outside the plausible range " + number(low) +
+                            "-" + number(high) + " " + unit + " of real lines and pantographs; check the value and "
+                            "its unit"});
+}
+
+void plausibilityWarnings(const Model& model, bool dynamics, std::vector<RunWarning>& out) {
+    for (std::size_t s = 0; s < model.sections.size(); ++s) {
+        for (std::size_t w = 0; w < model.sections[s].wires.size(); ++w) {
+            const WireSpec& wire = model.sections[s].wires[w];
+            rangeWarning(out, sectionKey(s) + "/wires/" + std::to_string(w) + "/mass_kg_per_m",
+                         "the mass per length of wire " + wire.name, wire.massPerLength, kWireMassMin_kg_per_m,
+                         kWireMassMax_kg_per_m, "kg/m");
+        }
+    }
+    if (!dynamics) {
+        return;
+    }
+    for (std::size_t i = 0; i < model.pantographModels.size(); ++i) {
+        const PantographModel& p = model.pantographModels[i];
+        const bool used = std::any_of(model.train.pantographs.begin(), model.train.pantographs.end(),
+                                      [&](const PantographSpec& ps) { return ps.model == p.name; });
+        if (!used) {
+            continue;
+        }
+        const std::string key = "/pantograph_models/" + std::to_string(i);
+        rangeWarning(out, key + "/static_force_N", "the static force of pantograph model " + p.name, p.staticForce,
+                     kStaticForceMin_N, kStaticForceMax_N, "N");
+        rangeWarning(out, key + "/contact_stiffness_N_per_m", "the contact stiffness of pantograph model " + p.name,
+                     p.contactStiffness, kContactStiffnessMin_N_per_m, kContactStiffnessMax_N_per_m, "N/m");
+        for (std::size_t k = 0; k < p.stages.size(); ++k) {
+            rangeWarning(out, key + "/stages/" + std::to_string(k) + "/mass_kg",
+                         "the mass of stage " + std::to_string(k) + " of pantograph model " + p.name,
+                         p.stages[k].mass, kStageMassMin_kg, kStageMassMax_kg, "kg");
+        }
+    }
+}
+
+// Pantograph path during the run and the parts of it under no contact wire (m).
+struct PathCover {
+    double from = 0.0, to = 0.0; // m, travelled
+    double covered = 0.0;        // m of it under a contact wire
+};
+
+PathCover pathCover(const Model& model, const PantographSpec& p) {
+    PathCover c;
+    c.from = model.train.start + p.offset;
+    c.to = c.from + model.train.speed * model.dynamics.duration;
+    std::vector<std::pair<double, double>> extents;
+    for (const SectionSpec& s : model.sections) {
+        if (hasContactWire(s)) {
+            extents.push_back(sectionExtent(s));
+        }
+    }
+    std::sort(extents.begin(), extents.end());
+    double reached = c.from; // union of the extents clipped to the path
+    for (const auto& [a, b] : extents) {
+        const double lo = std::max(a, reached), hi = std::min(b, c.to);
+        if (hi > lo) {
+            c.covered += hi - lo;
+            reached = hi;
+        }
+    }
+    return c;
+}
+
+void pathWarnings(const Model& model, std::vector<RunWarning>& out) {
+    for (std::size_t i = 0; i < model.train.pantographs.size(); ++i) {
+        const PantographSpec& p = model.train.pantographs[i];
+        const PathCover c = pathCover(model, p);
+        const double travelled = c.to - c.from;
+        if (travelled > 0.0 && c.covered > 0.0 && c.covered < travelled - 1e-9) {
+            out.push_back({"/train/start_m", "pantograph '" + p.name + "' is under no contact wire for " +
+                                                 number(travelled - c.covered) + " m of its path " + number(c.from) +
+                                                 ".." + number(c.to) + " m: no contact there"});
+        }
+    }
+}
+
+} // namespace
+
+void checkTrainOnLine(const Model& model) {
+    for (const PantographSpec& p : model.train.pantographs) {
+        const PathCover c = pathCover(model, p);
+        const bool onLine = c.covered > 0.0 || (c.to == c.from && std::any_of(model.sections.begin(),
+            model.sections.end(), [&](const SectionSpec& s) {
+                const auto [a, b] = sectionExtent(s);
+                return hasContactWire(s) && c.from >= a && c.from <= b;
+            }));
+        if (!onLine) {
+            throw ModelError("/train/start_m", "pantograph '" + p.name + "' travels " + number(c.from) + ".." +
+                                                   number(c.to) + " m during the run and never reaches a contact "
+                                                   "wire: move train.start_m or the pantograph's offset_m onto the line");
+        }
+    }
+}
+
+std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
+    std::vector<RunWarning> out;
+    plausibilityWarnings(model, dynamics, out);
+    if (!dynamics || !model.dynamics.enabled) {
+        return out;
+    }
+    speedWarnings(model, out);
+    pathWarnings(model, out);
+    const std::string why = conditionalStability(coefficientsOf(model.dynamics.integrator));
+    if (!why.empty()) {
+        out.push_back({integratorKey(model), "the integrator is only conditionally stable (" + why +
+                                                 "): it diverges above a critical time step; the run stops if it "
+                                                 "does. Unconditionally stable: beta >= gamma/2, gamma >= 1/2"});
+    }
+    return out;
+}
+
+std::vector<RunWarning> resultWarnings(const Model& model, const JobResult& result) {
+    std::vector<RunWarning> out;
+    if (!result.dynamics) {
+        return out;
+    }
+    const DynamicResult& d = *result.dynamics;
+    // Uplift at the supports against the section's encumbrance: the worst support of each section.
+    for (std::size_t s = 0; s < model.sections.size(); ++s) {
+        const SectionSpec& section = model.sections[s];
+        const SupportUplift* worst = nullptr;
+        for (const SupportUplift& u : d.supportUplift) {
+            if (u.section == section.name && (!worst || u.maxUplift > worst->maxUplift)) {
+                worst = &u;
+            }
+        }
+        if (worst && worst->maxUplift > kUpliftEncumbranceFraction * section.encumbrance) {
+            out.push_back({sectionKey(s) + "/encumbrance_m",
+                           "the uplift of wire " + worst->wire + " at the support at x = " + number(worst->x) +
+                               " m reaches " + number(1000.0 * worst->maxUplift, "%.0f") + " mm, more than " +
+                               number(100.0 * kUpliftEncumbranceFraction, "%.0f") + " % of the encumbrance " +
+                               number(section.encumbrance) + " m: outside the small displacements the linear "
+                               "dynamics assume"});
+        }
+    }
+    const DropperClearance& c = d.dropperClearance;
+    if (c.minimum < 0.0) {
+        std::size_t s = 0;
+        for (std::size_t i = 0; i < model.sections.size(); ++i) {
+            const auto [a, b] = sectionExtent(model.sections[i]);
+            if (c.x >= a && c.x <= b) {
+                s = i;
+                break;
+            }
+        }
+        out.push_back({sectionKey(s) + "/droppers",
+                       "at t = " + number(c.time) + " s the contact wire rises " + number(-c.minimum) +
+                           " m above the messenger at the dropper at x = " + number(c.x) + " m (static height " +
+                           number(c.staticGap) + " m): droppers compressed past their length, outside the "
+                           "small displacements the linear dynamics assume"});
+    }
+    if (d.unsettledSteps > 0) {
+        out.push_back({"/dynamics/max_slack_iterations",
+                       std::to_string(d.unsettledSteps) + " of " + std::to_string(d.steps) +
+                           " steps did not settle within max_slack_iterations = " +
+                           std::to_string(model.dynamics.maxSlackIterations) +
+                           ": their last dropper state changes took effect one step late"});
+    }
+    if (result.contact) {
+        for (std::size_t i = 0; i < result.contact->pantographs.size(); ++i) {
+            const post::PantographAnalysis& p = result.contact->pantographs[i];
+            if (p.contactLossPercent > 0.0) {
+                out.push_back({"/train/pantographs/" + std::to_string(i),
+                               "pantograph '" + p.name + "' loses contact " + std::to_string(p.contactLosses) +
+                                   " times, " + number(p.contactLossPercent, "%.2f") +
+                                   " % of the time in the analysis section " + number(p.from) + ".." +
+                                   number(p.to) + " m"});
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace catenary

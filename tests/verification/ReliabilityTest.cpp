@@ -1,0 +1,131 @@
+// Reliability of dynamic runs on the EN 50318 reference model (2.5 s at 250 km/h, analysis
+// 60-150 m): max_slack_iterations = 1 still slackens droppers; divergence stops the run at once
+// with the time, the place and the cause; results outside the small-displacement range and
+// unsettled dropper steps are warned about.
+#include "io/ModelError.h"
+#include "io/ModelIO.h"
+#include "run/Job.h"
+
+#include <gtest/gtest.h>
+#include <string>
+
+using namespace catenary;
+
+namespace {
+
+Model shortRun() {
+    Model m = loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/en50318-2002-250.json");
+    m.dynamics.duration = 2.5;
+    m.analysis.from = 60.0;
+    m.analysis.to = 150.0;
+    return m;
+}
+
+double sigma(const JobResult& r) { return r.contact->pantographs.at(0).statistics.std; }
+
+const RunWarning* find(const JobResult& r, const std::string& key) {
+    for (const RunWarning& w : r.warnings) {
+        if (w.key == key) {
+            return &w;
+        }
+    }
+    return nullptr;
+}
+
+// The run must throw; returns the message and checks the reported time is before `tMax` s.
+std::string divergence(const Model& m, double tMax) {
+    try {
+        runJob(m, true);
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        const std::size_t at = what.find("diverged at t = ");
+        EXPECT_NE(at, std::string::npos) << what;
+        if (at != std::string::npos) {
+            EXPECT_LT(std::stod(what.substr(at + 16)), tMax) << what;
+        }
+        return what;
+    }
+    ADD_FAILURE() << "the run did not stop";
+    return {};
+}
+
+} // namespace
+
+TEST(Reliability, OneSlackIterationStillSlackensDroppers) {
+    Model m = shortRun();
+    const JobResult full = runJob(m, true); // 20 iterations: sigma 25.98 N
+    m.dynamics.maxSlackIterations = 1;
+    const JobResult one = runJob(m, true);  // one solve per step, states one step late: 26.00 N
+    m.dynamics.dropperSlack = false;
+    const JobResult none = runJob(m, true); // no slackening: 39.71 N
+    EXPECT_NEAR(sigma(full), 25.979, 0.01);
+    EXPECT_NEAR(sigma(none), 39.708, 0.01);
+    EXPECT_NEAR(sigma(one), sigma(full), 0.1);
+    EXPECT_GT(one.dynamics->dropperStateChanges, 40);
+    // The settled default has no warning; one iteration reports its late state changes.
+    EXPECT_EQ(full.dynamics->unsettledSteps, 0);
+    EXPECT_TRUE(full.warnings.empty());
+    const RunWarning* w = find(one, "/dynamics/max_slack_iterations");
+    ASSERT_NE(w, nullptr);
+    EXPECT_NE(w->message.find(std::to_string(one.dynamics->unsettledSteps) + " of 5000 steps did not settle"),
+              std::string::npos)
+        << w->message;
+    EXPECT_GT(one.dynamics->unsettledSteps, 40);
+}
+
+TEST(Reliability, UnstableNewmarkStopsAtOnceNamingTheIntegrator) {
+    Model m = shortRun();
+    m.dynamics.integrator = newmarkIntegrator(0.0, 0.5);
+    m.dynamics.integrator.name = "newmark";
+    const std::string what = divergence(m, 0.05); // the run is 2.5 s
+    EXPECT_NE(what.find("/dynamics/integrator/beta"), std::string::npos) << what;
+    EXPECT_NE(what.find("beta = 0 < gamma/2 = 0.25"), std::string::npos) << what;
+    EXPECT_NE(what.find("wire CW at x = "), std::string::npos) << what;
+}
+
+TEST(Reliability, HugeStaticForceStopsAtOnceNamingTheKey) {
+    Model m = shortRun();
+    m.pantographModels[0].staticForce = 1e9;
+    const std::string what = divergence(m, 0.01);
+    EXPECT_NE(what.find("/pantograph_models/0/static_force_N = 1e+09 N"), std::string::npos) << what;
+    EXPECT_NE(what.find("(vertical, wire CW at x = "), std::string::npos) << what;
+}
+
+TEST(Reliability, LargeForceLeavesTheSmallDisplacementRange) {
+    Model m = shortRun();
+    m.pantographModels[0].staticForce = 3000.0;
+    const JobResult r = runJob(m, true);
+    ASSERT_NE(find(r, "/pantograph_models/0/static_force_N"), nullptr);
+    // The uplift at the supports is several metres, more than 25 % of the 1.2 m encumbrance.
+    EXPECT_GT(r.contact->maxUpliftAtSupports, 3.0);
+    const RunWarning* uplift = find(r, "/sections/0/encumbrance_m");
+    ASSERT_NE(uplift, nullptr);
+    EXPECT_NE(uplift->message.find("more than 25 % of the encumbrance 1.2 m"), std::string::npos) << uplift->message;
+    // The contact wire rises above the messenger: droppers compressed past their length.
+    EXPECT_LT(r.dynamics->dropperClearance.minimum, -1.0);
+    const RunWarning* droppers = find(r, "/sections/0/droppers");
+    ASSERT_NE(droppers, nullptr);
+    EXPECT_NE(droppers->message.find("above the messenger"), std::string::npos) << droppers->message;
+    // The reference force keeps a clearance of most of the dropper's length.
+    const JobResult ok = runJob(shortRun(), true);
+    EXPECT_GT(ok.dynamics->dropperClearance.minimum, 0.5);
+    EXPECT_LT(ok.contact->maxUpliftAtSupports, 0.1);
+}
+
+TEST(Reliability, SupercriticalSpeedWarnsOfSpeedAndContactLoss) {
+    Model m = shortRun();
+    m.train.speed = 600.0 / 3.6;
+    m.dynamics.duration = 1.5; // 250 m
+    m.analysis.from = 60.0;
+    m.analysis.to = 240.0;
+    const JobResult r = runJob(m, true);
+    int speed = 0;
+    for (const RunWarning& w : r.warnings) {
+        speed += w.key == "/train/speed_km_h" ? 1 : 0;
+    }
+    EXPECT_EQ(speed, 2); // messenger and contact wire
+    ASSERT_GT(r.contact->pantographs[0].contactLossPercent, 10.0);
+    const RunWarning* loss = find(r, "/train/pantographs/0");
+    ASSERT_NE(loss, nullptr);
+    EXPECT_NE(loss->message.find("loses contact"), std::string::npos) << loss->message;
+}
