@@ -157,13 +157,15 @@ void pathWarnings(const Model& model, std::vector<RunWarning>& out) {
 } // namespace
 
 void checkTrainOnLine(const Model& model) {
+    const auto standsOnLine = [&](double x) { // a train at rest
+        return std::any_of(model.sections.begin(), model.sections.end(), [&](const SectionSpec& s) {
+            const auto [a, b] = sectionExtent(s);
+            return hasContactWire(s) && x >= a && x <= b;
+        });
+    };
     for (const PantographSpec& p : model.train.pantographs) {
         const PathCover c = pathCover(model, p);
-        const bool onLine = c.covered > 0.0 || (c.to == c.from && std::any_of(model.sections.begin(),
-            model.sections.end(), [&](const SectionSpec& s) {
-                const auto [a, b] = sectionExtent(s);
-                return hasContactWire(s) && c.from >= a && c.from <= b;
-            }));
+        const bool onLine = c.covered > 0.0 || (c.to == c.from && standsOnLine(c.from));
         if (!onLine) {
             throw ModelError("/train/start_m", "pantograph '" + p.name + "' travels " + number(c.from) + ".." +
                                                    number(c.to) + " m during the run and never reaches a contact "
