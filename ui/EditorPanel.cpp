@@ -191,9 +191,16 @@ void EditorPanel::markProblems() {
                 message = problem.message;
             }
         }
-        binding.widget->setStyleSheet(message.isEmpty() ? QString()
-                                                        : QStringLiteral("background-color: #ffd6d6;"));
-        binding.widget->setToolTip(message);
+        QString warning; // allowed but suspect (run/Warnings.h): yellow instead of red
+        for (const ModelProblem& w : m_document->warnings()) {
+            if (w.path == binding.path) {
+                warning = w.message;
+            }
+        }
+        binding.widget->setStyleSheet(!message.isEmpty()   ? QStringLiteral("background-color: #ffd6d6;")
+                                      : !warning.isEmpty() ? QStringLiteral("background-color: #fff1c4;")
+                                                           : QString());
+        binding.widget->setToolTip(message.isEmpty() ? warning : message);
     }
 }
 

@@ -18,6 +18,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QColor>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
@@ -181,6 +182,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             message += tr("; dynamics: %1 steps of %2 s in %3 s")
                            .arg(r.dynamics->steps).arg(r.dynamics->timeStep).arg(r.dynamics->wallSeconds, 0, 'f', 1);
         }
+        if (!r.warnings.empty()) {
+            message += tr("; %n warning(s), see Problems", nullptr, static_cast<int>(r.warnings.size()));
+        }
         statusBar()->showMessage(message, 15000);
     });
     connect(m_runner, &RunController::failed, this,
@@ -249,6 +253,7 @@ void MainWindow::createDocks() {
 
     m_problemList = new QListWidget;
     m_problemList->setObjectName(QStringLiteral("problemList"));
+    m_problemList->setWordWrap(true); // warnings are one long line each
     auto* problemDock = new QDockWidget(tr("Problems"), this);
     problemDock->setObjectName(QStringLiteral("problemDock"));
     problemDock->setWidget(m_problemList);
@@ -356,16 +361,27 @@ void MainWindow::updateActions() {
 void MainWindow::updateProblems() {
     m_problemList->clear();
     const QList<ModelProblem>& problems = m_document->problems();
+    const QList<ModelProblem>& warnings = m_document->warnings();
     if (problems.isEmpty()) {
-        m_problemList->addItem(tr("No problems: the model can be saved and run."));
-        return;
+        m_problemList->addItem(warnings.isEmpty() ? tr("No problems: the model can be saved and run.")
+                                                  : tr("No problems: the model can be saved and run, but:"));
     }
     for (const ModelProblem& problem : problems) {
         auto* item = new QListWidgetItem(QStringLiteral("%1: %2").arg(problem.path, problem.message));
         item->setForeground(Qt::darkRed);
         m_problemList->addItem(item);
     }
-    statusBar()->showMessage(tr("Problem: %1: %2").arg(problems.front().path, problems.front().message), 6000);
+    for (const ModelProblem& warning : warnings) {
+        auto* item = new QListWidgetItem(tr("warning: %1: %2").arg(warning.path, warning.message));
+        item->setForeground(QColor(0xa0, 0x50, 0x00)); // dark orange: not an error
+        item->setToolTip(item->text());
+        m_problemList->addItem(item);
+    }
+    if (!problems.isEmpty()) {
+        statusBar()->showMessage(tr("Problem: %1: %2").arg(problems.front().path, problems.front().message), 6000);
+    } else if (!warnings.isEmpty()) {
+        statusBar()->showMessage(tr("Warning: %1: %2").arg(warnings.front().path, warnings.front().message), 6000);
+    }
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {

@@ -32,6 +32,9 @@ QList<ModelProblem> validate(const Model& model) {
     try {
         // serializeModel runs the cross-field checks, parseModel those of every field.
         parseModel(serializeModel(model));
+        if (model.dynamics.enabled) {
+            checkTrainOnLine(model);
+        }
     } catch (const ModelError& e) {
         problems.push_back({QString::fromStdString(e.path().empty() ? "/" : e.path()),
                             QString::fromStdString(e.problem())});
@@ -39,6 +42,14 @@ QList<ModelProblem> validate(const Model& model) {
         problems.push_back({QStringLiteral("/"), QString::fromUtf8(e.what())});
     }
     return problems;
+}
+
+QList<ModelProblem> toProblems(const std::vector<RunWarning>& warnings) {
+    QList<ModelProblem> list;
+    for (const RunWarning& w : warnings) {
+        list.push_back({QString::fromStdString(w.key), QString::fromStdString(w.message)});
+    }
+    return list;
 }
 
 ModelDocument::ModelDocument(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {
@@ -90,7 +101,9 @@ void ModelDocument::setClean() { m_undo->setClean(); }
 
 void ModelDocument::setResults(std::shared_ptr<const JobResult> results) {
     m_results = std::move(results);
+    m_warnings = m_results ? toProblems(m_results->warnings) : toProblems(modelWarnings(m_model));
     Q_EMIT resultsChanged();
+    Q_EMIT problemsChanged();
 }
 
 std::string ModelDocument::canonicalText() const { return serializeModel(m_model); }
@@ -103,6 +116,7 @@ void ModelDocument::save(const QString& path) {
 
 void ModelDocument::revalidate() {
     m_problems = validate(m_model);
+    m_warnings = toProblems(modelWarnings(m_model));
     Q_EMIT problemsChanged();
 }
 

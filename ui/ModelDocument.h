@@ -44,6 +44,9 @@ public:
     // Validation of the current model: empty when it can be saved and run.
     const QList<ModelProblem>& problems() const { return m_problems; }
     bool isValid() const { return m_problems.isEmpty(); }
+    // Warnings (run/Warnings.h): the model's own while editing; after a run, the run's list (the
+    // model's and those of the results). They do not stop a run.
+    const QList<ModelProblem>& warnings() const { return m_warnings; }
 
     // Results of the last run of this model (null when none or the model changed since).
     std::shared_ptr<const JobResult> results() const { return m_results; }
@@ -67,10 +70,15 @@ private:
     QString m_filePath;
     QUndoStack* m_undo = nullptr;
     QList<ModelProblem> m_problems;
+    QList<ModelProblem> m_warnings;
     std::shared_ptr<const JobResult> m_results;
 };
 
-// Validates a model as the file format does (field ranges and cross-field rules).
+// Validates a model as the file format does (field ranges and cross-field rules), and as a
+// dynamic run does before it starts (a train that never reaches the line).
 QList<ModelProblem> validate(const Model& model);
+
+// The warnings as problems list entries (path = key).
+QList<ModelProblem> toProblems(const std::vector<RunWarning>& warnings);
 
 } // namespace catenary::ui

@@ -233,6 +233,20 @@ QString assessmentSection(const Model& model, const JobResult& result, const Rep
     return html;
 }
 
+// The run's warnings (run/Warnings.h): what lies outside the model's range of validity.
+QString warningsSection(const JobResult& result) {
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Warnings"));
+    if (result.warnings.empty()) {
+        return html + QStringLiteral("<p>%1</p>").arg(tr("None: inputs and results are within the range of "
+                                                         "validity the program checks."));
+    }
+    html += tableStart() + row({tr("Field"), tr("Warning")}, true);
+    for (const RunWarning& w : result.warnings) {
+        html += row({qs(w.key), qs(w.message)});
+    }
+    return html + QStringLiteral("</table>");
+}
+
 } // namespace
 
 void buildReportDocument(QTextDocument& document, const Model& model, const JobResult& result,
@@ -251,6 +265,7 @@ void buildReportDocument(QTextDocument& document, const Model& model, const JobR
     html += modelSummary(model, result);
     html += staticSummary(result);
     html += dynamicSummary(model, result);
+    html += warningsSection(result);
     html += assessmentSection(model, result, options);
 
     html += QStringLiteral("<h2>%1</h2>").arg(tr("Charts"));

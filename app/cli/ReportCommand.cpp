@@ -82,6 +82,9 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     StageProgress progress(options.quiet);
     const auto result =
         std::make_shared<const JobResult>(runJob(model, !options.staticOnly && model.dynamics.enabled, &progress));
+    for (const RunWarning& w : result->warnings) { // also listed in the report
+        std::fprintf(stderr, "warning: %s: %s\n", w.key.c_str(), w.message.c_str());
+    }
 
     ui::ReportOptions report;
     report.modelFile = QString::fromStdString(options.model);

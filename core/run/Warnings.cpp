@@ -243,8 +243,9 @@ std::vector<RunWarning> resultWarnings(const Model& model, const JobResult& resu
             const post::PantographAnalysis& p = result.contact->pantographs[i];
             if (p.contactLossPercent > 0.0) {
                 out.push_back({"/train/pantographs/" + std::to_string(i),
-                               "pantograph '" + p.name + "' loses contact " + std::to_string(p.contactLosses) +
-                                   " times, " + number(p.contactLossPercent, "%.2f") +
+                               "pantograph '" + p.name + "' loses contact " +
+                                   (p.contactLosses == 1 ? std::string("once") : std::to_string(p.contactLosses) + " times") +
+                                   ", " + number(p.contactLossPercent, "%.2f") +
                                    " % of the time in the analysis section " + number(p.from) + ".." +
                                    number(p.to) + " m"});
             }
