@@ -62,12 +62,14 @@ StateCheck::StateCheck(const Model& model, const Mesh& mesh, const StaticResult&
 }
 
 void StateCheck::check(double t, const std::vector<double>& u, const std::vector<double>& pantograph) {
-    // One pass over the displacement: the first entry that is not finite or beyond the bound.
-    // `!(a <= bound)` is also true for NaN.
-    for (std::size_t i = 0; i < u.size(); ++i) {
-        if (!(std::abs(u[i]) <= kDivergedDisplacement_m)) {
-            diverged(t, u, i);
-        }
+    // One pass over the displacement without branches (vectorized): is any entry not finite or
+    // beyond the bound? `!(a <= bound)` is also true for NaN.
+    bool bad = false;
+    for (const double v : u) {
+        bad |= !(std::abs(v) <= kDivergedDisplacement_m);
+    }
+    if (bad) {
+        diverged(t, u, 0);
     }
     for (std::size_t k = 0; k < pantograph.size(); ++k) {
         if (!(std::abs(pantograph[k]) < 1e300)) { // non-finite contact force or head position
@@ -89,34 +91,36 @@ void StateCheck::check(double t, const std::vector<double>& u, const std::vector
 
 void StateCheck::diverged(double t, const std::vector<double>& u, std::size_t worst) const {
     // The largest displacement (the first non-finite one wins) and where it is.
-    for (std::size_t i = 0; i < u.size() && std::isfinite(u[worst]); ++i) {
+    for (std::size_t i = 1; i < u.size() && std::isfinite(u[worst]); ++i) {
         if (!std::isfinite(u[i]) || std::abs(u[i]) > std::abs(u[worst])) {
             worst = i;
         }
     }
-    std::string place = "an unknown DOF";
-    static const char* const kAxes[] = {"along the track", "lateral", "vertical"};
+    std::string axis, place = " at an unknown DOF";
+    static const char* const kAxes[] = {"longitudinal ", "lateral ", "vertical "};
     for (std::size_t node = 0; node < m_mesh.nodes.size(); ++node) {
         for (int comp = 0; comp < 3; ++comp) {
             if (m_dofs.dof(static_cast<int>(node), comp) == static_cast<int>(worst)) {
                 const MeshNode& mn = m_mesh.nodes[node];
-                place = std::string(kAxes[comp]) + ", wire " + m_mesh.wires[static_cast<std::size_t>(mn.wire)].name +
-                        " at x = " + number(mn.design.x()) + " m";
+                axis = kAxes[comp];
+                place = " on wire " + m_mesh.wires[static_cast<std::size_t>(mn.wire)].name + " at x = " +
+                        number(mn.design.x()) + " m";
             }
         }
     }
     const double v = u[worst];
-    const std::string size = std::isfinite(v) ? "a displacement of " + number(v) + " m" : "a non-finite displacement";
-    throw Error("the dynamic run diverged at t = " + number(t) + " s: " + size + " (" + place + ")" +
-                " (bound " + number(kDivergedDisplacement_m) + " m); likely cause: " + likelyCause());
+    const std::string size = std::isfinite(v) ? "a " + axis + "displacement of " + number(v) + " m" + place + ", beyond " +
+                                                    number(kDivergedDisplacement_m) + " m"
+                                              : "a non-finite " + axis + "displacement" + place;
+    throw Error("the dynamic run diverged at t = " + number(t) + " s: " + size + "; likely cause: " + likelyCause());
 }
 
 std::string StateCheck::likelyCause() const {
     const IntegratorCoefficients c = coefficientsOf(m_model.dynamics.integrator);
     if (const std::string why = conditionalStability(c); !why.empty()) {
-        return "the integrator is only conditionally stable (" + why + ") and the time step of " +
-               number(m_timeStep) + " s is too large for it; set " + integratorKey(m_model) +
-               " for an unconditionally stable scheme or reduce /dynamics/time_step_s";
+        return "the integrator is only conditionally stable (" + why + ") and the time step " +
+               number(m_timeStep) + " s is above its critical step; change " + integratorKey(m_model) +
+               " to meet the condition or reduce /dynamics/time_step_s";
     }
     // A point force larger than the tension of the wire it acts on kinks the wire by more than
     // 26 degrees: far outside the small displacements of the linear dynamics.

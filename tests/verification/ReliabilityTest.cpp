@@ -80,7 +80,7 @@ TEST(Reliability, UnstableNewmarkStopsAtOnceNamingTheIntegrator) {
     const std::string what = divergence(m, 0.05); // the run is 2.5 s
     EXPECT_NE(what.find("/dynamics/integrator/beta"), std::string::npos) << what;
     EXPECT_NE(what.find("beta = 0 < gamma/2 = 0.25"), std::string::npos) << what;
-    EXPECT_NE(what.find("wire CW at x = "), std::string::npos) << what;
+    EXPECT_NE(what.find("on wire CW at x = "), std::string::npos) << what;
 }
 
 TEST(Reliability, HugeStaticForceStopsAtOnceNamingTheKey) {
@@ -88,7 +88,8 @@ TEST(Reliability, HugeStaticForceStopsAtOnceNamingTheKey) {
     m.pantographModels[0].staticForce = 1e9;
     const std::string what = divergence(m, 0.01);
     EXPECT_NE(what.find("/pantograph_models/0/static_force_N = 1e+09 N"), std::string::npos) << what;
-    EXPECT_NE(what.find("(vertical, wire CW at x = "), std::string::npos) << what;
+    EXPECT_NE(what.find("a vertical displacement of "), std::string::npos) << what;
+    EXPECT_NE(what.find(" on wire CW at x = "), std::string::npos) << what;
 }
 
 TEST(Reliability, LargeForceLeavesTheSmallDisplacementRange) {
