@@ -74,7 +74,7 @@ void StateCheck::check(double t, const std::vector<double>& u, const std::vector
     for (std::size_t k = 0; k < pantograph.size(); ++k) {
         if (!(std::abs(pantograph[k]) < 1e300)) { // non-finite contact force or head position
             const std::string& name = m_model.train.pantographs[k / 2].name;
-            throw Error("the dynamic run diverged at t = " + number(t) + " s: the " +
+            throw Error("the dynamic run stopped at t = " + number(t) + " s: the " +
                         (k % 2 == 0 ? "contact force" : "head position") + " of pantograph '" + name +
                         "' is not finite; likely cause: " + likelyCause());
         }
@@ -103,16 +103,18 @@ void StateCheck::diverged(double t, const std::vector<double>& u, std::size_t wo
             if (m_dofs.dof(static_cast<int>(node), comp) == static_cast<int>(worst)) {
                 const MeshNode& mn = m_mesh.nodes[node];
                 axis = kAxes[comp];
-                place = " on wire " + m_mesh.wires[static_cast<std::size_t>(mn.wire)].name + " at x = " +
-                        number(mn.design.x()) + " m";
+                place = " on wire " + m_mesh.wires[static_cast<std::size_t>(mn.wire)].name +
+                        " at x = " + number(mn.design.x()) + " m";
             }
         }
     }
     const double v = u[worst];
-    const std::string size = std::isfinite(v) ? "a " + axis + "displacement of " + number(v) + " m" + place + ", beyond " +
-                                                    number(kDivergedDisplacement_m) + " m"
+    const std::string size = std::isfinite(v) ? "a " + axis + "displacement of " + number(v) + " m" + place +
+                                                    ", beyond " + number(kDivergedDisplacement_m) +
+                                                    " m (diverging, or far outside the model)"
                                               : "a non-finite " + axis + "displacement" + place;
-    throw Error("the dynamic run diverged at t = " + number(t) + " s: " + size + "; likely cause: " + likelyCause());
+    throw Error("the dynamic run stopped at t = " + number(t) + " s: " + size +
+                "; likely cause: " + likelyCause());
 }
 
 std::string StateCheck::likelyCause() const {
@@ -137,8 +139,8 @@ std::string StateCheck::likelyCause() const {
         const double f = std::max(std::abs(l.force), std::abs(l.lateralForce));
         if (f > largest) {
             largest = f;
-            key = "/loads/" + std::to_string(i) + (std::abs(l.force) >= std::abs(l.lateralForce) ? "/force_N"
-                                                                                                : "/lateral_force_N");
+            key = "/loads/" + std::to_string(i) +
+                  (std::abs(l.force) >= std::abs(l.lateralForce) ? "/force_N" : "/lateral_force_N");
         }
     }
     for (std::size_t i = 0; i < m_model.pantographModels.size(); ++i) {
@@ -153,7 +155,8 @@ std::string StateCheck::likelyCause() const {
                number(smallestTension) + " N), far beyond the small displacements of the linear dynamics";
     }
     return "the static state (look for slack or compressed wires in the static results) or too large a "
-           "time step (/dynamics/time_step_s = " + number(m_timeStep) + " s)";
+           "time step (/dynamics/time_step_s = " +
+           number(m_timeStep) + " s)";
 }
 
 } // namespace catenary

@@ -53,7 +53,7 @@ private:
     const Model& m_model;
     const Mesh& m_mesh;
     const DofMap& m_dofs;
-    double m_timeStep = 0.0;              // s
+    double m_timeStep = 0.0; // s
     std::vector<DropperEnds> m_droppers;
     DropperClearance m_clearance;
 };

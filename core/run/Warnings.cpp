@@ -19,7 +19,9 @@ std::string number(double v, const char* format = "%.4g") {
     return buf;
 }
 
-std::string sectionKey(std::size_t s) { return "/sections/" + std::to_string(s); }
+std::string sectionKey(std::size_t s) {
+    return "/sections/" + std::to_string(s);
+}
 
 // x range of the section's wires (m).
 std::pair<double, double> sectionExtent(const SectionSpec& s) {
@@ -27,12 +29,13 @@ std::pair<double, double> sectionExtent(const SectionSpec& s) {
 }
 
 bool hasContactWire(const SectionSpec& s) {
-    return std::any_of(s.wires.begin(), s.wires.end(), [](const WireSpec& w) { return w.role == WireRole::Contact; });
+    return std::any_of(s.wires.begin(), s.wires.end(),
+                       [](const WireSpec& w) { return w.role == WireRole::Contact; });
 }
 
 // The train against the wave speed of every wire, and moving loads against that of their wire.
 void speedWarnings(const Model& model, std::vector<RunWarning>& out) {
-    const double v = model.train.speed; // m/s
+    const double v = model.train.speed;               // m/s
     std::vector<std::pair<std::string, double>> seen; // a wire repeated in every section: one warning
     for (std::size_t s = 0; s < model.sections.size(); ++s) {
         const SectionSpec& section = model.sections[s];
@@ -46,8 +49,8 @@ void speedWarnings(const Model& model, std::vector<RunWarning>& out) {
                 continue;
             }
             seen.emplace_back(wire.name, c);
-            const std::string wave = "the wave speed sqrt(T/m) = " + number(3.6 * c, "%.0f") + " km/h of wire " +
-                                     wire.name + " (section " + section.name + ")";
+            const std::string wave = "the wave speed sqrt(T/m) = " + number(3.6 * c, "%.0f") +
+                                     " km/h of wire " + wire.name + " (section " + section.name + ")";
             const bool contact = wire.role == WireRole::Contact;
             if (!model.train.pantographs.empty() && v >= c) {
                 out.push_back({"/train/speed_km_h",
@@ -76,8 +79,9 @@ void rangeWarning(std::vector<RunWarning>& out, const std::string& key, const st
     if (value >= low && value <= high) {
         return;
     }
-    out.push_back({key, what + " " + number(value) + " " + unit + " is outside the plausible range " + number(low) +
-                            "-" + number(high) + " " + unit + " of real lines and pantographs; check the value and "
+    out.push_back({key, what + " " + number(value) + " " + unit + " is outside the plausible range " +
+                            number(low) + "-" + number(high) + " " + unit +
+                            " of real lines and pantographs; check the value and "
                             "its unit"});
 }
 
@@ -86,8 +90,8 @@ void plausibilityWarnings(const Model& model, bool dynamics, std::vector<RunWarn
         for (std::size_t w = 0; w < model.sections[s].wires.size(); ++w) {
             const WireSpec& wire = model.sections[s].wires[w];
             rangeWarning(out, sectionKey(s) + "/wires/" + std::to_string(w) + "/mass_kg_per_m",
-                         "the mass per length of wire " + wire.name, wire.massPerLength, kWireMassMin_kg_per_m,
-                         kWireMassMax_kg_per_m, "kg/m");
+                         "the mass per length of wire " + wire.name, wire.massPerLength,
+                         kWireMassMin_kg_per_m, kWireMassMax_kg_per_m, "kg/m");
         }
     }
     if (!dynamics) {
@@ -101,10 +105,11 @@ void plausibilityWarnings(const Model& model, bool dynamics, std::vector<RunWarn
             continue;
         }
         const std::string key = "/pantograph_models/" + std::to_string(i);
-        rangeWarning(out, key + "/static_force_N", "the static force of pantograph model " + p.name, p.staticForce,
-                     kStaticForceMin_N, kStaticForceMax_N, "N");
-        rangeWarning(out, key + "/contact_stiffness_N_per_m", "the contact stiffness of pantograph model " + p.name,
-                     p.contactStiffness, kContactStiffnessMin_N_per_m, kContactStiffnessMax_N_per_m, "N/m");
+        rangeWarning(out, key + "/static_force_N", "the static force of pantograph model " + p.name,
+                     p.staticForce, kStaticForceMin_N, kStaticForceMax_N, "N");
+        rangeWarning(out, key + "/contact_stiffness_N_per_m",
+                     "the contact stiffness of pantograph model " + p.name, p.contactStiffness,
+                     kContactStiffnessMin_N_per_m, kContactStiffnessMax_N_per_m, "N/m");
         for (std::size_t k = 0; k < p.stages.size(); ++k) {
             rangeWarning(out, key + "/stages/" + std::to_string(k) + "/mass_kg",
                          "the mass of stage " + std::to_string(k) + " of pantograph model " + p.name,
@@ -148,8 +153,9 @@ void pathWarnings(const Model& model, std::vector<RunWarning>& out) {
         const double travelled = c.to - c.from;
         if (travelled > 0.0 && c.covered > 0.0 && c.covered < travelled - 1e-9) {
             out.push_back({"/train/start_m", "pantograph '" + p.name + "' is under no contact wire for " +
-                                                 number(travelled - c.covered) + " m of its path " + number(c.from) +
-                                                 ".." + number(c.to) + " m: no contact there"});
+                                                 number(travelled - c.covered) + " m of its path " +
+                                                 number(c.from) + ".." + number(c.to) +
+                                                 " m: no contact there"});
         }
     }
 }
@@ -167,9 +173,10 @@ void checkTrainOnLine(const Model& model) {
         const PathCover c = pathCover(model, p);
         const bool onLine = c.covered > 0.0 || (c.to == c.from && standsOnLine(c.from));
         if (!onLine) {
-            throw ModelError("/train/start_m", "pantograph '" + p.name + "' travels " + number(c.from) + ".." +
-                                                   number(c.to) + " m during the run and never reaches a contact "
-                                                   "wire: move train.start_m or the pantograph's offset_m onto the line");
+            throw ModelError("/train/start_m",
+                             "pantograph '" + p.name + "' travels " + number(c.from) + ".." + number(c.to) +
+                                 " m during the run and never reaches a contact "
+                                 "wire: move train.start_m or the pantograph's offset_m onto the line");
         }
     }
 }
@@ -184,9 +191,10 @@ std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
     pathWarnings(model, out);
     const std::string why = conditionalStability(coefficientsOf(model.dynamics.integrator));
     if (!why.empty()) {
-        out.push_back({integratorKey(model), "the integrator is only conditionally stable (" + why +
-                                                 "): it diverges above a critical time step; the run stops if it "
-                                                 "does. Unconditionally stable: beta >= gamma/2, gamma >= 1/2"});
+        out.push_back(
+            {integratorKey(model), "the integrator is only conditionally stable (" + why +
+                                       "): it diverges above a critical time step; the run stops if it "
+                                       "does. Unconditionally stable: beta >= gamma/2, gamma >= 1/2"});
     }
     return out;
 }
@@ -208,10 +216,11 @@ std::vector<RunWarning> resultWarnings(const Model& model, const JobResult& resu
         }
         if (worst && worst->maxUplift > kUpliftEncumbranceFraction * section.encumbrance) {
             out.push_back({sectionKey(s) + "/encumbrance_m",
-                           "the uplift of wire " + worst->wire + " at the support at x = " + number(worst->x) +
-                               " m reaches " + number(1000.0 * worst->maxUplift, "%.0f") + " mm, more than " +
-                               number(100.0 * kUpliftEncumbranceFraction, "%.0f") + " % of the encumbrance " +
-                               number(section.encumbrance) + " m: outside the small displacements the linear "
+                           "the uplift of wire " + worst->wire + " at the support at x = " +
+                               number(worst->x) + " m reaches " + number(1000.0 * worst->maxUplift, "%.0f") +
+                               " mm, more than " + number(100.0 * kUpliftEncumbranceFraction, "%.0f") +
+                               " % of the encumbrance " + number(section.encumbrance) +
+                               " m: outside the small displacements the linear "
                                "dynamics assume"});
         }
     }
@@ -227,8 +236,9 @@ std::vector<RunWarning> resultWarnings(const Model& model, const JobResult& resu
         }
         out.push_back({sectionKey(s) + "/droppers",
                        "at t = " + number(c.time) + " s the contact wire rises " + number(-c.minimum) +
-                           " m above the messenger at the dropper at x = " + number(c.x) + " m (static height " +
-                           number(c.staticGap) + " m): droppers compressed past their length, outside the "
+                           " m above the messenger at the dropper at x = " + number(c.x) +
+                           " m (static height " + number(c.staticGap) +
+                           " m): droppers compressed past their length, outside the "
                            "small displacements the linear dynamics assume"});
     }
     if (d.unsettledSteps > 0) {
@@ -244,7 +254,8 @@ std::vector<RunWarning> resultWarnings(const Model& model, const JobResult& resu
             if (p.contactLossPercent > 0.0) {
                 out.push_back({"/train/pantographs/" + std::to_string(i),
                                "pantograph '" + p.name + "' loses contact " +
-                                   (p.contactLosses == 1 ? std::string("once") : std::to_string(p.contactLosses) + " times") +
+                                   (p.contactLosses == 1 ? std::string("once")
+                                                         : std::to_string(p.contactLosses) + " times") +
                                    ", " + number(p.contactLossPercent, "%.2f") +
                                    " % of the time in the analysis section " + number(p.from) + ".." +
                                    number(p.to) + " m"});

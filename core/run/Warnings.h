@@ -28,11 +28,11 @@ constexpr double kUpliftEncumbranceFraction = 0.25;
 
 // Plausible ranges of inputs (outside: a warning, not a refusal). Chosen once, wide around the
 // values of EN 50318 and EN 50367 so that real studies stay inside.
-constexpr double kStaticForceMin_N = 20.0;   // EN 50367 static forces: 40-140 N
+constexpr double kStaticForceMin_N = 20.0; // EN 50367 static forces: 40-140 N
 constexpr double kStaticForceMax_N = 400.0;
 constexpr double kContactStiffnessMin_N_per_m = 5e3; // a tenth of EN 50318's 50 000 N/m
 constexpr double kContactStiffnessMax_N_per_m = 5e6; // a hundred times it
-constexpr double kStageMassMin_kg = 0.5;     // pantograph heads 5-10 kg, frames 5-20 kg
+constexpr double kStageMassMin_kg = 0.5;             // pantograph heads 5-10 kg, frames 5-20 kg
 constexpr double kStageMassMax_kg = 200.0;
 constexpr double kWireMassMin_kg_per_m = 0.05; // contact wires and messengers 0.3-1.5 kg/m
 constexpr double kWireMassMax_kg_per_m = 10.0;

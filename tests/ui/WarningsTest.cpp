@@ -8,7 +8,6 @@
 #include <QListWidget>
 #include <QTextDocument>
 #include <QUndoStack>
-
 #include <gtest/gtest.h>
 
 using namespace catenary;
@@ -56,8 +55,9 @@ TEST(WarningsUiTest, TooHighSpeedShowsInProblemsListBeforeAndAfterTheRun) {
         m.analysis.from.reset();
         m.analysis.to.reset();
     });
-    const QString speed = QStringLiteral("warning: /train/speed_km_h: the train speed 320 km/h is 73 % of the wave "
-                                         "speed sqrt(T/m) = 438 km/h of wire CW");
+    const QString speed =
+        QStringLiteral("warning: /train/speed_km_h: the train speed 320 km/h is 73 % of the wave "
+                       "speed sqrt(T/m) = 438 km/h of wire CW");
     QStringList texts = listTexts(window);
     EXPECT_TRUE(document->isValid()); // a warning does not stop saving or running
     EXPECT_EQ(texts.front(), QStringLiteral("No problems: the model can be saved and run, but:"));

@@ -1,12 +1,13 @@
 // Warnings about allowed-but-suspect input (run/Warnings), the refusal of a train off the line,
 // the stability conditions of the integrator, and where the warnings go: summary.json and the
 // command line's stderr.
+#include "run/Warnings.h"
+
 #include "TestModels.h"
 #include "dynamics/StateCheck.h"
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
-#include "run/Warnings.h"
 
 #include <array>
 #include <cstdio>
@@ -21,7 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Model sample250() { return loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/en50318-2002-250.json"); }
+Model sample250() {
+    return loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/en50318-2002-250.json");
+}
 
 std::vector<RunWarning> withKey(const std::vector<RunWarning>& all, const std::string& key) {
     std::vector<RunWarning> out;
@@ -47,14 +50,17 @@ TEST(Warnings, SpeedAgainstSeventyPercentOfTheContactWireWaveSpeed) {
     m.train.speed = 320.0 / 3.6; // 73 %
     const auto at320 = withKey(modelWarnings(m), "/train/speed_km_h");
     ASSERT_EQ(at320.size(), 1u);
-    EXPECT_NE(at320[0].message.find("73 % of the wave speed sqrt(T/m) = 438 km/h of wire CW"), std::string::npos)
+    EXPECT_NE(at320[0].message.find("73 % of the wave speed sqrt(T/m) = 438 km/h of wire CW"),
+              std::string::npos)
         << at320[0].message;
     m.train.speed = 600.0 / 3.6; // faster than both wires' waves (messenger: 440 km/h)
     const auto at600 = withKey(modelWarnings(m), "/train/speed_km_h");
     ASSERT_EQ(at600.size(), 2u);
-    EXPECT_NE(at600[0].message.find("exceeds the wave speed sqrt(T/m) = 440 km/h of wire MW"), std::string::npos)
+    EXPECT_NE(at600[0].message.find("exceeds the wave speed sqrt(T/m) = 440 km/h of wire MW"),
+              std::string::npos)
         << at600[0].message;
-    EXPECT_NE(at600[1].message.find("exceeds the wave speed sqrt(T/m) = 438 km/h of wire CW"), std::string::npos)
+    EXPECT_NE(at600[1].message.find("exceeds the wave speed sqrt(T/m) = 438 km/h of wire CW"),
+              std::string::npos)
         << at600[1].message;
 }
 
@@ -69,9 +75,10 @@ TEST(Warnings, ImplausibleInputsNameTheirKey) {
     EXPECT_EQ(withKey(w, "/pantograph_models/0/contact_stiffness_N_per_m").size(), 1u);
     EXPECT_EQ(withKey(w, "/pantograph_models/0/stages/0/mass_kg").size(), 1u);
     ASSERT_EQ(withKey(w, "/sections/0/wires/1/mass_kg_per_m").size(), 1u);
-    EXPECT_NE(withKey(w, "/pantograph_models/0/static_force_N")[0].message.find("3000 N is outside the plausible "
-                                                                               "range 20-400 N"),
-              std::string::npos);
+    EXPECT_NE(
+        withKey(w, "/pantograph_models/0/static_force_N")[0].message.find("3000 N is outside the plausible "
+                                                                          "range 20-400 N"),
+        std::string::npos);
     // The static analysis alone keeps the wire's warning and drops the pantograph's.
     const auto statics = modelWarnings(m, false);
     ASSERT_EQ(statics.size(), 1u);
@@ -106,7 +113,8 @@ TEST(Warnings, IntegratorStabilityConditions) {
         EXPECT_EQ(conditionalStability(coefficientsOf(generalizedAlphaIntegrator(rho))), "") << rho;
     }
     EXPECT_EQ(conditionalStability(coefficientsOf(newmarkIntegrator(0.0, 0.5))), "beta = 0 < gamma/2 = 0.25");
-    EXPECT_EQ(conditionalStability(coefficientsOf(newmarkIntegrator(0.3, 0.7))), "beta = 0.3 < gamma/2 = 0.35");
+    EXPECT_EQ(conditionalStability(coefficientsOf(newmarkIntegrator(0.3, 0.7))),
+              "beta = 0.3 < gamma/2 = 0.35");
     EXPECT_EQ(conditionalStability(coefficientsOf(newmarkIntegrator(0.25, 0.5))), "");
     Model m = sample250();
     m.dynamics.integrator = newmarkIntegrator(0.0, 0.5);
@@ -154,10 +162,11 @@ TEST(Warnings, CommandLinePrintsOneLinePerWarning) {
     }
     const int status = ::pclose(pipe);
     EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << err;
-    EXPECT_EQ(err.rfind("warning: /sections/0/wires/1/mass_kg_per_m: the mass per length of wire CW 0.01 kg/m is "
-                        "outside the plausible range",
-                        0),
-              0u)
+    EXPECT_EQ(
+        err.rfind("warning: /sections/0/wires/1/mass_kg_per_m: the mass per length of wire CW 0.01 kg/m is "
+                  "outside the plausible range",
+                  0),
+        0u)
         << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }

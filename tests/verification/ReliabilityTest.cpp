@@ -21,7 +21,9 @@ Model shortRun() {
     return m;
 }
 
-double sigma(const JobResult& r) { return r.contact->pantographs.at(0).statistics.std; }
+double sigma(const JobResult& r) {
+    return r.contact->pantographs.at(0).statistics.std;
+}
 
 const RunWarning* find(const JobResult& r, const std::string& key) {
     for (const RunWarning& w : r.warnings) {
@@ -38,10 +40,10 @@ std::string divergence(const Model& m, double tMax) {
         runJob(m, true);
     } catch (const Error& e) {
         const std::string what = e.what();
-        const std::size_t at = what.find("diverged at t = ");
+        const std::size_t at = what.find("stopped at t = ");
         EXPECT_NE(at, std::string::npos) << what;
         if (at != std::string::npos) {
-            EXPECT_LT(std::stod(what.substr(at + 16)), tMax) << what;
+            EXPECT_LT(std::stod(what.substr(at + 15)), tMax) << what;
         }
         return what;
     }
@@ -55,7 +57,7 @@ TEST(Reliability, OneSlackIterationStillSlackensDroppers) {
     Model m = shortRun();
     const JobResult full = runJob(m, true); // 20 iterations: sigma 25.98 N
     m.dynamics.maxSlackIterations = 1;
-    const JobResult one = runJob(m, true);  // one solve per step, states one step late: 26.00 N
+    const JobResult one = runJob(m, true); // one solve per step, states one step late: 26.00 N
     m.dynamics.dropperSlack = false;
     const JobResult none = runJob(m, true); // no slackening: 39.71 N
     EXPECT_NEAR(sigma(full), 25.979, 0.01);
@@ -101,7 +103,8 @@ TEST(Reliability, LargeForceLeavesTheSmallDisplacementRange) {
     EXPECT_GT(r.contact->maxUpliftAtSupports, 3.0);
     const RunWarning* uplift = find(r, "/sections/0/encumbrance_m");
     ASSERT_NE(uplift, nullptr);
-    EXPECT_NE(uplift->message.find("more than 25 % of the encumbrance 1.2 m"), std::string::npos) << uplift->message;
+    EXPECT_NE(uplift->message.find("more than 25 % of the encumbrance 1.2 m"), std::string::npos)
+        << uplift->message;
     // The contact wire rises above the messenger: droppers compressed past their length.
     EXPECT_LT(r.dynamics->dropperClearance.minimum, -1.0);
     const RunWarning* droppers = find(r, "/sections/0/droppers");
