@@ -101,7 +101,11 @@ void ModelDocument::setClean() { m_undo->setClean(); }
 
 void ModelDocument::setResults(std::shared_ptr<const JobResult> results) {
     m_results = std::move(results);
-    m_warnings = m_results ? toProblems(m_results->warnings) : toProblems(modelWarnings(m_model));
+    // The model's own warnings (also those of a dynamic run after a static one) and the results'.
+    m_warnings = toProblems(modelWarnings(m_model));
+    if (m_results) {
+        m_warnings += toProblems(resultWarnings(m_model, *m_results));
+    }
     Q_EMIT resultsChanged();
     Q_EMIT problemsChanged();
 }

@@ -44,8 +44,8 @@ public:
     // Validation of the current model: empty when it can be saved and run.
     const QList<ModelProblem>& problems() const { return m_problems; }
     bool isValid() const { return m_problems.isEmpty(); }
-    // Warnings (run/Warnings.h): the model's own while editing; after a run, the run's list (the
-    // model's and those of the results). They do not stop a run.
+    // Warnings (run/Warnings.h): the model's own while editing, and after a run also those of
+    // its results. They do not stop a run.
     const QList<ModelProblem>& warnings() const { return m_warnings; }
 
     // Results of the last run of this model (null when none or the model changed since).
