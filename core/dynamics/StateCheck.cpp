@@ -47,6 +47,58 @@ std::string integratorKey(const Model& model) {
     return "/dynamics/integrator";
 }
 
+double largestFrequency(const BandMatrix& M, const BandMatrix& K, int iterations) {
+    const int n = M.size();
+    BandCholesky mf;
+    if (n == 0 || mf.factorize(M) != 0) {
+        return 0.0;
+    }
+    const std::size_t sz = static_cast<std::size_t>(n);
+    std::vector<double> x(sz), kx(sz), mx(sz);
+    for (std::size_t i = 0; i < sz; ++i) {
+        x[i] = 1.0 + 0.5 * std::sin(1.7 * static_cast<double>(i)); // not orthogonal to the top modes
+    }
+    double lambda = 0.0; // omega^2, the Rayleigh quotient x'Kx / x'Mx
+    for (int k = 0; k < iterations; ++k) {
+        K.multiply(x.data(), kx.data());
+        M.multiply(x.data(), mx.data());
+        double xKx = 0.0, xMx = 0.0;
+        for (std::size_t i = 0; i < sz; ++i) {
+            xKx += x[i] * kx[i];
+            xMx += x[i] * mx[i];
+        }
+        if (!(xMx > 0.0)) {
+            return 0.0;
+        }
+        lambda = xKx / xMx;
+        x = kx; // x <- M^-1 K x, scaled to a largest entry of 1
+        mf.solveInPlace(x.data());
+        double largest = 0.0;
+        for (const double v : x) {
+            largest = std::max(largest, std::abs(v));
+        }
+        if (!(largest > 0.0) || !std::isfinite(largest)) {
+            break;
+        }
+        for (double& v : x) {
+            v /= largest;
+        }
+    }
+    return std::sqrt(std::max(lambda, 0.0));
+}
+
+void StateCheck::estimateCriticalTimeStep(const BandMatrix& M, const BandMatrix& K) {
+    const IntegratorCoefficients c = coefficientsOf(m_model.dynamics.integrator);
+    const bool newmark = c.alphaM == 0.0 && c.alphaF == 0.0;
+    if (!newmark || conditionalStability(c).empty() || !(c.gamma / 2 - c.beta > 0.0)) {
+        return;
+    }
+    const double omegaMax = largestFrequency(M, K); // rad/s
+    if (omegaMax > 0.0) {
+        m_criticalTimeStep = 1.0 / std::sqrt(c.gamma / 2 - c.beta) / omegaMax;
+    }
+}
+
 StateCheck::StateCheck(const Model& model, const Mesh& mesh, const StaticResult& statics, const DofMap& dofs,
                        double timeStep)
     : m_model(model), m_mesh(mesh), m_dofs(dofs), m_timeStep(timeStep) {
@@ -120,9 +172,11 @@ void StateCheck::diverged(double t, const std::vector<double>& u, std::size_t wo
 std::string StateCheck::likelyCause() const {
     const IntegratorCoefficients c = coefficientsOf(m_model.dynamics.integrator);
     if (const std::string why = conditionalStability(c); !why.empty()) {
+        const std::string critical =
+            m_criticalTimeStep > 0.0 ? " of about " + number(m_criticalTimeStep) + " s" : std::string();
         return "the integrator is only conditionally stable (" + why + ") and the time step " +
-               number(m_timeStep) + " s is above its critical step; change " + integratorKey(m_model) +
-               " to meet the condition or reduce /dynamics/time_step_s";
+               number(m_timeStep) + " s is above its critical step" + critical + "; change " +
+               integratorKey(m_model) + " to meet the condition or reduce /dynamics/time_step_s";
     }
     // A point force larger than the tension of the wire it acts on kinks the wire by more than
     // 26 degrees: far outside the small displacements of the linear dynamics.

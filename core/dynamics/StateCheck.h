@@ -29,10 +29,20 @@ std::string conditionalStability(const IntegratorCoefficients& c);
 // The JSON key of the integrator's parameter named by conditionalStability (for messages).
 std::string integratorKey(const Model& model);
 
+// Largest circular frequency (rad/s) of K phi = omega^2 M phi by power iteration on M^-1 K:
+// an estimate from below (the top of the spectrum is dense), within a few per cent.
+double largestFrequency(const BandMatrix& M, const BandMatrix& K, int iterations = 60);
+
 class StateCheck {
 public:
     StateCheck(const Model& model, const Mesh& mesh, const StaticResult& statics, const DofMap& dofs,
                double timeStep);
+
+    // For a conditionally stable Newmark scheme (beta < gamma/2): estimates the critical time
+    // step Omega_crit / omega_max, Omega_crit = 1/sqrt(gamma/2 - beta) (undamped), for the
+    // message when the run stops. Does nothing for unconditionally stable schemes.
+    void estimateCriticalTimeStep(const BandMatrix& M, const BandMatrix& K);
+    double criticalTimeStep() const { return m_criticalTimeStep; } // s; 0 = not estimated
 
     // Checks the layer at time t (s): u is the displacement (equation order), pantograph the
     // contact force (N) and head displacement (m) of every pantograph. Throws Error when the
@@ -53,7 +63,8 @@ private:
     const Model& m_model;
     const Mesh& m_mesh;
     const DofMap& m_dofs;
-    double m_timeStep = 0.0; // s
+    double m_timeStep = 0.0;         // s
+    double m_criticalTimeStep = 0.0; // s, 0 = not estimated
     std::vector<DropperEnds> m_droppers;
     DropperClearance m_clearance;
 };

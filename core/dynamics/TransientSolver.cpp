@@ -193,6 +193,7 @@ struct TransientSolver::Impl {
         }
         recordPantographs();
         stateCheck = std::make_unique<StateCheck>(model, mesh, statics, dofs, dt);
+        stateCheck->estimateCriticalTimeStep(M, K);
     }
 
     void checkState() {

@@ -3,9 +3,12 @@
 // with the time, the place and the cause; results outside the small-displacement range and
 // unsettled dropper steps are warned about.
 #include "io/ModelError.h"
+#include "TestModels.h"
+#include "dynamics/StateCheck.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -83,6 +86,32 @@ TEST(Reliability, UnstableNewmarkStopsAtOnceNamingTheIntegrator) {
     EXPECT_NE(what.find("/dynamics/integrator/beta"), std::string::npos) << what;
     EXPECT_NE(what.find("beta = 0 < gamma/2 = 0.25"), std::string::npos) << what;
     EXPECT_NE(what.find("on wire CW at x = "), std::string::npos) << what;
+    // The critical step of the central difference, 2 / omega_max: the axial waves of the contact
+    // wire, 2 sqrt(3) c / h with c = sqrt(EA/m) and h = 0.125 m, give 2.2e-5 s.
+    const std::size_t at = what.find("critical step of about ");
+    ASSERT_NE(at, std::string::npos) << what;
+    const double critical = std::stod(what.substr(at + 23));
+    EXPECT_GT(critical, 2.0e-5);
+    EXPECT_LT(critical, 2.4e-5);
+    // Below it the same scheme runs (30 ms).
+    m.dynamics.timeStep = 0.9 * critical;
+    m.dynamics.duration = 0.03;
+    m.analysis = {};
+    EXPECT_NO_THROW(runJob(m, true));
+}
+
+TEST(Reliability, LargestFrequencyOfAWireIsItsAxialCutOff) {
+    // Consistent-mass link elements: the top of the axial spectrum is 2 sqrt(3) c / h,
+    // c = sqrt(EA / m) = 3873 m/s, h = 0.25 m: 53 666 rad/s. The estimate comes from below.
+    Model m = test::singleWire(50.0, 20000.0, 1.0, 1.5e7);
+    m.dynamics.integrator = newmarkIntegrator(0.0, 0.5);
+    Mesh mesh = buildMesh(m); // the statics write the rest lengths into it
+    const StaticResult statics = solveStatics(m, mesh);
+    TransientSolver solver(m, mesh, statics);
+    const double exact = 2.0 * std::sqrt(3.0) * std::sqrt(1.5e7 / 1.0) / 0.25;
+    const double omega = largestFrequency(solver.massMatrix(), solver.stiffnessMatrix());
+    EXPECT_LT(omega, exact * 1.001);
+    EXPECT_GT(omega, exact * 0.97);
 }
 
 TEST(Reliability, HugeStaticForceStopsAtOnceNamingTheKey) {
