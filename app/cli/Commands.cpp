@@ -96,6 +96,25 @@ std::string formatted(const char* format, double v) {
     return buf;
 }
 
+// One line per warning on stderr, from index `from` of the list.
+void printWarnings(const std::vector<RunWarning>& warnings, std::size_t from = 0) {
+    for (std::size_t i = from; i < warnings.size(); ++i) {
+        std::fprintf(stderr, "warning: %s: %s\n", warnings[i].key.c_str(), warnings[i].message.c_str());
+    }
+    std::fflush(stderr);
+}
+
+// Runs the job with the model's warnings printed before it (so that they are read before a long
+// run) and those of the results after it.
+JobResult runWithWarnings(const Model& model, bool withDynamics, ConsoleProgress& progress) {
+    const std::vector<RunWarning> before = modelWarnings(model, withDynamics && model.dynamics.enabled);
+    printWarnings(before);
+    JobResult result = runJob(model, withDynamics, &progress);
+    progress.finishLine();
+    printWarnings(result.warnings, before.size());
+    return result;
+}
+
 } // namespace
 
 // Bundled data (ranges/, samples/): $CATENARY_DATA_DIR, <prefix>/share/catenary-studio next to
@@ -161,8 +180,7 @@ int runCommand(const RunOptions& options, bool withDynamics) {
     prepareOutputFolder(options.outDir);
     checkResultFolder(options.outDir); // a folder that is not of results: refused before computing
     ConsoleProgress progress(options.quiet);
-    const JobResult result = runJob(model, withDynamics, &progress);
-    progress.finishLine();
+    const JobResult result = runWithWarnings(model, withDynamics, progress);
     writeResults(model, result, options.outDir); // assessment.* of an earlier `validate` go with the old folder
     printSummary(model, result, options);
     return 0;
@@ -197,8 +215,7 @@ int validateCommand(const ValidateOptions& options) {
     prepareOutputFolder(options.run.outDir);
     checkResultFolder(options.run.outDir);
     ConsoleProgress progress(options.run.quiet);
-    const JobResult result = runJob(model, true, &progress);
-    progress.finishLine();
+    const JobResult result = runWithWarnings(model, true, progress);
     std::vector<std::pair<std::string, post::AssessedValues>> values;
     for (const post::PantographAnalysis& p : result.contact->pantographs) {
         values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));

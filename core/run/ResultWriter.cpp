@@ -350,6 +350,10 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         files.push_back({"probes.csv", probesCsv(d)});
         files.push_back({"snapshots.csv", snapshotsCsv(d)});
     }
+    summary["warnings"] = json::array(); // always present: an empty list says none was found
+    for (const RunWarning& w : result.warnings) {
+        summary["warnings"].push_back({{"key", w.key}, {"message", w.message}});
+    }
     for (const FolderFile& f : extraFiles) {
         if (!isResultFile(f.name) || f.name == "summary.json") {
             throw IoError("not a file of the result folder: " + f.name);
