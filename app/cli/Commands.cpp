@@ -6,6 +6,7 @@
 #include "post/Assessment.h"
 #include "util/AtomicFile.h"
 #include "run/Job.h"
+#include "run/WorkEstimate.h"
 
 #include <cerrno>
 #include <chrono>
@@ -23,12 +24,29 @@ namespace catenary::cli {
 
 namespace {
 
+std::string g_phase = "starting";
+
+// The phase of a core progress stage.
+std::string phaseOf(std::string_view stage) {
+    if (stage == "statics") {
+        return "the static analysis";
+    }
+    if (stage == "dynamics") {
+        return "the dynamic run";
+    }
+    return "the " + std::string(stage) + " stage";
+}
+
 // A bar with percentage and remaining time on a terminal, a line per 10 % otherwise.
 class ConsoleProgress : public ProgressObserver {
 public:
     explicit ConsoleProgress(bool quiet) : m_quiet(quiet), m_tty(::isatty(2) != 0) {}
 
     void progress(std::string_view stage, double fraction, double simulated) override {
+        if (stage != m_phaseStage) {
+            m_phaseStage = std::string(stage);
+            setPhase(phaseOf(stage));
+        }
         if (m_quiet) {
             return;
         }
@@ -78,6 +96,7 @@ private:
     bool m_tty;
     bool m_open = false;
     std::string m_stage;
+    std::string m_phaseStage;
     int m_lastDecile = -1;
     std::chrono::steady_clock::time_point m_start;
 };
@@ -88,7 +107,32 @@ namespace {
 
 void printSummary(const Model& model, const JobResult& result, const RunOptions& options);
 
+// The model as the command runs it: the CLI writes no animation frames, so it stores none.
+Model loadJobModel(const std::string& file) {
+    setPhase("reading the model");
+    Model model = loadModel(file);
+    model.dynamics.frameRate = 0.0;
+    return model;
+}
+
+// Refuses a job beyond the memory limit before anything else, then prints the estimate.
+void checkAndPrintEstimate(const Model& model, bool withDynamics, const RunOptions& options) {
+    setPhase("estimating the work");
+    const WorkEstimate estimate = estimateWork(model, withDynamics);
+    checkWork(estimate, options.allowLarge);
+    std::printf("estimate   %s\n", describeWork(estimate).c_str());
+    std::fflush(stdout);
+}
+
 } // namespace
+
+const std::string& currentPhase() {
+    return g_phase;
+}
+
+void setPhase(std::string phase) {
+    g_phase = std::move(phase);
+}
 
 // Bundled data (ranges/, samples/): $CATENARY_DATA_DIR, <prefix>/share/catenary-studio next to
 // the executable, or the source tree.
@@ -156,11 +200,14 @@ void removeStaleAssessment(const std::filesystem::path& dir) {
 }
 
 int runCommand(const RunOptions& options, bool withDynamics) {
-    const Model model = loadModel(options.model);
+    const Model model = loadJobModel(options.model);
+    setPhase("preparing the output folder");
     const bool earlier = prepareOutputFolder(options.outDir);
+    checkAndPrintEstimate(model, withDynamics, options);
     ConsoleProgress progress(options.quiet);
-    const JobResult result = runJob(model, withDynamics, &progress);
+    const JobResult result = runJob(model, withDynamics, &progress, {}, options.allowLarge);
     progress.finishLine();
+    setPhase("writing the results");
     writeResults(model, result, options.outDir);
     if (earlier) {
         removeStaleAssessment(options.outDir);
@@ -178,8 +225,9 @@ int validateCommand(const ValidateOptions& options) {
             throw IoError("cannot find the ranges file '" + options.ranges + "'");
         }
     }
+    setPhase("reading the ranges");
     const post::RangeSpec ranges = post::loadRanges(rangesFile);
-    const Model model = loadModel(options.run.model);
+    const Model model = loadJobModel(options.run.model);
     if (model.train.pantographs.empty()) {
         throw Error("the model has no pantographs to assess (train.pantographs)");
     }
@@ -195,10 +243,13 @@ int validateCommand(const ValidateOptions& options) {
     if (!ranges.cases.contains(caseName)) {
         throw Error("the ranges file has no case '" + caseName + "'");
     }
+    setPhase("preparing the output folder");
     prepareOutputFolder(options.run.outDir);
+    checkAndPrintEstimate(model, true, options.run);
     ConsoleProgress progress(options.run.quiet);
-    const JobResult result = runJob(model, true, &progress);
+    const JobResult result = runJob(model, true, &progress, {}, options.run.allowLarge);
     progress.finishLine();
+    setPhase("writing the results");
     writeResults(model, result, options.run.outDir);
     std::vector<std::pair<std::string, post::AssessedValues>> values;
     for (const post::PantographAnalysis& p : result.contact->pantographs) {
@@ -329,8 +380,8 @@ void printSummary(const Model& model, const JobResult& result, const RunOptions&
     }
     if (result.dynamics) {
         const DynamicResult& d = *result.dynamics;
-        std::printf("dynamic    %d DOFs (bandwidth %d), %d steps of %.3g s, %s, %.2f s wall (%.2fx real time)\n",
-                    d.dofs, d.bandwidth, d.steps, d.timeStep, d.integrator.c_str(), d.wallSeconds,
+        std::printf("dynamic    %d DOFs (bandwidth %d), %lld steps of %.3g s, %s, %.2f s wall (%.2fx real time)\n",
+                    d.dofs, d.bandwidth, static_cast<long long>(d.steps), d.timeStep, d.integrator.c_str(), d.wallSeconds,
                     d.wallSeconds > 0 ? d.simulated / d.wallSeconds : 0.0);
         if (d.dropperStateChanges > 0) {
             std::printf("  dropper slack/taut changes %d, most slack at once %d, refactorizations %d\n",

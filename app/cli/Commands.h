@@ -11,7 +11,13 @@ struct RunOptions {
     std::string model;
     std::string outDir;
     bool quiet = false;
+    bool allowLarge = false; // lifts the memory limit of one job to 80 % of the machine
 };
+
+// What the command is doing ("reading the model", "the dynamic run", ...), for the message of
+// an unexpected failure.
+const std::string& currentPhase();
+void setPhase(std::string phase);
 
 int runCommand(const RunOptions& options, bool withDynamics);
 

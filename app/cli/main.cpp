@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
     runCmd->add_option("model", run.model, "Model file (JSON, docs/model-format.md)")->required();
     runCmd->add_option("--out,-o", run.outDir, "Output folder (created if missing)")->required();
     runCmd->add_flag("--quiet,-q", run.quiet, "No progress output");
+    runCmd->add_flag("--allow-large", run.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
 
     catenary::cli::RunOptions stat;
     auto* staticCmd = app.add_subcommand("static", "Static analysis and form-finding only; writes summary.json "
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
     staticCmd->add_option("model", stat.model, "Model file (JSON)")->required();
     staticCmd->add_option("--out,-o", stat.outDir, "Output folder (created if missing)")->required();
     staticCmd->add_flag("--quiet,-q", stat.quiet, "No progress output");
+    staticCmd->add_flag("--allow-large", stat.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
 
     catenary::cli::ValidateOptions val;
     auto* validateCmd = app.add_subcommand(
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--case,-c", val.caseName, "Case of the ranges file (default: from the train speed)");
     validateCmd->add_option("--out,-o", val.run.outDir, "Output folder (created if missing)")->required();
     validateCmd->add_flag("--quiet,-q", val.run.quiet, "No progress output");
+    validateCmd->add_flag("--allow-large", val.run.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
 
     std::string mpSamples, mpOut;
     bool mpQuick = false;
@@ -154,8 +159,22 @@ int main(int argc, char** argv) {
 #endif
         }
         return catenary::cli::runCommand(stat, false);
-    } catch (const std::exception& e) {
+    } catch (const catenary::Error& e) {
         std::fprintf(stderr, "catenary-cli: error: %s\n", e.what());
+        return 1;
+    } catch (const std::filesystem::filesystem_error& e) {
+        std::fprintf(stderr, "catenary-cli: error: %s\n", e.what());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "catenary-cli: error: out of memory during %s (the model needs more memory than "
+                             "this machine has; use longer elements, lower rates or a shorter duration)\n",
+                     catenary::cli::currentPhase().c_str());
+        return 1;
+    } catch (const std::exception& e) {
+        // an internal message ("vector::reserve") means nothing to the user; name the phase
+        std::fprintf(stderr, "catenary-cli: error: unexpected internal failure during %s; please report it "
+                             "with the model file\n",
+                     catenary::cli::currentPhase().c_str());
         return 1;
     }
 }

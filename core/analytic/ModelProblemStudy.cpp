@@ -86,7 +86,7 @@ StudyResult runModelProblem(const Model& base, const StudySettings& settings) {
     const JobResult job = runJob(model, true);
     const DynamicResult& d = *job.dynamics;
     out.dofs = d.dofs;
-    out.steps = d.steps;
+    out.steps = static_cast<int>(d.steps); // at most kMaxTimeSteps
     out.wallSeconds = d.wallSeconds;
     out.times = d.sampleTimes;
     out.displacement = d.probes[0].displacement;

@@ -75,7 +75,7 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
     if (label == "band") {
         c.massBandwidth = d.massBandwidth;
     }
-    c.steps = d.steps;
+    c.steps = static_cast<int>(d.steps); // at most kMaxTimeSteps
     c.timeStep = d.timeStep;
     c.simulated = d.simulated;
     return r;

@@ -1,6 +1,7 @@
 #include "dynamics/TransientSolver.h"
 
 #include "io/ModelError.h"
+#include "io/RunBounds.h"
 #include "pantograph/PantographDynamics.h"
 
 #include <Eigen/Dense>
@@ -90,8 +91,8 @@ struct TransientSolver::Impl {
     DofMap dofs;
     int n = 0;
     double dt = 0.0;
-    int steps = 0;
-    int layer = 0;
+    std::int64_t steps = 0;
+    int layer = 0; // at most kMaxTimeSteps
     double alphaR = 0.0, betaR = 0.0; // Rayleigh coefficients (1/s, s)
 
     BandMatrix M, K, S;        // mass, stiffness (current dropper states), effective matrix
@@ -681,18 +682,10 @@ struct TransientSolver::Impl {
     }
 
     void chooseTimeStep() {
-        const DynamicsSpec& spec = model.dynamics;
-        if (spec.timeStep) {
-            dt = *spec.timeStep;
-        } else {
-            // Courant number c dt / h with the fastest wave and the maximum element length.
-            double cmax = 0.0;
-            for (const MeshWire& w : mesh.wires) {
-                cmax = std::max(cmax, std::sqrt(w.spec->tension / w.spec->massPerLength));
-            }
-            dt = spec.courant.value_or(0.5) * model.discretization.maxElementLength / cmax;
-        }
-        steps = std::max(1, static_cast<int>(std::ceil(spec.duration / dt - 1e-9)));
+        // time_step_s, or the Courant number c dt / h with the fastest wave and the maximum
+        // element length; counted in 64 bits and refused beyond kMaxTimeSteps (io/RunBounds).
+        dt = dynamicTimeStep(model);
+        steps = dynamicStepCount(model);
     }
 
     WirePoint pointOn(int wire, double x) const {
@@ -1060,7 +1053,7 @@ TransientSolver::~TransientSolver() = default;
 int TransientSolver::dofCount() const { return m_impl->n; }
 int TransientSolver::bandwidth() const { return m_impl->dofs.bandwidth; }
 double TransientSolver::timeStep() const { return m_impl->dt; }
-int TransientSolver::stepCount() const { return m_impl->steps; }
+std::int64_t TransientSolver::stepCount() const { return m_impl->steps; }
 double TransientSolver::time() const { return m_impl->layer * m_impl->dt; }
 void TransientSolver::step() { m_impl->step(); }
 const std::vector<double>& TransientSolver::displacement() const { return m_impl->U; }
@@ -1117,7 +1110,8 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
     }
     const double duration = model.dynamics.duration;
     const double rate = model.dynamics.outputRate;
-    const int samples = static_cast<int>(std::floor(duration * rate + 1e-9)) + 1;
+    // 64-bit counts; the work estimate (run/WorkEstimate) has bounded them before the run
+    const auto samples = static_cast<std::int64_t>(std::floor(duration * rate + 1e-9)) + 1;
     result.sampleTimes.reserve(static_cast<std::size_t>(samples));
     auto record = [&](double t, double theta) {
         result.sampleTimes.push_back(t);
@@ -1135,7 +1129,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         }
     };
     record(0.0, 1.0);
-    int nextSample = 1;
+    std::int64_t nextSample = 1;
 
     std::vector<double> snapTimes = model.snapshots.times;
     std::sort(snapTimes.begin(), snapTimes.end());
@@ -1172,7 +1166,8 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
 
     // Animation frames.
     const double frameRate = model.dynamics.frameRate;
-    const int frameCount = frameRate > 0.0 ? static_cast<int>(std::floor(duration * frameRate + 1e-9)) + 1 : 0;
+    const std::int64_t frameCount =
+        frameRate > 0.0 ? static_cast<std::int64_t>(std::floor(duration * frameRate + 1e-9)) + 1 : 0;
     result.frameNodes = frameCount > 0 ? static_cast<int>(s.mesh.nodes.size()) : 0;
     result.frameUz.reserve(static_cast<std::size_t>(frameCount) * static_cast<std::size_t>(result.frameNodes));
     std::vector<int> zDof(s.mesh.nodes.size());
@@ -1190,14 +1185,14 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
             result.frameUz.push_back(static_cast<float>(u));
         }
     };
-    int nextFrame = 0;
+    std::int64_t nextFrame = 0;
     if (frameCount > 0) {
         frame(0.0, 1.0);
         nextFrame = 1;
     }
 
     auto lastReport = std::chrono::steady_clock::now();
-    for (int k = 0; k < s.steps; ++k) {
+    for (std::int64_t k = 0; k < s.steps; ++k) {
         if (stop.stop_requested()) {
             throw Cancelled();
         }
@@ -1206,7 +1201,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         const double tNow = s.layer * s.dt;
         PhaseClock clock(s.times.output);
         while (nextSample < samples) {
-            const double ts = nextSample / rate;
+            const double ts = static_cast<double>(nextSample) / rate;
             if (ts > tNow + 1e-12 * s.dt) {
                 break;
             }
@@ -1214,7 +1209,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
             ++nextSample;
         }
         while (nextFrame < frameCount) {
-            const double tf = nextFrame / frameRate;
+            const double tf = static_cast<double>(nextFrame) / frameRate;
             if (tf > tNow + 1e-12 * s.dt) {
                 break;
             }
@@ -1229,7 +1224,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
             const auto now = std::chrono::steady_clock::now();
             if (now - lastReport > std::chrono::milliseconds(100) || k + 1 == s.steps) {
                 lastReport = now;
-                observer->progress("dynamics", static_cast<double>(k + 1) / s.steps, tNow);
+                observer->progress("dynamics", static_cast<double>(k + 1) / static_cast<double>(s.steps), tNow);
             }
         }
     }
@@ -1263,7 +1258,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         result.supportUplift.push_back(u);
     }
     result.steps = s.steps;
-    result.simulated = s.steps * s.dt;
+    result.simulated = static_cast<double>(s.steps) * s.dt;
     result.factorizations = s.factorizations;
     result.dropperStateChanges = s.stateChanges;
     result.unsettledSteps = s.unsettled;

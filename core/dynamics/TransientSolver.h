@@ -9,6 +9,7 @@
 #include "fem/Assembly.h"
 #include "statics/StaticSolver.h"
 
+#include <cstdint>
 #include <memory>
 #include <stop_token>
 #include <string>
@@ -73,7 +74,7 @@ struct DynamicResult {
     int dofs = 0;
     int bandwidth = 0;                // superdiagonals of K and of the effective matrix
     int massBandwidth = 0;            // superdiagonals of M (0: lumped)
-    int steps = 0;
+    std::int64_t steps = 0;           // at most kMaxTimeSteps
     double timeStep = 0.0;            // s
     double simulated = 0.0;           // s
     double wallSeconds = 0.0;
@@ -109,7 +110,7 @@ public:
     int dofCount() const;
     int bandwidth() const;
     double timeStep() const;
-    int stepCount() const;  // steps needed for the model's duration
+    std::int64_t stepCount() const; // steps needed for the model's duration (<= kMaxTimeSteps)
     double time() const;    // s, time of the current layer
     void step();            // advances one time step
     // Switches the factorization of the effective matrix (refactorizes the current matrix).

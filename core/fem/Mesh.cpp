@@ -1,5 +1,6 @@
 #include "fem/Mesh.h"
 
+#include "fem/MeshSize.h"
 #include "io/ModelError.h"
 
 #include <algorithm>
@@ -113,6 +114,7 @@ Mesh buildMesh(const Model& model) {
     if (!(hMax > 0.0)) {
         throw ModelError("/discretization/max_element_length_m", "must be > 0");
     }
+    checkMeshSize(model); // before anything is allocated
 
     struct RawNode {
         Eigen::Vector3d position;

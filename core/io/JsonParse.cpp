@@ -3,6 +3,10 @@
 #include "io/ModelError.h"
 #include "util/JsonText.h"
 
+#include <cctype>
+#include <charconv>
+#include <cstring>
+#include <system_error>
 #include <set>
 #include <string>
 #include <vector>
@@ -49,6 +53,15 @@ public:
         return true;
     }
 
+    // The pointer of the value being read: the container's path and the key or index after it.
+    std::string pendingPath() const {
+        if (m_frames.empty()) {
+            return {};
+        }
+        const Frame& frame = m_frames.back();
+        return path() + (frame.isArray ? "/" + std::to_string(frame.items) : "/" + jsonPointerToken(frame.lastKey));
+    }
+
 private:
     struct Frame {
         bool isArray = false;
@@ -83,6 +96,61 @@ private:
     std::vector<Frame> m_frames;
 };
 
+struct TextPosition {
+    std::size_t line = 1, column = 1; // 1-based, columns in bytes
+};
+
+TextPosition positionOf(const std::string& text, std::size_t offset) {
+    TextPosition p;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++p.line;
+            p.column = 1;
+        } else {
+            ++p.column;
+        }
+    }
+    return p;
+}
+
+// The first number literal outside strings that does not fit a double (the one the parser
+// stopped at: it reads the text in order): its offset and text, or npos.
+std::pair<std::size_t, std::string> firstOverflowingNumber(const std::string& text) {
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') {
+                ++i;
+            } else if (c == '"') {
+                inString = false;
+            }
+            continue;
+        }
+        if (c == '"') {
+            inString = true;
+            continue;
+        }
+        if (c != '-' && !std::isdigit(static_cast<unsigned char>(c))) {
+            continue;
+        }
+        std::size_t end = i;
+        while (end < text.size() && std::strchr("+-.eE0123456789", text[end]) != nullptr) {
+            ++end;
+        }
+        const std::string literal = text.substr(i, end - i);
+        double value = 0.0; // from_chars: independent of the locale (the GUI sets one)
+        const auto parsed = std::from_chars(literal.data(), literal.data() + literal.size(), value);
+        const bool negativeExponent =
+            literal.find("e-") != std::string::npos || literal.find("E-") != std::string::npos;
+        if (parsed.ec == std::errc::result_out_of_range && !negativeExponent) { // not an underflow
+            return {i, literal};
+        }
+        i = end - 1;
+    }
+    return {std::string::npos, {}};
+}
+
 } // namespace
 
 nlohmann::ordered_json parseStrictJson(const std::string& text) {
@@ -94,8 +162,17 @@ nlohmann::ordered_json parseStrictJson(const std::string& text) {
     } catch (const Json::parse_error& e) {
         throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()) + " (byte " +
                                  std::to_string(e.byte) + ")");
+    } catch (const Json::out_of_range& e) {
+        // a number too large for a double: name the key, the line and the column
+        const auto [offset, literal] = firstOverflowingNumber(text);
+        if (offset != std::string::npos) {
+            const TextPosition at = positionOf(text, offset);
+            throw ModelError(guard.pendingPath(), "number " + literal + " at line " + std::to_string(at.line) +
+                                                      ", column " + std::to_string(at.column) +
+                                                      " is too large for a double (magnitude above 1.8e308)");
+        }
+        throw ModelError(guard.pendingPath(), "invalid JSON: " + withoutJsonExceptionId(e.what()));
     } catch (const Json::exception& e) {
-        // e.g. a number too large for a double
         throw ModelError("", "invalid JSON: " + withoutJsonExceptionId(e.what()));
     }
 }

@@ -1,9 +1,11 @@
 #include "io/ModelIO.h"
 
 #include "util/JsonText.h"
+#include "io/InputFile.h"
 #include "io/JsonParse.h"
 
 #include "io/ModelError.h"
+#include "io/RunBounds.h"
 #include "util/AtomicFile.h"
 
 #include <algorithm>
@@ -216,6 +218,50 @@ constexpr Bound kAtLeastOne{1.0, kInf, false, false};
 constexpr Bound kStagger{-1.0, 1.0, false, false}; // m
 constexpr Bound kSpanCount{1.0, double(kMaxSpansPerSection), false, false};
 constexpr Bound kSupportHeightOffset{-5.0, 5.0, false, false}; // m
+
+// Physical bounds (docs/model-format.md "Bounds"): wide enough for every real line, narrow
+// enough that values like 1e308 or 1e-300 are refused here instead of failing in the solvers.
+constexpr Bound kCoordinate{-1e6, 1e6, false, false};        // m, positions along the track
+constexpr Bound kGravity{0.0, 100.0, false, false};          // m/s^2
+constexpr Bound kHeight{0.0, 30.0, true, false};             // m above rail
+constexpr Bound kEncumbrance{0.0, 10.0, false, false};       // m
+constexpr Bound kSpanLength{0.0, 1000.0, true, false};       // m
+constexpr Bound kTension{1.0, 1e6, false, false};            // N
+constexpr Bound kWireMass{1e-3, 100.0, false, false};        // kg/m
+constexpr Bound kMassPerLength{0.0, 100.0, false, false};    // kg/m, droppers and truss members
+constexpr Bound kWireEA{1e3, 1e10, false, false};            // N
+constexpr Bound kLinkEA{1e2, 1e12, false, false};            // N, droppers and truss members
+constexpr Bound kBending{0.0, 1e6, false, false};            // N m^2
+constexpr Bound kPresag{0.0, 5.0, false, false};             // m
+constexpr Bound kDampingRate{0.0, 1e4, false, false};        // 1/s
+constexpr Bound kClampMass{0.0, 20.0, false, false};         // kg
+constexpr Bound kSupportStiffness{0.0, 1e10, true, false};   // N/m
+constexpr Bound kSupportDamping{0.0, 1e8, false, false};     // N s/m
+constexpr Bound kSupportMass{0.0, 1000.0, false, false};     // kg
+constexpr Bound kLoadForce{-1e4, 1e4, false, false};         // N
+constexpr Bound kLoadImpulse{-1e3, 1e3, false, false};       // N s
+constexpr Bound kLoadSpeed{0.0, 300.0, true, false};         // m/s
+constexpr Bound kEventTime{0.0, 86400.0, false, false};      // s
+constexpr Bound kRayleighBeta{0.0, 1.0, false, false};       // s
+constexpr Bound kElementLength{1e-3, 1000.0, false, false};  // m
+constexpr Bound kDuration{0.0, 86400.0, true, false};        // s
+constexpr Bound kSampleRate{0.0, 1e6, true, false};          // Hz
+constexpr Bound kFrameRate{0.0, 1000.0, false, false};       // Hz
+constexpr Bound kSlackIterations{1.0, 1000.0, false, false};
+constexpr Bound kStageMass{0.0, 1000.0, true, false};        // kg
+constexpr Bound kStageStiffness{0.0, 1e8, false, false};     // N/m
+constexpr Bound kStageDamping{0.0, 1e6, false, false};       // N s/m
+constexpr Bound kPantographForce{0.0, 1e4, false, false};    // N, friction and static push
+constexpr Bound kLiftCoefficient{-10.0, 10.0, false, false}; // N s^2/m^2
+constexpr Bound kLiftForce{-1e4, 1e4, false, false};         // N
+constexpr Bound kContactStiffness{0.0, 1e9, true, false};    // N/m
+constexpr Bound kHeadHalfWidth{0.0, 5.0, true, false};       // m
+constexpr Bound kFrictionSmoothing{0.0, 10.0, true, false};  // m/s
+constexpr Bound kTrainSpeed{0.0, 1000.0, false, false};      // km/h
+constexpr Bound kOffset{-1e5, 1e5, false, false};            // m
+constexpr Bound kHistogramBin{1e-3, 1e5, false, false};      // N
+constexpr Bound kFilterFrequency{0.0, 1e5, false, false};    // Hz
+constexpr Bound kAnchorOffset{-1000.0, 1000.0, false, false}; // m, truss anchor from the wire point
 
 void checkNumber(const std::string& path, double value, const Bound& bound) {
     if (!std::isfinite(value)) {
@@ -582,64 +628,64 @@ constexpr unsigned kNewmark = bit(Scheme::Newmark);
 constexpr unsigned kGenAlpha = bit(Scheme::GeneralizedAlpha);
 
 const Field<Model> kModelFields[] = {
-    {"gravity_m_per_s2", &Model::gravity, kNonNegative},
+    {"gravity_m_per_s2", &Model::gravity, kGravity},
 };
 
 const Field<SectionSpec> kSectionFields[] = {
-    {"start_m", &SectionSpec::start, kAnyValue},
-    {"contact_height_m", &SectionSpec::contactHeight, kPositive},
-    {"encumbrance_m", &SectionSpec::encumbrance, kNonNegative},
+    {"start_m", &SectionSpec::start, kCoordinate},
+    {"contact_height_m", &SectionSpec::contactHeight, kHeight},
+    {"encumbrance_m", &SectionSpec::encumbrance, kEncumbrance},
 };
 
 const Field<SpanGroup> kSpanFields[] = {
-    {"length_m", &SpanGroup::length, kPositive, kAllKinds},
+    {"length_m", &SpanGroup::length, kSpanLength, kAllKinds},
     {"count", &SpanGroup::count, kSpanCount},
 };
 
 const Field<WireSpec> kWireFields[] = {
-    {"tension_N", &WireSpec::tension, kPositive, kAllKinds},
-    {"mass_kg_per_m", &WireSpec::massPerLength, kPositive, kAllKinds},
-    {"EA_N", &WireSpec::axialStiffness, kPositive, kAllKinds},
-    {"EI_Nm2", &WireSpec::bendingStiffness, kNonNegative},
-    {"height_m", &WireSpec::heightAtSupports, kPositive},
-    {"presag_m", &WireSpec::presag, kNonNegative},
-    {"viscous_damping_per_s", &WireSpec::viscousDamping, kNonNegative},
+    {"tension_N", &WireSpec::tension, kTension, kAllKinds},
+    {"mass_kg_per_m", &WireSpec::massPerLength, kWireMass, kAllKinds},
+    {"EA_N", &WireSpec::axialStiffness, kWireEA, kAllKinds},
+    {"EI_Nm2", &WireSpec::bendingStiffness, kBending},
+    {"height_m", &WireSpec::heightAtSupports, kHeight},
+    {"presag_m", &WireSpec::presag, kPresag},
+    {"viscous_damping_per_s", &WireSpec::viscousDamping, kDampingRate},
 };
 
 const Field<DropperSpec> kDropperFields[] = {
-    {"mass_kg_per_m", &DropperSpec::massPerLength, kNonNegative},
-    {"EA_N", &DropperSpec::axialStiffness, kPositive, kAllKinds},
-    {"clamp_mass_upper_kg", &DropperSpec::clampMassUpper, kNonNegative},
-    {"clamp_mass_lower_kg", &DropperSpec::clampMassLower, kNonNegative},
+    {"mass_kg_per_m", &DropperSpec::massPerLength, kMassPerLength},
+    {"EA_N", &DropperSpec::axialStiffness, kLinkEA, kAllKinds},
+    {"clamp_mass_upper_kg", &DropperSpec::clampMassUpper, kClampMass},
+    {"clamp_mass_lower_kg", &DropperSpec::clampMassLower, kClampMass},
 };
 
 const Field<SupportSpec> kSupportFields[] = {
-    {"stiffness_N_per_m", &SupportSpec::stiffness, kPositive, kSpring, kSpring},
-    {"damping_Ns_per_m", &SupportSpec::damping, kNonNegative, 0, kSpring},
-    {"mass_kg", &SupportSpec::mass, kNonNegative, 0, kSpring | kTruss},
+    {"stiffness_N_per_m", &SupportSpec::stiffness, kSupportStiffness, kSpring, kSpring},
+    {"damping_Ns_per_m", &SupportSpec::damping, kSupportDamping, 0, kSpring},
+    {"mass_kg", &SupportSpec::mass, kSupportMass, 0, kSpring | kTruss},
 };
 
 const Field<TrussMember> kMemberFields[] = {
-    {"EA_N", &TrussMember::axialStiffness, kPositive, kAllKinds},
-    {"mass_kg_per_m", &TrussMember::massPerLength, kNonNegative},
+    {"EA_N", &TrussMember::axialStiffness, kLinkEA, kAllKinds},
+    {"mass_kg_per_m", &TrussMember::massPerLength, kMassPerLength},
 };
 
 const Field<LoadSpec> kLoadFields[] = {
-    {"x_m", &LoadSpec::x, kAnyValue, kStatic | kReleased | kImpulse},
-    {"force_N", &LoadSpec::force, kAnyValue, kStatic | kReleased | kMoving, kStatic | kReleased | kMoving},
-    {"lateral_force_N", &LoadSpec::lateralForce, kAnyValue, 0, kStatic},
-    {"impulse_Ns", &LoadSpec::impulse, kAnyValue, kImpulse, kImpulse},
-    {"speed_m_per_s", &LoadSpec::speed, kPositive, kMoving, kMoving},
-    {"time_s", &LoadSpec::time, kNonNegative, 0, kReleased | kImpulse | kMoving},
+    {"x_m", &LoadSpec::x, kCoordinate, kStatic | kReleased | kImpulse},
+    {"force_N", &LoadSpec::force, kLoadForce, kStatic | kReleased | kMoving, kStatic | kReleased | kMoving},
+    {"lateral_force_N", &LoadSpec::lateralForce, kLoadForce, 0, kStatic},
+    {"impulse_Ns", &LoadSpec::impulse, kLoadImpulse, kImpulse, kImpulse},
+    {"speed_m_per_s", &LoadSpec::speed, kLoadSpeed, kMoving, kMoving},
+    {"time_s", &LoadSpec::time, kEventTime, 0, kReleased | kImpulse | kMoving},
 };
 
 const Field<DampingSpec> kDampingFields[] = {
-    {"alpha_per_s", &DampingSpec::alpha, kNonNegative, kRayleigh, kRayleigh},
-    {"beta_s", &DampingSpec::beta, kNonNegative, kRayleigh, kRayleigh},
+    {"alpha_per_s", &DampingSpec::alpha, kDampingRate, kRayleigh, kRayleigh},
+    {"beta_s", &DampingSpec::beta, kRayleighBeta, kRayleigh, kRayleigh},
 };
 
 const Field<DiscretizationSpec> kDiscretizationFields[] = {
-    {"max_element_length_m", &DiscretizationSpec::maxElementLength, kPositive},
+    {"max_element_length_m", &DiscretizationSpec::maxElementLength, kElementLength},
 };
 
 const Field<StaticsSpec> kStaticsFields[] = {
@@ -655,56 +701,56 @@ const Field<DynamicsSpec> kDynamicsFields[] = {
     {"enabled", &DynamicsSpec::enabled},
     {"time_step_s", &DynamicsSpec::timeStep, kPositive},
     {"courant", &DynamicsSpec::courant, kPositive},
-    {"duration_s", &DynamicsSpec::duration, kPositive},
-    {"output_rate_Hz", &DynamicsSpec::outputRate, kPositive},
-    {"frame_rate_Hz", &DynamicsSpec::frameRate, kNonNegative},
+    {"duration_s", &DynamicsSpec::duration, kDuration},
+    {"output_rate_Hz", &DynamicsSpec::outputRate, kSampleRate},
+    {"frame_rate_Hz", &DynamicsSpec::frameRate, kFrameRate},
     {"dropper_slack", &DynamicsSpec::dropperSlack},
-    {"max_slack_iterations", &DynamicsSpec::maxSlackIterations, kAtLeastOne},
+    {"max_slack_iterations", &DynamicsSpec::maxSlackIterations, kSlackIterations},
 };
 
 const Field<ProbeSpec> kProbeFields[] = {
-    {"x_m", &ProbeSpec::x, kAnyValue, kAllKinds},
+    {"x_m", &ProbeSpec::x, kCoordinate, kAllKinds},
 };
 
 const Field<PantographStage> kStageFields[] = {
-    {"mass_kg", &PantographStage::mass, kPositive, kAllKinds},
-    {"stiffness_N_per_m", &PantographStage::stiffness, kNonNegative, kAllKinds},
-    {"damping_Ns_per_m", &PantographStage::damping, kNonNegative},
-    {"friction_N", &PantographStage::friction, kNonNegative},
-    {"lift_coefficient_Ns2_per_m2", &PantographStage::liftCoefficient, kAnyValue},
+    {"mass_kg", &PantographStage::mass, kStageMass, kAllKinds},
+    {"stiffness_N_per_m", &PantographStage::stiffness, kStageStiffness, kAllKinds},
+    {"damping_Ns_per_m", &PantographStage::damping, kStageDamping},
+    {"friction_N", &PantographStage::friction, kPantographForce},
+    {"lift_coefficient_Ns2_per_m2", &PantographStage::liftCoefficient, kLiftCoefficient},
 };
 
 const Field<PantographModel> kPantographModelFields[] = {
-    {"static_force_N", &PantographModel::staticForce, kNonNegative, kAllKinds},
-    {"contact_stiffness_N_per_m", &PantographModel::contactStiffness, kPositive},
-    {"head_half_width_m", &PantographModel::headHalfWidth, kPositive},
-    {"friction_smoothing_m_per_s", &PantographModel::frictionSmoothing, kPositive},
+    {"static_force_N", &PantographModel::staticForce, kPantographForce, kAllKinds},
+    {"contact_stiffness_N_per_m", &PantographModel::contactStiffness, kContactStiffness},
+    {"head_half_width_m", &PantographModel::headHalfWidth, kHeadHalfWidth},
+    {"friction_smoothing_m_per_s", &PantographModel::frictionSmoothing, kFrictionSmoothing},
 };
 
 const Field<LiftPointParams> kLiftPointFields[] = {
-    {"speed_km_h", &LiftPointParams::speedKmh, kNonNegative, kAllKinds},
-    {"force_N", &LiftPointParams::force, kAnyValue, kAllKinds},
+    {"speed_km_h", &LiftPointParams::speedKmh, kTrainSpeed, kAllKinds},
+    {"force_N", &LiftPointParams::force, kLiftForce, kAllKinds},
 };
 
 const Field<TrainParams> kTrainFields[] = {
-    {"speed_km_h", &TrainParams::speedKmh, kNonNegative, kAllKinds},
-    {"start_m", &TrainParams::start, kAnyValue},
+    {"speed_km_h", &TrainParams::speedKmh, kTrainSpeed, kAllKinds},
+    {"start_m", &TrainParams::start, kCoordinate},
 };
 
 const Field<PantographSpec> kPantographFields[] = {
-    {"offset_m", &PantographSpec::offset, kAnyValue},
+    {"offset_m", &PantographSpec::offset, kOffset},
 };
 
 const Field<AnalysisSpec> kAnalysisFields[] = {
-    {"from_m", &AnalysisSpec::from, kAnyValue},
-    {"to_m", &AnalysisSpec::to, kAnyValue},
-    {"sample_rate_Hz", &AnalysisSpec::sampleRate, kPositive},
-    {"histogram_bin_N", &AnalysisSpec::histogramBin, kPositive},
+    {"from_m", &AnalysisSpec::from, kCoordinate},
+    {"to_m", &AnalysisSpec::to, kCoordinate},
+    {"sample_rate_Hz", &AnalysisSpec::sampleRate, kSampleRate},
+    {"histogram_bin_N", &AnalysisSpec::histogramBin, kHistogramBin},
 };
 
 const Field<FilterSpec> kFilterFields[] = {
-    {"low_Hz", &FilterSpec::low, kNonNegative},
-    {"high_Hz", &FilterSpec::high, kPositive, kAllKinds},
+    {"low_Hz", &FilterSpec::low, kFilterFrequency},
+    {"high_Hz", &FilterSpec::high, kFilterFrequency, kAllKinds},
 };
 
 const Field<IntegratorParams> kIntegratorFields[] = {
@@ -792,7 +838,7 @@ TrussMember readMember(const Node& node) {
     r.checkKeys(keysOf(kMemberFields, kAllKinds, {"anchor_offset_m"}));
     TrussMember member;
     const Node offset = r.require("anchor_offset_m");
-    const std::vector<double> d = offset.numbers(kAnyValue);
+    const std::vector<double> d = offset.numbers(kAnchorOffset);
     if (d.size() != 3) {
         offset.fail("expected 3 numbers [dx, dy, dz] (got " + std::to_string(d.size()) + ")");
     }
@@ -1175,6 +1221,7 @@ public:
         checkPantographModels();
         checkTrain();
         checkAnalysis();
+        checkTimeStep(m); // the fields it uses are checked above
     }
 
 private:
@@ -1203,7 +1250,7 @@ private:
         }
         const std::vector<SpanGroup> groups = groupSpans(s.spanLengths);
         for (std::size_t g = 0; g < groups.size(); ++g) {
-            checkNumber(child(path + "/spans", g) + "/length_m", groups[g].length, kPositive);
+            checkNumber(child(path + "/spans", g) + "/length_m", groups[g].length, kSpanLength);
         }
 
         if (s.wires.empty()) {
@@ -1401,7 +1448,7 @@ private:
             const std::string offsetPath = memberPath + "/anchor_offset_m";
             const std::array<double, 3> d{member.dx, member.dy, member.dz};
             for (std::size_t k = 0; k < d.size(); ++k) {
-                checkNumber(child(offsetPath, k), d[k], kAnyValue);
+                checkNumber(child(offsetPath, k), d[k], kAnchorOffset);
             }
             if (d[0] == 0.0 && d[1] == 0.0 && d[2] == 0.0) {
                 fail(offsetPath, "must not be [0, 0, 0] (the anchor would coincide with the wire point)");
@@ -1966,20 +2013,7 @@ Model parseModel(const std::string& jsonText) {
 }
 
 Model loadModel(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec)) {
-        throw IoError("cannot read model file '" + file.string() + "': is a directory");
-    }
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        throw IoError("cannot read model file '" + file.string() + "': " + std::strerror(errno));
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) {
-        throw IoError("cannot read model file '" + file.string() + "': read error");
-    }
-    return parseModel(text.str());
+    return parseModel(readInputFile(file, "model file")); // regular files of at most 64 MiB
 }
 
 std::string serializeModel(const Model& model) {

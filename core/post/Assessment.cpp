@@ -1,6 +1,7 @@
 #include "post/Assessment.h"
 
 #include "util/JsonText.h"
+#include "io/InputFile.h"
 #include "io/JsonParse.h"
 
 #include "io/ModelError.h"
@@ -114,6 +115,7 @@ RangeSpec parseRanges(const std::string& json) {
 }
 
 RangeSpec loadRanges(const std::filesystem::path& file) {
+    checkInputFile(file, "the ranges file"); // no device, FIFO or huge file
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw IoError("cannot read the ranges file " + file.string());

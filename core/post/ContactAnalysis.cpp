@@ -54,7 +54,8 @@ ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) 
         return out;
     }
     const double dt = result.timeStep;
-    const double duration = dt * static_cast<double>(result.steps);
+    // never beyond duration_s: the last step may end up to one step after it
+    const double duration = std::min(dt * static_cast<double>(result.steps), model.dynamics.duration);
     const int samples = static_cast<int>(std::floor(duration * spec.sampleRate + 1e-9)) + 1;
     for (int k = 0; k < samples; ++k) {
         out.time.push_back(k / spec.sampleRate);

@@ -1,6 +1,7 @@
 #include "run/Job.h"
 
 #include "io/ModelError.h"
+#include "run/WorkEstimate.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 
@@ -11,8 +12,10 @@
 
 namespace catenary {
 
-JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer, std::stop_token stop) {
+JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer, std::stop_token stop,
+                 bool allowLarge) {
     JobResult result;
+    checkWork(estimateWork(model, withDynamics), allowLarge); // before anything large is allocated
     if (withDynamics && model.dynamics.enabled) {
         post::checkAnalysisSection(model); // before minutes of computing, not after
     }

@@ -22,9 +22,10 @@ struct JobResult {
 };
 
 // Throws ModelError for bad input and Error when the statics do not converge (the message
-// says why); Cancelled when `stop` is requested.
+// says why); Cancelled when `stop` is requested. Before any work, the work estimate
+// (run/WorkEstimate) must fit the memory limit, which `allowLarge` lifts to 80 % of the machine.
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
-                 std::stop_token stop = {});
+                 std::stop_token stop = {}, bool allowLarge = false);
 
 // Output contract (docs/output-format.md): summary.json, probes.csv, snapshots.csv, with
 // pantographs contact.csv, uplift.csv and psd.csv, and the static results (static_nodes.csv,

@@ -1,6 +1,7 @@
 #include "study/Study.h"
 
 #include "util/JsonText.h"
+#include "io/InputFile.h"
 #include "io/JsonParse.h"
 
 #include "io/ModelError.h"
@@ -235,6 +236,7 @@ StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& b
 }
 
 StudySpec loadStudy(const std::filesystem::path& file) {
+    checkInputFile(file, "study file"); // no device, FIFO or huge file
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw IoError("cannot open study file '" + file.string() + "'");

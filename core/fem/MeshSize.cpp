@@ -1,0 +1,119 @@
+#include "fem/MeshSize.h"
+
+#include "io/ModelError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace catenary {
+
+namespace {
+
+constexpr double kMergeTolerance = 1e-9; // m, as in buildMesh
+
+// Nodes of one wire: supports and dropper points as break points, each gap cut into pieces no
+// longer than h (the rule of buildMesh).
+double wireNodes(std::vector<double> breaks, double h) {
+    std::sort(breaks.begin(), breaks.end());
+    double nodes = 1.0;
+    double last = breaks.front();
+    for (std::size_t i = 1; i < breaks.size(); ++i) {
+        const double gap = breaks[i] - last;
+        if (gap <= kMergeTolerance) {
+            continue;
+        }
+        nodes += std::max(1.0, std::ceil(gap / h - 1e-9));
+        last = breaks[i];
+    }
+    return nodes;
+}
+
+double sectionEnd(const SectionSpec& section) {
+    return std::accumulate(section.spanLengths.begin(), section.spanLengths.end(), section.start);
+}
+
+void countSection(const Model& model, const SectionSpec& section, MeshSize& size) {
+    std::vector<double> supportX{section.start};
+    for (double length : section.spanLengths) {
+        supportX.push_back(supportX.back() + length);
+    }
+    const double spans = static_cast<double>(section.spanLengths.size());
+    for (const WireSpec& wire : section.wires) {
+        if (wire.role == WireRole::Stitch) {
+            continue; // refused by buildMesh
+        }
+        std::vector<double> breaks = supportX;
+        for (const DropperSpec& d : section.droppers) {
+            if (d.upperWire != wire.name && d.lowerWire != wire.name) {
+                continue;
+            }
+            for (std::size_t span = 0; span < section.spanLengths.size(); ++span) {
+                const bool applies = d.spans.empty() || std::find(d.spans.begin(), d.spans.end(),
+                                                                  static_cast<int>(span)) != d.spans.end();
+                for (std::size_t k = 0; applies && k < d.positions.size(); ++k) {
+                    breaks.push_back(supportX[span] + d.positions[k]);
+                }
+            }
+        }
+        const double nodes = wireNodes(std::move(breaks), model.discretization.maxElementLength);
+        size.nodes += nodes;
+        size.elements += nodes - 1.0;
+        size.contactWires += wire.role == WireRole::Contact ? 1 : 0;
+        // truss members at the supports of this wire, fixed nodes at fixed supports
+        const SupportSpec* intermediate = &section.ends;
+        for (const WireSupportSpec& entry : section.supports) {
+            intermediate = entry.wire == wire.name ? &entry.support : intermediate;
+        }
+        const bool listed = intermediate != &section.ends;
+        const SupportSpec fixed;
+        const SupportSpec& inner = listed ? *intermediate : fixed;
+        size.elements += 2.0 * static_cast<double>(section.ends.members.size()) +
+                         (spans - 1.0) * static_cast<double>(inner.members.size());
+        size.fixedNodes += (section.ends.kind == SupportKind::Fixed ? 2.0 : 0.0) +
+                           (inner.kind == SupportKind::Fixed ? spans - 1.0 : 0.0);
+    }
+    for (const DropperSpec& d : section.droppers) {
+        const double patternSpans = d.spans.empty() ? spans : static_cast<double>(d.spans.size());
+        size.droppers += patternSpans * static_cast<double>(d.positions.size());
+    }
+}
+
+} // namespace
+
+MeshSize estimateMeshSize(const Model& model) {
+    MeshSize size;
+    for (const SectionSpec& section : model.sections) {
+        countSection(model, section, size);
+    }
+    size.elements += size.droppers;
+    // Wires side by side: those of all sections overlapping a section (overlaps, parallel tracks).
+    for (const SectionSpec& a : model.sections) {
+        int wires = 0;
+        for (const SectionSpec& b : model.sections) {
+            if (b.start <= sectionEnd(a) && a.start <= sectionEnd(b)) {
+                wires += static_cast<int>(std::count_if(b.wires.begin(), b.wires.end(), [](const WireSpec& w) {
+                    return w.role != WireRole::Stitch;
+                }));
+            }
+        }
+        size.parallelWires = std::max(size.parallelWires, wires);
+    }
+    return size;
+}
+
+void checkMeshSize(const Model& model) {
+    const double nodes = estimateMeshSize(model).nodes;
+    if (!(nodes <= kMaxMeshNodes)) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "%g m gives a mesh of about %.3g nodes, more than the limit of %.3g (use longer elements)",
+                      model.discretization.maxElementLength, nodes, kMaxMeshNodes);
+        throw ModelError("/discretization/max_element_length_m", text);
+    }
+}
+
+} // namespace catenary
