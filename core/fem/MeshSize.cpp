@@ -95,9 +95,10 @@ MeshSize estimateMeshSize(const Model& model) {
         int wires = 0;
         for (const SectionSpec& b : model.sections) {
             if (b.start <= sectionEnd(a) && a.start <= sectionEnd(b)) {
-                wires += static_cast<int>(std::count_if(b.wires.begin(), b.wires.end(), [](const WireSpec& w) {
-                    return w.role != WireRole::Stitch;
-                }));
+                wires +=
+                    static_cast<int>(std::count_if(b.wires.begin(), b.wires.end(), [](const WireSpec& w) {
+                        return w.role != WireRole::Stitch;
+                    }));
             }
         }
         size.parallelWires = std::max(size.parallelWires, wires);
@@ -109,9 +110,10 @@ void checkMeshSize(const Model& model) {
     const double nodes = estimateMeshSize(model).nodes;
     if (!(nodes <= kMaxMeshNodes)) {
         char text[256];
-        std::snprintf(text, sizeof text,
-                      "%g m gives a mesh of about %.3g nodes, more than the limit of %.3g (use longer elements)",
-                      model.discretization.maxElementLength, nodes, kMaxMeshNodes);
+        std::snprintf(
+            text, sizeof text,
+            "%g m gives a mesh of about %.3g nodes, more than the limit of %.3g (use longer elements)",
+            model.discretization.maxElementLength, nodes, kMaxMeshNodes);
         throw ModelError("/discretization/max_element_length_m", text);
     }
 }

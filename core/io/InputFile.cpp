@@ -19,7 +19,8 @@ std::string mebibytes(std::uintmax_t bytes) {
     return buffer;
 }
 
-[[noreturn]] void refuse(const std::filesystem::path& file, const std::string& what, const std::string& reason) {
+[[noreturn]] void refuse(const std::filesystem::path& file, const std::string& what,
+                         const std::string& reason) {
     throw IoError("cannot read " + what + " '" + file.string() + "': " + reason);
 }
 
@@ -43,8 +44,9 @@ void checkInputFile(const std::filesystem::path& file, const std::string& what) 
         refuse(file, what, ec.message());
     }
     if (size > kMaxInputFileBytes) {
-        refuse(file, what, "the file has " + mebibytes(size) + ", more than the limit of " +
-                               mebibytes(kMaxInputFileBytes) + " for an input file");
+        refuse(file, what,
+               "the file has " + mebibytes(size) + ", more than the limit of " +
+                   mebibytes(kMaxInputFileBytes) + " for an input file");
     }
 }
 
@@ -60,8 +62,9 @@ std::string readInputFile(const std::filesystem::path& file, const std::string& 
         in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
         text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
         if (text.size() > kMaxInputFileBytes) {
-            refuse(file, what, "the file grew beyond the limit of " + mebibytes(kMaxInputFileBytes) +
-                                   " for an input file while it was read");
+            refuse(file, what,
+                   "the file grew beyond the limit of " + mebibytes(kMaxInputFileBytes) +
+                       " for an input file while it was read");
         }
     }
     if (in.bad()) {

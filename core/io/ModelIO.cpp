@@ -221,46 +221,46 @@ constexpr Bound kSupportHeightOffset{-5.0, 5.0, false, false}; // m
 
 // Physical bounds (docs/model-format.md "Bounds"): wide enough for every real line, narrow
 // enough that values like 1e308 or 1e-300 are refused here instead of failing in the solvers.
-constexpr Bound kCoordinate{-1e6, 1e6, false, false};        // m, positions along the track
-constexpr Bound kGravity{0.0, 100.0, false, false};          // m/s^2
-constexpr Bound kHeight{0.0, 30.0, true, false};             // m above rail
-constexpr Bound kEncumbrance{0.0, 10.0, false, false};       // m
-constexpr Bound kSpanLength{0.0, 1000.0, true, false};       // m
-constexpr Bound kTension{1.0, 1e6, false, false};            // N
-constexpr Bound kWireMass{1e-3, 100.0, false, false};        // kg/m
-constexpr Bound kMassPerLength{0.0, 100.0, false, false};    // kg/m, droppers and truss members
-constexpr Bound kWireEA{1e3, 1e10, false, false};            // N
-constexpr Bound kLinkEA{1e2, 1e12, false, false};            // N, droppers and truss members
-constexpr Bound kBending{0.0, 1e6, false, false};            // N m^2
-constexpr Bound kPresag{0.0, 5.0, false, false};             // m
-constexpr Bound kDampingRate{0.0, 1e4, false, false};        // 1/s
-constexpr Bound kClampMass{0.0, 20.0, false, false};         // kg
-constexpr Bound kSupportStiffness{0.0, 1e10, true, false};   // N/m
-constexpr Bound kSupportDamping{0.0, 1e8, false, false};     // N s/m
-constexpr Bound kSupportMass{0.0, 1000.0, false, false};     // kg
-constexpr Bound kLoadForce{-1e4, 1e4, false, false};         // N
-constexpr Bound kLoadImpulse{-1e3, 1e3, false, false};       // N s
-constexpr Bound kLoadSpeed{0.0, 300.0, true, false};         // m/s
-constexpr Bound kEventTime{0.0, 86400.0, false, false};      // s
-constexpr Bound kRayleighBeta{0.0, 1.0, false, false};       // s
-constexpr Bound kElementLength{1e-3, 1000.0, false, false};  // m
-constexpr Bound kDuration{0.0, 86400.0, true, false};        // s
-constexpr Bound kSampleRate{0.0, 1e6, true, false};          // Hz
-constexpr Bound kFrameRate{0.0, 1000.0, false, false};       // Hz
+constexpr Bound kCoordinate{-1e6, 1e6, false, false};       // m, positions along the track
+constexpr Bound kGravity{0.0, 100.0, false, false};         // m/s^2
+constexpr Bound kHeight{0.1, 30.0, false, false};           // m above rail
+constexpr Bound kEncumbrance{0.0, 10.0, false, false};      // m
+constexpr Bound kSpanLength{0.1, 1000.0, false, false};     // m
+constexpr Bound kTension{1.0, 1e6, false, false};           // N
+constexpr Bound kWireMass{1e-3, 100.0, false, false};       // kg/m
+constexpr Bound kMassPerLength{0.0, 100.0, false, false};   // kg/m, droppers and truss members
+constexpr Bound kWireEA{1e3, 1e10, false, false};           // N
+constexpr Bound kLinkEA{1e2, 1e12, false, false};           // N, droppers and truss members
+constexpr Bound kBending{0.0, 1e6, false, false};           // N m^2
+constexpr Bound kPresag{0.0, 5.0, false, false};            // m
+constexpr Bound kDampingRate{0.0, 1e4, false, false};       // 1/s
+constexpr Bound kClampMass{0.0, 20.0, false, false};        // kg
+constexpr Bound kSupportStiffness{1.0, 1e10, false, false}; // N/m
+constexpr Bound kSupportDamping{0.0, 1e8, false, false};    // N s/m
+constexpr Bound kSupportMass{0.0, 1000.0, false, false};    // kg
+constexpr Bound kLoadForce{-1e4, 1e4, false, false};        // N
+constexpr Bound kLoadImpulse{-1e3, 1e3, false, false};      // N s
+constexpr Bound kLoadSpeed{1e-3, 300.0, false, false};      // m/s
+constexpr Bound kEventTime{0.0, 86400.0, false, false};     // s
+constexpr Bound kRayleighBeta{0.0, 1.0, false, false};      // s
+constexpr Bound kElementLength{1e-3, 1000.0, false, false}; // m
+constexpr Bound kDuration{1e-6, 86400.0, false, false};     // s
+constexpr Bound kSampleRate{1e-3, 1e6, false, false};       // Hz
+constexpr Bound kFrameRate{0.0, 1000.0, false, false};      // Hz
 constexpr Bound kSlackIterations{1.0, 1000.0, false, false};
-constexpr Bound kStageMass{0.0, 1000.0, true, false};        // kg
-constexpr Bound kStageStiffness{0.0, 1e8, false, false};     // N/m
-constexpr Bound kStageDamping{0.0, 1e6, false, false};       // N s/m
-constexpr Bound kPantographForce{0.0, 1e4, false, false};    // N, friction and static push
-constexpr Bound kLiftCoefficient{-10.0, 10.0, false, false}; // N s^2/m^2
-constexpr Bound kLiftForce{-1e4, 1e4, false, false};         // N
-constexpr Bound kContactStiffness{0.0, 1e9, true, false};    // N/m
-constexpr Bound kHeadHalfWidth{0.0, 5.0, true, false};       // m
-constexpr Bound kFrictionSmoothing{0.0, 10.0, true, false};  // m/s
-constexpr Bound kTrainSpeed{0.0, 1000.0, false, false};      // km/h
-constexpr Bound kOffset{-1e5, 1e5, false, false};            // m
-constexpr Bound kHistogramBin{1e-3, 1e5, false, false};      // N
-constexpr Bound kFilterFrequency{0.0, 1e5, false, false};    // Hz
+constexpr Bound kStageMass{1e-3, 1000.0, false, false};       // kg
+constexpr Bound kStageStiffness{0.0, 1e8, false, false};      // N/m
+constexpr Bound kStageDamping{0.0, 1e6, false, false};        // N s/m
+constexpr Bound kPantographForce{0.0, 1e4, false, false};     // N, friction and static push
+constexpr Bound kLiftCoefficient{-10.0, 10.0, false, false};  // N s^2/m^2
+constexpr Bound kLiftForce{-1e4, 1e4, false, false};          // N
+constexpr Bound kContactStiffness{1.0, 1e9, false, false};    // N/m
+constexpr Bound kHeadHalfWidth{1e-3, 5.0, false, false};      // m
+constexpr Bound kFrictionSmoothing{1e-6, 10.0, false, false}; // m/s
+constexpr Bound kTrainSpeed{0.0, 1000.0, false, false};       // km/h
+constexpr Bound kOffset{-1e5, 1e5, false, false};             // m
+constexpr Bound kHistogramBin{1e-3, 1e5, false, false};       // N
+constexpr Bound kFilterFrequency{0.0, 1e5, false, false};     // Hz
 constexpr Bound kAnchorOffset{-1000.0, 1000.0, false, false}; // m, truss anchor from the wire point
 
 void checkNumber(const std::string& path, double value, const Bound& bound) {

@@ -39,10 +39,10 @@ StepSource sourceOf(const Model& model, double dt) {
     if (d.timeStep) {
         return {"/dynamics/time_step_s", "the time step " + number(dt) + " s"};
     }
-    return {"/dynamics/courant",
-            "courant = " + number(d.courant.value_or(0.5)) + " gives a time step of " + number(dt) +
-                " s (courant * max_element_length_m " + number(model.discretization.maxElementLength) +
-                " m / wave speed " + number(fastestWaveSpeed(model)) + " m/s), which"};
+    return {"/dynamics/courant", "courant = " + number(d.courant.value_or(0.5)) + " gives a time step of " +
+                                     number(dt) + " s (courant * max_element_length_m " +
+                                     number(model.discretization.maxElementLength) + " m / wave speed " +
+                                     number(fastestWaveSpeed(model)) + " m/s), which"};
 }
 
 } // namespace
@@ -73,7 +73,8 @@ std::int64_t dynamicStepCount(const Model& model) {
     const double steps = dynamicStepCountReal(model);
     if (!(steps <= static_cast<double>(kMaxTimeSteps))) {
         throw ModelError(sourceOf(model, dynamicTimeStep(model)).path,
-                         count(steps) + " time steps, more than the limit of " + count(double(kMaxTimeSteps)));
+                         count(steps) + " time steps, more than the limit of " +
+                             count(double(kMaxTimeSteps)));
     }
     return static_cast<std::int64_t>(steps);
 }
@@ -87,11 +88,13 @@ void checkTimeStep(const Model& model) {
     const StepSource source = sourceOf(model, dt);
     const double allowed = 1.0 + kRelativeSlack;
     if (!(dt <= d.duration * allowed)) {
-        throw ModelError(source.path, source.description + " is longer than duration_s = " + number(d.duration) +
+        throw ModelError(source.path, source.description +
+                                          " is longer than duration_s = " + number(d.duration) +
                                           " s (the run would simulate beyond the duration asked)");
     }
     if (!(dt * d.outputRate <= allowed)) {
-        throw ModelError(source.path, source.description + " is longer than the output interval 1/output_rate_Hz = " +
+        throw ModelError(source.path, source.description +
+                                          " is longer than the output interval 1/output_rate_Hz = " +
                                           number(1.0 / d.outputRate) +
                                           " s (shorten the step or lower /dynamics/output_rate_Hz)");
     }

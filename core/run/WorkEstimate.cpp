@@ -19,7 +19,7 @@ constexpr double kCsvNumber = 24.0;     // bytes of one number in a CSV text, wi
 constexpr double kBytesPerNode = 400.0; // mesh node, its segment, static positions, forces, residuals
 constexpr double kVectorsPerDof = 40.0; // state and work vectors of the statics and dynamics
 constexpr double kDefaultLimit = 2.0 * 1024 * 1024 * 1024; // bytes
-constexpr double kLargeFraction = 0.8;  // of the physical memory, with allowLarge
+constexpr double kLargeFraction = 0.8;                     // of the physical memory, with allowLarge
 
 std::string scientific(double value) {
     char buffer[32];
@@ -54,7 +54,8 @@ void addDynamics(const Model& model, const MeshSize& mesh, WorkEstimate& e) {
     const double band = e.dofs * (e.bandwidth + 1.0) * kDouble;
     // M, K, the effective matrix and its factor
     e.parts.push_back({"/discretization/max_element_length_m",
-                       grouped(e.dofs) + " DOFs in the dynamic matrices", 4.0 * band + kVectorsPerDof * kDouble * e.dofs});
+                       grouped(e.dofs) + " DOFs in the dynamic matrices",
+                       4.0 * band + kVectorsPerDof * kDouble * e.dofs});
 
     const double probes = static_cast<double>(model.probes.size());
     e.probeSamples = samplesOver(d.duration, d.outputRate);
@@ -74,8 +75,8 @@ void addDynamics(const Model& model, const MeshSize& mesh, WorkEstimate& e) {
                        e.snapshotValues * (2.0 * kDouble + 3.0 * kCsvNumber)});
 
     e.frames = samplesOver(d.duration, d.frameRate);
-    e.parts.push_back({"/dynamics/frame_rate_Hz", scientific(e.frames) + " animation frames of " +
-                                                     grouped(mesh.nodes) + " nodes",
+    e.parts.push_back({"/dynamics/frame_rate_Hz",
+                       scientific(e.frames) + " animation frames of " + grouped(mesh.nodes) + " nodes",
                        e.frames * (mesh.nodes * kFloat + kDouble)});
 
     const double pantographs = static_cast<double>(model.train.pantographs.size());
@@ -87,7 +88,8 @@ void addDynamics(const Model& model, const MeshSize& mesh, WorkEstimate& e) {
     if (pantographs > 0.0) {
         e.analysisSamples = samplesOver(d.duration, model.analysis.sampleRate);
         const double signals = perLayer + static_cast<double>(model.analysis.filters.size());
-        e.parts.push_back({"/analysis/sample_rate_Hz", scientific(e.analysisSamples) + " contact-force samples",
+        e.parts.push_back({"/analysis/sample_rate_Hz",
+                           scientific(e.analysisSamples) + " contact-force samples",
                            e.analysisSamples * (kDouble + pantographs * signals * (kDouble + kCsvNumber))});
     }
 }
@@ -167,7 +169,8 @@ std::string formatBytes(double bytes) {
     if (bytes >= 1000.0) {
         std::snprintf(buffer, sizeof buffer, "%.3g %s", bytes, units[unit]);
     } else {
-        std::snprintf(buffer, sizeof buffer, bytes < 10.0 && unit > 0 ? "%.1f %s" : "%.0f %s", bytes, units[unit]);
+        std::snprintf(buffer, sizeof buffer, bytes < 10.0 && unit > 0 ? "%.1f %s" : "%.0f %s", bytes,
+                      units[unit]);
     }
     return buffer;
 }

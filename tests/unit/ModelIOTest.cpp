@@ -742,12 +742,12 @@ TEST(ModelIOTrain, TrainStartDefaultsToTheSmallestSectionStart) {
 
 TEST(ModelIOTrain, ExplicitFiltersReplaceTheDefaults) {
     const Json doc =
-        with(trainDoc(), "/analysis", Json::parse(R"({"sample_rate_Hz": 1000, "histogram_bin_N": 5,
+        with(trainDoc(), "/analysis", Json::parse(R"({"sample_rate_Hz": 900, "histogram_bin_N": 5,
                               "filters": [{"high_Hz": 400}, {"low_Hz": 2, "high_Hz": 30}]})"));
     const Model m = parseModel(doc.dump());
     EXPECT_FALSE(m.analysis.from.has_value());
     EXPECT_FALSE(m.analysis.to.has_value());
-    EXPECT_EQ(m.analysis.sampleRate, 1000.0);
+    EXPECT_EQ(m.analysis.sampleRate, 900.0);
     EXPECT_EQ(m.analysis.histogramBin, 5.0);
     ASSERT_EQ(m.analysis.filters.size(), 2u);
     EXPECT_EQ(m.analysis.filters[0].low, 0.0);
@@ -849,23 +849,23 @@ TEST(ModelIOTrain, ValuesOutOfRange) {
         const char* problem;
     };
     const Case cases[] = {
-        {"/dynamics/frame_rate_Hz", -1, "must be >= 0 (got -1)"},
+        {"/dynamics/frame_rate_Hz", -1, "must be in [0, 1000] (got -1)"},
         {"/sections/0/wires/1/support_height_offsets_m/0", 5.5, "must be in [-5, 5] (got 5.5)"},
         {"/sections/0/wires/1/support_height_offsets_m/0", -5.01, "must be in [-5, 5] (got -5.01)"},
-        {"/pantograph_models/0/stages/0/mass_kg", 0, "must be > 0 (got 0)"},
-        {"/pantograph_models/0/stages/0/stiffness_N_per_m", -1, "must be >= 0 (got -1)"},
-        {"/pantograph_models/0/stages/0/damping_Ns_per_m", -10, "must be >= 0 (got -10)"},
-        {"/pantograph_models/0/stages/1/friction_N", -2, "must be >= 0 (got -2)"},
-        {"/pantograph_models/0/static_force_N", -120, "must be >= 0 (got -120)"},
-        {"/pantograph_models/0/contact_stiffness_N_per_m", 0, "must be > 0 (got 0)"},
-        {"/pantograph_models/0/head_half_width_m", -0.8, "must be > 0 (got -0.8)"},
-        {"/pantograph_models/0/friction_smoothing_m_per_s", 0, "must be > 0 (got 0)"},
-        {"/pantograph_models/0/lift_table/0/speed_km_h", -1, "must be >= 0 (got -1)"},
-        {"/train/speed_km_h", -250, "must be >= 0 (got -250)"},
-        {"/analysis/sample_rate_Hz", 0, "must be > 0 (got 0)"},
-        {"/analysis/histogram_bin_N", -10, "must be > 0 (got -10)"},
-        {"/analysis/filters/1/low_Hz", -1, "must be >= 0 (got -1)"},
-        {"/analysis/filters/1/high_Hz", 0, "must be > 0 (got 0)"},
+        {"/pantograph_models/0/stages/0/mass_kg", 0, "must be in [0.001, 1000] (got 0)"},
+        {"/pantograph_models/0/stages/0/stiffness_N_per_m", -1, "must be in [0, 1e+08] (got -1)"},
+        {"/pantograph_models/0/stages/0/damping_Ns_per_m", -10, "must be in [0, 1e+06] (got -10)"},
+        {"/pantograph_models/0/stages/1/friction_N", -2, "must be in [0, 10000] (got -2)"},
+        {"/pantograph_models/0/static_force_N", -120, "must be in [0, 10000] (got -120)"},
+        {"/pantograph_models/0/contact_stiffness_N_per_m", 0, "must be in [1, 1e+09] (got 0)"},
+        {"/pantograph_models/0/head_half_width_m", -0.8, "must be in [0.001, 5] (got -0.8)"},
+        {"/pantograph_models/0/friction_smoothing_m_per_s", 0, "must be in [1e-06, 10] (got 0)"},
+        {"/pantograph_models/0/lift_table/0/speed_km_h", -1, "must be in [0, 1000] (got -1)"},
+        {"/train/speed_km_h", -250, "must be in [0, 1000] (got -250)"},
+        {"/analysis/sample_rate_Hz", 0, "must be in [0.001, 1e+06] (got 0)"},
+        {"/analysis/histogram_bin_N", -10, "must be in [0.001, 1e+05] (got -10)"},
+        {"/analysis/filters/1/low_Hz", -1, "must be in [0, 1e+05] (got -1)"},
+        {"/analysis/filters/1/high_Hz", 0, "must be greater than low_Hz = 0 (got 0)"},
     };
     Json doc = trainDoc();
     doc["sections"][0]["wires"][1]["support_height_offsets_m"] = {0.3};
@@ -973,7 +973,8 @@ TEST(ModelIOTrain, KilometresPerHourRoundTripExactly) {
         ASSERT_EQ(written["train"]["speed_km_h"].get<double>(), kmh) << kmh;
         ASSERT_EQ(parseModel(written.dump()).train.speed, m.train.speed) << kmh;
     }
-    for (const double kmh : {1e-9, 0.1 + 0.2, 123.456789012345, 299.99999999999994, 1e6, 5e-324}) {
+    for (const double kmh :
+         {1e-9, 0.1 + 0.2, 123.456789012345, 299.99999999999994, 999.9999999999999, 5e-324}) {
         const Model m = parseModel(with(trainDoc(), "/train/speed_km_h", kmh).dump());
         EXPECT_EQ(parseModel(serializeModel(m)).train.speed, m.train.speed) << kmh;
     }
@@ -998,7 +999,8 @@ TEST(ModelIOErrors, SyntaxErrorNamesThePosition) {
     EXPECT_TRUE(failsWith(std::string("{\"format\": "), "", "(byte "));
     EXPECT_TRUE(failsWith(std::string(""), "", "invalid JSON"));
     EXPECT_TRUE(failsWith(std::string(kMinimal) + "x", "", "invalid JSON"));
-    EXPECT_TRUE(failsWith(std::string("{\"a\": 1e999}"), "", "number overflow"));
+    EXPECT_TRUE(
+        failsWith(std::string("{\"a\": 1e999}"), "/a", "number 1e999 at line 1, column 7 is too large"));
     EXPECT_TRUE(failsWith(std::string("{\"a\": NaN}"), "", "invalid JSON"));
     EXPECT_TRUE(failsWith(std::string("{\"a\": \"\xff\"}"), "", "invalid JSON"));
 }
@@ -1141,27 +1143,27 @@ TEST(ModelIOErrors, WrongTypes) {
 
 TEST(ModelIOErrors, ValuesOutOfRange) {
     EXPECT_EQ(errorOf(with(catenaryDoc(), "/sections/0/wires/1/tension_N", -5)),
-              "/sections/0/wires/1/tension_N: must be > 0 (got -5)");
+              "/sections/0/wires/1/tension_N: must be in [1, 1e+06] (got -5)");
     struct Case {
         const char* pointer;
         Json value;
         const char* problem;
     };
     const Case cases[] = {
-        {"/gravity_m_per_s2", -9.81, "must be >= 0 (got -9.81)"},
-        {"/sections/0/wires/0/tension_N", 0, "must be > 0 (got 0)"},
-        {"/sections/0/wires/0/mass_kg_per_m", 0, "must be > 0 (got 0)"},
-        {"/sections/0/wires/0/EA_N", -1e300, "must be > 0 (got -1e+300)"},
-        {"/sections/0/wires/0/EI_Nm2", -1, "must be >= 0 (got -1)"},
-        {"/sections/0/wires/0/height_m", 0, "must be > 0"},
-        {"/sections/0/wires/0/presag_m", -0.1, "must be >= 0"},
-        {"/sections/0/wires/0/viscous_damping_per_s", -0.01, "must be >= 0"},
-        {"/sections/0/contact_height_m", 0, "must be > 0"},
-        {"/sections/0/encumbrance_m", -1, "must be >= 0"},
-        {"/sections/0/spans/0/length_m", 0, "must be > 0 (got 0)"},
+        {"/gravity_m_per_s2", -9.81, "must be in [0, 100] (got -9.81)"},
+        {"/sections/0/wires/0/tension_N", 0, "must be in [1, 1e+06] (got 0)"},
+        {"/sections/0/wires/0/mass_kg_per_m", 0, "must be in [0.001, 100] (got 0)"},
+        {"/sections/0/wires/0/EA_N", -1e300, "must be in [1000, 1e+10] (got -1e+300)"},
+        {"/sections/0/wires/0/EI_Nm2", -1, "must be in [0, 1e+06] (got -1)"},
+        {"/sections/0/wires/0/height_m", 0, "must be in [0.1, 30] (got 0)"},
+        {"/sections/0/wires/0/presag_m", -0.1, "must be in [0, 5] (got -0.1)"},
+        {"/sections/0/wires/0/viscous_damping_per_s", -0.01, "must be in [0, 10000] (got -0.01)"},
+        {"/sections/0/contact_height_m", 0, "must be in [0.1, 30] (got 0)"},
+        {"/sections/0/encumbrance_m", -1, "must be in [0, 10] (got -1)"},
+        {"/sections/0/spans/0/length_m", 0, "must be in [0.1, 1000] (got 0)"},
         {"/sections/0/spans/0/count", 0, "must be in [1, 10000] (got 0)"},
         {"/sections/0/spans/0/count", 20000, "must be in [1, 10000] (got 20000)"},
-        {"/discretization/max_element_length_m", 0, "must be > 0"},
+        {"/discretization/max_element_length_m", 0, "must be in [0.001, 1000] (got 0)"},
         {"/statics/relaxation", 0, "must be in (0, 1] (got 0)"},
         {"/statics/relaxation", 1.5, "must be in (0, 1] (got 1.5)"},
         {"/statics/tolerance_N", 0, "must be > 0"},
@@ -1170,10 +1172,11 @@ TEST(ModelIOErrors, ValuesOutOfRange) {
         {"/statics/max_form_iterations", -3, "must be >= 1 (got -3)"},
         {"/dynamics/time_step_s", 0, "must be > 0"},
         {"/dynamics/courant", -0.5, "must be > 0"},
-        {"/dynamics/duration_s", 0, "must be > 0"},
-        {"/dynamics/output_rate_Hz", 0, "must be > 0"},
-        {"/dynamics/max_slack_iterations", 0, "must be >= 1"},
-        {"/damping", Json::parse(R"({"model": "rayleigh", "alpha_per_s": -1, "beta_s": 0})"), "must be >= 0"},
+        {"/dynamics/duration_s", 0, "must be in [1e-06, 86400] (got 0)"},
+        {"/dynamics/output_rate_Hz", 0, "must be in [0.001, 1e+06] (got 0)"},
+        {"/dynamics/max_slack_iterations", 0, "must be in [1, 1000] (got 0)"},
+        {"/damping", Json::parse(R"({"model": "rayleigh", "alpha_per_s": -1, "beta_s": 0})"),
+         "must be in [0, 10000] (got -1)"},
     };
     for (const Case& c : cases) {
         const std::string path = std::string(c.pointer) == "/damping" ? "/damping/alpha_per_s" : c.pointer;
@@ -1181,18 +1184,20 @@ TEST(ModelIOErrors, ValuesOutOfRange) {
     }
     EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/wires/0/stagger_m", {0.2, -1.5}),
                           "/sections/0/wires/0/stagger_m/1", "must be in [-1, 1] (got -1.5)"));
-    EXPECT_TRUE(
-        failsWith(with(catenaryDoc(), "/loads/0/speed_m_per_s", 0), "/loads/0/speed_m_per_s", "must be > 0"));
-    EXPECT_TRUE(
-        failsWith(with(catenaryDoc(), "/loads/0/time_s", -1), "/loads/0/time_s", "must be >= 0 (got -1)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0/speed_m_per_s", 0), "/loads/0/speed_m_per_s",
+                          "must be in [0.001, 300] (got 0)"));
+    EXPECT_TRUE(failsWith(with(catenaryDoc(), "/loads/0/time_s", -1), "/loads/0/time_s",
+                          "must be in [0, 86400] (got -1)"));
     EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/EA_N", 0),
-                          "/sections/0/droppers/0/EA_N", "must be > 0"));
+                          "/sections/0/droppers/0/EA_N", "must be in [100, 1e+12] (got 0)"));
     EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/droppers/0/clamp_mass_lower_kg", -0.1),
-                          "/sections/0/droppers/0/clamp_mass_lower_kg", "must be >= 0"));
+                          "/sections/0/droppers/0/clamp_mass_lower_kg", "must be in [0, 20] (got -0.1)"));
     EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/intermediate/MW/damping_Ns_per_m", -1),
-                          "/sections/0/supports/intermediate/MW/damping_Ns_per_m", "must be >= 0"));
+                          "/sections/0/supports/intermediate/MW/damping_Ns_per_m",
+                          "must be in [0, 1e+08] (got -1)"));
     EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/intermediate/MW/stiffness_N_per_m", 0),
-                          "/sections/0/supports/intermediate/MW/stiffness_N_per_m", "must be > 0 (got 0)"));
+                          "/sections/0/supports/intermediate/MW/stiffness_N_per_m",
+                          "must be in [1, 1e+10] (got 0)"));
 }
 
 TEST(ModelIOErrors, UnknownEnumValues) {
@@ -1283,7 +1288,8 @@ TEST(ModelIOErrors, TrussMembers) {
     EXPECT_TRUE(failsWith(doc(R"({"anchor_offset_m": [0, 1, 0]})"), "/sections/0/supports/ends/members/0",
                           "missing key 'EA_N'"));
     EXPECT_TRUE(failsWith(doc(R"({"anchor_offset_m": [0, 1, 0], "EA_N": 1e7, "mass_kg_per_m": -1})"),
-                          "/sections/0/supports/ends/members/0/mass_kg_per_m", "must be >= 0"));
+                          "/sections/0/supports/ends/members/0/mass_kg_per_m",
+                          "must be in [0, 100] (got -1)"));
     const Model m = parseModel(doc(R"({"anchor_offset_m": [0.5, -1.1, 0.2], "EA_N": 1e7})").dump());
     ASSERT_EQ(m.sections[0].ends.members.size(), 1u);
     EXPECT_EQ(m.sections[0].ends.members[0].dx, 0.5);
@@ -1501,11 +1507,11 @@ TEST(ModelValidate, InMemoryModelsUseCanonicalPaths) {
     const Model base = parseModel(kCatenary);
     Model m = base;
     m.sections[0].wires[0].tension = -1;
-    EXPECT_TRUE(validateFailsWith(m, "/sections/0/wires/0/tension_N", "must be > 0 (got -1)"));
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/wires/0/tension_N", "must be in [1, 1e+06] (got -1)"));
 
     m = base;
     m.sections[0].spanLengths = {50, 50, -3};
-    EXPECT_TRUE(validateFailsWith(m, "/sections/0/spans/1/length_m", "must be > 0 (got -3)"));
+    EXPECT_TRUE(validateFailsWith(m, "/sections/0/spans/1/length_m", "must be in [0.1, 1000] (got -3)"));
 
     m = base;
     m.gravity = std::numeric_limits<double>::quiet_NaN();
@@ -1565,7 +1571,7 @@ TEST(ModelValidate, TrainAndAnalysisInMemory) {
 
     m = base;
     m.train.speed = -1.0;
-    EXPECT_TRUE(validateFailsWith(m, "/train/speed_km_h", "must be >= 0 (got -3.6)"));
+    EXPECT_TRUE(validateFailsWith(m, "/train/speed_km_h", "must be in [0, 1000] (got -3.6)"));
     m.train.speed = std::numeric_limits<double>::quiet_NaN();
     EXPECT_TRUE(validateFailsWith(m, "/train/speed_km_h", "must be a finite number"));
 
@@ -1601,7 +1607,7 @@ TEST(ModelValidate, TrainAndAnalysisInMemory) {
 
     m = base;
     m.dynamics.frameRate = -25.0;
-    EXPECT_TRUE(validateFailsWith(m, "/dynamics/frame_rate_Hz", "must be >= 0 (got -25)"));
+    EXPECT_TRUE(validateFailsWith(m, "/dynamics/frame_rate_Hz", "must be in [0, 1000] (got -25)"));
 
     m = base;
     m.sections[0].wires[0].supportHeightOffsets = {0, 0, 0, 0, 0, 0};
@@ -1867,7 +1873,7 @@ TEST(ModelSamples, EN50318Of2002) {
             m.dynamics.duration = 1.0;
         }
         if (droppers) {
-            m.sections[0].droppers[0].axialStiffness = 1.0;
+            m.sections[0].droppers[0].axialStiffness = 1e5; // the stiff droppers of the 250 km/h model
         }
         return serializeModel([&] {
             m.name = "x";
