@@ -11,6 +11,7 @@
 #include "ResultsPanel.h"
 #include "RunController.h"
 #include "ViewPanel.h"
+#include "WorkEstimateLabel.h"
 
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
@@ -333,6 +334,9 @@ void MainWindow::createActions() {
     toolbar->addAction(m_staticAction);
     toolbar->addAction(m_dynamicAction);
     toolbar->addAction(m_cancelAction);
+    m_estimate = new WorkEstimateLabel;
+    toolbar->addWidget(m_estimate);
+    m_estimate->showEstimate(m_document->model(), m_document->problems().isEmpty());
 }
 
 void MainWindow::updateTitle() {
@@ -356,6 +360,7 @@ void MainWindow::updateActions() {
 void MainWindow::updateProblems() {
     m_problemList->clear();
     const QList<ModelProblem>& problems = m_document->problems();
+    m_estimate->showEstimate(m_document->model(), problems.isEmpty());
     if (problems.isEmpty()) {
         m_problemList->addItem(tr("No problems: the model can be saved and run."));
         return;

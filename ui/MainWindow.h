@@ -31,6 +31,7 @@ class ModelTree;
 class ResultsPanel;
 class RunController;
 class ViewPanel;
+class WorkEstimateLabel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -51,6 +52,7 @@ public:
     ViewPanel* viewPanel() const { return m_view; }
     ModelProblemPage* modelProblems() const { return m_problemsPage; }
     QTabWidget* centralTabs() const { return m_tabs; }
+    WorkEstimateLabel* workEstimate() const { return m_estimate; }
 
     bool openFile(const QString& path); // false (and a reported error) when it cannot be loaded
     bool saveFile(const QString& path);
@@ -115,6 +117,7 @@ private:
     QPushButton* m_cancelButton = nullptr;
     QTimer* m_autosave = nullptr;
     QMenu* m_recentMenu = nullptr;
+    WorkEstimateLabel* m_estimate = nullptr; // next to the Run actions in the toolbar
 
     QAction* m_newAction = nullptr;
     QAction* m_openAction = nullptr;

@@ -129,3 +129,75 @@ TEST(Cli, ErrorsExitNonZeroWithOneLineNamingTheProblem) {
     CliRun unknownOption = cli("run " + kSamples + "model-problem-1.json --out /tmp/x --bogus");
     EXPECT_NE(unknownOption.exitCode, 0);
 }
+
+namespace {
+
+// A copy of a sample with one replacement in its text.
+fs::path editedSample(const std::string& sample, const std::string& from, const std::string& to,
+                      const fs::path& dir) {
+    std::string text = slurp(kSamples + sample);
+    const std::size_t at = text.find(from);
+    if (at != std::string::npos) {
+        text.replace(at, from.size(), to);
+    }
+    const fs::path file = dir / sample;
+    std::ofstream(file) << text;
+    return file;
+}
+
+} // namespace
+
+// Issue 12, finding 1: 2 s in steps of 1e-11 s ran one step and exited 0.
+TEST(Cli, StepCountBeyondTheLimitIsRefusedBeforeTheRun) {
+    const fs::path dir = scratch("steps");
+    const fs::path model =
+        editedSample("model-problem-1.json", "\"time_step_s\": 0.001", "\"time_step_s\": 1e-11", dir);
+    CliRun r = cli("run " + model.string() + " --out " + (dir / "out").string() + " --quiet");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.out, "catenary-cli: error: /dynamics/time_step_s: duration_s = 2 s in steps of 1e-11 s takes "
+                     "200000000000 steps, more than the limit of 100000000 per run\n");
+    EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+}
+
+// Finding 5: /dev/zero and folders are refused at once.
+TEST(Cli, ModelFilesThatAreNotRegularFilesAreRefused) {
+    CliRun zero = cli("run /dev/zero --out /tmp/catenary-cli-test-zero --quiet");
+    EXPECT_EQ(zero.exitCode, 1);
+    EXPECT_EQ(zero.out, "catenary-cli: error: cannot read model file '/dev/zero': not a regular file (a device, "
+                        "a FIFO or a socket)\n");
+    CliRun folder = cli("static " + kSamples + " --out /tmp/catenary-cli-test-zero --quiet");
+    EXPECT_EQ(folder.exitCode, 1);
+    EXPECT_NE(folder.out.find("is a directory"), std::string::npos) << folder.out;
+}
+
+// Finding 5: the estimate is printed before the run; beyond the limit the run is refused, and
+// --allow-large is accepted by run, static and validate.
+TEST(Cli, PrintsTheWorkEstimateAndRefusesBeyondTheLimit) {
+    const fs::path out = scratch("estimate");
+    CliRun r = cli("run " + kSamples + "model-problem-2.json --out " + out.string() + " --quiet --allow-large");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(r.out.rfind("estimate   ", 0), 0u) << r.out; // the first line
+    EXPECT_NE(r.out.find(" DOFs, 1 000 steps, about "), std::string::npos) << r.out;
+    CliRun s = cli("static " + kSamples + "simple-catenary.json --out " + out.string() + " --allow-large");
+    ASSERT_EQ(s.exitCode, 0) << s.out;
+    EXPECT_NE(s.out.find("estimate   "), std::string::npos) << s.out;
+    EXPECT_EQ(s.out.find(" steps, "), std::string::npos) << s.out; // no dynamics, no steps
+
+    const fs::path dir = scratch("estimate-large");
+    std::string text = slurp(kSamples + "model-problem-1.json");
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"\"time_step_s\": 0.001", "\"time_step_s\": 1e-6"},
+             {"\"duration_s\": 2.0", "\"duration_s\": 50"},
+             {"\"output_rate_Hz\": 1000", "\"output_rate_Hz\": 1e6"}}) {
+        ASSERT_NE(text.find(from), std::string::npos) << from;
+        text.replace(text.find(from), from.size(), to);
+    }
+    std::ofstream(dir / "large.json") << text;
+    CliRun large = cli("run " + (dir / "large.json").string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(large.exitCode, 1);
+    EXPECT_EQ(std::count(large.out.begin(), large.out.end(), '\n'), 1) << large.out;
+    EXPECT_EQ(large.out.rfind("catenary-cli: error: /dynamics/output_rate_Hz: the job would need about ", 0), 0u)
+        << large.out;
+    EXPECT_NE(large.out.find("for 5e+07 probe samples), more than the limit of "), std::string::npos) << large.out;
+    EXPECT_NE(large.out.find("--allow-large"), std::string::npos) << large.out;
+}
