@@ -161,6 +161,14 @@ TEST(Cli, StepCountBeyondTheLimitIsRefusedBeforeTheRun) {
 
 // Finding 5: /dev/zero and folders are refused at once.
 TEST(Cli, ModelFilesThatAreNotRegularFilesAreRefused) {
+    // First a file above the size limit, which older code read in full (and then /dev/zero forever).
+    const fs::path dir = scratch("big");
+    std::ofstream(dir / "big.json") << "{}";
+    fs::resize_file(dir / "big.json", 64 * 1024 * 1024 + 1);
+    CliRun big = cli("run " + (dir / "big.json").string() + " --out " + (dir / "out").string() + " --quiet");
+    ASSERT_EQ(big.exitCode, 1);
+    ASSERT_NE(big.out.find("more than the limit of 64.0 MiB for an input file"), std::string::npos)
+        << big.out;
     CliRun zero = cli("run /dev/zero --out /tmp/catenary-cli-test-zero --quiet");
     EXPECT_EQ(zero.exitCode, 1);
     EXPECT_EQ(zero.out, "catenary-cli: error: cannot read model file '/dev/zero': not a regular file (a device, "

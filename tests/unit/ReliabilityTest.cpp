@@ -219,19 +219,21 @@ TEST(Reliability, InputFilesMustBeRegularAndSmall) {
         }
         return std::string("no IoError");
     };
+    // First the checks that older code fails without hanging: it would read /dev/zero or wait on
+    // the FIFO forever.
+    const fs::path dir = scratch("files");
+    const fs::path big = dir / "big.json";
+    std::ofstream(big) << "{}";
+    fs::resize_file(big, kMaxInputFileBytes + 1);
+    ASSERT_EQ(message(big),
+              "cannot read model file '" + big.string() +
+                  "': the file has 64.0 MiB, more than the limit of 64.0 MiB for an input file");
     EXPECT_EQ(message("/dev/zero"),
               "cannot read model file '/dev/zero': not a regular file (a device, a FIFO or a socket)");
-    const fs::path dir = scratch("files");
     EXPECT_EQ(message(dir), "cannot read model file '" + dir.string() + "': is a directory");
     const fs::path fifo = dir / "fifo";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     EXPECT_NE(message(fifo).find("not a regular file"), std::string::npos);
-    const fs::path big = dir / "big.json";
-    std::ofstream(big) << "{}";
-    fs::resize_file(big, kMaxInputFileBytes + 1);
-    EXPECT_EQ(message(big),
-              "cannot read model file '" + big.string() +
-                  "': the file has 64.0 MiB, more than the limit of 64.0 MiB for an input file");
     EXPECT_NE(message(dir / "missing.json").find("No such file or directory"), std::string::npos);
 }
 
