@@ -135,7 +135,8 @@ TEST(CliErrorsTest, ModelMistakesNameTheField) {
                                   editedSample(dir, "negative.json", "\"tension_N\": 16000", "\"tension_N\": -16000"),
                                   QStringLiteral("--out"), out});
     EXPECT_EQ(negative.exitCode, 1);
-    EXPECT_TRUE(negative.errors.contains(QStringLiteral("/sections/0/wires/0/tension_N: must be > 0")))
+    EXPECT_TRUE(negative.errors.contains(
+        QStringLiteral("/sections/0/wires/0/tension_N: must be in [1, 1e+06] (got -16000)")))
         << negative.errors.toStdString();
     const Outcome missing = cli({QStringLiteral("run"), dir.filePath(QStringLiteral("none.json")),
                                  QStringLiteral("--out"), out});
