@@ -1221,7 +1221,8 @@ public:
         checkPantographModels();
         checkTrain();
         checkAnalysis();
-        checkTimeStep(m); // the fields it uses are checked above
+        checkWireSag(m); // the fields they use are checked above
+        checkTimeStep(m);
     }
 
 private:

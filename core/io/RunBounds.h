@@ -30,4 +30,11 @@ std::int64_t dynamicStepCount(const Model& model);
 // fields have been checked (finite, positive). No check when the dynamics are disabled.
 void checkTimeStep(const Model& model);
 
+// Throws ModelError at the wire's tension_N when the design tension cannot hold the wire above
+// the rail: the parabolic sag w l^2 / (8 T) of its longest free length l (a span, or the
+// longest gap between the droppers that carry it) under its weight and that of the wires it
+// carries is not less than its height at the supports. A static analysis of such a model can
+// only fail ("stiffness matrix is singular"). Implemented in io/SagBounds.cpp.
+void checkWireSag(const Model& model);
+
 } // namespace catenary

@@ -180,8 +180,10 @@ public:
             }
             const int info = chol.factorize(K);
             if (info != 0) {
-                result.message = "stiffness matrix is singular at " + describeDof(info - 1) +
-                                 " (a direction nothing holds)";
+                result.message =
+                    "stiffness matrix is singular at " + describeDof(info - 1) +
+                    " (a direction nothing holds: a slack wire or dropper, e.g. a tension_N too low "
+                    "for the weight and loads it carries)";
                 return false;
             }
             chol.solveInPlace(rhs.data());

@@ -327,3 +327,29 @@ TEST(Reliability, FormatsOfTheEstimate) {
     EXPECT_EQ(formatBytes(120e6), "120 MB");
     EXPECT_EQ(formatBytes(4.7e12), "4.7 TB");
 }
+
+// Finding 7: in-range values that cannot hold a wire above the rail ("stiffness matrix is
+// singular" in the statics) are refused with the tension key and the physical cause.
+TEST(Reliability, TensionThatCannotHoldTheWireIsRefused) {
+    const ModelError contact = parseError(
+        mutated("en50318-2002-250.json", [](Json& j) { j["sections"][0]["wires"][1]["tension_N"] = 1; }));
+    EXPECT_EQ(contact.path(), "/sections/0/wires/1/tension_N");
+    // 1.35 kg/m * 9.81 m/s^2 = 13.24 N/m over the longest gap of 6.5 m between droppers
+    EXPECT_EQ(contact.problem(),
+              "1 N cannot hold wire 'CW' above the rail: under 13.24 N/m (its weight and the "
+              "wires it carries, gravity_m_per_s2 = 9.81) it would sag about 69.9 m over a free "
+              "length of 6.5 m, more than its height of 5.3 m (the tension must exceed 13.2 N)");
+    // The messenger carries the contact wire over the 60 m span.
+    const ModelError heavy =
+        parseError(mutated("en50318-2002-250.json", [](Json& j) { j["gravity_m_per_s2"] = 100; }));
+    EXPECT_EQ(heavy.path(), "/sections/0/wires/0/tension_N");
+    EXPECT_NE(
+        heavy.problem().find("sag about 6.81 m over a free length of 60 m, more than its height of 6.5 m"),
+        std::string::npos)
+        << heavy.what();
+    // Without gravity nothing sags.
+    EXPECT_NO_THROW(parseModel(mutated("en50318-2002-250.json", [](Json& j) {
+                                   j["gravity_m_per_s2"] = 0;
+                                   j["sections"][0]["wires"][1]["tension_N"] = 1;
+                               }).dump()));
+}
