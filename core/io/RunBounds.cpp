@@ -66,7 +66,12 @@ double dynamicTimeStep(const Model& model) {
 }
 
 double dynamicStepCountReal(const Model& model) {
-    return std::max(1.0, std::ceil(model.dynamics.duration / dynamicTimeStep(model) - kRelativeSlack));
+    const double ratio = model.dynamics.duration / dynamicTimeStep(model);
+    if (!std::isfinite(ratio)) {
+        return ratio; // a step so short that the count overflows: refused by the callers
+    }
+    // the rounding of the division grows with the ratio: 8.64 s / 1e-11 s is 8.64e11 steps, not one more
+    return std::max(1.0, std::ceil(ratio - std::max(kRelativeSlack, 1e-12 * ratio)));
 }
 
 std::int64_t dynamicStepCount(const Model& model) {
