@@ -11,6 +11,7 @@
 #include "ResultsPanel.h"
 #include "RunController.h"
 #include "ViewPanel.h"
+#include "WorkEstimateLabel.h"
 
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
@@ -338,6 +339,9 @@ void MainWindow::createActions() {
     toolbar->addAction(m_staticAction);
     toolbar->addAction(m_dynamicAction);
     toolbar->addAction(m_cancelAction);
+    m_estimate = new WorkEstimateLabel;
+    toolbar->addWidget(m_estimate);
+    m_estimate->showEstimate(m_document->model(), m_document->problems().isEmpty());
 }
 
 void MainWindow::updateTitle() {
@@ -362,6 +366,7 @@ void MainWindow::updateProblems() {
     m_problemList->clear();
     const QList<ModelProblem>& problems = m_document->problems();
     const QList<ModelProblem>& warnings = m_document->warnings();
+    m_estimate->showEstimate(m_document->model(), problems.isEmpty());
     if (problems.isEmpty()) {
         m_problemList->addItem(warnings.isEmpty() ? tr("No problems: the model can be saved and run.")
                                                   : tr("No problems: the model can be saved and run, but:"));

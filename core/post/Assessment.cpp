@@ -1,6 +1,7 @@
 #include "post/Assessment.h"
 
 #include "util/JsonText.h"
+#include "io/InputFile.h"
 #include "util/Markdown.h"
 #include "io/JsonParse.h"
 
@@ -115,6 +116,7 @@ RangeSpec parseRanges(const std::string& json) {
 }
 
 RangeSpec loadRanges(const std::filesystem::path& file) {
+    checkInputFile(file, "the ranges file"); // no device, FIFO or huge file
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         throw IoError("cannot read the ranges file " + file.string());

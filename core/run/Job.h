@@ -28,9 +28,10 @@ struct JobResult {
 
 // Throws ModelError for bad input (also a train that never reaches the line), Error when the
 // statics do not converge or the dynamics diverge (the message says why); Cancelled when `stop`
-// is requested. Fills `warnings`.
+// is requested. Fills `warnings`. Before any work, the work estimate (run/WorkEstimate) must fit
+// the memory limit, which `allowLarge` lifts to 80 % of the machine.
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
-                 std::stop_token stop = {});
+                 std::stop_token stop = {}, bool allowLarge = false);
 
 // Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, probes.csv,
 // snapshots.csv, with pantographs contact.csv, uplift.csv and psd.csv, and the static results
