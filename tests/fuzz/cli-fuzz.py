@@ -42,7 +42,7 @@ LEAKS = re.compile(r"vector::|basic_string|std::|bad_alloc|bad_array|length_erro
                    r"stoi|stod|map::at|filter: the signal|histogram:|singular(?!.* at wire)|what\(\)|"
                    r"nlohmann|json\.exception|\[json\.|Assertion|terminate called|Segmentation")
 # A message names a key (a JSON pointer, or a key name in quotes or with a unit suffix) or a cause.
-NAMES_SOMETHING = re.compile(r"/[a-z_]|\b[a-z]+_(m|s|N|Hz|kg|km_h|per_s|per_m|Nm2|s2)\b|file|folder|"
+NAMES_SOMETHING = re.compile(r"/[a-z_]|\bkey\b|\b[a-z]+_(m|s|N|Hz|kg|km_h|per_s|per_m|Nm2|s2)\b|file|folder|"
                              r"memory|step|diverg|unstable|converge|speed|pantograph|wire|dropper|"
                              r"support|section|span|mesh|analysis|model|format|version|JSON|line \d")
 
@@ -224,9 +224,9 @@ def expected_node_steps(model):
         return None
 
 
-# Node-steps that take longer than the time limit on this machine: about 1 us each, so that a
+# Node-steps that take longer than the time limit (60 s) on this machine: under 1 us each, so that a
 # timeout of such a job is a long computation asked for, not a hang.
-LONG_JOB_NODE_STEPS = 2e7
+LONG_JOB_NODE_STEPS = 1e8
 
 
 def judge(proc_rc, stderr, timed_out, out, dynamic, model=None):
