@@ -2,6 +2,8 @@
 #include "run/Job.h"
 
 #include "io/ModelError.h"
+#include "io/ModelIO.h"
+#include "run/ResultReader.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 #include "util/ResultFolder.h"
@@ -297,8 +299,8 @@ json runJson(const Model& model, const DynamicResult& d) {
 }
 
 // The output contract: every file a result folder may hold (docs/output-format.md).
-constexpr std::array<std::string_view, 13> kResultFiles = {
-    "summary.json",        "static_nodes.csv",      "static_droppers.csv", "static_spans.csv",
+constexpr std::array<std::string_view, 14> kResultFiles = {
+    "summary.json",        "model.json",        "static_nodes.csv",      "static_droppers.csv", "static_spans.csv",
     "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
     "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
     "assessment.md"};
@@ -317,13 +319,16 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                   const std::vector<FolderFile>& extraFiles) {
     json summary;
     summary["program"] = {{"name", "catenary-studio"}, {"version", CATENARY_VERSION}};
+    summary["format"] = kResultFormat; // readResultFolder refuses a newer one
     summary["model"] = model.name;
     summary["mesh"] = {{"nodes", result.mesh.nodes.size()},
                        {"elements", result.mesh.elements.size()},
                        {"wires", result.mesh.wires.size()},
                        {"droppers", result.mesh.droppers.size()}};
     summary["static"] = staticJson(model, result);
-    std::vector<FolderFile> files = {{"static_nodes.csv", nodesCsv(result)},
+    // The model the results were computed from: the folder reopens on its own (run/ResultReader).
+    std::vector<FolderFile> files = {{"model.json", serializeModel(model)},
+                                     {"static_nodes.csv", nodesCsv(result)},
                                      {"static_droppers.csv", droppersCsv(model, result)},
                                      {"static_spans.csv", spansCsv(model, result)},
                                      {"static_supports.csv", supportsCsv(model, result)},
