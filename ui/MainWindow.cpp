@@ -123,6 +123,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_tabs->addTab(m_view, tr("3D view"));
     m_tabs->addTab(m_results, tr("Results"));
     m_tabs->addTab(m_problemsPage, tr("Model problems"));
+    createCompare();
     setCentralWidget(m_tabs);
 
     createDocks();
@@ -174,6 +175,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             statusBar()->showMessage(tr("The model changed during the run: results discarded."), 8000);
             return;
         }
+        keepRun(result);
         m_document->setResults(std::move(result));
         const JobResult& r = *m_document->results();
         QString message = r.statics.converged ? tr("Statics converged in %1 iterations").arg(r.statics.iterations)
@@ -283,6 +285,7 @@ void MainWindow::createActions() {
     m_reportAction->setObjectName(QStringLiteral("exportReportAction"));
     m_dxfAction = file->addAction(tr("Export &DXF…"), this, &MainWindow::exportDxfInteractive);
     m_dxfAction->setObjectName(QStringLiteral("exportDxfAction"));
+    addCompareFileActions(file);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -308,6 +311,7 @@ void MainWindow::createActions() {
     m_cancelAction = run->addAction(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("&Cancel"), this,
                                     &MainWindow::cancelRun);
     m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
+    addCompareRunActions(run);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
@@ -417,13 +421,18 @@ bool MainWindow::maybeSave() {
 
 void MainWindow::newModel() {
     removeAutosave();
+    forgetRuns();
     m_document->reset(newModelTemplate(), QString());
 }
 
 bool MainWindow::openFile(const QString& path) {
+    if (QFileInfo(path).isDir()) {
+        return openResultsFolder(path);
+    }
     try {
         const Model model = loadModel(path.toStdString());
         removeAutosave();
+        forgetRuns();
         m_document->reset(model, QFileInfo(path).absoluteFilePath());
         addRecentFile(QFileInfo(path).absoluteFilePath());
         statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
@@ -440,9 +449,11 @@ void MainWindow::open() {
     }
     const QString dir = m_document->filePath().isEmpty() ? samplesDirectory()
                                                          : QFileInfo(m_document->filePath()).absolutePath();
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), dir, tr("Models (*.json)"));
+    // A results folder opens through its summary.json (or File > Open results folder…).
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open model or results"), dir,
+                                                      tr("Models and results summaries (*.json)"));
     if (!path.isEmpty()) {
-        openFile(path);
+        openFile(QFileInfo(path).fileName() == QLatin1String("summary.json") ? QFileInfo(path).absolutePath() : path);
     }
 }
 
@@ -623,11 +634,15 @@ QStringList MainWindow::tabNames() {
             QStringLiteral("displacement"), QStringLiteral("velocity"), QStringLiteral("heights"),
             QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("elasticity"), QStringLiteral("contact"),
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
-            QStringLiteral("statistics")};
+            QStringLiteral("statistics"), QStringLiteral("compare"), QStringLiteral("compare-statistics"),
+            QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope")};
 }
 
 bool MainWindow::showTab(const QString& name) {
     const QString key = name.toLower();
+    if (showCompareTab(key)) {
+        return true;
+    }
     if (key == QLatin1String("3d")) {
         m_tabs->setCurrentWidget(m_view);
         return true;

@@ -20,10 +20,12 @@ class QTimer;
 namespace catenary {
 struct JobResult;
 struct Model;
+struct RunRecord;
 }
 
 namespace catenary::ui {
 
+class ComparePanel;
 class EditorPanel;
 class ModelDocument;
 class ModelProblemPage;
@@ -53,8 +55,18 @@ public:
     ModelProblemPage* modelProblems() const { return m_problemsPage; }
     QTabWidget* centralTabs() const { return m_tabs; }
     WorkEstimateLabel* workEstimate() const { return m_estimate; }
+    ComparePanel* comparePanel() const { return m_compare; }
 
     bool openFile(const QString& path); // false (and a reported error) when it cannot be loaded
+    // Comparison of runs (MainWindowCompare.cpp). A results folder opens its model (model.json)
+    // and shows its run on the Compare tab without running again; false and a reported error
+    // when it is not a result folder or has no model.
+    bool openResultsFolder(const QString& folder);
+    bool addComparison(const QString& folder); // adds a results folder to the Compare tab
+    // The last two runs of the document (kept across model edits) on the Compare tab; false when
+    // there has not been a second run yet.
+    bool compareWithPreviousRun();
+    bool hasPreviousRun() const;
     bool saveFile(const QString& path);
     void newModel();
     bool startRun(bool withDynamics);   // false when refused (invalid model, running)
@@ -102,6 +114,14 @@ private:
     void exportDxfInteractive();
     void reportError(const QString& title, const QString& message);
     void removeAutosave();
+    void createCompare(); // the Compare tab (MainWindowCompare.cpp)
+    void addCompareFileActions(QMenu* file);
+    void addCompareRunActions(QMenu* run);
+    void keepRun(std::shared_ptr<const JobResult> result); // after each run: the previous one kept
+    void forgetRuns();                                    // a new document
+    bool showCompareTab(const QString& key);
+    void openResultsFolderInteractive();
+    void addComparisonInteractive();
 
     ModelDocument* m_document = nullptr;
     RunController* m_runner = nullptr;
@@ -118,6 +138,10 @@ private:
     QTimer* m_autosave = nullptr;
     QMenu* m_recentMenu = nullptr;
     WorkEstimateLabel* m_estimate = nullptr; // next to the Run actions in the toolbar
+    ComparePanel* m_compare = nullptr;
+    std::shared_ptr<const RunRecord> m_lastRun;     // the latest run of the document (or the folder opened)
+    std::shared_ptr<const RunRecord> m_previousRun; // the one before it
+    QAction* m_comparePreviousAction = nullptr;
 
     QAction* m_newAction = nullptr;
     QAction* m_openAction = nullptr;

@@ -1,4 +1,4 @@
-// catenary-studio [MODEL.json] [--run] [--model-problem N] [--tab NAME] [--select ITEM] [--frame F] [--follow]
+// catenary-studio [MODEL.json|RESULTS_FOLDER] [--compare RESULTS_FOLDER]... [--run] [--model-problem N] [--tab NAME] [--select ITEM] [--frame F] [--follow]
 //                 [--size WxH] [--screenshot FILE.png] [--report FILE.pdf] [--dxf FILE.dxf]
 #include "LineView3D.h"
 #include "MainWindow.h"
@@ -63,8 +63,9 @@ int main(int argc, char* argv[]) {
                        "--screenshot contact.png --report en250.pdf --dxf en250.dxf"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("model"), QStringLiteral("Model file (.json) to open"),
-                                 QStringLiteral("[MODEL.json]"));
+    parser.addPositionalArgument(QStringLiteral("model"),
+                                 QStringLiteral("Model file (.json) or results folder (its model and saved run) to open"),
+                                 QStringLiteral("[MODEL.json|RESULTS_FOLDER]"));
     const QCommandLineOption runOption(QStringLiteral("run"), QStringLiteral("Run the model after loading it"));
     const QCommandLineOption screenshotOption(
         QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG once loaded (and run), then exit"),
@@ -96,6 +97,12 @@ int main(int argc, char* argv[]) {
         QStringLiteral("model-problem"),
         QStringLiteral("Run model problem N (1-3) with the three integrators on the model-problems page and show it"),
         QStringLiteral("N"));
+    const QCommandLineOption compareOption(
+        QStringLiteral("compare"),
+        QStringLiteral("Compare with the run in this results folder on the Compare tab (repeatable; the opened "
+                       "folder or the run of --run comes first)"),
+        QStringLiteral("RESULTS_FOLDER"));
+    parser.addOption(compareOption);
     parser.addOption(modelProblemOption);
     parser.addOption(runOption);
     parser.addOption(tabOption);
@@ -166,6 +173,11 @@ int main(int argc, char* argv[]) {
             }
             if (!ok && batch) {
                 return 1;
+            }
+        }
+        for (const QString& folder : parser.values(compareOption)) {
+            if (!window.addComparison(folder)) {
+                return 2; // the reason is printed
             }
         }
         if (parser.isSet(selectOption)) {
