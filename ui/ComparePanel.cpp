@@ -25,6 +25,11 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
+// The short name of run `index` in legends and column titles: "2. folder".
+QString runLabel(const std::vector<std::shared_ptr<const RunRecord>>& runs, std::size_t index) {
+    return QStringLiteral("%1. %2").arg(index + 1).arg(qs(runs[index]->label.empty() ? runs[index]->name : runs[index]->label));
+}
+
 QList<QPointF> curve(const std::vector<double>& x, const std::vector<double>& y) {
     QList<QPointF> points;
     const std::size_t n = std::min(x.size(), y.size());
@@ -136,7 +141,7 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
     splitter->addWidget(side);
     splitter->addWidget(main);
     splitter->setStretchFactor(1, 1);
-    splitter->setSizes({260, 1000});
+    splitter->setSizes({220, 1060});
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(splitter);
@@ -225,7 +230,8 @@ void ComparePanel::fillForce() {
     const bool withPantograph = only.isEmpty() && names.size() > 1;
     double from = 0.0, to = 0.0;
     std::vector<QList<QPointF>> shown;
-    for (const auto& run : m_runs) {
+    for (std::size_t i = 0; i < m_runs.size(); ++i) {
+        const auto& run = m_runs[i];
         for (const RunPantograph& p : run->pantographs) {
             if (!only.isEmpty() && qs(p.name) != only) {
                 continue;
@@ -234,7 +240,8 @@ void ComparePanel::fillForce() {
                 from = p.from;
                 to = p.to;
             }
-            const QString name = withPantograph ? QStringLiteral("%1: %2").arg(qs(run->name), qs(p.name)) : qs(run->name);
+            const QString name = withPantograph ? QStringLiteral("%1: %2").arg(runLabel(m_runs, i), qs(p.name))
+                                                : runLabel(m_runs, i);
             const QList<QPointF> points = curve(p.position, m_raw->isChecked() ? p.rawForce : p.filteredForce);
             m_force->addSeries(name, points);
             shown.push_back(points);
@@ -267,7 +274,7 @@ void ComparePanel::fillForce() {
 void ComparePanel::fillTable() {
     QStringList header;
     for (std::size_t i = 0; i < m_runs.size(); ++i) {
-        header << QStringLiteral("%1. %2").arg(i + 1).arg(qs(m_runs[i]->name));
+        header << runLabel(m_runs, i);
         if (i > 0) {
             header << tr("%1. − 1. ").arg(i + 1) << tr("%1. − 1. [%]").arg(i + 1);
         }
@@ -313,7 +320,8 @@ void ComparePanel::fillTable() {
         }
     }
     for (int c = 0; c < m_table->columnCount(); ++c) {
-        m_table->horizontalHeaderItem(c)->setToolTip(header[c]);
+        const std::size_t run = c == 0 ? 0 : static_cast<std::size_t>((c - 1) / 3 + 1);
+        m_table->horizontalHeaderItem(c)->setToolTip(qs(m_runs[run]->name));
     }
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     m_table->resizeColumnsToContents();
@@ -327,19 +335,21 @@ void ComparePanel::fillUplift() {
                           tr("largest uplift [mm]"));
     m_uplift->setYFromZero(true);
     QStringList notes;
-    for (const auto& run : m_runs) {
+    for (std::size_t i = 0; i < m_runs.size(); ++i) {
+        const auto& run = m_runs[i];
         std::map<std::string, QList<QPointF>> byWire;
         for (const RunUplift& u : run->uplift) {
             byWire[u.wire].append(QPointF(u.x, 1000.0 * u.maxUplift));
         }
         for (auto& [wire, points] : byWire) {
             std::sort(points.begin(), points.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
-            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(qs(run->name), qs(wire)) : qs(run->name);
+            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(runLabel(m_runs, i), qs(wire))
+                                                   : runLabel(m_runs, i);
             m_uplift->addSeries(name, points);
             m_uplift->addScatter(tr("%1 supports").arg(name), points);
         }
         if (!run->pantographs.empty()) {
-            notes << tr("%1: largest in the section %2 mm").arg(qs(run->name)).arg(1000.0 * run->maxUpliftAtSupports, 0, 'f', 1);
+            notes << tr("%1: largest in the section %2 mm").arg(runLabel(m_runs, i)).arg(1000.0 * run->maxUpliftAtSupports, 0, 'f', 1);
         }
     }
     m_uplift->setNote(notes.join(QLatin1Char('\n')));
@@ -350,9 +360,10 @@ void ComparePanel::fillEnvelope() {
     m_envelope->clearSeries(tr("Uplift envelope of the contact wires"), tr("position x [m]"),
                             tr("vertical displacement uz [m]"));
     QStringList missing;
-    for (const auto& run : m_runs) {
+    for (std::size_t i = 0; i < m_runs.size(); ++i) {
+        const auto& run = m_runs[i];
         if (!run->hasEnvelope) {
-            missing << qs(run->name);
+            missing << runLabel(m_runs, i);
             continue;
         }
         std::map<std::string, std::pair<QList<QPointF>, QList<QPointF>>> byWire;
@@ -361,7 +372,8 @@ void ComparePanel::fillEnvelope() {
             byWire[e.wire].second.append(QPointF(e.x, e.minUz));
         }
         for (auto& [wire, curves] : byWire) {
-            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(qs(run->name), qs(wire)) : qs(run->name);
+            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(runLabel(m_runs, i), qs(wire))
+                                                   : runLabel(m_runs, i);
             QLineSeries* up = m_envelope->addSeries(tr("%1 max").arg(name), curves.first);
             QLineSeries* down = m_envelope->addSeries(tr("%1 min").arg(name), curves.second);
             QPen pen = down->pen();

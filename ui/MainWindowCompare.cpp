@@ -46,10 +46,8 @@ void MainWindow::keepRun(std::shared_ptr<const JobResult> result) {
     if (!result) {
         return;
     }
-    const QString name = QStringLiteral("%1 (run at %2)")
-                             .arg(QString::fromStdString(m_document->model().name),
-                                  QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss")));
-    auto record = std::make_shared<RunRecord>(makeRunRecord(m_document->model(), *result, name.toStdString()));
+    const QString label = tr("run at %1").arg(QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss")));
+    auto record = std::make_shared<RunRecord>(makeRunRecord(m_document->model(), *result, label.toStdString()));
     m_previousRun = std::move(m_lastRun);
     m_lastRun = std::move(record);
     m_comparePreviousAction->setEnabled(hasPreviousRun());

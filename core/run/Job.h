@@ -33,7 +33,8 @@ struct JobResult {
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
                  std::stop_token stop = {}, bool allowLarge = false);
 
-// Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, probes.csv,
+// Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, model.json (the
+// canonical text of `model`, read back by run/ResultReader), probes.csv,
 // snapshots.csv, with pantographs contact.csv, uplift.csv and psd.csv, and the static results
 // (static_nodes.csv, static_droppers.csv, static_spans.csv, static_supports.csv,
 // static_elasticity.csv), plus `extraFiles` (assessment.json, assessment.md of `validate`).

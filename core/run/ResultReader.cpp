@@ -142,6 +142,7 @@ RunRecord readResultFolder(const fs::path& dir) {
     record.folder = fs::absolute(dir).lexically_normal().string();
     record.modelName = summary.value("model", std::string());
     const std::string folderName = fs::absolute(dir).lexically_normal().filename().string();
+    record.label = folderName;
     record.name = record.modelName.empty() ? folderName : record.modelName + " (" + folderName + ")";
     record.dynamic = summary.contains("run");
     if (fs::exists(dir / "model.json")) {
@@ -172,9 +173,10 @@ RunRecord readResultFolder(const fs::path& dir) {
     return record;
 }
 
-RunRecord makeRunRecord(const Model& model, const JobResult& result, const std::string& name) {
+RunRecord makeRunRecord(const Model& model, const JobResult& result, const std::string& label) {
     RunRecord record;
-    record.name = name;
+    record.label = label;
+    record.name = model.name.empty() ? label : model.name + " (" + label + ")";
     record.modelName = model.name;
     record.model = model;
     record.dynamic = result.dynamics.has_value();

@@ -46,7 +46,8 @@ struct RunEnvelopePoint {
 };
 
 struct RunRecord {
-    std::string name;      // for legends: "model name (folder name)"
+    std::string label;     // short, for legends: the folder name, or what the caller named a run in memory
+    std::string name;      // "model name (label)"
     std::string folder;    // the folder read, empty for a run held in memory
     std::string modelName; // summary.json "model"
     std::optional<Model> model; // from model.json (folders written before it: none)
@@ -63,7 +64,7 @@ struct RunRecord {
 // file; ModelError for an invalid model.json.
 RunRecord readResultFolder(const std::filesystem::path& dir);
 
-// The same record from a run in memory; `name` names it in legends.
-RunRecord makeRunRecord(const Model& model, const JobResult& result, const std::string& name);
+// The same record from a run in memory; `label` names it in legends ("run at 10:02:11").
+RunRecord makeRunRecord(const Model& model, const JobResult& result, const std::string& label);
 
 } // namespace catenary

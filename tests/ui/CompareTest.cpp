@@ -79,8 +79,8 @@ TEST(Compare, TwoResultFoldersGiveASeriesAndAColumnPerRunAndTheDifferences) {
     ASSERT_TRUE(panel.addFolder(f.slow));
     ASSERT_TRUE(panel.addFolder(f.fast));
     ASSERT_EQ(panel.runCount(), 2);
-    const QString slowName = QStringLiteral("compare test (slow)"), fastName = QStringLiteral("compare test (fast)");
-    EXPECT_EQ(QString::fromStdString(panel.run(0).name), slowName);
+    EXPECT_EQ(panel.run(0).name, "compare test (slow)");
+    const QString slowName = QStringLiteral("1. slow"), fastName = QStringLiteral("2. fast");
 
     const QStringList force = lineSeriesNames(panel.chart(ComparePanel::ContactForce));
     EXPECT_TRUE(force.contains(slowName)) << force.join(QLatin1Char('|')).toStdString();
@@ -114,7 +114,7 @@ TEST(Compare, TwoResultFoldersGiveASeriesAndAColumnPerRunAndTheDifferences) {
     EXPECT_EQ(lineSeriesNames(panel.chart(ComparePanel::ContactForce)).size(), 3);
     panel.removeRun(0);
     EXPECT_EQ(table->columnCount(), 4);
-    EXPECT_TRUE(table->horizontalHeaderItem(0)->text().contains(fastName));
+    EXPECT_EQ(table->horizontalHeaderItem(0)->text(), QStringLiteral("1. fast"));
     EXPECT_NEAR(table->item(0, 2)->text().toDouble(), m1 - m2, 0.11);
 }
 

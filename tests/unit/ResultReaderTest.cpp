@@ -74,6 +74,7 @@ TEST(ResultReader, ReadsBackTheNumbersAndTheModelOfAWrittenRun) {
     EXPECT_TRUE(fs::exists(w.dir / "model.json"));
     const RunRecord r = readResultFolder(w.dir);
     EXPECT_EQ(r.name, w.model.name + " (run-a)");
+    EXPECT_EQ(r.label, "run-a");
     EXPECT_TRUE(r.dynamic);
     ASSERT_TRUE(r.model.has_value());
     EXPECT_EQ(serializeModel(*r.model), serializeModel(w.model));
