@@ -81,13 +81,15 @@ constexpr Quantity kQuantities[] = {
 ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("comparePanel"));
     auto* side = new QWidget;
+    side->setMaximumWidth(320); // the charts keep the room for their legends at 1280 x 720
     auto* sideLayout = new QVBoxLayout(side);
     sideLayout->setContentsMargins(0, 0, 0, 0);
     sideLayout->addWidget(new QLabel(tr("Runs (the first is the reference):")));
     m_list = new QListWidget;
     m_list->setObjectName(QStringLiteral("compareRuns"));
     sideLayout->addWidget(m_list, 1);
-    auto* add = new QPushButton(tr("Add results folder…"));
+    auto* add = new QPushButton(tr("Add…"));
+    add->setToolTip(tr("Add the run of a results folder"));
     add->setObjectName(QStringLiteral("compareAdd"));
     m_remove = new QPushButton(tr("Remove"));
     m_remove->setObjectName(QStringLiteral("compareRemove"));
@@ -141,7 +143,7 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
     splitter->addWidget(side);
     splitter->addWidget(main);
     splitter->setStretchFactor(1, 1);
-    splitter->setSizes({220, 1060});
+    splitter->setSizes({200, 1080});
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(splitter);
