@@ -6,6 +6,7 @@
 #include <QAreaSeries>
 #include <QFile>
 #include <QGraphicsLayout>
+#include <QGraphicsLineItem>
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QLabel>
@@ -38,7 +39,33 @@ ChartView::ChartView(QWidget* parent) : QChartView(new QChart, parent) {
     connect(chart(), &QChart::plotAreaChanged, this, [this] {
         placeNote();
         placeTopLabels();
+        placeCursor();
     });
+    m_cursor = new QGraphicsLineItem(chart());
+    m_cursor->setPen(QPen(QColor(200, 0, 0), 1.5));
+    m_cursor->setZValue(30.0);
+    m_cursor->hide();
+}
+
+void ChartView::setCursorX(std::optional<double> x) {
+    m_cursorX = x;
+    placeCursor();
+}
+
+void ChartView::placeCursor() {
+    if (!m_cursorX || !m_axisX || m_axisX->max() <= m_axisX->min()) {
+        m_cursor->hide();
+        return;
+    }
+    const QRectF plot = chart()->plotArea();
+    const double share = (*m_cursorX - m_axisX->min()) / (m_axisX->max() - m_axisX->min());
+    if (share < 0.0 || share > 1.0) {
+        m_cursor->hide();
+        return;
+    }
+    const double px = plot.left() + share * plot.width();
+    m_cursor->setLine(px, plot.top(), px, plot.bottom());
+    m_cursor->show();
 }
 
 void ChartView::clearSeries(const QString& title, const QString& xTitle, const QString& yTitle, bool logY) {
@@ -63,6 +90,7 @@ void ChartView::clearSeries(const QString& title, const QString& xTitle, const Q
     m_axisX->setTitleText(xTitle);
     chart()->addAxis(m_axisX, Qt::AlignBottom);
     connect(m_axisX, &QValueAxis::rangeChanged, this, &ChartView::placeTopLabels);
+    connect(m_axisX, &QValueAxis::rangeChanged, this, &ChartView::placeCursor);
     m_axisY = nullptr;
     m_logAxisY = nullptr;
     if (logY) {
@@ -414,6 +442,7 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
         event->accept();
         return;
     }
+    m_pressPos = event->position();
     QChartView::mousePressEvent(event);
 }
 
@@ -444,6 +473,14 @@ void ChartView::mouseReleaseEvent(QMouseEvent* event) {
     if (m_panning && (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton)) {
         m_panning = false;
         event->accept();
+        return;
+    }
+    if (event->button() == Qt::LeftButton && m_axisX && (event->position() - m_pressPos).manhattanLength() < 4.0 &&
+        chart()->plotArea().contains(event->position())) {
+        const QRectF plot = chart()->plotArea();
+        const double x = m_axisX->min() + (event->position().x() - plot.left()) / plot.width() * (m_axisX->max() - m_axisX->min());
+        QChartView::mouseReleaseEvent(event);
+        Q_EMIT clicked(x);
         return;
     }
     QChartView::mouseReleaseEvent(event);

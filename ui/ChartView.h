@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+class QGraphicsLineItem;
 class QGraphicsSimpleTextItem;
 class QGraphicsTextItem;
 class QLabel;
@@ -63,9 +64,14 @@ public:
     bool exportPng(const QString& file, const QSize& size);
     bool exportCsv(const QString& file) const;
     QString readout() const { return m_readoutText; }
+    // A vertical cursor line over the full height at x (data units; e.g. the pantograph at the
+    // frame shown by the 3D and elevation views); nullopt: none. Kept by clearSeries.
+    void setCursorX(std::optional<double> x);
+    std::optional<double> cursorX() const { return m_cursorX; }
 
 Q_SIGNALS:
     void readoutChanged(const QString& text);
+    void clicked(double x); // left click without dragging inside the plot, x in data units
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
@@ -82,6 +88,7 @@ private:
 
     void updateOverlays(); // bands, lines and ticks to the current y range
     void placeTopLabels();
+    void placeCursor();
     void applyRange(const QRectF& range);
     QAbstractSeries* addOverlay(QAbstractSeries* series, bool inLegend);
 
@@ -118,6 +125,9 @@ private:
     QPointF m_lastPan;
     QLabel* m_readout = nullptr;
     QString m_readoutText;
+    QGraphicsLineItem* m_cursor = nullptr;
+    std::optional<double> m_cursorX;
+    QPointF m_pressPos;
 };
 
 } // namespace catenary::ui

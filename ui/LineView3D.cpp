@@ -28,10 +28,13 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 namespace catenary::ui {
@@ -70,10 +73,17 @@ struct LineView3D::Impl {
     vtkNew<vtkPolyData> frames;
     vtkNew<vtkPolyDataMapper> frameMapper;
     vtkNew<vtkActor> frameActor;
+    // contact points: a dot at the head centre of every pantograph in contact
+    vtkNew<vtkPoints> contactCoords;
+    vtkNew<vtkPolyData> contactPoints;
+    vtkNew<vtkPolyDataMapper> contactMapper;
+    vtkNew<vtkActor> contactActor;
+    vtkNew<vtkTextActor> scaleText; // "displacements × N", the axis scales when not 1
+    double halfWidth = 0.8;           // m, head half-width of the first pantograph model
     std::vector<double> headX, headZ; // drawn (unscaled) head positions at the current frame
     int leading = -1;                 // pantograph with the largest offset
     bool follow = false;
-    double stripScale = 20.0;         // lateral scale the strip length was set with
+    double stripScale = 1.0;          // lateral scale the strip length was set with
     double followX = 0.0;             // x the camera was last centred on
     std::vector<Eigen::Vector3d> labelPositions;
 
@@ -85,8 +95,8 @@ struct LineView3D::Impl {
     int frame = -1;
     double exaggeration = 1.0;
     bool colour = true;
-    double lateralScale = 20.0;
-    double verticalScale = 5.0;
+    double lateralScale = 1.0;  // true proportions by default: only displacements are exaggerated
+    double verticalScale = 1.0;
     bool initialized = false;
     bool cameraPending = true;
 
@@ -156,6 +166,18 @@ struct LineView3D::Impl {
         frameActor->SetMapper(frameMapper);
         frameActor->GetProperty()->SetColor(0.25, 0.25, 0.25);
         frameActor->GetProperty()->SetLineWidth(3.0f);
+        contactPoints->SetPoints(contactCoords);
+        contactMapper->SetInputData(contactPoints);
+        contactMapper->ScalarVisibilityOff();
+        contactActor->SetMapper(contactMapper);
+        contactActor->GetProperty()->SetColor(1.0, 0.85, 0.0);
+        contactActor->GetProperty()->SetPointSize(9.0f);
+        contactActor->GetProperty()->SetRenderPointsAsSpheres(true);
+        scaleText->GetTextProperty()->SetFontSize(15);
+        scaleText->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+        scaleText->SetDisplayPosition(10, 10);
+        renderer->AddActor(contactActor);
+        renderer->AddViewProp(scaleText);
         renderer->AddActor(stripActor);
         renderer->AddActor(frameActor);
         renderer->AddActor(wireActor);
@@ -195,6 +217,7 @@ struct LineView3D::Impl {
         dropperMapper->SetScalarVisibility(showColour);
         scalarBar->SetVisibility(showColour);
         updatePantographs();
+        updateScaleText();
     }
 
     // Static height of the (first) contact wire at x; the head height itself when off the wire.
@@ -229,6 +252,8 @@ struct LineView3D::Impl {
     void updatePantographs() {
         headCoords->Reset();
         frameCoords->Reset();
+        contactCoords->Reset();
+        vtkNew<vtkCellArray> contactCells;
         headX.clear();
         headZ.clear();
         vtkNew<vtkCellArray> frameCells;
@@ -251,16 +276,20 @@ struct LineView3D::Impl {
                 headX.push_back(x);
                 headZ.push_back(z);
                 const Eigen::Vector3d head = scaled(Eigen::Vector3d(x, 0.0, z));
-                headCoords->InsertNextPoint(head.x(), head.y(), head.z());
-                // frame: from the strip down to a roof 1.6 m below the static head height
-                const Eigen::Vector3d roof = scaled(Eigen::Vector3d(x, 0.0, zs - 1.6));
-                const vtkIdType a = frameCoords->InsertNextPoint(head.x(), head.y(), head.z());
-                const vtkIdType b = frameCoords->InsertNextPoint(roof.x(), roof.y(), roof.z());
-                const vtkIdType ids[2] = {a, b};
-                frameCells->InsertNextCell(2, ids);
+                // the strip's top at the contact height
+                const Eigen::Vector3d stripCentre = scaled(Eigen::Vector3d(x, 0.0, z - 0.05));
+                headCoords->InsertNextPoint(stripCentre.x(), stripCentre.y(), stripCentre.z());
+                if (frame >= 0 && p.rawForce.size() > i0 && p.rawForce[i0] > 0.0) {
+                    const vtkIdType c = contactCoords->InsertNextPoint(head.x(), head.y(), head.z() + 0.02);
+                    contactCells->InsertNextCell(1, &c);
+                }
+                addPantographFrame(frameCells.Get(), x, z, zs);
             }
         }
         frames->SetLines(frameCells);
+        contactPoints->SetVerts(contactCells);
+        contactCoords->Modified();
+        contactPoints->Modified();
         headCoords->Modified();
         headPoints->Modified();
         frameCoords->Modified();
@@ -278,9 +307,45 @@ struct LineView3D::Impl {
         }
     }
 
+    // A pantograph to scale below its strip: head support posts at the strip ends, an upper arm
+    // to the knee 0.9 m behind and a lower arm to the base on a roof 1.6 m below the static
+    // contact height (z: drawn head height, zs: static contact height, m).
+    void addPantographFrame(vtkCellArray* cells, double x, double z, double zs) {
+        const double w = 0.6 * halfWidth;
+        const Eigen::Vector3d pts[] = {{x, -w, z - 0.1}, {x, w, z - 0.1},      {x, -w, z - 0.35}, {x, w, z - 0.35},
+                                       {x, 0.0, z - 0.35}, {x - 0.9, 0.0, 0.5 * (z + zs - 1.6)}, {x, 0.0, zs - 1.6},
+                                       {x - 0.5, -w, zs - 1.6}, {x + 0.5, w, zs - 1.6}};
+        vtkIdType ids[9];
+        for (int k = 0; k < 9; ++k) {
+            const Eigen::Vector3d s = scaled(pts[k]);
+            ids[k] = frameCoords->InsertNextPoint(s.x(), s.y(), s.z());
+        }
+        const int segments[][2] = {{0, 2}, {1, 3}, {2, 3}, {4, 5}, {5, 6}, {7, 8}};
+        for (const auto& seg : segments) {
+            const vtkIdType line[2] = {ids[seg[0]], ids[seg[1]]};
+            cells->InsertNextCell(2, line);
+        }
+    }
+
+    void updateScaleText() {
+        std::string text = "displacements x " + formatFactor(exaggeration) + " (vertical only)";
+        if (lateralScale != 1.0 || verticalScale != 1.0) {
+            text += ", axes: y x " + formatFactor(lateralScale) + ", z x " + formatFactor(verticalScale);
+        } else {
+            text += ", geometry to scale";
+        }
+        scaleText->SetInput(text.c_str());
+    }
+
+    static std::string formatFactor(double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        return buf;
+    }
+
     void setupPantographs(const Model& model) {
         leading = -1;
-        double halfWidth = 0.8;
+        halfWidth = 0.8;
         double best = -1e300;
         for (int i = 0; i < static_cast<int>(model.train.pantographs.size()); ++i) {
             if (model.train.pantographs[i].offset > best) {
@@ -295,16 +360,11 @@ struct LineView3D::Impl {
         if (!result || !result->contact || result->contact->pantographs.empty()) {
             leading = -1;
         }
-        double extent = 100.0;
-        if (!positions.empty()) {
-            auto [lo, hi] = std::minmax_element(positions.begin(), positions.end(),
-                                                [](const auto& a, const auto& b) { return a.x() < b.x(); });
-            extent = std::max(1.0, hi->x() - lo->x());
-        }
-        strip->SetXLength(std::clamp(extent / 120.0, 0.3, 6.0));
+        // the collector strip to scale: the model's head width, 0.3 m along the track, 0.1 m deep
+        strip->SetXLength(0.3);
         strip->SetYLength(2.0 * halfWidth * lateralScale);
         stripScale = lateralScale;
-        strip->SetZLength(std::clamp(extent / 400.0, 0.1, 2.0));
+        strip->SetZLength(0.1 * verticalScale);
     }
 
     // A closer view centred on the leading pantograph.
@@ -314,7 +374,7 @@ struct LineView3D::Impl {
         }
         const double x = headX[static_cast<size_t>(leading)];
         const Eigen::Vector3d centre = scaled(Eigen::Vector3d(x, 0.0, headZ[static_cast<size_t>(leading)]));
-        const double length = 120.0;
+        const double length = 40.0; // m: a few droppers on each side, the head to scale
         vtkCamera* camera = renderer->GetActiveCamera();
         camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
         camera->SetPosition(centre.x() - 0.35 * length, centre.y() - 0.9 * length, centre.z() + 0.3 * length);
@@ -562,6 +622,7 @@ void LineView3D::setAxisScales(double lateral, double vertical) {
     m_impl->verticalScale = vertical;
     m_impl->strip->SetYLength(m_impl->strip->GetYLength() / std::max(1e-9, m_impl->stripScale) * lateral);
     m_impl->stripScale = lateral;
+    m_impl->strip->SetZLength(0.1 * vertical);
     if (m_impl->mesh) {
         m_impl->updatePoints();
         m_impl->updateSupportsAndLabels();

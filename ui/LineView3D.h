@@ -1,9 +1,11 @@
 #pragma once
 // 3D view of the line: wires as polylines through the static positions, droppers as lines,
 // supports as small cubes, span numbers as labels. Plays the dynamic frames with a displacement
-// exaggeration and colours by vertical displacement. Runs with a train show the pantographs
-// (a collector strip on a frame) at their head height, moving with the frames; the camera can
-// follow the leading pantograph. VTK is hidden behind the pimpl: this
+// exaggeration (vertical displacements only, stated on the picture; the axis scales are 1 by
+// default: true proportions) and colours by vertical displacement. Runs with a train show the
+// pantographs to scale (a collector strip of the model's head width on a frame) at their head
+// height, the contact point marked, moving with the frames; the camera can follow the leading
+// pantograph. VTK is hidden behind the pimpl: this
 // header does not include VTK.
 
 #include "model/Model.h"

@@ -10,6 +10,7 @@
 #include "ReportWriter.h"
 #include "ResultsPanel.h"
 #include "RunController.h"
+#include "TimeCursor.h"
 #include "ViewPanel.h"
 #include "WorkEstimateLabel.h"
 
@@ -123,6 +124,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_tabs->addTab(m_view, tr("3D view"));
     m_tabs->addTab(m_results, tr("Results"));
     m_tabs->addTab(m_problemsPage, tr("Model problems"));
+    linkTimeCursor(m_view, m_results, m_document);
     setCentralWidget(m_tabs);
 
     createDocks();
@@ -623,13 +625,14 @@ QStringList MainWindow::tabNames() {
             QStringLiteral("displacement"), QStringLiteral("velocity"), QStringLiteral("heights"),
             QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("elasticity"), QStringLiteral("contact"),
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
-            QStringLiteral("statistics")};
+            QStringLiteral("statistics"), QStringLiteral("elevation")};
 }
 
 bool MainWindow::showTab(const QString& name) {
     const QString key = name.toLower();
-    if (key == QLatin1String("3d")) {
+    if (key == QLatin1String("3d") || key == QLatin1String("elevation")) {
         m_tabs->setCurrentWidget(m_view);
+        m_view->setElevationLarge(key == QLatin1String("elevation"));
         return true;
     }
     if (key == QLatin1String("problems")) {

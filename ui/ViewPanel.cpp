@@ -1,7 +1,11 @@
 #include "ViewPanel.h"
 
+#include "ElevationView.h"
 #include "LineView3D.h"
 #include "ModelDocument.h"
+#include "PantographTrack.h"
+
+#include "run/Job.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -11,6 +15,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
+#include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -28,7 +33,14 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     m_view = new LineView3D;
-    layout->addWidget(m_view, 1);
+    m_elevation = new ElevationView;
+    m_splitter = new QSplitter(Qt::Vertical);
+    m_splitter->setObjectName(QStringLiteral("viewSplitter"));
+    m_splitter->addWidget(m_view);
+    m_splitter->addWidget(m_elevation);
+    m_splitter->setChildrenCollapsible(false);
+    setElevationLarge(false);
+    layout->addWidget(m_splitter, 1);
 
     auto* bar = new QHBoxLayout;
     m_play = new QPushButton(tr("Play"));
@@ -48,15 +60,17 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     m_exaggeration = new QDoubleSpinBox;
     m_exaggeration->setObjectName(QStringLiteral("exaggeration"));
     m_exaggeration->setRange(0.0, 10000.0);
-    m_exaggeration->setValue(50.0);
-    m_exaggeration->setToolTip(tr("Displacement exaggeration factor"));
+    m_exaggeration->setValue(1.0);
+    m_exaggeration->setToolTip(tr("Factor of the displacements from the static state in the 3D and elevation "
+                                  "views (set after a run so that the contact wire is never drawn above its "
+                                  "messenger); the geometry itself keeps its proportions"));
     m_lateral = new QDoubleSpinBox;
     m_lateral->setRange(0.1, 1000.0);
-    m_lateral->setValue(20.0);
+    m_lateral->setValue(1.0);
     m_lateral->setToolTip(tr("Drawing scale of the lateral axis y (makes the stagger visible)"));
     m_vertical = new QDoubleSpinBox;
     m_vertical->setRange(0.1, 1000.0);
-    m_vertical->setValue(5.0);
+    m_vertical->setValue(1.0);
     m_vertical->setToolTip(tr("Drawing scale of the vertical axis z"));
     m_colour = new QCheckBox(tr("Colour by uz"));
     m_colour->setChecked(true);
@@ -73,7 +87,7 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     layout->addLayout(bar);
     // Two rows of view settings, so that the window fits 1024 px beside the model panel.
     bar = new QHBoxLayout;
-    bar->addWidget(new QLabel(tr("Exaggeration")));
+    bar->addWidget(new QLabel(tr("Displacements ×")));
     bar->addWidget(m_exaggeration);
     bar->addWidget(new QLabel(tr("Scale y/z")));
     bar->addWidget(m_lateral);
@@ -97,11 +111,22 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
         showFrame(value);
     });
     connect(m_exaggeration, &QDoubleSpinBox::valueChanged, m_view, &LineView3D::setExaggeration);
+    connect(m_exaggeration, &QDoubleSpinBox::valueChanged, m_elevation, &ElevationView::setExaggeration);
+    connect(m_elevation, &ElevationView::positionClicked, this, [this](double x) {
+        const auto result = m_document->results();
+        if (result && result->dynamics) {
+            const int frame = frameAtLeadingPosition(*result->dynamics, x);
+            if (frame >= 0) {
+                setFrame(frame);
+            }
+        }
+    });
     connect(m_colour, &QCheckBox::toggled, m_view, &LineView3D::setColourByDisplacement);
     auto scales = [this] { m_view->setAxisScales(m_lateral->value(), m_vertical->value()); };
     connect(m_lateral, &QDoubleSpinBox::valueChanged, this, scales);
     connect(m_vertical, &QDoubleSpinBox::valueChanged, this, scales);
     connect(m_follow, &QCheckBox::toggled, m_view, &LineView3D::setFollowLeadingPantograph);
+    connect(m_follow, &QCheckBox::toggled, m_elevation, [this](bool on) { m_elevation->setFollowPantograph(on); });
     connect(reset, &QPushButton::clicked, m_view, &LineView3D::resetView);
     connect(png, &QPushButton::clicked, this, &ViewPanel::exportPng);
     connect(m_document, &ModelDocument::resultsChanged, this, &ViewPanel::updateScene);
@@ -118,6 +143,9 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
 void ViewPanel::updateScene() {
     play(false);
     m_view->setScene(m_document->model(), m_document->results());
+    m_elevation->setScene(m_document->model(), m_document->results());
+    m_elevation->setFollowPantograph(m_follow->isChecked());
+    m_exaggeration->setValue(m_elevation->exaggeration()); // the default of the run (both views)
     const int frames = m_view->frameCount();
     const QSignalBlocker blocker(m_slider);
     m_slider->setRange(0, std::max(0, frames - 1));
@@ -127,6 +155,22 @@ void ViewPanel::updateScene() {
     m_play->setEnabled(frames > 0);
     m_playTime = 0.0;
     m_time->setText(frames > 0 ? tr("t = %1 s").arg(0.0, 0, 'f', 3) : tr("static"));
+    Q_EMIT frameShown(-1, 0.0);
+}
+
+void ViewPanel::setFrame(int frame) {
+    if (m_slider->value() == frame) {
+        showFrame(frame);
+    } else {
+        m_slider->setValue(frame);
+    }
+}
+
+void ViewPanel::setElevationLarge(bool large) {
+    const int total = std::max(500, m_splitter->height());
+    m_splitter->setSizes(large ? QList<int>{total / 4, total - total / 4} : QList<int>{3 * total / 5, total - 3 * total / 5});
+    m_splitter->setStretchFactor(0, large ? 1 : 3);
+    m_splitter->setStretchFactor(1, large ? 3 : 2);
 }
 
 void ViewPanel::play(bool on) {
@@ -173,7 +217,9 @@ void ViewPanel::advance() {
 
 void ViewPanel::showFrame(int frame) {
     m_view->setFrame(frame);
+    m_elevation->setFrame(frame);
     m_time->setText(tr("t = %1 s").arg(m_view->frameTime(frame), 0, 'f', 3));
+    Q_EMIT frameShown(frame, m_view->frameTime(frame));
 }
 
 void ViewPanel::setFollowLeadingPantograph(bool on) { m_follow->setChecked(on); }

@@ -1199,6 +1199,9 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
             }
             result.frameUz.push_back(static_cast<float>(u));
         }
+        for (const DynDropper& d : s.droppers) {
+            result.frameSlack.push_back(d.slack ? 1 : 0);
+        }
     };
     std::int64_t nextFrame = 0;
     if (frameCount > 0) {
@@ -1206,6 +1209,11 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         nextFrame = 1;
     }
 
+    std::vector<double> staticX;
+    for (const Vector3d& p : s.statics.positions) {
+        staticX.push_back(p.x());
+    }
+    UpliftEnvelope envelope(s.mesh, s.dofs, staticX);
     auto lastReport = std::chrono::steady_clock::now();
     for (std::int64_t k = 0; k < s.steps; ++k) {
         if (stop.stop_requested()) {
@@ -1215,6 +1223,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         s.step();
         const double tNow = s.layer * s.dt;
         PhaseClock clock(s.times.output);
+        envelope.update(s.U);
         while (nextSample < samples) {
             const double ts = static_cast<double>(nextSample) / rate;
             if (ts > tNow + 1e-12 * s.dt) {
@@ -1272,6 +1281,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         u.maxUplift = s.supportUplift[i];
         result.supportUplift.push_back(u);
     }
+    result.envelopes = envelope.result();
     result.dropperClearance = s.stateCheck->clearance();
     result.steps = s.steps;
     result.simulated = static_cast<double>(s.steps) * s.dt;

@@ -6,6 +6,7 @@
 // compression go slack: their stiffness leaves K, their static force is released, and the step
 // is repeated until the dropper states no longer change. See docs/theory.md.
 
+#include "dynamics/UpliftEnvelope.h"
 #include "fem/Assembly.h"
 #include "statics/StaticSolver.h"
 
@@ -107,6 +108,11 @@ struct DynamicResult {
     int frameNodes = 0;
     std::vector<double> frameTimes;   // s
     std::vector<float> frameUz;
+    // Dropper states at the frames: 1 = slack, frameTimes.size() x Mesh::droppers values, the
+    // solver's state of the step that ends at or after the frame time.
+    std::vector<std::uint8_t> frameSlack;
+    // Largest and smallest uz of every contact-wire node over every time step (UpliftEnvelope).
+    std::vector<WireEnvelope> envelopes;
     PhaseTimes phases;
     std::string linearSolver;         // "band" or "sparse-ldlt"
 };

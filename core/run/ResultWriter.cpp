@@ -252,6 +252,17 @@ std::string upliftCsv(const post::ContactAnalysis& c) {
     return csv.take();
 }
 
+// Per contact-wire node the largest and smallest uz over every time step of the run.
+std::string envelopeCsv(const DynamicResult& d) {
+    CsvWriter csv({"wire", "x", "max_uz_m", "min_uz_m"});
+    for (const WireEnvelope& e : d.envelopes) {
+        for (std::size_t i = 0; i < e.x.size(); ++i) {
+            csv.field(e.wire).field(e.x[i]).field(e.maxUz[i]).field(e.minUz[i]).endRow();
+        }
+    }
+    return csv.take();
+}
+
 std::string psdCsv(const post::ContactAnalysis& c) {
     CsvWriter csv({"pantograph", "f_Hz", "psd_N2_per_Hz"});
     for (const post::PantographAnalysis& p : c.pantographs) {
@@ -297,11 +308,11 @@ json runJson(const Model& model, const DynamicResult& d) {
 }
 
 // The output contract: every file a result folder may hold (docs/output-format.md).
-constexpr std::array<std::string_view, 13> kResultFiles = {
+constexpr std::array<std::string_view, 14> kResultFiles = {
     "summary.json",        "static_nodes.csv",      "static_droppers.csv", "static_spans.csv",
     "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
     "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
-    "assessment.md"};
+    "assessment.md",       "uplift_envelope.csv"};
 
 } // namespace
 
@@ -349,6 +360,7 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         }
         files.push_back({"probes.csv", probesCsv(d)});
         files.push_back({"snapshots.csv", snapshotsCsv(d)});
+        files.push_back({"uplift_envelope.csv", envelopeCsv(d)});
     }
     summary["warnings"] = json::array(); // always present: an empty list says none was found
     for (const RunWarning& w : result.warnings) {

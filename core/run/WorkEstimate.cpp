@@ -77,7 +77,7 @@ void addDynamics(const Model& model, const MeshSize& mesh, WorkEstimate& e) {
     e.frames = samplesOver(d.duration, d.frameRate);
     e.parts.push_back({"/dynamics/frame_rate_Hz",
                        scientific(e.frames) + " animation frames of " + grouped(mesh.nodes) + " nodes",
-                       e.frames * (mesh.nodes * kFloat + kDouble)});
+                       e.frames * (mesh.nodes * kFloat + mesh.droppers + kDouble)}); // + a slack byte per dropper
 
     const double pantographs = static_cast<double>(model.train.pantographs.size());
     const double perLayer = 5.0 + mesh.contactWires; // position, force, head, lateral, momentum, per wire
