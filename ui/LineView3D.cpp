@@ -459,7 +459,8 @@ struct LineView3D::Impl {
                                                 [](const auto& a, const auto& b) { return a.x() < b.x(); });
             extent = std::max(1.0, hi->x() - lo->x());
         }
-        const double size = std::clamp(extent / 150.0, 0.15, 5.0);
+        // at most a metre: near to scale when following the pantograph, still a mark of the whole line
+        const double size = std::clamp(extent / 600.0, 0.3, 1.0);
         cube->SetXLength(size);
         cube->SetYLength(size);
         cube->SetZLength(size);
