@@ -92,6 +92,9 @@ def check_result_folder(folder, model, dynamic):
     check(h == expected, f"probes.csv header {h}, expected {expected}")
     h, d = check_table(folder / "snapshots.csv", {"wire"})
     check(column(h, d, "wire") == set(contact), "snapshots.csv wires")
+    h, d = check_table(folder / "uplift_envelope.csv", {"wire"})
+    check(h == ["wire", "x", "max_uz_m", "min_uz_m"], f"uplift_envelope.csv header {h}")
+    check(column(h, d, "wire") == set(contact), "uplift_envelope.csv wires")
     h, d = check_table(folder / "contact.csv", set(), allow_empty={p + ".y" for p in pantographs})
     for p in pantographs:
         for suffix in [".x", ".F_raw", ".F_filtered", ".head_z", ".y"] + [".F." + w for w in contact]:
