@@ -10,6 +10,7 @@
 #include "ReportWriter.h"
 #include "ResultsPanel.h"
 #include "RunController.h"
+#include "TimeCursor.h"
 #include "ViewPanel.h"
 #include "WorkEstimateLabel.h"
 
@@ -124,6 +125,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_tabs->addTab(m_results, tr("Results"));
     m_tabs->addTab(m_problemsPage, tr("Model problems"));
     createCompare();
+    linkTimeCursor(m_view, m_results, m_document);
     setCentralWidget(m_tabs);
 
     createDocks();
@@ -635,7 +637,8 @@ QStringList MainWindow::tabNames() {
             QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("elasticity"), QStringLiteral("contact"),
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
             QStringLiteral("statistics"), QStringLiteral("compare"), QStringLiteral("compare-statistics"),
-            QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope")};
+            QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope"),
+            QStringLiteral("elevation")};
 }
 
 bool MainWindow::showTab(const QString& name) {
@@ -643,8 +646,9 @@ bool MainWindow::showTab(const QString& name) {
     if (showCompareTab(key)) {
         return true;
     }
-    if (key == QLatin1String("3d")) {
+    if (key == QLatin1String("3d") || key == QLatin1String("elevation")) {
         m_tabs->setCurrentWidget(m_view);
+        m_view->setElevationLarge(key == QLatin1String("elevation"));
         return true;
     }
     if (key == QLatin1String("problems")) {
