@@ -4,6 +4,7 @@
 #include "run/Job.h"
 
 #include <QMouseEvent>
+#include <QOpenGLFramebufferObject>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
@@ -20,6 +21,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkOpenGLState.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -577,6 +579,48 @@ void LineView3D::resetView() {
 
 
 QImage LineView3D::renderImage() { return grabFramebuffer(); }
+
+QImage LineView3D::renderFrame(int frame, const QSize& size) {
+    Impl& d = *m_impl;
+    if (!d.initialized || !isValid() || size.isEmpty()) {
+        return QImage();
+    }
+    makeCurrent();
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    QOpenGLFramebufferObject target(size, format);
+    if (!target.isValid()) {
+        doneCurrent();
+        return QImage();
+    }
+    const int shown = d.frame;
+    d.frame = std::clamp(frame, -1, frameCount() - 1);
+    d.updatePoints();
+    d.window->SetSize(size.width(), size.height());
+    if (d.cameraPending) {
+        if (d.follow && d.leading >= 0) {
+            d.followCamera();
+        } else {
+            d.resetCamera();
+        }
+    }
+    d.renderer->ResetCameraClippingRange();
+    target.bind();
+    d.window->GetState()->ResetFramebufferBindings(); // VTK blits into the bound framebuffer
+    d.window->SetIsCurrent(true);
+    d.window->SetReadyForRendering(true);
+    d.window->Render();
+    d.window->SetReadyForRendering(false);
+    QImage image = target.toImage();
+    target.release();
+    d.frame = shown;
+    d.updatePoints();
+    const int ratio = static_cast<int>(std::lround(devicePixelRatioF()));
+    d.window->SetSize(width() * ratio, height() * ratio);
+    doneCurrent();
+    update();
+    return image.convertToFormat(QImage::Format_RGB32);
+}
 
 void LineView3D::initializeGL() {
     Impl& d = *m_impl;

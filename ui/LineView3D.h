@@ -6,6 +6,7 @@
 // follow the leading pantograph. VTK is hidden behind the pimpl: this
 // header does not include VTK.
 
+#include "AnimationSource.h"
 #include "model/Model.h"
 
 #include <QOpenGLWidget>
@@ -18,7 +19,7 @@ struct JobResult;
 
 namespace catenary::ui {
 
-class LineView3D : public QOpenGLWidget {
+class LineView3D : public QOpenGLWidget, public AnimationSource {
     Q_OBJECT
 public:
     explicit LineView3D(QWidget* parent = nullptr);
@@ -32,8 +33,8 @@ public:
     void setScene(const Model& model, std::shared_ptr<const JobResult> result);
     bool hasScene() const;
 
-    int frameCount() const;
-    double frameTime(int frame) const; // s
+    int frameCount() const override;
+    double frameTime(int frame) const override; // s
     int frame() const;
     void setFrame(int frame);          // -1 = static state
     void setExaggeration(double factor);
@@ -51,6 +52,9 @@ public:
     void setFollowLeadingPantograph(bool on);
     bool followsLeadingPantograph() const;
     QImage renderImage(); // the current picture (grabFramebuffer)
+    // Frame `frame` drawn off screen at `size` (device pixels) with the current settings and camera;
+    // the view keeps showing its own frame. A null image before the view was first shown.
+    QImage renderFrame(int frame, const QSize& size) override;
 
 protected:
     void initializeGL() override;

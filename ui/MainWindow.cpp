@@ -283,6 +283,8 @@ void MainWindow::createActions() {
     m_reportAction->setObjectName(QStringLiteral("exportReportAction"));
     m_dxfAction = file->addAction(tr("Export &DXF…"), this, &MainWindow::exportDxfInteractive);
     m_dxfAction->setObjectName(QStringLiteral("exportDxfAction"));
+    m_animationAction = file->addAction(tr("Export &animation…"), this, &MainWindow::exportAnimationInteractive);
+    m_animationAction->setObjectName(QStringLiteral("exportAnimationAction"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -358,6 +360,7 @@ void MainWindow::updateActions() {
     m_cancelAction->setEnabled(running);
     m_saveResultsAction->setEnabled(m_document->results() != nullptr);
     m_reportAction->setEnabled(m_document->results() != nullptr);
+    m_animationAction->setEnabled(!running && m_view->view()->frameCount() > 0);
     m_addAction->setEnabled(m_tree->canAdd());
     m_removeAction->setEnabled(m_tree->canRemove());
 }

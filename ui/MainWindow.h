@@ -3,6 +3,8 @@
 // (bottom), the 3D view, the results charts and the model-problems page (centre), the run
 // progress in the status bar. Files: new/open/save/recent, autosave and recovery.
 
+#include "AnimationExport.h"
+
 #include <QMainWindow>
 #include <QStringList>
 
@@ -64,6 +66,10 @@ public:
     // file cannot be written). The report includes a 3D picture when OpenGL can render.
     bool exportReport(const QString& pdfPath);
     bool exportDxf(const QString& dxfPath);
+    // Saves the 3D view's animation frames (the extension chooses the format, see AnimationExport)
+    // at `size` (empty: the view's size); with `progress` a progress dialog that can cancel it.
+    // Errors are reported; a cancelled export writes no file.
+    AnimationExportResult exportAnimation(const QString& path, const QSize& size = QSize(), bool progress = false);
     // Shows a central tab by name: "3d", "results", "assessment", "problems"; or a results chart:
     // "displacement", "velocity", "heights", "lengths", "forces", "contact", "histogram", "spectrum",
     // "uplift". False for an unknown name.
@@ -100,6 +106,7 @@ private:
     void saveResults();
     void exportReportInteractive();
     void exportDxfInteractive();
+    void exportAnimationInteractive();
     void reportError(const QString& title, const QString& message);
     void removeAutosave();
 
@@ -126,6 +133,7 @@ private:
     QAction* m_saveResultsAction = nullptr;
     QAction* m_reportAction = nullptr;
     QAction* m_dxfAction = nullptr;
+    QAction* m_animationAction = nullptr;
     QAction* m_staticAction = nullptr;
     QAction* m_dynamicAction = nullptr;
     QAction* m_cancelAction = nullptr;

@@ -1,5 +1,7 @@
 // catenary-studio [MODEL.json] [--run] [--model-problem N] [--tab NAME] [--select ITEM] [--frame F] [--follow]
 //                 [--size WxH] [--screenshot FILE.png] [--report FILE.pdf] [--dxf FILE.dxf]
+//                 [--animation FILE.gif|FILE.mp4|FILE.webm|FILE.ogv]
+#include "AnimationExport.h"
 #include "LineView3D.h"
 #include "MainWindow.h"
 #include "ModelDocument.h"
@@ -96,6 +98,12 @@ int main(int argc, char* argv[]) {
         QStringLiteral("model-problem"),
         QStringLiteral("Run model problem N (1-3) with the three integrators on the model-problems page and show it"),
         QStringLiteral("N"));
+    const QCommandLineOption animationOption(
+        QStringLiteral("animation"),
+        QStringLiteral("Save the 3D view's animation (File > Export animation) after --run, then exit; the extension "
+                       "chooses the format: .%1; the frames take the --size")
+            .arg(catenary::ui::animationExtensions().join(QStringLiteral(", ."))),
+        QStringLiteral("FILE"));
     parser.addOption(modelProblemOption);
     parser.addOption(runOption);
     parser.addOption(tabOption);
@@ -106,6 +114,7 @@ int main(int argc, char* argv[]) {
     parser.addOption(screenshotOption);
     parser.addOption(reportOption);
     parser.addOption(dxfOption);
+    parser.addOption(animationOption);
     parser.process(app);
     if (!catenary::ui::canRender3D()) {
         // The 3D view is an OpenGL widget: the offscreen and minimal platforms crash in Qt when it is shown.
@@ -116,8 +125,16 @@ int main(int argc, char* argv[]) {
     }
 
     try {
+        catenary::ui::AnimationFormat animationFormat = catenary::ui::AnimationFormat::Gif;
+        if (parser.isSet(animationOption) &&
+            !catenary::ui::animationFormatFor(parser.value(animationOption), animationFormat)) {
+            std::fprintf(stderr, "catenary-studio: %s\n",
+                         qPrintable(catenary::ui::unsupportedAnimationFormatMessage(parser.value(animationOption))));
+            return 2; // before any run
+        }
         catenary::ui::MainWindow window;
-        const bool batch = parser.isSet(screenshotOption) || parser.isSet(reportOption) || parser.isSet(dxfOption);
+        const bool batch = parser.isSet(screenshotOption) || parser.isSet(reportOption) || parser.isSet(dxfOption) ||
+                           parser.isSet(animationOption);
         window.setInteractive(!batch);
         // Errors go to the terminal too, on one line: in batch use there is no message box to read them in.
         bool errorPrinted = false;
@@ -248,6 +265,27 @@ int main(int argc, char* argv[]) {
             }
             if (parser.isSet(dxfOption) && !window.exportDxf(parser.value(dxfOption))) {
                 return 2;
+            }
+            if (parser.isSet(animationOption)) {
+                if (window.viewPanel()->view()->frameCount() <= 0) {
+                    std::fprintf(stderr, "catenary-studio: --animation needs animation frames: add --run with a "
+                                         "dynamic run (dynamics enabled, frame_rate_Hz > 0)\n");
+                    return 2;
+                }
+                QSize frameSize;
+                if (parser.isSet(sizeOption)) {
+                    const QStringList parts = parser.value(sizeOption).split(QLatin1Char('x'));
+                    frameSize = QSize(parts[0].toInt(), parts[1].toInt());
+                }
+                const QString file = parser.value(animationOption);
+                const catenary::ui::AnimationExportResult written = window.exportAnimation(file, frameSize);
+                if (written.status != catenary::ui::AnimationExportResult::Written) {
+                    return 2; // the reason is printed
+                }
+                std::printf("catenary-studio: %s: %d frames of %dx%d, %lld bytes, in %.1f s (%.1f frames/s)\n",
+                            qPrintable(file), written.frames, written.size.width(), written.size.height(),
+                            static_cast<long long>(written.bytes), written.seconds,
+                            written.frames / std::max(written.seconds, 1e-3));
             }
             return ok ? 0 : 1;
         }

@@ -1,0 +1,37 @@
+#pragma once
+// File > Export animation… : the file and frame-size questions and the export with a progress
+// dialog that can cancel it (a cancelled export leaves no file).
+
+#include "AnimationExport.h"
+
+#include <QDialog>
+
+class QLabel;
+class QSpinBox;
+
+namespace catenary::ui {
+
+class AnimationSource;
+
+// Width and height of the frames, starting from the view's size, with a line on the frames.
+class AnimationSizeDialog : public QDialog {
+    Q_OBJECT
+public:
+    AnimationSizeDialog(const QSize& initial, int frames, double framesPerSecond, QWidget* parent = nullptr);
+    QSize frameSize() const;
+
+private:
+    QSpinBox* m_width = nullptr;
+    QSpinBox* m_height = nullptr;
+};
+
+// Asks for the file (the extension chooses the format; none given: .gif) and the frame size;
+// false when the user cancelled either question.
+bool askAnimationExport(QWidget* parent, AnimationSource& source, const QSize& viewSize, QString& path,
+                        QSize& size);
+
+// Exports with a modal progress dialog; its Cancel button stops the export.
+AnimationExportResult exportAnimationWithProgress(QWidget* parent, AnimationSource& source, const QString& path,
+                                                  const QSize& size);
+
+} // namespace catenary::ui
