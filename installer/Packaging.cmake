@@ -129,7 +129,8 @@ else()
     "libliquid1")
   if(CATENARY_BUILD_GUI)
     list(APPEND catenary_depends "libqt6core6" "libqt6gui6" "libqt6widgets6" "libqt6charts6"
-      "libqt6opengl6" "libqt6openglwidgets6" "libvtk9.1" "libdxflib3")
+      "libqt6opengl6" "libqt6openglwidgets6" "libvtk9.1" "libdxflib3" "libavformat59" "libavcodec59"
+      "libavutil57" "libswscale6")
   endif()
 endif()
 if(CATENARY_BUILD_GUI)

@@ -2,23 +2,36 @@
 
 #include "AnimationSource.h"
 #include "GifEncoder.h"
+#include "VideoWriter.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QSaveFile>
+#include <QTemporaryFile>
 
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include <sys/stat.h>
 
 namespace catenary::ui {
 
-QStringList animationExtensions() { return {QStringLiteral("gif")}; }
+QStringList animationExtensions() {
+    return {QStringLiteral("gif"), QStringLiteral("mp4"), QStringLiteral("webm"), QStringLiteral("ogv")};
+}
 
 bool animationFormatFor(const QString& path, AnimationFormat& format) {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix == QLatin1String("gif")) {
         format = AnimationFormat::Gif;
+        return true;
+    }
+    if (animationExtensions().contains(suffix)) {
+        format = AnimationFormat::Video;
         return true;
     }
     return false;
@@ -121,6 +134,59 @@ AnimationExportResult writeGif(AnimationSource& source, const QString& path, con
     return result;
 }
 
+// A video through FFmpeg, written under a temporary name in the target's folder and renamed.
+AnimationExportResult writeVideo(AnimationSource& source, const QString& path, const QSize& size,
+                                 const AnimationProgress& progress) {
+    AnimationExportResult result;
+    const int n = source.frameCount();
+    const QFileInfo target(path);
+    QTemporaryFile temporary(target.absoluteDir().filePath(
+        QStringLiteral(".%1.XXXXXX.%2").arg(target.completeBaseName(), target.suffix())));
+    if (!temporary.open()) {
+        result.error = QStringLiteral("cannot write %1: %2").arg(path, temporary.errorString());
+        return result;
+    }
+    temporary.close(); // FFmpeg opens it by name; the QTemporaryFile removes it unless renamed
+    {
+        VideoWriter writer;
+        if (!writer.open(temporary.fileName(), path, size, animationFrameRate(source), &result.error)) {
+            return result;
+        }
+        for (int i = 0; i < n; ++i) {
+            const QImage image = frameImage(source, i, size);
+            if (image.isNull()) {
+                result.error = QStringLiteral("the view cannot be drawn off screen (no OpenGL)");
+                return result;
+            }
+            if (!writer.addFrame(image, &result.error)) {
+                return result;
+            }
+            result.frames = i + 1;
+            if (progress && !progress(i + 1, n)) {
+                result.status = AnimationExportResult::Cancelled;
+                return result;
+            }
+        }
+        if (!writer.finish(&result.error)) {
+            return result;
+        }
+    }
+    std::error_code error;
+    std::filesystem::rename(QFile::encodeName(temporary.fileName()).toStdString(),
+                            QFile::encodeName(target.absoluteFilePath()).toStdString(), error);
+    if (error) {
+        result.error = QStringLiteral("cannot write %1: %2").arg(path, QString::fromStdString(error.message()));
+        return result;
+    }
+    temporary.setAutoRemove(false);
+    // a temporary file is private (0600): give the video the permissions of a new file (umask)
+    const mode_t mask = umask(0);
+    umask(mask);
+    chmod(QFile::encodeName(target.absoluteFilePath()).constData(), 0666 & ~mask);
+    result.status = AnimationExportResult::Written;
+    return result;
+}
+
 } // namespace
 
 AnimationExportResult exportAnimation(AnimationSource& source, const QString& path, const QSize& size,
@@ -138,7 +204,9 @@ AnimationExportResult exportAnimation(AnimationSource& source, const QString& pa
         return result;
     }
     result.size = animationFrameSize(format, size);
-    const AnimationExportResult written = writeGif(source, path, result.size, progress);
+    const AnimationExportResult written = format == AnimationFormat::Gif
+                                              ? writeGif(source, path, result.size, progress)
+                                              : writeVideo(source, path, result.size, progress);
     result.status = written.status;
     result.error = written.error;
     result.frames = written.frames;

@@ -1,6 +1,8 @@
 #pragma once
-// Saving an animation (any AnimationSource: the 3D view, ...) as an animated GIF. The file's extension chooses the format; the file is written next to the target under a
-// temporary name and renamed when complete, so a cancelled or failed export leaves no file.
+// Saving an animation (any AnimationSource: the 3D view, ...) as an animated GIF or a video (MP4,
+// WebM or Ogg Theora through FFmpeg's libraries). The file's extension chooses the format; the file
+// is written next to the target under a temporary name and renamed when complete, so a cancelled
+// or failed export leaves no file.
 
 #include <QSize>
 #include <QString>
@@ -14,7 +16,7 @@ class AnimationSource;
 
 enum class AnimationFormat { Gif, Video };
 
-// The supported extensions, lower case without the dot: "gif".
+// The supported extensions, lower case without the dot: "gif", "mp4", "webm", "ogv".
 QStringList animationExtensions();
 // The format of `path` by its extension (case-insensitive); false for any other extension.
 bool animationFormatFor(const QString& path, AnimationFormat& format);

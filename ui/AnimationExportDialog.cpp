@@ -46,7 +46,8 @@ QSize AnimationSizeDialog::frameSize() const { return {m_width->value(), m_heigh
 
 bool askAnimationExport(QWidget* parent, AnimationSource& source, const QSize& viewSize, QString& path,
                         QSize& size) {
-    const QString filters = QObject::tr("Animated GIF (*.gif);;Ogg Theora video (*.ogv)");
+    const QString filters = QObject::tr("Animated GIF (*.gif);;MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;"
+                                        "Ogg Theora video (*.ogv)");
     path = QFileDialog::getSaveFileName(parent, QObject::tr("Export animation"), QString(), filters);
     if (path.isEmpty()) {
         return false;

@@ -5,6 +5,8 @@ set(CMAKE_AUTORCC ON)
 # DXF export: Debian's dxflib (pkg-config "dxflib"), private to this library.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+# Video export of the animation: FFmpeg's libraries (libavcodec-dev, libavformat-dev, libswscale-dev).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 
 file(GLOB UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(catenary_ui STATIC ${UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/catenary.qrc)
@@ -13,7 +15,7 @@ target_include_directories(catenary_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(catenary_ui PUBLIC cxx_std_20) # public headers use C++20
 target_link_libraries(catenary_ui
   PUBLIC Catenary::core Qt6::Widgets Qt6::Gui Qt6::OpenGLWidgets Qt6::Charts
-  PRIVATE catenary_warnings Qt6::OpenGL Qt6::Concurrent PkgConfig::DXFLIB ${VTK_LIBRARIES})
+  PRIVATE catenary_warnings Qt6::OpenGL Qt6::Concurrent PkgConfig::DXFLIB PkgConfig::FFMPEG ${VTK_LIBRARIES})
 target_compile_definitions(catenary_ui PRIVATE
   CATENARY_SOURCE_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   CATENARY_INSTALL_SAMPLES_SUFFIX="share/catenary-studio/samples"

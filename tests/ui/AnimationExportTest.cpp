@@ -1,5 +1,5 @@
 // Animation export: the GIF encoder against Qt's GIF reader (offscreen), and the 3D view's
-// animation written as GIF and Ogg Theora, decoded with Qt and FFmpeg's ffprobe (under xvfb-run).
+// animation written as GIF, MP4, WebM and Ogg Theora, decoded with Qt and FFmpeg (under xvfb-run).
 #include "AnimationExport.h"
 #include "GifEncoder.h"
 #include "LineView3D.h"
@@ -65,6 +65,21 @@ int ffprobeFrames(const QString& path) {
     bool ok = false;
     const int frames = text.trimmed().toInt(&ok);
     return ok ? frames : -1;
+}
+
+// The MD5 of every decoded frame (ffmpeg -f framemd5, every frame as it is stored), in order.
+QStringList frameHashes(const QString& path) {
+    const QString text = output(QStringLiteral("ffmpeg"),
+                                {QStringLiteral("-v"), QStringLiteral("error"), QStringLiteral("-i"), path,
+                                 QStringLiteral("-vsync"), QStringLiteral("0"), QStringLiteral("-f"),
+                                 QStringLiteral("framemd5"), QStringLiteral("-")});
+    QStringList hashes;
+    for (const QString& line : text.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
+        if (!line.startsWith(QLatin1Char('#'))) {
+            hashes.push_back(line.section(QLatin1Char(','), -1).trimmed());
+        }
+    }
+    return hashes;
 }
 
 // The 250 km/h reference model cut to half a second, coarse, 20 animation frames a second.
@@ -170,7 +185,7 @@ TEST(GifEncoderTest, EmptyAndUniformImagesAreValid) {
     EXPECT_FALSE(GifEncoder::compress({}).isEmpty());
 }
 
-TEST(View3DAnimationTest, GifHoldsEveryFrame) {
+TEST(View3DAnimationTest, GifAndVideosHoldEveryFrame) {
     QTemporaryDir dir;
     MainWindow window;
     runShortModel(window, dir);
@@ -193,7 +208,20 @@ TEST(View3DAnimationTest, GifHoldsEveryFrame) {
     EXPECT_EQ(ffprobeFrames(gif), frames);
     EXPECT_EQ(view->frame(), shown); // the view keeps its frame
 
-    EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2); // model, gif: no leftovers
+    for (const QString& extension : {QStringLiteral("mp4"), QStringLiteral("webm"), QStringLiteral("ogv")}) {
+        const QString video = dir.filePath(QStringLiteral("run.") + extension);
+        const AnimationExportResult v = window.exportAnimation(video, QSize(481, 271)); // odd: rounded to even
+        ASSERT_EQ(v.status, AnimationExportResult::Written) << extension.toStdString() << ": " << v.error.toStdString();
+        EXPECT_EQ(v.size, QSize(480, 270));
+        EXPECT_EQ(v.frames, frames);
+        EXPECT_EQ(ffprobeFrames(video), frames) << extension.toStdString();
+        const QStringList hashes = frameHashes(video);
+        ASSERT_EQ(hashes.size(), frames) << extension.toStdString();
+        EXPECT_NE(hashes.front(), hashes[frames / 2]) << extension.toStdString();
+        EXPECT_TRUE(QFileInfo(video).permissions() & QFileDevice::ReadOther); // not the temporary file's 0600
+    }
+
+    EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 5); // model, gif, 3 videos: no leftovers
 }
 
 TEST(View3DAnimationTest, UnknownExtensionAndCancelLeaveNoFile) {
@@ -203,9 +231,9 @@ TEST(View3DAnimationTest, UnknownExtensionAndCancelLeaveNoFile) {
     LineView3D* view = window.viewPanel()->view();
     const AnimationExportResult bad = exportAnimation(*view, dir.filePath(QStringLiteral("run.avi")), QSize(320, 200));
     EXPECT_EQ(bad.status, AnimationExportResult::Failed);
-    EXPECT_TRUE(bad.error.contains(QStringLiteral("one of .gif"))) << bad.error.toStdString();
+    EXPECT_TRUE(bad.error.contains(QStringLiteral("one of .gif, .mp4, .webm, .ogv"))) << bad.error.toStdString();
     EXPECT_FALSE(bad.error.contains(QLatin1Char('\n')));
-    for (const QString& name : {QStringLiteral("cut.gif")}) {
+    for (const QString& name : {QStringLiteral("cut.gif"), QStringLiteral("cut.mp4"), QStringLiteral("cut.webm")}) {
         int calls = 0;
         const AnimationExportResult cut = exportAnimation(*view, dir.filePath(name), QSize(320, 200),
                                                           [&calls](int, int) { return ++calls < 3; });
@@ -250,7 +278,7 @@ TEST(CommandLineAnimationTest, StudioSavesTheAnimationUnattended) {
     const QString error = QString::fromUtf8(bad.readAllStandardError()).trimmed().section(QLatin1Char('\n'), -1);
     EXPECT_TRUE(error.startsWith(QStringLiteral("catenary-studio: cannot save the animation as 'a.mkv'")))
         << error.toStdString();
-    EXPECT_TRUE(error.contains(QStringLiteral("one of .gif"))) << error.toStdString();
+    EXPECT_TRUE(error.contains(QStringLiteral("one of .gif, .mp4, .webm, .ogv"))) << error.toStdString();
 
     // no run, no frames
     QProcess none;
