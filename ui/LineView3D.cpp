@@ -597,6 +597,7 @@ QImage LineView3D::renderFrame(int frame, const QSize& size) {
     d.frame = std::clamp(frame, -1, frameCount() - 1);
     d.updatePoints();
     d.window->SetSize(size.width(), size.height());
+    d.renderer->ComputeAspect(); // the camera fit below needs the aspect of the export size
     if (d.cameraPending) {
         if (d.follow && d.leading >= 0) {
             d.followCamera();

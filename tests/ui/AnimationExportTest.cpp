@@ -14,7 +14,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QAction>
 #include <QImageReader>
+#include <QProgressDialog>
 #include <QProcess>
 #include <QRandomGenerator>
 #include <QTabWidget>
@@ -250,6 +252,38 @@ TEST(View3DAnimationTest, UnknownExtensionAndCancelLeaveNoFile) {
     EXPECT_EQ(readAll(kept), QByteArray("old"));
     EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden),
               QStringList({QStringLiteral("kept.gif"), QStringLiteral("short.json")}));
+}
+
+TEST(View3DAnimationTest, ProgressDialogCancelsTheExport) {
+    QTemporaryDir dir;
+    {
+        MainWindow empty;
+        auto* action = empty.findChild<QAction*>(QStringLiteral("exportAnimationAction"));
+        ASSERT_NE(action, nullptr);
+        EXPECT_FALSE(action->isEnabled()); // no frames before a run
+    }
+    MainWindow window;
+    runShortModel(window, dir);
+    EXPECT_TRUE(window.findChild<QAction*>(QStringLiteral("exportAnimationAction"))->isEnabled());
+    const QString path = dir.filePath(QStringLiteral("cancelled.mp4"));
+    int shownAt = -1;
+    QTimer clicker;
+    clicker.setInterval(5);
+    QObject::connect(&clicker, &QTimer::timeout, [&] {
+        auto* dialog = window.findChild<QProgressDialog*>(QStringLiteral("animationProgress"));
+        if (dialog != nullptr && dialog->isVisible() && dialog->value() >= 2 && shownAt < 0) {
+            shownAt = dialog->value();
+            dialog->cancel(); // what its Cancel button does
+        }
+    });
+    clicker.start();
+    const AnimationExportResult result = window.exportAnimation(path, QSize(320, 180), true);
+    clicker.stop();
+    EXPECT_GE(shownAt, 2);
+    EXPECT_EQ(result.status, AnimationExportResult::Cancelled);
+    EXPECT_LT(result.frames, window.viewPanel()->view()->frameCount());
+    EXPECT_FALSE(QFileInfo::exists(path));
+    EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList({QStringLiteral("short.json")}));
 }
 
 TEST(CommandLineAnimationTest, StudioSavesTheAnimationUnattended) {
