@@ -358,10 +358,18 @@ QImage ChartView::renderImage(const QSize& size) {
     QImage image(size, QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::white);
     QPainter painter(&image);
+    renderInto(painter, QRectF(QPointF(0, 0), QSizeF(size)), size);
+    painter.end();
+    return image;
+}
+
+void ChartView::renderInto(QPainter& painter, const QRectF& target, const QSize& size) {
     painter.setRenderHint(QPainter::Antialiasing);
     // Render the scene at the requested size: resize the chart, render, restore.
     const QRectF oldGeometry = chart()->geometry();
     const QSize oldViewSize = this->size();
+    const bool shadow = chart()->isDropShadowEnabled();
+    chart()->setDropShadowEnabled(false); // a shadow is a graphics effect, drawn as a bitmap
     chart()->resize(QSizeF(size));
     if (QGraphicsLayout* layout = chart()->layout()) {
         layout->activate(); // lay out the axes and legend now, not at the next event loop pass
@@ -369,12 +377,11 @@ QImage ChartView::renderImage(const QSize& size) {
     placeNote();
     placeTopLabels();
     scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(size)));
-    scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(QPointF(0, 0), QSizeF(size)));
-    painter.end();
+    scene()->render(&painter, target, QRectF(QPointF(0, 0), QSizeF(size)));
+    chart()->setDropShadowEnabled(shadow);
     chart()->resize(oldGeometry.size());
     scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(oldViewSize)));
     chart()->setGeometry(oldGeometry);
-    return image;
 }
 
 bool ChartView::exportPng(const QString& file, const QSize& size) {

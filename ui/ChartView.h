@@ -60,6 +60,8 @@ public:
 
     void resetZoom();
     QImage renderImage(const QSize& size); // the chart alone, at `size`
+    // The chart laid out at `layoutSize` and drawn as vectors into `target` of `painter` (a PDF page).
+    void renderInto(QPainter& painter, const QRectF& target, const QSize& layoutSize);
     bool exportPng(const QString& file, const QSize& size);
     bool exportCsv(const QString& file) const;
     QString readout() const { return m_readoutText; }

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
@@ -64,6 +65,10 @@ private:
 
 void writeTables(DL_Dxf& dxf, DL_WriterA& dw, const std::vector<std::pair<std::string, int>>& layers) {
     dxf.writeHeader(dw);
+    dw.dxfString(9, "$INSUNITS"); // drawing units: 6 = metres
+    dw.dxfInt(70, 6);
+    dw.dxfString(9, "$MEASUREMENT"); // metric
+    dw.dxfInt(70, 1);
     dw.sectionEnd();
     dw.sectionTables();
     dxf.writeVPort(dw);
@@ -98,6 +103,41 @@ void writeTables(DL_Dxf& dxf, DL_WriterA& dw, const std::vector<std::pair<std::s
     dxf.writeBlock(dw, DL_BlockData("*Paper_Space0", 0, 0.0, 0.0, 0.0));
     dxf.writeEndBlock(dw, "*Paper_Space0");
     dw.sectionEnd();
+}
+
+// The title block: a frame of two columns, label and value, one row per entry; top left at (x, y).
+void drawTitleBlock(Drawing& draw, const Model& model, const DxfOptions& options, double x, double y, double textHeight) {
+    const ProjectInfo& p = model.project;
+    const auto orDash = [](const std::string& text) { return text.empty() ? std::string("-") : text; };
+    const std::pair<const char*, std::string> rows[] = {
+        {"PROJECT", orDash(p.name)},
+        {"LINE", orDash(p.line)},
+        {"REVISION", orDash(p.revision)},
+        {"AUTHOR", orDash(p.author)},
+        {"DATE", orDash(p.date)},
+        {"MODEL", model.name},
+        {"UNITS", "metres; along the track 1:1, heights " + format("%g", options.verticalScale) +
+                      ":1, lateral offsets " + format("%g", options.lateralScale) + ":1"},
+    };
+    const double rowHeight = 2.0 * textHeight;
+    const double labelWidth = 12.0 * textHeight;
+    const double width = 70.0 * textHeight;
+    const double height = rowHeight * static_cast<double>(std::size(rows));
+    draw.line("TITLE", x, y, x + width, y);
+    draw.line("TITLE", x, y - height, x + width, y - height);
+    draw.line("TITLE", x, y, x, y - height);
+    draw.line("TITLE", x + width, y, x + width, y - height);
+    draw.line("TITLE", x + labelWidth, y, x + labelWidth, y - height);
+    double top = y;
+    for (const auto& [label, value] : rows) {
+        if (top < y) {
+            draw.line("TITLE", x, top, x + width, top);
+        }
+        const double base = top - 0.5 * rowHeight - 0.5 * textHeight;
+        draw.text("TITLE", x + 0.5 * textHeight, base, textHeight, label);
+        draw.text("TITLE", x + labelWidth + 0.5 * textHeight, base, textHeight, value);
+        top -= rowHeight;
+    }
 }
 
 } // namespace
@@ -136,7 +176,7 @@ bool writeDxf(const QString& file, const Model& model, const JobResult* result, 
     }
     DL_WriterA& dw = *writer;
     writeTables(dxf, dw, {{"WIRES", 5}, {"CONTACT", 1}, {"DROPPERS", 8}, {"SUPPORTS", 30}, {"TRACK", 3},
-                          {"TEXT", 7}});
+                          {"TEXT", 7}, {"TITLE", 7}});
     dw.sectionEntities();
     Drawing draw(dxf, dw);
 
@@ -250,6 +290,8 @@ bool writeDxf(const QString& file, const Model& model, const JobResult* result, 
         }
         y -= lineHeight;
     }
+    drawTitleBlock(draw, model, options, std::max(x0 + 115.0 * unit, x1 - 70.0 * textHeight), planY - 5.0 * ls,
+                   textHeight);
 
     dw.sectionEnd();
     dxf.writeObjects(dw);

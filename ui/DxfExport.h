@@ -1,7 +1,9 @@
 #pragma once
 // A DXF drawing of the line (dxflib): side view with the wire heights along the line, the
 // droppers and the support masts; plan view with the stagger of the contact wires; and the
-// dropper schedule (span, position, cut length, force) as text. Heights and lateral offsets are
+// dropper schedule (span, position, cut length, force) as text; a title block with the model's
+// "project" (project, line, revision, author, date), model name, units and scales on layer TITLE.
+// The drawing units are metres (header $INSUNITS = 6). Heights and lateral offsets are
 // drawn exaggerated (the scales are written on the drawing); lengths along the track are true.
 
 #include <QString>

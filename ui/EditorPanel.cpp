@@ -464,6 +464,19 @@ void EditorPanel::buildModel(QFormLayout* form) {
     addTextArea(form, tr("Description"), QStringLiteral("model.description"), QStringLiteral("/description"),
             [](const Model& m) { return m.description; },
             [](Model& m, const std::string& v) { m.description = v; });
+    // the title block of the report and the drawing (optional "project" keys)
+    addText(form, tr("Project"), QStringLiteral("model.project.name"), QStringLiteral("/project/name"),
+            [](const Model& m) { return m.project.name; }, [](Model& m, const std::string& v) { m.project.name = v; });
+    addText(form, tr("Line"), QStringLiteral("model.project.line"), QStringLiteral("/project/line"),
+            [](const Model& m) { return m.project.line; }, [](Model& m, const std::string& v) { m.project.line = v; });
+    addText(form, tr("Revision"), QStringLiteral("model.project.revision"), QStringLiteral("/project/revision"),
+            [](const Model& m) { return m.project.revision; },
+            [](Model& m, const std::string& v) { m.project.revision = v; });
+    addText(form, tr("Author"), QStringLiteral("model.project.author"), QStringLiteral("/project/author"),
+            [](const Model& m) { return m.project.author; },
+            [](Model& m, const std::string& v) { m.project.author = v; });
+    addText(form, tr("Date"), QStringLiteral("model.project.date"), QStringLiteral("/project/date"),
+            [](const Model& m) { return m.project.date; }, [](Model& m, const std::string& v) { m.project.date = v; });
     addDouble(form, tr("Gravity"), QStringLiteral("model.gravity"), QStringLiteral("/gravity_m_per_s2"),
               QStringLiteral("m/s²"), 0.0, 100.0, 4, [](const Model& m) { return m.gravity; },
               [](Model& m, double v) { m.gravity = v; });

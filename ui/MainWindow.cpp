@@ -562,8 +562,12 @@ bool MainWindow::exportReport(const QString& pdfPath) {
     options.rangesFile = m_results->assessment()->rangesFile();
     const std::string caseName = m_results->assessment()->currentCase().toStdString();
     options.caseName = QString::fromStdString(caseName);
-    if (m_view->isVisible() && m_view->view()->hasScene()) {
-        options.view3D = m_view->view()->renderImage();
+    if (m_view->isVisible() && m_view->view()->hasScene()) { // the user's view, at the largest uplift
+        LineView3D* view = m_view->view();
+        const int shown = view->frame();
+        view->setFrame(maxUpliftFrame(*results).frame);
+        options.view3D = view->renderImage();
+        view->setFrame(shown);
     } else if (canRender3D()) {
         options.view3D = render3DPicture(m_document->model(), results, QSize(1200, 700));
     }

@@ -3,6 +3,8 @@
 #include "AssessmentPanel.h"
 #include "ChartView.h"
 #include "LineView3D.h"
+#include "ReportPages.h"
+#include "ReportTables.h"
 #include "ResultCharts.h"
 #include "StatisticsTable.h"
 
@@ -40,35 +42,12 @@ QString counted(std::size_t n, const char* one, const char* many) {
 QString qs(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
 QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
-const QSize kChartSize(1100, 560);
+QString row(const QStringList& cells, bool header = false) { return report::tableRow(cells, header); }
+using report::tableStart;
 
-// QTextDocument::print lays an unpaginated document out with margins of 2 cm of its own (and
-// writes the page numbers into them); the PDF page itself has no margins. Pictures are given in
-// pixels of the screen's logical resolution: 165 mm leave room inside the 170 mm text width.
-constexpr double kPictureWidthMm = 165.0;
-
-int pictureWidthPixels() {
-    const QScreen* screen = QGuiApplication::primaryScreen();
-    const double dpi = screen ? screen->logicalDotsPerInchX() : 96.0;
-    return static_cast<int>(kPictureWidthMm / 25.4 * dpi);
-}
-
-QString row(const QStringList& cells, bool header = false) {
-    QString html = QStringLiteral("<tr>");
-    for (const QString& cell : cells) {
-        html += header ? QStringLiteral("<th align=\"left\">%1</th>").arg(cell)
-                       : QStringLiteral("<td>%1</td>").arg(cell);
-    }
-    return html + QStringLiteral("</tr>");
-}
-
-QString tableStart() {
-    return QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" width=\"100%\" "
-                          "style=\"border-collapse: collapse; border-color: #888;\">");
-}
-
-QString modelSummary(const Model& model, const JobResult& result) {
+QString modelSummary(const Model& model, const JobResult& result, int& tables) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Model"));
+    html += report::tableCaption(tables, tr("Tension sections"));
     double lineStart = std::numeric_limits<double>::max(), lineEnd = -lineStart;
     int spans = 0;
     html += tableStart() + row({tr("Section"), tr("Start [m]"), tr("Spans"), tr("Span lengths [m]"),
@@ -92,9 +71,10 @@ QString modelSummary(const Model& model, const JobResult& result) {
                          .arg(counted(model.sections.size(), "section", "sections"),
                               counted(static_cast<std::size_t>(spans), "span", "spans"), num(lineEnd - lineStart, 1),
                               num(lineStart, 1), num(lineEnd, 1)));
-    html += QStringLiteral("<h3>%1</h3>").arg(tr("Wires"));
+    html += report::tableCaption(tables, tr("Wires"));
     html += tableStart() + row({tr("Section"), tr("Wire"), tr("Role"), tr("Design tension [N]"),
-                                tr("Static horizontal tension [N]"), tr("Mass [kg/m]"), tr("EA [N]")}, true);
+                                tr("Static horizontal tension [N]"), tr("Mass [kg/m]"), tr("EA [N]"),
+                                tr("EI [N m²]"), tr("Tensioning")}, true);
     for (const SectionSpec& section : model.sections) {
         for (const WireSpec& wire : section.wires) {
             QString horizontal = QStringLiteral("–");
@@ -105,7 +85,8 @@ QString modelSummary(const Model& model, const JobResult& result) {
             }
             html += row({qs(section.name), qs(wire.name), QString::fromLatin1(toString(wire.role)),
                          num(wire.tension, 0), horizontal, QString::number(wire.massPerLength, 'g', 4),
-                         QString::number(wire.axialStiffness, 'g', 4)});
+                         QString::number(wire.axialStiffness, 'g', 4), QString::number(wire.bendingStiffness, 'g', 4),
+                         wire.tensioning == Tensioning::Fixed ? tr("fixed") : tr("automatic")});
         }
     }
     html += QStringLiteral("</table>");
@@ -126,7 +107,7 @@ QString modelSummary(const Model& model, const JobResult& result) {
     return html;
 }
 
-QString staticSummary(const JobResult& result) {
+QString staticSummary(const JobResult& result, int& tables) {
     const StaticResult& s = result.statics;
     double lo = std::numeric_limits<double>::max(), hi = -lo, fLo = lo, fHi = -lo;
     for (const MeshDropper& dropper : result.mesh.droppers) {
@@ -142,6 +123,7 @@ QString staticSummary(const JobResult& result) {
         }
     }
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Static analysis"));
+    html += report::tableCaption(tables, tr("Static equilibrium and form-finding"));
     html += tableStart();
     html += row({tr("Converged"), s.converged ? tr("yes") : tr("no: %1").arg(qs(s.message))});
     html += row({tr("Iterations (form-finding iterations)"),
@@ -156,7 +138,7 @@ QString staticSummary(const JobResult& result) {
     html += row({tr("Wall time"), tr("%1 s").arg(num(s.wallSeconds, 2))});
     html += QStringLiteral("</table>");
     if (!s.wires.empty()) {
-        html += QStringLiteral("<h3>%1</h3>").arg(tr("Wire tensions in the static state"));
+        html += report::tableCaption(tables, tr("Wire tensions in the static state"));
         html += tableStart() + row({tr("Wire"), tr("Design [N]"), tr("Horizontal [N]"), tr("Smallest segment force [N]"),
                                     tr("Largest segment force [N]")}, true);
         for (const WireTensionSummary& w : s.wires) {
@@ -168,12 +150,13 @@ QString staticSummary(const JobResult& result) {
     return html;
 }
 
-QString dynamicSummary(const Model& model, const JobResult& result) {
+QString dynamicSummary(const Model& model, const JobResult& result, int& tables) {
     if (!result.dynamics) {
         return QStringLiteral("<h2>%1</h2><p>%2</p>").arg(tr("Dynamic run"), tr("Not run (static analysis only)."));
     }
     const DynamicResult& d = *result.dynamics;
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Dynamic run"));
+    html += report::tableCaption(tables, tr("Run summary"));
     html += tableStart();
     html += row({tr("Integrator"), qs(model.dynamics.integrator.name)});
     html += row({tr("Degrees of freedom"), QString::number(d.dofs)});
@@ -185,10 +168,9 @@ QString dynamicSummary(const Model& model, const JobResult& result) {
     html += QStringLiteral("</table>");
     if (result.contact && !result.contact->pantographs.empty()) {
         const post::PantographAnalysis& first = result.contact->pantographs.front();
-        html += QStringLiteral("<h3>%1</h3>")
-                    .arg(tr("Contact force in the analysis section %1–%2 m: every filter band, and every span on the "
-                            "first band")
-                             .arg(num(first.from, 0), num(first.to, 0)));
+        html += report::tableCaption(tables, tr("Statistics of the contact force in the analysis section %1–%2 m: "
+                                                "every filter band, and every span on the first band")
+                                                 .arg(num(first.from, 0), num(first.to, 0)));
         html += tableStart() + row(statisticsHeader(), true);
         for (const StatisticsRow& r : statisticsRows(result)) {
             QStringList cells = statisticsCells(r);
@@ -204,7 +186,7 @@ QString dynamicSummary(const Model& model, const JobResult& result) {
     return html;
 }
 
-QString assessmentSection(const Model& model, const JobResult& result, const ReportOptions& options) {
+QString assessmentSection(const Model& model, const JobResult& result, const ReportOptions& options, int& tables) {
     if (!result.contact || result.contact->pantographs.empty()) {
         return QString();
     }
@@ -221,6 +203,7 @@ QString assessmentSection(const Model& model, const JobResult& result, const Rep
                              .arg(qs(ranges.name),
                                   options.rangesFile.isEmpty() ? tr("bundled") : options.rangesFile.toHtmlEscaped(),
                                   qs(assessment->caseName), qs(ranges.signal)));
+        html += report::tableCaption(tables, tr("Assessment of the contact force against the accepted ranges"));
         html += tableStart() + row({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"), tr("Result")}, true);
         for (const post::AssessmentRow& r : assessment->rows) {
             html += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
@@ -239,12 +222,13 @@ QString assessmentSection(const Model& model, const JobResult& result, const Rep
 }
 
 // The run's warnings (run/Warnings.h): what lies outside the model's range of validity.
-QString warningsSection(const JobResult& result) {
+QString warningsSection(const JobResult& result, int& tables) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Warnings"));
     if (result.warnings.empty()) {
         return html + QStringLiteral("<p>%1</p>").arg(tr("None: inputs and results are within the range of "
                                                          "validity the program checks."));
     }
+    html += report::tableCaption(tables, tr("Warnings of the model and the run"));
     html += tableStart() + row({tr("Field"), tr("Warning")}, true);
     for (const RunWarning& w : result.warnings) {
         html += row({qs(w.key), qs(w.message)});
@@ -252,55 +236,56 @@ QString warningsSection(const JobResult& result) {
     return html + QStringLiteral("</table>");
 }
 
+// Page 1 to the warnings; the figures follow on their own pages, then the description.
+QString bodyHtml(const Model& model, const JobResult& result, const ReportOptions& options,
+                 const std::vector<report::Figure>& figures) {
+    int tables = 0;
+    QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
+    html += QStringLiteral("<h1>%1</h1>").arg(model.project.name.empty() ? tr("Catenary Studio report")
+                                                                          : qs(model.project.name));
+    const QString written = tr("%1 by Catenary Studio %2")
+                                .arg(QDateTime::currentDateTime().toString(Qt::ISODate), QStringLiteral(CATENARY_VERSION));
+    html += report::titleBlock(model, options.modelFile, written);
+    html += QStringLiteral("<p>%1</p>").arg(tr("The model's description is given in full in the last section."));
+    html += modelSummary(model, result, tables);
+    html += report::dropperTable(model, tables);
+    html += report::supportTable(model, tables);
+    html += report::pantographTables(model, tables);
+    html += report::trainTable(model, tables);
+    html += report::settingsTable(model, tables);
+    html += staticSummary(result, tables);
+    html += dynamicSummary(model, result, tables);
+    html += assessmentSection(model, result, options, tables);
+    html += warningsSection(result, tables);
+    html += QStringLiteral("<h2>%1</h2><p>%2</p>").arg(tr("Figures"), tr("On the following pages:"));
+    for (std::size_t i = 0; i < figures.size(); ++i) {
+        html += QStringLiteral("<p>%1</p>").arg(tr("Figure %1: %2").arg(i + 1).arg(figures[i].caption.toHtmlEscaped()));
+    }
+    if (options.view3D.isNull()) {
+        html += QStringLiteral("<p>%1</p>").arg(options.view3DNote.isEmpty() ? tr("No picture of the 3D view is available.")
+                                                                             : options.view3DNote.toHtmlEscaped());
+    }
+    return html + QStringLiteral("</body></html>");
+}
+
+QString descriptionHtml(const Model& model) {
+    QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
+    html += QStringLiteral("<h2>%1</h2>").arg(tr("Description of the model"));
+    html += model.description.empty() ? QStringLiteral("<p>%1</p>").arg(tr("The model has no description."))
+                                      : Qt::convertFromPlainText(QString::fromStdString(model.description));
+    return html + QStringLiteral("</body></html>");
+}
+
 } // namespace
 
 void buildReportDocument(QTextDocument& document, const Model& model, const JobResult& result,
                          const ReportOptions& options) {
-    QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
-    html += QStringLiteral("<h1>%1</h1>").arg(tr("Catenary Studio report"));
-    QString description = qs(model.description);
-    if (description.size() > 600) { // the start of a long description, cut at a word
-        description = description.left(description.lastIndexOf(QLatin1Char(' '), 600)) + QStringLiteral(" …");
-    }
-    html += QStringLiteral("<p><b>%1</b><br/>%2</p>").arg(qs(model.name).toHtmlEscaped(), description.toHtmlEscaped());
-    html += QStringLiteral("<p>%1</p>")
-                .arg(tr("Model file: %1<br/>Written %2 by Catenary Studio %3.")
-                         .arg(options.modelFile.isEmpty() ? tr("(not saved)") : options.modelFile.toHtmlEscaped(),
-                              QDateTime::currentDateTime().toString(Qt::ISODate), QStringLiteral(CATENARY_VERSION)));
-    html += modelSummary(model, result);
-    html += staticSummary(result);
-    html += dynamicSummary(model, result);
-    html += warningsSection(result);
-    html += assessmentSection(model, result, options);
-
-    html += QStringLiteral("<h2>%1</h2>").arg(tr("Charts"));
-    int index = 0;
-    for (int i = 0; i < static_cast<int>(ResultChart::Count); ++i) {
-        const auto which = static_cast<ResultChart>(i);
-        if (!chartHasData(which, result)) {
-            continue;
-        }
-        ChartView chart;
-        chart.resize(kChartSize);
-        fillChart(&chart, which, model, &result);
-        if (chart.pointCount() == 0) {
-            continue;
-        }
-        const QString name = QStringLiteral("chart%1.png").arg(index++);
-        document.addResource(QTextDocument::ImageResource, QUrl(name), chart.renderImage(kChartSize));
-        html += QStringLiteral("<p><img src=\"%1\" width=\"%2\"/></p>").arg(name).arg(pictureWidthPixels());
-    }
-    html += QStringLiteral("<h2>%1</h2>").arg(tr("3D view"));
-    if (!options.view3D.isNull()) {
-        document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("view3d.png")), options.view3D);
-        html += QStringLiteral("<p><img src=\"view3d.png\" width=\"%1\"/></p>").arg(pictureWidthPixels());
-    } else {
-        html += QStringLiteral("<p>%1</p>").arg(options.view3DNote.isEmpty()
-                                                    ? tr("No picture of the 3D view is available.")
-                                                    : options.view3DNote.toHtmlEscaped());
-    }
-    html += QStringLiteral("</body></html>");
-    document.setHtml(html);
+    const std::vector<report::Figure> figures = report::reportFigures(model, result, options);
+    QString html = bodyHtml(model, result, options, figures);
+    html.chop(static_cast<int>(QStringLiteral("</body></html>").size()));
+    QString tail = descriptionHtml(model);
+    tail.remove(0, tail.indexOf(QStringLiteral("<h2>")));
+    document.setHtml(html + tail);
 }
 
 bool writeReport(const QString& pdfFile, const Model& model, const JobResult& result, const ReportOptions& options,
@@ -313,16 +298,33 @@ bool writeReport(const QString& pdfFile, const Model& model, const JobResult& re
         return false;
     }
     {
-        QTextDocument document;
-        document.setDefaultFont(QFont(QStringLiteral("sans-serif"), 9));
-        buildReportDocument(document, model, result, options);
+        std::vector<report::Figure> figures = report::reportFigures(model, result, options);
+        QTextDocument body;
+        QTextDocument tail;
+        for (QTextDocument* document : {&body, &tail}) {
+            document->setDefaultFont(QFont(QStringLiteral("sans-serif"), 9));
+        }
+        body.setHtml(bodyHtml(model, result, options, figures));
+        tail.setHtml(descriptionHtml(model));
         QPdfWriter writer(&out);
         writer.setPageSize(QPageSize(QPageSize::A4));
-        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter); // print() adds 2 cm
-        writer.setResolution(300);
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter); // paintReport draws the margins
+        // the resolution of the screen the charts are laid out for, so that their fonts keep their
+        // size relative to the chart; the PDF is vectors either way
+        const QScreen* screen = QGuiApplication::primaryScreen();
+        writer.setResolution(screen ? std::max(72, qRound(screen->logicalDotsPerInchY())) : 96);
         writer.setTitle(QString::fromStdString(model.name));
         writer.setCreator(QStringLiteral("Catenary Studio " CATENARY_VERSION));
-        document.print(&writer);
+        QStringList header;
+        for (const std::string& part : {model.project.name, model.project.line, model.name}) {
+            if (!part.empty()) {
+                header << QString::fromStdString(part);
+            }
+        }
+        if (!model.project.revision.empty()) {
+            header << tr("revision %1").arg(QString::fromStdString(model.project.revision));
+        }
+        report::paintReport(writer, body, figures, tail, header.join(QStringLiteral(" · ")));
     } // the writer finishes the file here
     out.close();
     if (out.error() != QFileDevice::NoError || QFileInfo(pdfFile).size() == 0) {
@@ -345,7 +347,9 @@ QImage render3DPicture(const Model& model, std::shared_ptr<const JobResult> resu
     }
     LineView3D view;
     view.resize(size);
+    const UpliftFrame peak = result ? maxUpliftFrame(*result) : UpliftFrame{};
     view.setScene(model, std::move(result));
+    view.setFrame(peak.frame);
     view.setAttribute(Qt::WA_DontShowOnScreen, false);
     view.show();
     QEventLoop loop;

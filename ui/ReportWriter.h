@@ -1,8 +1,12 @@
 #pragma once
-// The PDF report of a run (A4): title, model summary, static results, run summary, the
-// assessment against accepted ranges when there is a train, the result charts (rendered off
-// screen) and a picture of the 3D view when one is available. Needs a QApplication (widgets are
-// used to render the charts) but no window: the command line's `report` uses it too.
+// The PDF report of a run (A4): a title block (the model's "project"), the model's tables (sections,
+// wires, dropper patterns, supports, pantograph models and stages, train, settings), the static
+// results, the run summary and contact-force statistics, the assessment against accepted ranges
+// when there is a train, the warnings; then the figures, one or two a page with "Figure N:
+// caption": the result charts drawn as vectors into the PDF, the 3D view at the largest uplift of
+// the contact wire when a picture is available; last the model's description in full. Tables are
+// numbered "Table N:". Needs a QApplication (widgets are used to render the charts) but no window:
+// the command line's `report` uses it too.
 
 #include <QImage>
 #include <QString>
@@ -22,22 +26,33 @@ struct ReportOptions {
     QString modelFile;  // shown in the report (may be empty)
     QString rangesFile; // empty: the bundled EN 50318:2002 ranges
     QString caseName;   // empty: the case from the train speed
-    QImage view3D;      // picture of the 3D view; null: left out with `view3DNote`
+    QImage view3D;      // picture of the 3D view at maxUpliftFrame(); null: left out with `view3DNote`
     QString view3DNote;
+    QImage elevation;         // picture of the elevation view; null: no such figure
+    QString elevationCaption; // its caption (without "Figure N:")
 };
+
+// The animation frame where the contact wire is lifted most from its static state.
+struct UpliftFrame {
+    int frame = -1;     // -1: the result has no frames
+    double time = 0.0;  // s
+    double uplift = 0.0; // m, the largest upward displacement of a contact-wire node in that frame
+    double x = 0.0;     // m, where along the track
+};
+UpliftFrame maxUpliftFrame(const JobResult& result);
 
 // Writes the report; false with the reason in `error` when the file cannot be written.
 bool writeReport(const QString& pdfFile, const Model& model, const JobResult& result, const ReportOptions& options,
                  QString* error = nullptr);
 
-// The report as HTML with its images registered in `document` (for the PDF and for tests).
+// The text of the report (for tests): the body, the list of figures, the description.
 void buildReportDocument(QTextDocument& document, const Model& model, const JobResult& result,
                          const ReportOptions& options);
 
 // True when OpenGL windows can be shown (a display, not the offscreen platform).
 bool canRender3D();
-// Renders the 3D view of the result in a window of `size` (needs canRender3D()); a null image when
-// it cannot.
+// Renders the 3D view of the result at maxUpliftFrame() (the static state without frames) in a window
+// of `size` (needs canRender3D()); a null image when it cannot.
 QImage render3DPicture(const Model& model, std::shared_ptr<const JobResult> result, const QSize& size);
 
 } // namespace catenary::ui

@@ -5,6 +5,7 @@
 #include "io/JsonParse.h"
 
 #include "io/ModelError.h"
+#include "io/ProjectIO.h"
 #include "io/RunBounds.h"
 #include "util/AtomicFile.h"
 
@@ -1831,6 +1832,9 @@ Json writeModel(const Model& model) {
     root["version"] = kModelFormatVersion;
     root["name"] = model.name;
     root["description"] = model.description;
+    if (!model.project.empty()) {
+        root["project"] = writeProjectInfo(model.project);
+    }
     writeFields(root, model, kModelFields);
     Json sections = Json::array();
     for (const SectionSpec& section : model.sections) {
@@ -1978,12 +1982,15 @@ Model parseModel(const std::string& jsonText) {
     }
     r.checkKeys(
         keysOf(kModelFields, kAllKinds,
-               {"format", "version", "name", "description", "sections", "loads", "damping", "discretization",
+               {"format", "version", "name", "description", "project", "sections", "loads", "damping", "discretization",
                 "statics", "dynamics", "probes", "snapshots", "pantograph_models", "train", "analysis"}));
 
     model.name = r.require("name").string();
     if (const auto n = r.find("description")) {
         model.description = n->string();
+    }
+    if (const auto n = r.find("project")) {
+        model.project = readProjectInfo(n->json(), n->path());
     }
     readFields(r, model, kModelFields);
     for (const Node& item : r.require("sections").items()) {

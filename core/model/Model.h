@@ -225,10 +225,21 @@ struct AnalysisSpec {
     double histogramBin = 10.0; // N
 };
 
+// Title block of the report and the drawing (key "project"); every field optional, "" = not given.
+struct ProjectInfo {
+    std::string name;     // project
+    std::string line;     // railway line or route
+    std::string revision; // drawing / report revision, e.g. "B"
+    std::string author;
+    std::string date;     // as the user writes it, e.g. "2026-12-16"
+    bool empty() const { return name.empty() && line.empty() && revision.empty() && author.empty() && date.empty(); }
+};
+
 struct Model {
     int version = 1;
     std::string name;
     std::string description;
+    ProjectInfo project;
     double gravity = 9.81; // m/s^2
     std::vector<SectionSpec> sections;
     std::vector<LoadSpec> loads;

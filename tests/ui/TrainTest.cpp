@@ -245,20 +245,20 @@ TEST_F(TrainTest, RunGivesContactChartsAssessmentReportAndDrawing) {
     EXPECT_TRUE(text.contains(QStringLiteral("1 section, 10 spans,"))) << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("in 1 pattern.")));
     EXPECT_TRUE(text.contains(QStringLiteral("Train: 1 pantograph at 250.0 km/h.")));
-    EXPECT_TRUE(text.contains(QStringLiteral(" …\n"))); // the long description, cut at a word
-    // every picture fits the printed text width: A4 less the 2 cm margins QTextDocument::print adds
-    const double dpi = QGuiApplication::primaryScreen()->logicalDotsPerInchX();
+    // the long description in full, in its own section
+    EXPECT_TRUE(text.contains(QStringLiteral("Description of the model")));
+    const QString description = QString::fromStdString(m_window->document()->model().description);
+    ASSERT_GT(description.size(), 700);
+    EXPECT_TRUE(text.contains(description.right(80))); // its end: no longer cut at 600 characters
+    // the charts are figures drawn onto the PDF pages, not images of the text
     int pictures = 0;
     for (QTextBlock block = document.begin(); block.isValid(); block = block.next()) {
         for (auto it = block.begin(); !it.atEnd(); ++it) {
-            const QTextCharFormat format = it.fragment().charFormat();
-            if (format.isImageFormat()) {
-                ++pictures;
-                EXPECT_LE(format.toImageFormat().width() / dpi * 25.4, 170.0);
-            }
+            pictures += it.fragment().charFormat().isImageFormat() ? 1 : 0;
         }
     }
-    EXPECT_GE(pictures, 4);
+    EXPECT_EQ(pictures, 0);
+    EXPECT_TRUE(text.contains(QStringLiteral("Figure 4: ")));
 
     // DXF drawing
     const QString dxf = dir.filePath(QStringLiteral("line.dxf"));

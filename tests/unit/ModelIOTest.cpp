@@ -254,6 +254,11 @@ void expectSameModel(const Model& a, const Model& b) {
     EXPECT_EQ(a.version, b.version);
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.description, b.description);
+    EXPECT_EQ(a.project.name, b.project.name);
+    EXPECT_EQ(a.project.line, b.project.line);
+    EXPECT_EQ(a.project.revision, b.project.revision);
+    EXPECT_EQ(a.project.author, b.project.author);
+    EXPECT_EQ(a.project.date, b.project.date);
     EXPECT_EQ(a.gravity, b.gravity);
     ASSERT_EQ(a.sections.size(), b.sections.size());
     for (std::size_t i = 0; i < a.sections.size(); ++i) {
@@ -669,6 +674,32 @@ TEST(ModelIO, IntegratorErrors) {
 
 // ------------------------------------------------------------------------------------------------
 // Frame rate, support height offsets, pantograph models, train and analysis
+
+TEST(ModelIO, ProjectTitleBlockRoundTrips) {
+    const Json project = {{"name", "Upgrade A–B"}, {"line", "Line 42, km 10.2–16.8"}, {"revision", "C"},
+                          {"author", "J. Smith"}, {"date", "2026-12-16"}};
+    const Model m = parseModel(with(minimal(), "/project", project).dump());
+    EXPECT_EQ(m.project.name, "Upgrade A–B");
+    EXPECT_EQ(m.project.line, "Line 42, km 10.2–16.8");
+    EXPECT_EQ(m.project.revision, "C");
+    EXPECT_EQ(m.project.author, "J. Smith");
+    EXPECT_EQ(m.project.date, "2026-12-16");
+    expectRoundTrip(with(minimal(), "/project", project).dump());
+    EXPECT_EQ(Json::parse(serializeModel(m))["project"], project);
+    // partly given: only the given keys are written; none given: no object
+    const Model partial = parseModel(with(minimal(), "/project", Json{{"revision", "A"}}).dump());
+    EXPECT_EQ(partial.project.name, "");
+    EXPECT_EQ(Json::parse(serializeModel(partial))["project"], (Json{{"revision", "A"}}));
+    expectRoundTrip(with(minimal(), "/project", Json{{"revision", "A"}}).dump());
+    EXPECT_FALSE(Json::parse(serializeModel(parseModel(kMinimal))).contains("project"));
+    EXPECT_TRUE(parseModel(with(minimal(), "/project", Json::object()).dump()).project.empty());
+    // errors name the key
+    EXPECT_EQ(errorOf(with(minimal(), "/project", Json{{"revison", "A"}})),
+              "/project/revison: unknown key (expected name, line, revision, author or date)");
+    EXPECT_EQ(errorOf(with(minimal(), "/project", Json{{"revision", 3}})),
+              "/project/revision: expected a string (got a number)");
+    EXPECT_EQ(errorOf(with(minimal(), "/project", "Upgrade")), "/project: expected an object (got a string)");
+}
 
 TEST(ModelIOTrain, FrameRateAndSupportHeightOffsets) {
     Json doc = with(catenaryDoc(), "/dynamics/frame_rate_Hz", 25);

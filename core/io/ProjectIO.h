@@ -1,0 +1,20 @@
+#pragma once
+// The optional "project" object of the model format: the title block of the report and the
+// drawing (project, line, revision, author, date; all strings, all optional).
+
+#include "model/Model.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace catenary {
+
+// Reads the object at `path` (a JSON pointer, for the errors); throws ModelError naming the
+// offending key (an unknown key, a value that is not a string).
+ProjectInfo readProjectInfo(const nlohmann::ordered_json& value, const std::string& path);
+
+// The object with the non-empty fields only, in a fixed order.
+nlohmann::ordered_json writeProjectInfo(const ProjectInfo& project);
+
+} // namespace catenary

@@ -1,0 +1,182 @@
+// The PDF report a designer hands to a client: the title block from the model's "project", the
+// numbered tables of the model, vector charts (no bitmap per chart) with numbered captions, the 3D
+// view at the largest uplift, the description in full; and the DXF drawing's units and title
+// block. Reads the PDF back with poppler-utils (pdfimages, pdftotext).
+#include "DxfExport.h"
+#include "ReportWriter.h"
+#include "UiTestSupport.h"
+
+#include "io/ModelIO.h"
+#include "run/Job.h"
+
+#include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTextDocument>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+using namespace catenary;
+using namespace catenary::ui;
+using namespace catenary::ui::test;
+
+namespace {
+
+// The EN 50318:2002 reference model at 250 km/h, one second of it, with a title block.
+Model projectModel() {
+    Model model = loadModel(samplePath("en50318-2002-250.json").toStdString());
+    model.dynamics.duration = 1.0;
+    model.dynamics.timeStep = 1e-3;
+    model.dynamics.frameRate = 50.0;
+    model.discretization.maxElementLength = 0.5;
+    model.analysis.from = 15.0;
+    model.analysis.to = 60.0;
+    model.project = {"Upgrade Northfield", "Line 42 km 10-16", "C", "J. Smith", "2026-12-16"};
+    model.description += "\nSECOND PARAGRAPH: the end of the description.";
+    return model;
+}
+
+std::shared_ptr<const JobResult> runOnce() {
+    static const std::shared_ptr<const JobResult> result =
+        std::make_shared<const JobResult>(runJob(projectModel(), true, nullptr));
+    return result;
+}
+
+QString tool(const QString& program, const QStringList& arguments) {
+    QProcess process;
+    process.start(program, arguments);
+    if (!process.waitForFinished(60000) || process.exitCode() != 0) {
+        return QString();
+    }
+    return QString::fromUtf8(process.readAllStandardOutput());
+}
+
+bool havePoppler() {
+    return !QStandardPaths::findExecutable(QStringLiteral("pdfimages")).isEmpty() &&
+           !QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty();
+}
+
+// The bitmaps `pdfimages -list` finds in the file (its table after two header lines).
+int bitmapCount(const QString& pdf) {
+    const QStringList lines = tool(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf})
+                                  .split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    return std::max(0, static_cast<int>(lines.size()) - 2);
+}
+
+// The text of the PDF, ligatures ("ﬁ") as their letters (NFKC).
+QString pdfText(const QString& pdf) {
+    return tool(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")})
+        .normalized(QString::NormalizationForm_KC);
+}
+
+} // namespace
+
+TEST(ReportTest, VectorChartsTablesTitleBlockAndDescription) {
+    ASSERT_TRUE(havePoppler()) << "pdfimages and pdftotext (poppler-utils) are needed";
+    const Model model = projectModel();
+    const auto result = runOnce();
+    ASSERT_TRUE(result->contact.has_value());
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    ReportOptions options;
+    options.modelFile = QStringLiteral("project.json");
+    QString error;
+    ASSERT_TRUE(writeReport(pdf, model, *result, options, &error)) << error.toStdString();
+
+    // (a) the charts are vectors: no bitmap at all without a 3D picture
+    EXPECT_EQ(bitmapCount(pdf), 0);
+    const QString text = pdfText(pdf);
+    ASSERT_FALSE(text.isEmpty());
+    // every chart with data is a numbered figure with its caption on a figure page
+    for (const char* caption : {"Wire heights along the line in the static state.", "Dropper forces in the static state.",
+                                "Contact force, filtered 0–20 Hz, against the pantograph position",
+                                "Histogram of the filtered contact force", "Power spectral density (Welch)",
+                                "Largest uplift of the contact wire at every support."}) {
+        EXPECT_TRUE(text.contains(QString::fromUtf8(caption))) << caption;
+    }
+    const QRegularExpression figure(QStringLiteral("Figure (\\d+): "));
+    int figures = 0;
+    for (auto it = figure.globalMatch(text); it.hasNext();) {
+        figures = std::max(figures, it.next().captured(1).toInt());
+    }
+    EXPECT_GE(figures, 8); // heights, lengths, forces, elasticity, probes x2 (if any), contact, histogram, ...
+    // (b) the tables, numbered and captioned
+    for (const char* title : {"Table 1: Tension sections", "Wires", "Dropper patterns", "Supports",
+                              "Pantograph model", "Train: 250.0 km/h", "Damping, discretization, dynamics and analysis",
+                              "Static equilibrium and form-finding", "Run summary",
+                              "Statistics of the contact force in the analysis section",
+                              "Assessment of the contact force against the accepted ranges", "Dry friction Ff"}) {
+        EXPECT_TRUE(text.contains(QString::fromUtf8(title))) << title;
+    }
+    // (c) the title block on page 1
+    const QString page1 = text.left(text.indexOf(QLatin1Char('\f')));
+    for (const char* entry : {"Project", "Upgrade Northfield", "Line 42 km 10-16", "Revision", "J. Smith",
+                              "2026-12-16", "project.json"}) {
+        EXPECT_TRUE(page1.contains(QString::fromUtf8(entry))) << entry;
+    }
+    // the description in full, after the figures
+    EXPECT_TRUE(text.contains(QStringLiteral("SECOND PARAGRAPH: the end of the description.")));
+    EXPECT_GT(text.indexOf(QStringLiteral("Description of the model")), text.lastIndexOf(figure));
+    EXPECT_TRUE(text.contains(QStringLiteral("Page 1 of")));
+}
+
+TEST(ReportTest, PictureOfTheViewIsTheOnlyBitmap) {
+    ASSERT_TRUE(havePoppler());
+    const Model model = projectModel();
+    const auto result = runOnce();
+    const UpliftFrame peak = maxUpliftFrame(*result);
+    ASSERT_GE(peak.frame, 1); // not the first frame
+    EXPECT_GT(peak.uplift, 0.005);
+    // it is the largest contact-wire uplift over all frames
+    const DynamicResult& d = *result->dynamics;
+    for (const MeshWire& wire : result->mesh.wires) {
+        for (std::size_t f = 0; wire.role == WireRole::Contact && f < d.frameTimes.size(); ++f) {
+            for (int node : wire.nodes) {
+                ASSERT_LE(d.frameUz[f * d.frameNodes + node], peak.uplift);
+            }
+        }
+    }
+    QImage picture(600, 350, QImage::Format_RGB32);
+    picture.fill(Qt::darkCyan);
+    ReportOptions options;
+    options.view3D = picture;
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    ASSERT_TRUE(writeReport(pdf, model, *result, options));
+    EXPECT_EQ(bitmapCount(pdf), 1);
+    const QString text = pdfText(pdf).simplified();
+    EXPECT_TRUE(text.contains(QStringLiteral("3D view at the largest uplift of the contact wire: %1 mm")
+                                  .arg(QString::number(1000.0 * peak.uplift, 'f', 1))))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("t = %1 s").arg(QString::number(peak.time, 'f', 3))));
+}
+
+TEST(DxfExportTest, MetresAndTitleBlock) {
+    Model model = projectModel();
+    QTemporaryDir dir;
+    const QString dxf = dir.filePath(QStringLiteral("line.dxf"));
+    ASSERT_TRUE(writeDxf(dxf, model, nullptr));
+    QFile file(dxf);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QString data = QString::fromUtf8(file.readAll());
+    // header variable, group code 70, value 6 (metres)
+    EXPECT_TRUE(data.contains(QRegularExpression(QStringLiteral("\\$INSUNITS\\n +70\\n6\\n")))) << data.left(600).toStdString();
+    EXPECT_LT(data.indexOf(QStringLiteral("$INSUNITS")), data.indexOf(QStringLiteral("ENTITIES")));
+    // the title block: its entries as TEXT on layer TITLE
+    for (const char* entry : {"PROJECT", "Upgrade Northfield", "LINE", "Line 42 km 10-16", "REVISION", "AUTHOR",
+                              "J. Smith", "DATE", "2026-12-16", "MODEL", "UNITS"}) {
+        EXPECT_TRUE(data.contains(QStringLiteral("\n  1\n%1\n").arg(QString::fromUtf8(entry)))) << entry;
+    }
+    EXPECT_TRUE(data.contains(QString::fromStdString("\n  1\n" + model.name + "\n")));
+    EXPECT_TRUE(data.contains(QStringLiteral("metres; along the track 1:1, heights 10:1")));
+    EXPECT_GE(data.count(QStringLiteral("\n  8\nTITLE\n")), 8 + 2 * 7); // frame lines and texts
+    // without project keys the entries are dashes
+    ASSERT_TRUE(writeDxf(dxf, loadModel(samplePath("simple-catenary.json").toStdString()), nullptr));
+    QFile plain(dxf);
+    ASSERT_TRUE(plain.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(plain.readAll().contains("PROJECT"));
+}
