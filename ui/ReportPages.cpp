@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace catenary::ui {
 
@@ -155,15 +156,25 @@ UpliftFrame maxUpliftFrame(const JobResult& result) {
     }
     const DynamicResult& d = *result.dynamics;
     const std::size_t nodes = static_cast<std::size_t>(d.frameNodes);
+    // within the analysis section when there is one: not the start transient of a pantograph
+    double from = -std::numeric_limits<double>::infinity(), to = -from;
+    if (result.contact && !result.contact->pantographs.empty()) {
+        from = result.contact->pantographs.front().from;
+        to = result.contact->pantographs.front().to;
+    }
     for (std::size_t f = 0; f < d.frameTimes.size() && (f + 1) * nodes <= d.frameUz.size(); ++f) {
         for (const MeshWire& wire : result.mesh.wires) {
             if (wire.role != WireRole::Contact) {
                 continue;
             }
             for (int node : wire.nodes) {
+                const double x = result.mesh.nodes[node].design.x();
+                if (x < from || x > to) {
+                    continue;
+                }
                 const double uz = d.frameUz[f * nodes + static_cast<std::size_t>(node)];
                 if (best.frame < 0 || uz > best.uplift) {
-                    best = {static_cast<int>(f), d.frameTimes[f], uz, result.mesh.nodes[node].design.x()};
+                    best = {static_cast<int>(f), d.frameTimes[f], uz, x};
                 }
             }
         }
@@ -193,8 +204,8 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
         figures.push_back({nullptr, options.view3D,
                            frame.frame < 0
                                ? tr("3D view of the line in the static state.")
-                               : tr("3D view at the largest uplift of the contact wire: %1 mm at x = %2 m, "
-                                    "t = %3 s (animation frame %4).")
+                               : tr("3D view at the largest uplift of the contact wire in the analysis section: "
+                                    "%1 mm at x = %2 m, t = %3 s (animation frame %4).")
                                      .arg(QString::number(1000.0 * frame.uplift, 'f', 1),
                                           QString::number(frame.x, 'f', 1), QString::number(frame.time, 'f', 3))
                                      .arg(frame.frame + 1)});

@@ -32,7 +32,8 @@ struct ReportOptions {
     QString elevationCaption; // its caption (without "Figure N:")
 };
 
-// The animation frame where the contact wire is lifted most from its static state.
+// The animation frame where the contact wire is lifted most from its static state, within the
+// analysis section of the contact analysis when there is one (the whole line otherwise).
 struct UpliftFrame {
     int frame = -1;     // -1: the result has no frames
     double time = 0.0;  // s

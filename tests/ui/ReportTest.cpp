@@ -131,15 +131,23 @@ TEST(ReportTest, PictureOfTheViewIsTheOnlyBitmap) {
     const UpliftFrame peak = maxUpliftFrame(*result);
     ASSERT_GE(peak.frame, 1); // not the first frame
     EXPECT_GT(peak.uplift, 0.005);
-    // it is the largest contact-wire uplift over all frames
+    // it is the largest contact-wire uplift over all frames in the analysis section (15-60 m)
+    EXPECT_GE(peak.x, 15.0);
+    EXPECT_LE(peak.x, 60.0);
     const DynamicResult& d = *result->dynamics;
+    int inside = 0;
     for (const MeshWire& wire : result->mesh.wires) {
         for (std::size_t f = 0; wire.role == WireRole::Contact && f < d.frameTimes.size(); ++f) {
             for (int node : wire.nodes) {
-                ASSERT_LE(d.frameUz[f * d.frameNodes + node], peak.uplift);
+                const double x = result->mesh.nodes[node].design.x();
+                if (x >= 15.0 && x <= 60.0) {
+                    ++inside;
+                    ASSERT_LE(d.frameUz[f * d.frameNodes + node], peak.uplift);
+                }
             }
         }
     }
+    EXPECT_GT(inside, 1000);
     QImage picture(600, 350, QImage::Format_RGB32);
     picture.fill(Qt::darkCyan);
     ReportOptions options;
@@ -149,7 +157,7 @@ TEST(ReportTest, PictureOfTheViewIsTheOnlyBitmap) {
     ASSERT_TRUE(writeReport(pdf, model, *result, options));
     EXPECT_EQ(bitmapCount(pdf), 1);
     const QString text = pdfText(pdf).simplified();
-    EXPECT_TRUE(text.contains(QStringLiteral("3D view at the largest uplift of the contact wire: %1 mm")
+    EXPECT_TRUE(text.contains(QStringLiteral("3D view at the largest uplift of the contact wire in the analysis section: %1 mm")
                                   .arg(QString::number(1000.0 * peak.uplift, 'f', 1))))
         << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("t = %1 s").arg(QString::number(peak.time, 'f', 3))));
