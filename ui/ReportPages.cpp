@@ -2,7 +2,6 @@
 
 #include "ReportWriter.h"
 #include "ResultCharts.h"
-
 #include "run/Job.h"
 
 #include <QAbstractTextDocumentLayout>
@@ -10,7 +9,6 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QTextDocument>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,7 +17,9 @@ namespace catenary::ui {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("ReportWriter", text); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ReportWriter", text);
+}
 
 constexpr double kMarginMm = 20.0;     // all four sides; the header and footer lie in the margins
 constexpr int kChartLayoutWidth = 820; // px at the writer's resolution (the screen's): the chart's fonts
@@ -29,37 +29,45 @@ constexpr int kFiguresPerPage = 2;
 
 QString chartCaption(ResultChart which, const Model& model) {
     switch (which) {
-    case ResultChart::ProbeDisplacement: return tr("Vertical displacement of the probes against time.");
-    case ResultChart::ProbeVelocity: return tr("Vertical velocity of the probes against time.");
-    case ResultChart::WireHeights: return tr("Wire heights along the line in the static state.");
-    case ResultChart::DropperLengths: return tr("Dropper unstretched (cut) lengths l0 along the line.");
-    case ResultChart::DropperForces: return tr("Dropper forces in the static state.");
+    case ResultChart::ProbeDisplacement:
+        return tr("Vertical displacement of the probes against time.");
+    case ResultChart::ProbeVelocity:
+        return tr("Vertical velocity of the probes against time.");
+    case ResultChart::WireHeights:
+        return tr("Wire heights along the line in the static state.");
+    case ResultChart::DropperLengths:
+        return tr("Dropper unstretched (cut) lengths l0 along the line.");
+    case ResultChart::DropperForces:
+        return tr("Dropper forces in the static state.");
     case ResultChart::Elasticity:
         return tr("Elasticity of the contact wires: static uplift per unit upward force along the line.");
     case ResultChart::ContactForce: {
-        const QString band = model.analysis.filters.empty()
-                                 ? tr("unfiltered")
-                                 : tr("filtered %1–%2 Hz")
-                                       .arg(model.analysis.filters.front().low)
-                                       .arg(model.analysis.filters.front().high);
-        return tr("Contact force, %1, against the pantograph position; the analysis section is shaded, supports "
+        const QString band = model.analysis.filters.empty() ? tr("unfiltered")
+                                                            : tr("filtered %1–%2 Hz")
+                                                                  .arg(model.analysis.filters.front().low)
+                                                                  .arg(model.analysis.filters.front().high);
+        return tr("Contact force, %1, against the pantograph position; the analysis section is shaded, "
+                  "supports "
                   "are dashed, droppers ticked at the bottom.")
             .arg(band);
     }
     case ResultChart::ForceHistogram:
         return tr("Histogram of the filtered contact force in the analysis section, with its statistics.");
     case ResultChart::ForceSpectrum:
-        return tr("Power spectral density (Welch) of the contact force in the analysis section, with the span- and "
-                  "dropper-passing frequencies.");
-    case ResultChart::SupportUplift: return tr("Largest uplift of the contact wire at every support.");
-    case ResultChart::Count: break;
+        return tr(
+            "Power spectral density (Welch) of the contact force in the analysis section, with the span- and "
+            "dropper-passing frequencies.");
+    case ResultChart::SupportUplift:
+        return tr("Largest uplift of the contact wire at every support.");
+    case ResultChart::Count:
+        break;
     }
     return QString();
 }
 
 struct PageGeometry {
-    QRectF body;          // device pixels
-    double margin = 0.0;  // device pixels
+    QRectF body;         // device pixels
+    double margin = 0.0; // device pixels
     QSizeF page;
 };
 
@@ -89,9 +97,10 @@ public:
         m_painter.setPen(QColor(80, 80, 80));
         const QRectF& b = m_geometry.body;
         const double gap = 0.35 * m_geometry.margin;
-        m_painter.drawText(QRectF(b.left(), 0, b.width(), m_geometry.margin - gap), Qt::AlignLeft | Qt::AlignBottom,
-                           m_header);
-        m_painter.drawLine(QPointF(b.left(), m_geometry.margin - 0.7 * gap), QPointF(b.right(), m_geometry.margin - 0.7 * gap));
+        m_painter.drawText(QRectF(b.left(), 0, b.width(), m_geometry.margin - gap),
+                           Qt::AlignLeft | Qt::AlignBottom, m_header);
+        m_painter.drawLine(QPointF(b.left(), m_geometry.margin - 0.7 * gap),
+                           QPointF(b.right(), m_geometry.margin - 0.7 * gap));
         m_painter.drawText(QRectF(b.left(), b.bottom() + gap, b.width(), m_geometry.margin - gap),
                            Qt::AlignRight | Qt::AlignTop, tr("Page %1 of %2").arg(m_page).arg(m_pages));
         m_painter.setPen(Qt::black);
@@ -125,8 +134,10 @@ public:
                 const QSize layout(kChartLayoutWidth, static_cast<int>(kChartLayoutWidth * kChartAspect));
                 figure.chart->renderInto(m_painter, target, layout);
             } else if (!figure.image.isNull()) {
-                const QSizeF size = QSizeF(figure.image.size()).scaled(b.width(), slot * 0.85, Qt::KeepAspectRatio);
-                target = QRectF(b.left() + 0.5 * (b.width() - size.width()), top, size.width(), size.height());
+                const QSizeF size =
+                    QSizeF(figure.image.size()).scaled(b.width(), slot * 0.85, Qt::KeepAspectRatio);
+                target =
+                    QRectF(b.left() + 0.5 * (b.width() - size.width()), top, size.width(), size.height());
                 m_painter.drawImage(target, figure.image);
             }
             m_painter.setFont(captionFont);
@@ -201,14 +212,15 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
     }
     if (!options.view3D.isNull()) {
         const UpliftFrame frame = maxUpliftFrame(result);
-        figures.push_back({nullptr, options.view3D,
-                           frame.frame < 0
-                               ? tr("3D view of the line in the static state.")
-                               : tr("3D view at the largest uplift of the contact wire in the analysis section: "
-                                    "%1 mm at x = %2 m, t = %3 s (animation frame %4).")
-                                     .arg(QString::number(1000.0 * frame.uplift, 'f', 1),
-                                          QString::number(frame.x, 'f', 1), QString::number(frame.time, 'f', 3))
-                                     .arg(frame.frame + 1)});
+        figures.push_back(
+            {nullptr, options.view3D,
+             frame.frame < 0
+                 ? tr("3D view of the line in the static state.")
+                 : tr("3D view at the largest uplift of the contact wire in the analysis section: "
+                      "%1 mm at x = %2 m, t = %3 s (animation frame %4).")
+                       .arg(QString::number(1000.0 * frame.uplift, 'f', 1), QString::number(frame.x, 'f', 1),
+                            QString::number(frame.time, 'f', 3))
+                       .arg(frame.frame + 1)});
     }
     // The elevation view (its picture made by the caller, as for the 3D view) follows the 3D view.
     if (!options.elevation.isNull()) {

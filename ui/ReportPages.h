@@ -7,7 +7,6 @@
 
 #include <QImage>
 #include <QString>
-
 #include <memory>
 #include <vector>
 
@@ -17,7 +16,7 @@ class QTextDocument;
 namespace catenary {
 struct JobResult;
 struct Model;
-}
+} // namespace catenary
 
 namespace catenary::ui {
 

@@ -8,9 +8,15 @@ namespace catenary::ui::report {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("ReportWriter", text); }
-QString g(double value, int digits = 6) { return QString::number(value, 'g', digits); }
-QString fixed(double value, int decimals) { return QString::number(value, 'f', decimals); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ReportWriter", text);
+}
+QString g(double value, int digits = 6) {
+    return QString::number(value, 'g', digits);
+}
+QString fixed(double value, int decimals) {
+    return QString::number(value, 'f', decimals);
+}
 
 QString numberList(const std::vector<double>& values) {
     QStringList items;
@@ -22,9 +28,12 @@ QString numberList(const std::vector<double>& values) {
 
 QString supportKindName(SupportKind kind) {
     switch (kind) {
-    case SupportKind::Fixed: return tr("fixed");
-    case SupportKind::Spring: return tr("spring");
-    case SupportKind::Truss: return tr("truss");
+    case SupportKind::Fixed:
+        return tr("fixed");
+    case SupportKind::Spring:
+        return tr("spring");
+    case SupportKind::Truss:
+        return tr("truss");
     }
     return QString();
 }
@@ -74,23 +83,26 @@ QString titleBlock(const Model& model, const QString& modelFile, const QString& 
     QString html = QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\" width=\"100%\" "
                                   "style=\"border-collapse: collapse; border-color: #000;\">");
     const auto pair = [](const QString& k1, const QString& v1, const QString& k2, const QString& v2) {
-        return QStringLiteral("<tr><td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%1</b></td><td width=\"35%\">%2</td>"
-                              "<td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%3</b></td><td width=\"35%\">%4</td></tr>")
+        return QStringLiteral(
+                   "<tr><td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%1</b></td><td width=\"35%\">%2</td>"
+                   "<td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%3</b></td><td width=\"35%\">%4</td></tr>")
             .arg(k1, v1, k2, v2);
     };
     html += pair(tr("Project"), cell(p.name), tr("Revision"), cell(p.revision));
     html += pair(tr("Line"), cell(p.line), tr("Date"), cell(p.date));
     html += pair(tr("Model"), cell(model.name), tr("Author"), cell(p.author));
-    html += pair(tr("Model file"), modelFile.isEmpty() ? tr("(not saved)") : modelFile.toHtmlEscaped(), tr("Written"),
-                 written.toHtmlEscaped());
+    html += pair(tr("Model file"), modelFile.isEmpty() ? tr("(not saved)") : modelFile.toHtmlEscaped(),
+                 tr("Written"), written.toHtmlEscaped());
     return html + QStringLiteral("</table>");
 }
 
 QString dropperTable(const Model& model, int& tableNumber) {
-    QString html = tableCaption(tableNumber, tr("Dropper patterns (positions from the left support of each span)"));
-    html += tableStart() + tableRow({tr("Section"), tr("Upper → lower wire"), tr("Positions [m]"), tr("Spans"),
-                                     tr("EA [N]"), tr("Mass [kg/m]"), tr("Clamps upper / lower [kg]")},
-                                    true);
+    QString html =
+        tableCaption(tableNumber, tr("Dropper patterns (positions from the left support of each span)"));
+    html +=
+        tableStart() + tableRow({tr("Section"), tr("Upper → lower wire"), tr("Positions [m]"), tr("Spans"),
+                                 tr("EA [N]"), tr("Mass [kg/m]"), tr("Clamps upper / lower [kg]")},
+                                true);
     bool any = false;
     for (const SectionSpec& section : model.sections) {
         for (const DropperSpec& d : section.droppers) {
@@ -99,10 +111,11 @@ QString dropperTable(const Model& model, int& tableNumber) {
             for (int s : d.spans) {
                 spans << QString::number(s);
             }
-            html += tableRow({cell(section.name), cell(d.upperWire) + QStringLiteral(" → ") + cell(d.lowerWire),
-                              numberList(d.positions), spans.isEmpty() ? tr("all") : spans.join(QStringLiteral(", ")),
-                              g(d.axialStiffness, 4), g(d.massPerLength, 4),
-                              QStringLiteral("%1 / %2").arg(g(d.clampMassUpper, 4), g(d.clampMassLower, 4))});
+            html += tableRow(
+                {cell(section.name), cell(d.upperWire) + QStringLiteral(" → ") + cell(d.lowerWire),
+                 numberList(d.positions), spans.isEmpty() ? tr("all") : spans.join(QStringLiteral(", ")),
+                 g(d.axialStiffness, 4), g(d.massPerLength, 4),
+                 QStringLiteral("%1 / %2").arg(g(d.clampMassUpper, 4), g(d.clampMassLower, 4))});
         }
     }
     if (!any) {
@@ -112,14 +125,16 @@ QString dropperTable(const Model& model, int& tableNumber) {
 }
 
 QString supportTable(const Model& model, int& tableNumber) {
-    QString html = tableCaption(tableNumber, tr("Supports (wires not listed are fixed at the intermediate supports)"));
+    QString html =
+        tableCaption(tableNumber, tr("Supports (wires not listed are fixed at the intermediate supports)"));
     html += tableStart() + tableRow({tr("Section"), tr("Where"), tr("Type"), tr("Stiffness [N/m]"),
                                      tr("Damping [N s/m]"), tr("Mass [kg]"), tr("Truss members")},
                                     true);
     for (const SectionSpec& section : model.sections) {
         html += tableRow(supportCells(cell(section.name), tr("section ends, all wires"), section.ends));
         for (const WireSupportSpec& w : section.supports) {
-            html += tableRow(supportCells(cell(section.name), tr("intermediate, %1").arg(cell(w.wire)), w.support));
+            html += tableRow(
+                supportCells(cell(section.name), tr("intermediate, %1").arg(cell(w.wire)), w.support));
         }
     }
     return html + QStringLiteral("</table>");
@@ -135,19 +150,21 @@ QString pantographTables(const Model& model, int& tableNumber) {
         for (const LiftTablePoint& point : p.liftTable) {
             lift << tr("%1 N at %2 km/h").arg(g(point.force, 4), g(point.speed * 3.6, 6));
         }
-        html += tableCaption(tableNumber, tr("Pantograph model '%1': stages (stage 1 is the head, the last the frame "
-                                             "on the roof)")
-                                              .arg(QString::fromStdString(p.name)));
+        html += tableCaption(tableNumber,
+                             tr("Pantograph model '%1': stages (stage 1 is the head, the last the frame "
+                                "on the roof)")
+                                 .arg(QString::fromStdString(p.name)));
         html += QStringLiteral("<p>%1</p>")
-                    .arg(tr("Static force F0 %1 N, contact stiffness %2 N/m, head half-width %3 m, friction smoothing "
+                    .arg(tr("Static force F0 %1 N, contact stiffness %2 N/m, head half-width %3 m, friction "
+                            "smoothing "
                             "%4 m/s, aerodynamic lift table: %5.")
                              .arg(g(p.staticForce, 5), g(p.contactStiffness, 5), g(p.headHalfWidth, 4),
                                   g(p.frictionSmoothing, 4),
                                   lift.isEmpty() ? tr("none") : lift.join(QStringLiteral(", "))));
-        html += tableStart() + tableRow({tr("Stage"), tr("Mass m [kg]"), tr("Stiffness k [N/m]"),
-                                         tr("Damping c [N s/m]"), tr("Dry friction Ff [N]"),
-                                         tr("Lift coefficient cL [N s²/m²]")},
-                                        true);
+        html += tableStart() +
+                tableRow({tr("Stage"), tr("Mass m [kg]"), tr("Stiffness k [N/m]"), tr("Damping c [N s/m]"),
+                          tr("Dry friction Ff [N]"), tr("Lift coefficient cL [N s²/m²]")},
+                         true);
         for (std::size_t i = 0; i < p.stages.size(); ++i) {
             const PantographStage& s = p.stages[i];
             html += tableRow({QString::number(i + 1), g(s.mass, 5), g(s.stiffness, 5), g(s.damping, 5),
@@ -162,8 +179,9 @@ QString trainTable(const Model& model, int& tableNumber) {
     if (model.train.pantographs.empty()) {
         return QString();
     }
-    QString html = tableCaption(tableNumber, tr("Train: %1 km/h, reference at x = %2 m at t = 0")
-                                                 .arg(fixed(model.train.speed * 3.6, 1), g(model.train.start)));
+    QString html =
+        tableCaption(tableNumber, tr("Train: %1 km/h, reference at x = %2 m at t = 0")
+                                      .arg(fixed(model.train.speed * 3.6, 1), g(model.train.start)));
     html += tableStart() + tableRow({tr("Pantograph"), tr("Model"), tr("Offset [m]")}, true);
     for (const PantographSpec& p : model.train.pantographs) {
         html += tableRow({cell(p.name), cell(p.model), g(p.offset)});
@@ -190,30 +208,35 @@ QString settingsTable(const Model& model, int& tableNumber) {
     const DynamicsSpec& dyn = model.dynamics;
     const IntegratorSpec& integ = dyn.integrator;
     html += tableRow({tr("Damping"), damping});
-    html += tableRow({tr("Element length (largest)"), tr("%1 m").arg(g(model.discretization.maxElementLength))});
-    html += tableRow({tr("Mass matrix"), model.discretization.mass == MassMatrix::Lumped ? tr("lumped")
-                                                                                         : tr("consistent")});
+    html +=
+        tableRow({tr("Element length (largest)"), tr("%1 m").arg(g(model.discretization.maxElementLength))});
+    html += tableRow({tr("Mass matrix"),
+                      model.discretization.mass == MassMatrix::Lumped ? tr("lumped") : tr("consistent")});
     html += tableRow({tr("Dynamic run"), dyn.enabled ? tr("yes") : tr("no (statics only)")});
     html += tableRow({tr("Integrator"), tr("%1 (αm = %2, αf = %3, β = %4, γ = %5)")
-                                             .arg(cell(integ.name), g(integ.alphaM, 4), g(integ.alphaF, 4),
-                                                  g(integ.beta, 4), g(integ.gamma, 4))});
-    html += tableRow({tr("Time step"), dyn.timeStep ? tr("%1 s").arg(g(*dyn.timeStep, 4))
-                                                    : tr("Courant number %1").arg(g(dyn.courant.value_or(0.5), 4))});
+                                            .arg(cell(integ.name), g(integ.alphaM, 4), g(integ.alphaF, 4),
+                                                 g(integ.beta, 4), g(integ.gamma, 4))});
+    html += tableRow({tr("Time step"), dyn.timeStep
+                                           ? tr("%1 s").arg(g(*dyn.timeStep, 4))
+                                           : tr("Courant number %1").arg(g(dyn.courant.value_or(0.5), 4))});
     html += tableRow({tr("Duration"), tr("%1 s").arg(g(dyn.duration))});
     html += tableRow({tr("Probe output rate / animation frame rate"),
                       tr("%1 Hz / %2 Hz").arg(g(dyn.outputRate), g(dyn.frameRate))});
-    html += tableRow({tr("Motion"), dyn.plane == Plane::Vertical ? tr("vertical plane (x-z) only") : tr("3D")});
-    html += tableRow({tr("Dropper slackening"), dyn.dropperSlack ? tr("on, at most %1 solves per step")
-                                                                       .arg(dyn.maxSlackIterations)
-                                                                 : tr("off")});
+    html +=
+        tableRow({tr("Motion"), dyn.plane == Plane::Vertical ? tr("vertical plane (x-z) only") : tr("3D")});
+    html += tableRow(
+        {tr("Dropper slackening"),
+         dyn.dropperSlack ? tr("on, at most %1 solves per step").arg(dyn.maxSlackIterations) : tr("off")});
     const AnalysisSpec& a = model.analysis;
     QStringList filters;
     for (const FilterSpec& f : a.filters) {
         filters << tr("%1–%2 Hz").arg(g(f.low), g(f.high));
     }
-    html += tableRow({tr("Analysis section"), !a.from && !a.to ? tr("the whole run")
-                                              : tr("%1 to %2").arg(a.from ? tr("%1 m").arg(g(*a.from)) : tr("start"),
-                                                                   a.to ? tr("%1 m").arg(g(*a.to)) : tr("end"))});
+    html += tableRow({tr("Analysis section"),
+                      !a.from && !a.to ? tr("the whole run")
+                                       : tr("%1 to %2")
+                                             .arg(a.from ? tr("%1 m").arg(g(*a.from)) : tr("start"),
+                                                  a.to ? tr("%1 m").arg(g(*a.to)) : tr("end"))});
     html += tableRow({tr("Contact-force sampling / histogram bin"),
                       tr("%1 Hz / %2 N").arg(g(a.sampleRate), g(a.histogramBin))});
     html += tableRow({tr("Filter bands (the first is assessed)"), filters.join(QStringLiteral(", "))});

@@ -5,7 +5,6 @@
 #include "model/Model.h"
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 namespace catenary {

@@ -5,7 +5,6 @@
 #include "DxfExport.h"
 #include "ReportWriter.h"
 #include "UiTestSupport.h"
-
 #include "io/ModelIO.h"
 #include "run/Job.h"
 
@@ -15,9 +14,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTextDocument>
-
 #include <gtest/gtest.h>
-
 #include <memory>
 
 using namespace catenary;
@@ -92,10 +89,11 @@ TEST(ReportTest, VectorChartsTablesTitleBlockAndDescription) {
     const QString text = pdfText(pdf);
     ASSERT_FALSE(text.isEmpty());
     // every chart with data is a numbered figure with its caption on a figure page
-    for (const char* caption : {"Wire heights along the line in the static state.", "Dropper forces in the static state.",
-                                "Contact force, filtered 0–20 Hz, against the pantograph position",
-                                "Histogram of the filtered contact force", "Power spectral density (Welch)",
-                                "Largest uplift of the contact wire at every support."}) {
+    for (const char* caption :
+         {"Wire heights along the line in the static state.", "Dropper forces in the static state.",
+          "Contact force, filtered 0–20 Hz, against the pantograph position",
+          "Histogram of the filtered contact force", "Power spectral density (Welch)",
+          "Largest uplift of the contact wire at every support."}) {
         EXPECT_TRUE(text.contains(QString::fromUtf8(caption))) << caption;
     }
     const QRegularExpression figure(QStringLiteral("Figure (\\d+): "));
@@ -103,13 +101,15 @@ TEST(ReportTest, VectorChartsTablesTitleBlockAndDescription) {
     for (auto it = figure.globalMatch(text); it.hasNext();) {
         figures = std::max(figures, it.next().captured(1).toInt());
     }
-    EXPECT_GE(figures, 8); // heights, lengths, forces, elasticity, probes x2 (if any), contact, histogram, ...
+    EXPECT_GE(figures,
+              8); // heights, lengths, forces, elasticity, probes x2 (if any), contact, histogram, ...
     // (b) the tables, numbered and captioned
-    for (const char* title : {"Table 1: Tension sections", "Wires", "Dropper patterns", "Supports",
-                              "Pantograph model", "Train: 250.0 km/h", "Damping, discretization, dynamics and analysis",
-                              "Static equilibrium and form-finding", "Run summary",
-                              "Statistics of the contact force in the analysis section",
-                              "Assessment of the contact force against the accepted ranges", "Dry friction Ff"}) {
+    for (const char* title :
+         {"Table 1: Tension sections", "Wires", "Dropper patterns", "Supports", "Pantograph model",
+          "Train: 250.0 km/h", "Damping, discretization, dynamics and analysis",
+          "Static equilibrium and form-finding", "Run summary",
+          "Statistics of the contact force in the analysis section",
+          "Assessment of the contact force against the accepted ranges", "Dry friction Ff"}) {
         EXPECT_TRUE(text.contains(QString::fromUtf8(title))) << title;
     }
     // (c) the title block on page 1
@@ -157,8 +157,9 @@ TEST(ReportTest, PictureOfTheViewIsTheOnlyBitmap) {
     ASSERT_TRUE(writeReport(pdf, model, *result, options));
     EXPECT_EQ(bitmapCount(pdf), 1);
     const QString text = pdfText(pdf).simplified();
-    EXPECT_TRUE(text.contains(QStringLiteral("3D view at the largest uplift of the contact wire in the analysis section: %1 mm")
-                                  .arg(QString::number(1000.0 * peak.uplift, 'f', 1))))
+    EXPECT_TRUE(text.contains(
+        QStringLiteral("3D view at the largest uplift of the contact wire in the analysis section: %1 mm")
+            .arg(QString::number(1000.0 * peak.uplift, 'f', 1))))
         << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("t = %1 s").arg(QString::number(peak.time, 'f', 3))));
 }
@@ -172,11 +173,12 @@ TEST(DxfExportTest, MetresAndTitleBlock) {
     ASSERT_TRUE(file.open(QIODevice::ReadOnly));
     const QString data = QString::fromUtf8(file.readAll());
     // header variable, group code 70, value 6 (metres)
-    EXPECT_TRUE(data.contains(QRegularExpression(QStringLiteral("\\$INSUNITS\\n +70\\n6\\n")))) << data.left(600).toStdString();
+    EXPECT_TRUE(data.contains(QRegularExpression(QStringLiteral("\\$INSUNITS\\n +70\\n6\\n"))))
+        << data.left(600).toStdString();
     EXPECT_LT(data.indexOf(QStringLiteral("$INSUNITS")), data.indexOf(QStringLiteral("ENTITIES")));
     // the title block: its entries as TEXT on layer TITLE
-    for (const char* entry : {"PROJECT", "Upgrade Northfield", "LINE", "Line 42 km 10-16", "REVISION", "AUTHOR",
-                              "J. Smith", "DATE", "2026-12-16", "MODEL", "UNITS"}) {
+    for (const char* entry : {"PROJECT", "Upgrade Northfield", "LINE", "Line 42 km 10-16", "REVISION",
+                              "AUTHOR", "J. Smith", "DATE", "2026-12-16", "MODEL", "UNITS"}) {
         EXPECT_TRUE(data.contains(QStringLiteral("\n  1\n%1\n").arg(QString::fromUtf8(entry)))) << entry;
     }
     EXPECT_TRUE(data.contains(QString::fromStdString("\n  1\n" + model.name + "\n")));
