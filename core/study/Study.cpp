@@ -7,6 +7,7 @@
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
+#include "util/Progress.h"
 
 #include <array>
 #include <charconv>
@@ -328,10 +329,12 @@ std::string applyParameters(const std::string& canonicalModel, const std::vector
     return doc.dump();
 }
 
-PreparedStudy prepareStudy(const StudySpec& spec) {
+PreparedStudy prepareStudy(const StudySpec& spec) { return prepareStudy(spec, loadModel(spec.model)); }
+
+PreparedStudy prepareStudy(const StudySpec& spec, const Model& base) {
     PreparedStudy study;
     study.spec = spec;
-    study.base = loadModel(spec.model);
+    study.base = base;
     for (const PantographSpec& p : study.base.train.pantographs) {
         study.pantographs.push_back(p.name);
     }
@@ -369,12 +372,13 @@ std::string caseFolder(const PreparedStudy& study, std::size_t number) {
     return "case-" + digits;
 }
 
-CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const std::filesystem::path& outDir) {
+CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const std::filesystem::path& outDir,
+                   std::stop_token stop) {
     CaseResult r;
     r.number = studyCase.number;
     const auto start = std::chrono::steady_clock::now();
     try {
-        const JobResult job = runJob(studyCase.model, true);
+        const JobResult job = runJob(studyCase.model, true, nullptr, stop);
         if (!outDir.empty()) {
             writeResults(studyCase.model, job, outDir / caseFolder(study, studyCase.number));
         }
@@ -388,6 +392,11 @@ CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const
         }
         r.ok = true;
         r.status = "ok";
+    } catch (const Cancelled&) {
+        r.ok = false;
+        r.status = kCancelledStatus;
+        r.pantographs.clear();
+        r.maxUpliftAtSupports.reset();
     } catch (const std::exception& e) {
         r.ok = false;
         r.status = e.what();

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,9 @@ struct PreparedStudy {
 // Loads the model and builds and validates every case. Throws ModelError: a case whose model
 // does not load is reported as "case N (/train/speed_km_h = 0): /train/speed_km_h: ...".
 PreparedStudy prepareStudy(const StudySpec& spec);
+// The same for a model in memory (e.g. the open, possibly unsaved document); spec.model is only
+// its name in the outputs and is not read.
+PreparedStudy prepareStudy(const StudySpec& spec, const Model& base);
 
 std::string caseFolder(const PreparedStudy& study, std::size_t number); // "case-001"
 
@@ -89,8 +93,11 @@ struct CaseResult {
 };
 
 // Runs one case and, when outDir is not empty, writes its results to outDir/case-NNN. Never
-// throws for a failing case: the error message goes to status.
-CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const std::filesystem::path& outDir);
+// throws for a failing case: the error message goes to status. A stop request ends the run at
+// the solver's next check with status kCancelledStatus (and no folder).
+inline constexpr const char* kCancelledStatus = "cancelled";
+CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const std::filesystem::path& outDir,
+                   std::stop_token stop = {});
 
 // Compact text form of a result (JSON), to pass results between processes.
 std::string encodeResult(const CaseResult& result);

@@ -1,5 +1,7 @@
 #include "study/SweepReport.h"
 
+#include "study/ParameterLabel.h"
+
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 #include "util/Markdown.h"
@@ -266,8 +268,9 @@ std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& 
     }
     std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
 
+    const std::string axisName = parameterLabel(param.path); // "train speed [km/h]", not the pointer
     text(width / 2, 22, "Contact force of " + (pantograph.empty() ? std::string("-") : pantograph) + " against " +
-                            param.path, "middle", " font-size=\"14\"");
+                            axisName.substr(0, axisName.find(" [")), "middle", " font-size=\"14\"");
     if (points.empty()) {
         text(width / 2, height / 2, "no finished case with a pantograph to plot", "middle");
         return svg + "</svg>\n";
@@ -329,7 +332,7 @@ std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& 
     std::snprintf(buf, sizeof buf, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
                                    "stroke=\"black\"/>\n", left, top, plotW, plotH);
     svg += buf;
-    text(left + plotW / 2, height - 15, param.path, "middle");
+    text(left + plotW / 2, height - 15, axisName, "middle");
     // text() formats into buf itself: the rotation needs its own storage.
     const std::string rotation = " transform=\"rotate(-90 18 " + tickLabel(top + plotH / 2) + ")\"";
     text(18, top + plotH / 2, "contact force (N)", "middle", rotation.c_str());

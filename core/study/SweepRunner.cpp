@@ -14,8 +14,12 @@ unsigned defaultThreads(unsigned processes) {
 
 std::vector<CaseResult> runCases(const PreparedStudy& study, const std::vector<std::size_t>& indices,
                                  unsigned threads, const std::filesystem::path& outDir,
-                                 const CaseFinished& onFinished) {
+                                 const CaseFinished& onFinished, std::stop_token stop) {
     std::vector<CaseResult> results(indices.size());
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        results[k].number = study.cases.at(indices[k]).number; // what a case never started reports
+        results[k].status = kCancelledStatus;
+    }
     if (indices.empty()) {
         return results;
     }
@@ -29,8 +33,8 @@ std::vector<CaseResult> runCases(const PreparedStudy& study, const std::vector<s
     std::size_t finished = 0;
     // Threads take the next case as they become free: cases of unequal length balance themselves.
     auto worker = [&] {
-        for (std::size_t k = next++; k < indices.size(); k = next++) {
-            CaseResult r = runCase(study, study.cases.at(indices[k]), outDir);
+        for (std::size_t k = next++; k < indices.size() && !stop.stop_requested(); k = next++) {
+            CaseResult r = runCase(study, study.cases.at(indices[k]), outDir, stop);
             const std::lock_guard lock(reportMutex);
             results[k] = std::move(r);
             ++finished;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <stop_token>
 #include <vector>
 
 namespace catenary::study {
@@ -16,10 +17,12 @@ using CaseFinished = std::function<void(const CaseResult& result, std::size_t fi
 
 // Runs the cases with the given 0-based indices into study.cases on `threads` threads (0: the
 // hardware concurrency) and returns their results in the order of `indices`. Each case writes
-// its folder under outDir (none when outDir is empty).
+// its folder under outDir (none when outDir is empty). After a stop request no case starts, the
+// running ones end at their solver's next check, and every case not finished reports status
+// kCancelledStatus (onFinished is called for those that were running only).
 std::vector<CaseResult> runCases(const PreparedStudy& study, const std::vector<std::size_t>& indices,
                                  unsigned threads, const std::filesystem::path& outDir,
-                                 const CaseFinished& onFinished = {});
+                                 const CaseFinished& onFinished = {}, std::stop_token stop = {});
 
 // The default number of threads: the hardware concurrency divided among `processes` sharing the
 // machine, at least 1.

@@ -183,3 +183,47 @@ TEST(Sweep, ThreadedRunWritesRowsAndReportsFailedCases) {
     EXPECT_TRUE(svg.ends_with("</svg>\n"));
     fs::remove_all(out);
 }
+
+TEST(Sweep, SvgNamesTheParameterByItsLabel) {
+    const PreparedStudy study = prepareStudy(loadStudy(kSweepDir / "tiny-study.json"));
+    std::vector<CaseResult> results;
+    for (const StudyCase& c : study.cases) {
+        CaseResult r;
+        r.number = c.number;
+        r.ok = true;
+        r.status = "ok";
+        r.pantographs.push_back({study.pantographs.front(), 100.0 + static_cast<double>(c.number), 20.0, 160.0, 40.0,
+                                 150.0, 50.0, 0.0});
+        results.push_back(r);
+    }
+    const std::string svg = sweepSvg(study, results);
+    EXPECT_NE(svg.find(">train speed [km/h]</text>"), std::string::npos) << svg;
+    EXPECT_NE(svg.find("against train speed</text>"), std::string::npos);
+    EXPECT_EQ(svg.find("/train/speed_km_h"), std::string::npos);
+}
+
+TEST(Sweep, ModelInMemoryAndStop) {
+    // A study of a model in memory (the unsaved document): spec.model is not read.
+    StudySpec spec = loadStudy(kSweepDir / "tiny-study.json");
+    Model base = loadModel(spec.model);
+    base.name = "changed in memory";
+    spec.model = "/nonexistent/unsaved.json";
+    const PreparedStudy study = prepareStudy(spec, base);
+    ASSERT_EQ(study.cases.size(), 3u);
+    EXPECT_EQ(study.base.name, "changed in memory");
+    EXPECT_NEAR(study.cases[2].model.train.speed * 3.6, 220.0, 1e-9);
+
+    // A stop requested before the start: no case runs, each reports "cancelled".
+    std::stop_source source;
+    source.request_stop();
+    int reported = 0;
+    const std::vector<CaseResult> results = runCases(
+        study, {0, 1, 2}, 2, {}, [&](const CaseResult&, std::size_t, std::size_t) { ++reported; }, source.get_token());
+    EXPECT_EQ(reported, 0);
+    ASSERT_EQ(results.size(), 3u);
+    for (std::size_t k = 0; k < results.size(); ++k) {
+        EXPECT_EQ(results[k].number, k + 1);
+        EXPECT_FALSE(results[k].ok);
+        EXPECT_EQ(results[k].status, kCancelledStatus);
+    }
+}
