@@ -48,6 +48,7 @@ void ChartView::clearSeries(const QString& title, const QString& xTitle, const Q
         delete axis;
     }
     m_bands.clear();
+    m_yBands.clear();
     m_lines.clear();
     m_overlays.clear();
     for (const TopLabel& label : m_topLabels) {
@@ -149,7 +150,7 @@ void ChartView::updateOverlays() {
     }
     const double lo = m_axisY ? m_axisY->min() : m_logAxisY->min();
     const double hi = m_axisY ? m_axisY->max() : m_logAxisY->max();
-    std::size_t k = 0;
+    std::size_t k = m_yBands.size(); // the y bands come first and keep their extent
     for (const Band& band : m_bands) {
         auto* area = qobject_cast<QAreaSeries*>(m_overlays[k++]);
         area->upperSeries()->replace({QPointF(band.x0, hi), QPointF(band.x1, hi)});
@@ -201,6 +202,27 @@ QLineSeries* ChartView::addSeries(const QString& name, const QList<QPointF>& poi
 }
 
 void ChartView::addBand(const QString& name, double x0, double x1) { m_bands.push_back({name, x0, x1}); }
+
+void ChartView::addYBand(const QString& name, double y0, double y1, std::optional<std::pair<double, double>> x) {
+    m_yBands.push_back({name, std::min(y0, y1), std::max(y0, y1), x});
+}
+
+void ChartView::addYBandSeries(double x0, double x1) {
+    QStringList named; // one legend entry per name
+    for (const YBand& band : m_yBands) {
+        const auto [b0, b1] = band.x.value_or(std::pair(x0, x1));
+        auto* upper = new QLineSeries;
+        upper->replace({QPointF(b0, band.y1), QPointF(b1, band.y1)});
+        auto* lower = new QLineSeries;
+        lower->replace({QPointF(b0, band.y0), QPointF(b1, band.y0)});
+        auto* area = new QAreaSeries(upper, lower);
+        area->setName(band.name);
+        area->setColor(QColor(60, 170, 90, 50));
+        area->setBorderColor(QColor(30, 130, 60, 170));
+        addOverlay(area, !named.contains(band.name));
+        named << band.name;
+    }
+}
 
 void ChartView::setNote(const QString& text) {
     m_note->setPlainText(text);
@@ -277,6 +299,11 @@ void ChartView::finish() {
         const double pad = 0.05 * std::max(hi - lo, 1e-12 + 1e-6 * std::abs(hi));
         return std::pair(m_yFromZero && lo >= 0.0 ? 0.0 : lo - pad, hi + pad);
     };
+    const double dataX0 = x0, dataX1 = x1;
+    for (const YBand& band : m_yBands) {
+        y0 = std::min(y0, band.y0);
+        y1 = std::max(y1, band.y1);
+    }
     std::tie(y0, y1) = padded(y0, y1);
     for (const Band& band : m_bands) {
         x0 = std::min(x0, band.x0);
@@ -288,12 +315,13 @@ void ChartView::finish() {
     m_preferredRange = QRectF(QPointF(px0, py0), QPointF(px1, py1));
     // overlays first, so that the data is drawn over them
     const QList<QAbstractSeries*> dataSeries = chart()->series();
-    const bool overlays = !m_bands.empty() || !m_lines.empty();
+    const bool overlays = !m_bands.empty() || !m_lines.empty() || !m_yBands.empty();
     if (overlays) {
         for (QAbstractSeries* series : dataSeries) {
             chart()->removeSeries(series);
         }
     }
+    addYBandSeries(dataX0, dataX1);
     for (const Band& band : m_bands) {
         auto* area = new QAreaSeries(new QLineSeries, new QLineSeries);
         area->setName(band.name);

@@ -34,6 +34,10 @@ public:
     // A shaded band from x0 to x1 over the full height (e.g. the analysis section), drawn when
     // the axes are fitted; it does not count in the fitted range.
     void addBand(const QString& name, double x0, double x1);
+    // A shaded horizontal band from y0 to y1 (e.g. an accepted range) from x0 to x1, or across
+    // the whole x range of the data when x is not given; it counts in the fitted range.
+    void addYBand(const QString& name, double y0, double y1, std::optional<std::pair<double, double>> x = {});
+    int yBandCount() const { return static_cast<int>(m_yBands.size()); }
     // Vertical lines over the full height at each x (e.g. supports), one legend entry for all.
     void addVerticalLines(const QString& name, const std::vector<double>& xs, const QColor& colour,
                           Qt::PenStyle style = Qt::DotLine);
@@ -101,6 +105,13 @@ private:
     QValueAxis* m_axisY = nullptr;
     QLogValueAxis* m_logAxisY = nullptr;
     std::vector<Band> m_bands;
+    struct YBand {
+        QString name;
+        double y0, y1;
+        std::optional<std::pair<double, double>> x;
+    };
+    std::vector<YBand> m_yBands;
+    void addYBandSeries(double x0, double x1);
     std::vector<Lines> m_lines;
     std::vector<QAbstractSeries*> m_overlays; // drawn from the y range: bands, lines, ticks
     struct TopLabel {

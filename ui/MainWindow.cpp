@@ -10,6 +10,7 @@
 #include "ReportWriter.h"
 #include "ResultsPanel.h"
 #include "RunController.h"
+#include "StudyPanel.h"
 #include "ViewPanel.h"
 #include "WorkEstimateLabel.h"
 
@@ -123,6 +124,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_tabs->addTab(m_view, tr("3D view"));
     m_tabs->addTab(m_results, tr("Results"));
     m_tabs->addTab(m_problemsPage, tr("Model problems"));
+    m_studyPanel = new StudyPanel(m_document);
+    m_tabs->addTab(m_studyPanel, tr("Study"));
     setCentralWidget(m_tabs);
 
     createDocks();
@@ -318,6 +321,7 @@ void MainWindow::createActions() {
     view->addAction(tr("Results"), this, [this] { m_tabs->setCurrentWidget(m_results); });
     view->addAction(tr("Assessment"), this, [this] { showTab(QStringLiteral("assessment")); });
     view->addAction(tr("Model problems"), this, [this] { m_tabs->setCurrentWidget(m_problemsPage); });
+    view->addAction(tr("Parameter study"), this, [this] { showTab(QStringLiteral("study")); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Catenary Studio"), this, [this] {
@@ -623,7 +627,7 @@ QStringList MainWindow::tabNames() {
             QStringLiteral("displacement"), QStringLiteral("velocity"), QStringLiteral("heights"),
             QStringLiteral("lengths"), QStringLiteral("forces"), QStringLiteral("elasticity"), QStringLiteral("contact"),
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
-            QStringLiteral("statistics")};
+            QStringLiteral("statistics"), QStringLiteral("study")};
 }
 
 bool MainWindow::showTab(const QString& name) {
@@ -643,6 +647,10 @@ bool MainWindow::showTab(const QString& name) {
     if (key == QLatin1String("assessment")) {
         m_tabs->setCurrentWidget(m_results);
         m_results->showAssessment();
+        return true;
+    }
+    if (key == QLatin1String("study")) {
+        m_tabs->setCurrentWidget(m_studyPanel);
         return true;
     }
     if (key == QLatin1String("statistics")) {

@@ -30,6 +30,7 @@ class ModelProblemPage;
 class ModelTree;
 class ResultsPanel;
 class RunController;
+class StudyPanel;
 class ViewPanel;
 class WorkEstimateLabel;
 
@@ -53,6 +54,7 @@ public:
     ModelProblemPage* modelProblems() const { return m_problemsPage; }
     QTabWidget* centralTabs() const { return m_tabs; }
     WorkEstimateLabel* workEstimate() const { return m_estimate; }
+    StudyPanel* studyPanel() const { return m_studyPanel; }
 
     bool openFile(const QString& path); // false (and a reported error) when it cannot be loaded
     bool saveFile(const QString& path);
@@ -64,7 +66,7 @@ public:
     // file cannot be written). The report includes a 3D picture when OpenGL can render.
     bool exportReport(const QString& pdfPath);
     bool exportDxf(const QString& dxfPath);
-    // Shows a central tab by name: "3d", "results", "assessment", "problems"; or a results chart:
+    // Shows a central tab by name: "3d", "results", "assessment", "problems", "study"; or a results chart:
     // "displacement", "velocity", "heights", "lengths", "forces", "contact", "histogram", "spectrum",
     // "uplift". False for an unknown name.
     bool showTab(const QString& name);
@@ -110,6 +112,7 @@ private:
     ResultsPanel* m_results = nullptr;
     ViewPanel* m_view = nullptr;
     ModelProblemPage* m_problemsPage = nullptr;
+    StudyPanel* m_studyPanel = nullptr; // the parameter-study page
     QTabWidget* m_tabs = nullptr;
     QListWidget* m_problemList = nullptr;
     QProgressBar* m_progress = nullptr;

@@ -1,4 +1,5 @@
-// catenary-studio [MODEL.json] [--run] [--model-problem N] [--tab NAME] [--select ITEM] [--frame F] [--follow]
+// catenary-studio [MODEL.json] [--run] [--model-problem N] [--study STUDY.json] [--tab NAME] [--select ITEM]
+//                 [--frame F] [--follow]
 //                 [--size WxH] [--screenshot FILE.png] [--report FILE.pdf] [--dxf FILE.dxf]
 #include "LineView3D.h"
 #include "MainWindow.h"
@@ -6,6 +7,7 @@
 #include "ModelProblemPage.h"
 #include "ModelTree.h"
 #include "ReportWriter.h"
+#include "StudyPanel.h"
 #include "ViewPanel.h"
 
 #include <QApplication>
@@ -21,6 +23,44 @@
 #include <cstdlib>
 #include <exception>
 #include <string_view>
+
+namespace {
+
+// --study: the keys of the study file on the Study page, run on the open model (or, without
+// one, on the study's model), the page shown. False when it cannot be loaded or run.
+bool runStudy(catenary::ui::MainWindow& window, const QString& studyFile, bool openStudyModel) {
+    catenary::ui::StudyPanel* panel = window.studyPanel();
+    if (openStudyModel) {
+        try {
+            const catenary::study::StudySpec spec = catenary::study::loadStudy(studyFile.toStdString());
+            if (!window.openFile(QString::fromStdString(spec.model.string()))) {
+                return false; // the error is printed
+            }
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "catenary-studio: %s\n", e.what());
+            return false;
+        }
+    }
+    window.showTab(QStringLiteral("study"));
+    if (!panel->loadStudyFile(studyFile) || !panel->setRangesFile(QString()) || !panel->run()) {
+        std::fprintf(stderr, "catenary-studio: %s\n", qPrintable(panel->lastError()));
+        return false;
+    }
+    QEventLoop loop;
+    bool cancelled = true;
+    QObject::connect(panel, &catenary::ui::StudyPanel::finished, &loop, [&](bool wasCancelled) {
+        cancelled = wasCancelled;
+        loop.quit();
+    });
+    QObject::connect(panel, &catenary::ui::StudyPanel::failed, &loop, [&](const QString& message) {
+        std::fprintf(stderr, "catenary-studio: %s\n", qPrintable(message));
+        loop.quit();
+    });
+    loop.exec();
+    return !cancelled;
+}
+
+} // namespace
 
 int main(int argc, char* argv[]) {
     catenary::ui::LineView3D::setDefaultSurfaceFormat();
@@ -96,7 +136,13 @@ int main(int argc, char* argv[]) {
         QStringLiteral("model-problem"),
         QStringLiteral("Run model problem N (1-3) with the three integrators on the model-problems page and show it"),
         QStringLiteral("N"));
+    const QCommandLineOption studyOption(
+        QStringLiteral("study"),
+        QStringLiteral("Run the parameter study of a study file (catenary-cli sweep) on the Study page: on MODEL.json "
+                       "when given, else on the study's model"),
+        QStringLiteral("STUDY.json"));
     parser.addOption(modelProblemOption);
+    parser.addOption(studyOption);
     parser.addOption(runOption);
     parser.addOption(tabOption);
     parser.addOption(selectOption);
@@ -210,6 +256,9 @@ int main(int argc, char* argv[]) {
             if (!solved && batch) {
                 return 1;
             }
+        }
+        if (parser.isSet(studyOption) && !runStudy(window, parser.value(studyOption), files.isEmpty()) && batch) {
+            return 1;
         }
         if (parser.isSet(tabOption) && !window.showTab(parser.value(tabOption))) {
             std::fprintf(stderr, "catenary-studio: unknown tab '%s'\n", qPrintable(parser.value(tabOption)));
