@@ -240,11 +240,13 @@ QWidget* StudyPanel::createResults() {
     auto* split = new QSplitter(Qt::Vertical);
     m_chart = new ChartView;
     m_chart->setObjectName(QStringLiteral("studyChart"));
+    m_chart->setMinimumHeight(300); // the chart first; the table scrolls
     m_chart->clearSeries(tr("Parameter study"), tr("key"), tr("statistic"));
     m_chart->finish();
     m_table = new QTableWidget;
     m_table->setObjectName(QStringLiteral("studyTable"));
     m_table->verticalHeader()->hide();
+    m_table->setMinimumHeight(120);
     split->addWidget(m_chart);
     split->addWidget(m_table);
     split->setStretchFactor(0, 3);
@@ -313,9 +315,19 @@ void StudyPanel::connectRunner() {
     connect(m_runner, &StudyRunner::stopped, this, &StudyPanel::updateButtons);
 }
 
+// The canonical JSON of the model; empty while it is invalid (no keys to offer then).
+std::string canonicalOrEmpty(const Model& model) {
+    try {
+        return serializeModel(model);
+    } catch (const std::exception&) {
+        return {};
+    }
+}
+
 void StudyPanel::updateKeys() {
-    const std::string canonical = serializeModel(m_document->model());
-    const std::vector<study::NumericKey> keys = study::numericKeys(canonical);
+    const std::string canonical = canonicalOrEmpty(m_document->model());
+    const std::vector<study::NumericKey> keys =
+        canonical.empty() ? std::vector<study::NumericKey>{} : study::numericKeys(canonical);
     for (ParameterRow& row : m_rows) {
         const QString text = row.key->currentText();
         const QSignalBlocker block(row.key);
@@ -347,7 +359,7 @@ void StudyPanel::updateKeyInfo(int index) {
         m_rows[index].current->setText(tr("Choose a key or type a JSON pointer."));
         return;
     }
-    const std::optional<double> value = study::numberAt(serializeModel(m_document->model()), pointer);
+    const std::optional<double> value = study::numberAt(canonicalOrEmpty(m_document->model()), pointer);
     m_rows[index].current->setText(
         value ? tr("%1, now %2 in the model").arg(qs(study::parameterLabel(pointer))).arg(*value, 0, 'g', 8)
               : tr("\"%1\" names no number of the model").arg(qs(pointer)));
