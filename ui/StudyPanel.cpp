@@ -24,6 +24,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -75,7 +76,12 @@ StudyPanel::StudyPanel(ModelDocument* document, QWidget* parent) : QWidget(paren
     splitter->addWidget(createResults());
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
-    layout->addWidget(splitter);
+    // in a scroll area: the page must not raise the window's minimum size (1024 x 640)
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(splitter);
+    layout->addWidget(scroll);
     connectRunner();
     connect(m_document, &ModelDocument::modelChanged, this, &StudyPanel::updateKeys);
     updateKeys();
