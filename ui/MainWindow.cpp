@@ -11,6 +11,7 @@
 #include "ResultsPanel.h"
 #include "RunController.h"
 #include "TimeCursor.h"
+#include "StudyPanel.h"
 #include "ViewPanel.h"
 #include "WorkEstimateLabel.h"
 
@@ -126,6 +127,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_tabs->addTab(m_problemsPage, tr("Model problems"));
     createCompare();
     linkTimeCursor(m_view, m_results, m_document);
+    m_studyPanel = new StudyPanel(m_document);
+    m_tabs->addTab(m_studyPanel, tr("Study"));
     setCentralWidget(m_tabs);
 
     createDocks();
@@ -326,6 +329,7 @@ void MainWindow::createActions() {
     view->addAction(tr("Results"), this, [this] { m_tabs->setCurrentWidget(m_results); });
     view->addAction(tr("Assessment"), this, [this] { showTab(QStringLiteral("assessment")); });
     view->addAction(tr("Model problems"), this, [this] { m_tabs->setCurrentWidget(m_problemsPage); });
+    view->addAction(tr("Parameter study"), this, [this] { showTab(QStringLiteral("study")); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Catenary Studio"), this, [this] {
@@ -645,7 +649,7 @@ QStringList MainWindow::tabNames() {
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
             QStringLiteral("statistics"), QStringLiteral("compare"), QStringLiteral("compare-statistics"),
             QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope"),
-            QStringLiteral("elevation")};
+            QStringLiteral("elevation"), QStringLiteral("study")};
 }
 
 bool MainWindow::showTab(const QString& name) {
@@ -669,6 +673,10 @@ bool MainWindow::showTab(const QString& name) {
     if (key == QLatin1String("assessment")) {
         m_tabs->setCurrentWidget(m_results);
         m_results->showAssessment();
+        return true;
+    }
+    if (key == QLatin1String("study")) {
+        m_tabs->setCurrentWidget(m_studyPanel);
         return true;
     }
     if (key == QLatin1String("statistics")) {

@@ -34,6 +34,7 @@ class ModelProblemPage;
 class ModelTree;
 class ResultsPanel;
 class RunController;
+class StudyPanel;
 class ViewPanel;
 class WorkEstimateLabel;
 
@@ -58,6 +59,7 @@ public:
     QTabWidget* centralTabs() const { return m_tabs; }
     WorkEstimateLabel* workEstimate() const { return m_estimate; }
     ComparePanel* comparePanel() const { return m_compare; }
+    StudyPanel* studyPanel() const { return m_studyPanel; }
 
     bool openFile(const QString& path); // false (and a reported error) when it cannot be loaded
     // Comparison of runs (MainWindowCompare.cpp). A results folder opens its model (model.json)
@@ -82,7 +84,7 @@ public:
     // at `size` (empty: the view's size); with `progress` a progress dialog that can cancel it.
     // Errors are reported; a cancelled export writes no file.
     AnimationExportResult exportAnimation(const QString& path, const QSize& size = QSize(), bool progress = false);
-    // Shows a central tab by name: "3d", "results", "assessment", "problems"; or a results chart:
+    // Shows a central tab by name: "3d", "results", "assessment", "problems", "study"; or a results chart:
     // "displacement", "velocity", "heights", "lengths", "forces", "contact", "histogram", "spectrum",
     // "uplift". False for an unknown name.
     bool showTab(const QString& name);
@@ -137,6 +139,7 @@ private:
     ResultsPanel* m_results = nullptr;
     ViewPanel* m_view = nullptr;
     ModelProblemPage* m_problemsPage = nullptr;
+    StudyPanel* m_studyPanel = nullptr; // the parameter-study page
     QTabWidget* m_tabs = nullptr;
     QListWidget* m_problemList = nullptr;
     QProgressBar* m_progress = nullptr;
