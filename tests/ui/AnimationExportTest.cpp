@@ -196,6 +196,11 @@ TEST(View3DAnimationTest, GifAndVideosHoldEveryFrame) {
     ASSERT_GE(frames, 10); // 0.5 s at 20 Hz
     EXPECT_NEAR(animationFrameRate(*view), 20.0, 1e-6);
     const int shown = view->frame();
+    // The short run moves the wires by millimetres: drawn in true proportions, consecutive frames
+    // hardly differ (and Ogg Theora stores an unchanged frame as an empty packet that decodes to
+    // nothing). Stretched and exaggerated, every frame differs, so every frame can be counted.
+    view->setAxisScales(20.0, 5.0);
+    view->setExaggeration(500.0);
 
     const QString gif = dir.filePath(QStringLiteral("run.gif"));
     const AnimationExportResult g = window.exportAnimation(gif, QSize(480, 270));

@@ -106,7 +106,10 @@ TEST(Compare, TwoResultFoldersGiveASeriesAndAColumnPerRunAndTheDifferences) {
 
     const QStringList uplift = lineSeriesNames(panel.chart(ComparePanel::Uplift));
     EXPECT_TRUE(uplift.contains(slowName) && uplift.contains(fastName)) << uplift.join(QLatin1Char('|')).toStdString();
-    EXPECT_TRUE(panel.chart(ComparePanel::Envelope)->note().contains(QStringLiteral("no envelope in this result")));
+    const QStringList envelope = lineSeriesNames(panel.chart(ComparePanel::Envelope));
+    EXPECT_TRUE(envelope.contains(slowName + QStringLiteral(" max")) && envelope.contains(fastName + QStringLiteral(" min")))
+        << envelope.join(QLatin1Char('|')).toStdString();
+    EXPECT_FALSE(panel.chart(ComparePanel::Envelope)->note().contains(QStringLiteral("no envelope in this result")));
 
     // a third run adds a series and three columns; removing the first makes the next the reference
     ASSERT_TRUE(panel.addFolder(f.slow));

@@ -99,7 +99,18 @@ TEST(ResultReader, ReadsBackTheNumbersAndTheModelOfAWrittenRun) {
     EXPECT_EQ(r.uplift[1].support, w.job.contact->supportUplift[1].support + 1);
     EXPECT_NEAR(r.uplift[1].maxUplift, w.job.contact->supportUplift[1].maxUplift, 1e-15);
     EXPECT_NEAR(r.maxUpliftAtSupports, w.job.contact->maxUpliftAtSupports, 1e-15);
-    EXPECT_FALSE(r.hasEnvelope);
+    // the envelope of every contact-wire node, as the run recorded it
+    ASSERT_TRUE(r.hasEnvelope);
+    std::size_t nodes = 0;
+    for (const WireEnvelope& e : w.job.dynamics->envelopes) {
+        nodes += e.x.size();
+    }
+    ASSERT_EQ(r.envelope.size(), nodes);
+    const WireEnvelope& first = w.job.dynamics->envelopes.front();
+    EXPECT_EQ(r.envelope[1].wire, first.wire);
+    EXPECT_EQ(r.envelope[1].x, first.x[1]);
+    EXPECT_EQ(r.envelope[1].maxUz, first.maxUz[1]);
+    EXPECT_EQ(r.envelope[1].minUz, first.minUz[1]);
 
     const RunRecord m = makeRunRecord(w.model, w.job, "in memory");
     ASSERT_EQ(m.pantographs.size(), 1u);
