@@ -25,6 +25,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -71,17 +72,25 @@ StudyPanel::StudyPanel(ModelDocument* document, QWidget* parent) : QWidget(paren
     m_runner = new StudyRunner(this);
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    // The form scrolls vertically on its own; the results take the rest of the width. Their
+    // minimum is set low so that the page does not raise the window's minimum size (1024 x 640);
+    // from 1280 px on both sides have the room their contents need.
     auto* splitter = new QSplitter(Qt::Horizontal);
-    splitter->addWidget(createForm());
-    splitter->addWidget(createResults());
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    // in a scroll area: the page must not raise the window's minimum size (1024 x 640)
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidget(splitter);
-    layout->addWidget(scroll);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    QWidget* form = createForm();
+    scroll->setWidget(form);
+    scroll->setMinimumWidth(form->minimumWidth() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+    QWidget* results = createResults();
+    results->setMinimumWidth(200);
+    splitter->addWidget(scroll);
+    splitter->addWidget(results);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setChildrenCollapsible(false);
+    layout->addWidget(splitter);
     connectRunner();
     connect(m_document, &ModelDocument::modelChanged, this, &StudyPanel::updateKeys);
     updateKeys();
@@ -235,8 +244,12 @@ QWidget* StudyPanel::createResults() {
     m_pantograph->setMinimumWidth(140);
     auto* png = new QPushButton(tr("Export PNG…"));
     auto* csv = new QPushButton(tr("Export CSV…"));
+    m_statistic->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_statistic->setMinimumContentsLength(24);
     bar->addWidget(new QLabel(tr("Statistic")));
-    bar->addWidget(m_statistic);
+    bar->addWidget(m_statistic, 1);
+    layout->addLayout(bar);
+    bar = new QHBoxLayout; // a second row: the results fit beside the form at 1280 px
     bar->addWidget(new QLabel(tr("Pantograph")));
     bar->addWidget(m_pantograph);
     bar->addStretch(1);
@@ -246,17 +259,18 @@ QWidget* StudyPanel::createResults() {
     auto* split = new QSplitter(Qt::Vertical);
     m_chart = new ChartView;
     m_chart->setObjectName(QStringLiteral("studyChart"));
-    m_chart->setMinimumHeight(300); // the chart first; the table scrolls
+    m_chart->setMinimumHeight(240); // the chart first; the table scrolls
     m_chart->clearSeries(tr("Parameter study"), tr("key"), tr("statistic"));
     m_chart->finish();
     m_table = new QTableWidget;
     m_table->setObjectName(QStringLiteral("studyTable"));
     m_table->verticalHeader()->hide();
-    m_table->setMinimumHeight(120);
+    m_table->setMinimumHeight(90);
     split->addWidget(m_chart);
     split->addWidget(m_table);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 4);
+    split->setStretchFactor(1, 1);
+    split->setSizes({400, 110}); // the chart gets the height its axis titles need at 1280 x 720
     layout->addWidget(split, 1);
     connect(m_statistic, &QComboBox::currentIndexChanged, this, &StudyPanel::updateResults);
     connect(m_pantograph, &QComboBox::currentIndexChanged, this, &StudyPanel::updateResults);

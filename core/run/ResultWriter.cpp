@@ -180,6 +180,17 @@ json pantographsJson(const post::ContactAnalysis& c) {
                              {"max_N", finiteOr(sp.statistics.max, 0.0)},
                              {"min_N", finiteOr(sp.statistics.min, 0.0)}});
         }
+        json bands = json::array(); // every filter band over the section; the first is the assessed one
+        for (std::size_t b = 0; b < p.bands.size() && b < p.bandStatistics.size(); ++b) {
+            const post::ForceStatistics& bs = p.bandStatistics[b];
+            bands.push_back({{"filter_Hz", json::array({p.bands[b].band.low, p.bands[b].band.high})},
+                             {"mean_N", bs.mean},
+                             {"std_N", bs.std},
+                             {"stat_max_N", bs.statMax},
+                             {"stat_min_N", bs.statMin},
+                             {"max_N", bs.max},
+                             {"min_N", bs.min}});
+        }
         json hist = {{"start_N", p.histogram.start}, {"bin_N", p.histogram.binWidth}, {"counts", p.histogram.counts}};
         list.push_back({{"name", p.name},
                         {"mean_N", s.mean},
@@ -197,6 +208,7 @@ json pantographsJson(const post::ContactAnalysis& c) {
                         {"filter_Hz", p.bands.empty() ? json(nullptr)
                                                       : json::array({p.bands.front().band.low,
                                                                      p.bands.front().band.high})},
+                        {"bands", bands},
                         {"spans", spans},
                         {"histogram", hist}});
     }

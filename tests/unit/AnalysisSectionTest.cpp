@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 using catenary::Model;
 using catenary::ModelError;
@@ -69,4 +73,24 @@ TEST(AnalysisSection, StatisticsOfEveryBand) {
         EXPECT_EQ(s.samples, p.statistics.samples);
         EXPECT_NEAR(s.statMax, s.mean + 3.0 * s.std, 1e-9 * (1.0 + std::abs(s.statMax)));
     }
+    // summary.json: pantographs[].bands[] with the filter and the statistics of each band
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("catenary-bands-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    catenary::writeResults(m, r, dir);
+    std::ifstream in(dir / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    const nlohmann::json& bands = summary["pantographs"][0]["bands"];
+    ASSERT_EQ(bands.size(), 3u);
+    EXPECT_EQ(bands[2]["filter_Hz"], nlohmann::json::array({5.0, 20.0}));
+    EXPECT_EQ(bands[0]["mean_N"].get<double>(), summary["pantographs"][0]["mean_N"].get<double>());
+    for (std::size_t b = 0; b < 3; ++b) {
+        const catenary::post::ForceStatistics& s = p.bandStatistics[b];
+        EXPECT_EQ(bands[b]["std_N"].get<double>(), s.std);
+        EXPECT_EQ(bands[b]["stat_max_N"].get<double>(), s.statMax);
+        EXPECT_EQ(bands[b]["stat_min_N"].get<double>(), s.statMin);
+        EXPECT_EQ(bands[b]["max_N"].get<double>(), s.max);
+        EXPECT_EQ(bands[b]["min_N"].get<double>(), s.min);
+    }
+    std::filesystem::remove_all(dir);
 }
