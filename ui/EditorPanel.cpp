@@ -867,6 +867,10 @@ void EditorPanel::buildDynamics(QFormLayout* form) {
     addChoice(form, tr("Plane"), QStringLiteral("dynamics.plane"), p + "/plane",
               {tr("3D"), tr("vertical (x-z) only")}, [](const Model& m) { return static_cast<int>(m.dynamics.plane); },
               [](Model& m, int v) { m.dynamics.plane = static_cast<Plane>(v); });
+    addChoice(form, tr("Formulation"), QStringLiteral("dynamics.formulation"), p + "/formulation",
+              {tr("full (x, y, z)"), tr("transverse only")},
+              [](const Model& m) { return static_cast<int>(m.dynamics.formulation); },
+              [](Model& m, int v) { m.dynamics.formulation = static_cast<Formulation>(v); });
     addBool(form, tr("Slack droppers"), QStringLiteral("dynamics.dropperSlack"), p + "/dropper_slack",
             [](const Model& m) { return m.dynamics.dropperSlack; },
             [](Model& m, bool v) { m.dynamics.dropperSlack = v; });

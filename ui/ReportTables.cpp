@@ -224,6 +224,9 @@ QString settingsTable(const Model& model, int& tableNumber) {
                       tr("%1 Hz / %2 Hz").arg(g(dyn.outputRate), g(dyn.frameRate))});
     html +=
         tableRow({tr("Motion"), dyn.plane == Plane::Vertical ? tr("vertical plane (x-z) only") : tr("3D")});
+        tableRow({tr("Formulation"), dyn.formulation == Formulation::Transverse
+                                         ? tr("transverse only (no DOFs along the track)")
+                                         : tr("full (x, y and z)")});
     html += tableRow(
         {tr("Dropper slackening"),
          dyn.dropperSlack ? tr("on, at most %1 solves per step").arg(dyn.maxSlackIterations) : tr("off")});

@@ -525,7 +525,8 @@ struct TransientSolver::Impl {
 
     // Supports in the dynamic analysis: fixed ones hold every direction; spring supports are
     // visco-elastic vertically, held laterally, free along the track; truss supports are held
-    // by their linearized members. The vertical-plane option drops every lateral DOF.
+    // by their linearized members. The vertical-plane option drops every lateral DOF, the
+    // transverse formulation every DOF along the track.
     std::vector<std::array<bool, 3>> constraints() const {
         std::vector<std::array<bool, 3>> fixed(mesh.nodes.size(), {false, false, false});
         for (const MeshSupport& s : mesh.supports) {
@@ -536,10 +537,9 @@ struct TransientSolver::Impl {
                 f[1] = true;
             }
         }
-        if (model.dynamics.plane == Plane::Vertical) {
-            for (auto& f : fixed) {
-                f[1] = true;
-            }
+        for (auto& f : fixed) {
+            f[0] = f[0] || model.dynamics.formulation == Formulation::Transverse;
+            f[1] = f[1] || model.dynamics.plane == Plane::Vertical;
         }
         return fixed;
     }

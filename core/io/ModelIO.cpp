@@ -319,6 +319,8 @@ constexpr std::array<Named<MassMatrix>, 2> kMassMatrices{
 constexpr std::array<Named<StaticMethod>, 2> kStaticMethods{
     {{StaticMethod::Newton, "newton"}, {StaticMethod::FixedPoint, "fixed-point"}}};
 constexpr std::array<Named<Plane>, 2> kPlanes{{{Plane::Full3D, "3d"}, {Plane::Vertical, "vertical"}}};
+constexpr std::array<Named<Formulation>, 2> kFormulations{
+    {{Formulation::Full, "full"}, {Formulation::Transverse, "transverse"}}};
 
 // Integrator objects: {"scheme": "newmark", "beta", "gamma"} or {"scheme": "generalized-alpha", "rho_inf"}.
 enum class Scheme { Newmark, GeneralizedAlpha };
@@ -1029,7 +1031,7 @@ IntegratorSpec readIntegrator(const Node& node) {
 
 DynamicsSpec readDynamics(const Node& node) {
     const ObjectReader r(node);
-    r.checkKeys(keysOf(kDynamicsFields, kAllKinds, {"integrator", "plane"}));
+    r.checkKeys(keysOf(kDynamicsFields, kAllKinds, {"integrator", "plane", "formulation"}));
     DynamicsSpec dynamics;
     dynamics.integrator = defaultIntegrator();
     readFields(r, dynamics, kDynamicsFields);
@@ -1038,6 +1040,9 @@ DynamicsSpec readDynamics(const Node& node) {
     }
     if (const auto n = r.find("plane")) {
         dynamics.plane = n->choice(kPlanes);
+    }
+    if (const auto n = r.find("formulation")) {
+        dynamics.formulation = n->choice(kFormulations);
     }
     if (!dynamics.timeStep && !dynamics.courant) {
         dynamics.courant = kDefaultCourant;
@@ -1867,6 +1872,7 @@ Json writeModel(const Model& model) {
     dynamics["integrator"] = writeIntegrator(model.dynamics.integrator);
     writeFields(dynamics, model.dynamics, kDynamicsFields);
     dynamics["plane"] = nameJson(model.dynamics.plane, kPlanes);
+    dynamics["formulation"] = nameJson(model.dynamics.formulation, kFormulations);
     root["dynamics"] = std::move(dynamics);
 
     Json probes = Json::array();

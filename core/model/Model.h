@@ -148,6 +148,10 @@ struct IntegratorSpec {
 
 enum class Plane { Full3D, Vertical };
 
+// Full: every node moves in x, y and z. Transverse: no DOFs along the track (the string model
+// most codes use): vertical only in the vertical plane, lateral and vertical in 3D.
+enum class Formulation { Full, Transverse };
+
 struct DynamicsSpec {
     bool enabled = true;
     IntegratorSpec integrator;
@@ -157,6 +161,7 @@ struct DynamicsSpec {
     double outputRate = 200.0;      // Hz, probe sampling rate
     double frameRate = 50.0;        // Hz, animation frames of every node (single precision); 0 = none
     Plane plane = Plane::Full3D;
+    Formulation formulation = Formulation::Full;
     bool dropperSlack = true;       // droppers carry no compression
     int maxSlackIterations = 20;    // repeats of one step until dropper states are stable
 };

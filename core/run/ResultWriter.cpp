@@ -307,6 +307,7 @@ json runJson(const Model& model, const DynamicResult& d) {
             {"real_time_factor", d.wallSeconds > 0 ? d.simulated / d.wallSeconds : 0.0},
             {"integrator", integratorJson(d)},
             {"plane", model.dynamics.plane == Plane::Vertical ? "vertical" : "3d"},
+            {"formulation", model.dynamics.formulation == Formulation::Transverse ? "transverse" : "full"},
             {"factorizations", d.factorizations},
             {"dropper_state_changes", d.dropperStateChanges},
             {"unsettled_steps", d.unsettledSteps},

@@ -105,7 +105,9 @@ WorkEstimate estimateWork(const Model& model, bool withDynamics) {
     WorkEstimate e;
     const MeshSize mesh = estimateMeshSize(model);
     const bool vertical = withDynamics && model.dynamics.enabled && model.dynamics.plane == Plane::Vertical;
-    const double dofsPerNode = vertical ? 2.0 : 3.0;
+    const bool transverse = withDynamics && model.dynamics.enabled &&
+                            model.dynamics.formulation == Formulation::Transverse;
+    const double dofsPerNode = (vertical ? 2.0 : 3.0) - (transverse ? 1.0 : 0.0);
     e.nodes = mesh.nodes;
     e.dofs = 3.0 * std::max(0.0, mesh.nodes - mesh.fixedNodes); // the statics are always 3D
     // Nodes are numbered along the track: a segment couples over the nodes of the other wires
