@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(catenary-cli cli/main.cpp cli/Commands.cpp cli/BenchCommand.cpp cli/SweepCommand.cpp)
+add_executable(catenary-cli cli/main.cpp cli/Commands.cpp cli/BenchCommand.cpp cli/SweepCommand.cpp cli/ConvergeCommand.cpp)
 target_link_libraries(catenary-cli PRIVATE Catenary::core catenary_warnings CLI11::CLI11)
 target_compile_definitions(catenary-cli PRIVATE CATENARY_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 install(TARGETS catenary-cli RUNTIME DESTINATION bin)

@@ -1,5 +1,6 @@
 // catenary-cli: batch runs of Catenary Studio models.
 #include "Commands.h"
+#include "ConvergeCommand.h"
 #ifdef CATENARY_HAVE_REPORT
 #include "ReportCommand.h"
 #endif
@@ -98,6 +99,29 @@ int main(int argc, char** argv) {
     benchCmd->add_flag("--no-lumped", bench.noLumped, "Skip the run with the lumped (diagonal) mass matrix");
     benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md");
 
+    catenary::cli::ConvergeOptions converge;
+    auto* convergeCmd = app.add_subcommand(
+        "converge", "Discretization ladder: runs the model with the element size and the time step halved "
+                    "level by level (finest: the model's own, or --finest-*), tabulates every contact statistic "
+                    "and the uplift (without a train: the probe extremes) with estimated errors, and names the "
+                    "coarsest level within the tolerance. Writes convergence.md, .json and .csv. Exit code 5: "
+                    "no level is within it.\n"
+                    "Example: catenary-cli converge samples/en50318-2002-250.json --tolerance 0.02 --out out/conv");
+    convergeCmd->add_option("model", converge.model, "Model file (JSON)")->required();
+    convergeCmd->add_option("--out,-o", converge.outDir, "Output folder (created if missing)")->required();
+    convergeCmd->add_option("--tolerance,-t", converge.tolerance, "Relative tolerance (default 0.02)")
+        ->check(CLI::Range(1e-6, 0.999));
+    convergeCmd->add_option("--levels,-l", converge.levels, "Levels of the ladder, 2 to 8 (default 4)")
+        ->check(CLI::Range(2, 8));
+    convergeCmd->add_option("--finest-element-m", converge.finestElement_m,
+                            "Element size of the finest level (default: the model's max_element_length_m)")
+        ->check(CLI::PositiveNumber);
+    convergeCmd->add_option("--finest-step-s", converge.finestTimeStep_s,
+                            "Time step of the finest level (default: the model's)")
+        ->check(CLI::PositiveNumber);
+    convergeCmd->add_flag("--quiet,-q", converge.quiet, "No progress output");
+    convergeCmd->add_flag("--allow-large", converge.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+
 #ifdef CATENARY_HAVE_REPORT
     catenary::cli::ReportCommandOptions report;
     auto* reportCmd = app.add_subcommand(
@@ -134,6 +158,9 @@ int main(int argc, char** argv) {
         }
         if (sweepCmd->parsed()) {
             return catenary::cli::sweepCommand(sweep);
+        }
+        if (convergeCmd->parsed()) {
+            return catenary::cli::convergeCommand(converge);
         }
         if (benchCmd->parsed()) {
             bench.spansGiven = spansOpt->count() > 0;

@@ -559,6 +559,7 @@ struct TransientSolver::Impl {
         K = BandMatrix(n, dofs.bandwidth);
         C.assign(static_cast<std::size_t>(n), 0.0);
         const bool viscous = model.damping.model == DampingModel::Viscous;
+        const bool transverse = model.dynamics.formulation == Formulation::Transverse;
         for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
             addNodalDiagonal(M, static_cast<int>(i), mesh.nodes[i].lumpedMass);
         }
@@ -568,7 +569,12 @@ struct TransientSolver::Impl {
             const double mass = e.massPerLength * e.designLength; // kg
             const LinkState s = linkState(x[static_cast<std::size_t>(e.node1)], secondEnd(e, x), e.restLength,
                                           e.axialStiffness, e.tensionOnly);
-            const Matrix3d k = linkTangent(s, e.restLength, e.axialStiffness);
+            // Transverse formulation: a wire segment is a string, N/l in y and z. Its axial term
+            // EA/l0 e e^T would, without the DOFs along the track that relax it, stiffen every
+            // sloped segment by EA sin^2(theta)/l0 (docs/theory.md).
+            const bool string = transverse && e.kind == ElementKind::WireSegment;
+            const Matrix3d k = string ? Matrix3d(std::max(0.0, s.force) / s.length * Matrix3d::Identity())
+                                      : linkTangent(s, e.restLength, e.axialStiffness);
             switch (e.kind) {
             case ElementKind::WireSegment: {
                 if (lumped) {
