@@ -4,6 +4,8 @@
 #include "bench/Bench.h"
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
+#include "study/Convergence.h"
+#include "util/AtomicFile.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +26,29 @@ std::filesystem::path etalonPath(const std::string& given) {
     return found;
 }
 
+// The ladder of the whole etalon run per plane and formulation; the statistics of every level
+// against the finest (the etalon's own element size and time step).
+std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, int levels) {
+    std::string md = "## Time to answer\n\n";
+    for (Plane plane : planes) {
+        for (Formulation f : {Formulation::Full, Formulation::Transverse}) {
+            Model m = etalon;
+            m.dynamics.plane = plane;
+            m.dynamics.formulation = f;
+            study::LadderOptions lo;
+            lo.levels = levels;
+            const study::LadderResult r = study::runLadder(m, lo);
+            const std::string title = std::string(plane == Plane::Vertical ? "vertical plane" : "3D") + ", " +
+                                      (f == Formulation::Transverse ? "transverse" : "full") + " formulation";
+            const std::string table = study::timeToAnswerMarkdown(r, title);
+            std::printf("%s\n", table.c_str());
+            std::fflush(stdout);
+            md += table + "\n";
+        }
+    }
+    return md;
+}
+
 } // namespace
 
 int benchCommand(const BenchOptions& options) {
@@ -41,6 +66,14 @@ int benchCommand(const BenchOptions& options) {
     }
     if (options.plane == "vertical" || options.plane == "both") {
         planes.push_back(Plane::Vertical);
+    }
+    if (options.answer) {
+        const std::string md = timeToAnswer(etalon, planes, options.answerLevels);
+        if (!options.outDir.empty()) {
+            writeFileAtomically(std::filesystem::path(options.outDir) / "time-to-answer.md", md);
+            std::printf("results    %s/time-to-answer.md\n", options.outDir.c_str());
+        }
+        return 0;
     }
     std::vector<bench::CaseMeasurement> cases, scaling;
     double bandwidth = 0.0; // B/s, streaming read bandwidth (the floor of the memory-traffic table)

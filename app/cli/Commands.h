@@ -71,6 +71,8 @@ struct BenchOptions {
     bool noBaseline = false;         // skip the sparse LDL^T run
     bool noSerial = false;           // skip the single-thread run
     bool noLumped = false;           // skip the lumped-mass run
+    bool answer = false;             // the time-to-answer ladder on the whole etalon run
+    int answerLevels = 5;            // levels of that ladder (finest: the etalon's own setting)
     std::string outDir;
     std::string commandLine;         // recorded in bench.json/bench.md
 };

@@ -97,7 +97,13 @@ int main(int argc, char** argv) {
     benchCmd->add_flag("--no-baseline", bench.noBaseline, "Skip the sparse LDL^T run");
     benchCmd->add_flag("--no-serial", bench.noSerial, "Skip the run with OpenMP-parallel band products");
     benchCmd->add_flag("--no-lumped", bench.noLumped, "Skip the run with the lumped (diagonal) mass matrix");
-    benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md");
+    benchCmd->add_flag("--answer", bench.answer, "Time to answer: the discretization ladder of the whole etalon run "
+                                                 "(its own setting the finest level), full and transverse "
+                                                 "formulation, per level wall time, real-time factor and the "
+                                                 "largest difference of the statistics from the finest level");
+    benchCmd->add_option("--answer-levels", bench.answerLevels, "Levels of that ladder (default 5)")
+        ->check(CLI::Range(2, 8));
+    benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md (and time-to-answer.md)");
 
     catenary::cli::ConvergeOptions converge;
     auto* convergeCmd = app.add_subcommand(

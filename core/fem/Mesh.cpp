@@ -1,5 +1,7 @@
 #include "fem/Mesh.h"
 
+#include "model/DiscretizationRule.h"
+
 #include "fem/MeshSize.h"
 #include "io/ModelError.h"
 
@@ -110,7 +112,7 @@ double designHeight(const Model& model, const MeshWire& wire, double x) {
 
 Mesh buildMesh(const Model& model) {
     Mesh mesh;
-    const double hMax = model.discretization.maxElementLength;
+    const double hMax = elementLength(model);
     if (!(hMax > 0.0)) {
         throw ModelError("/discretization/max_element_length_m", "must be > 0");
     }

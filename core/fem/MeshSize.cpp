@@ -1,5 +1,7 @@
 #include "fem/MeshSize.h"
 
+#include "model/DiscretizationRule.h"
+
 #include "io/ModelError.h"
 
 #include <algorithm>
@@ -59,7 +61,7 @@ void countSection(const Model& model, const SectionSpec& section, MeshSize& size
                 }
             }
         }
-        const double nodes = wireNodes(std::move(breaks), model.discretization.maxElementLength);
+        const double nodes = wireNodes(std::move(breaks), elementLength(model));
         size.nodes += nodes;
         size.elements += nodes - 1.0;
         size.contactWires += wire.role == WireRole::Contact ? 1 : 0;
@@ -113,8 +115,9 @@ void checkMeshSize(const Model& model) {
         std::snprintf(
             text, sizeof text,
             "%g m gives a mesh of about %.3g nodes, more than the limit of %.3g (use longer elements)",
-            model.discretization.maxElementLength, nodes, kMaxMeshNodes);
-        throw ModelError("/discretization/max_element_length_m", text);
+            elementLength(model), nodes, kMaxMeshNodes);
+        throw ModelError(model.discretization.accuracy ? "/discretization/accuracy" : "/discretization/max_element_length_m",
+                         text);
     }
 }
 

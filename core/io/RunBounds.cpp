@@ -1,5 +1,7 @@
 #include "io/RunBounds.h"
 
+#include "model/DiscretizationRule.h"
+
 #include "io/ModelError.h"
 
 #include <algorithm>
@@ -36,6 +38,10 @@ struct StepSource {
 
 StepSource sourceOf(const Model& model, double dt) {
     const DynamicsSpec& d = model.dynamics;
+    if (model.discretization.accuracy) {
+        return {"/discretization/accuracy", "accuracy " + number(*model.discretization.accuracy) +
+                                                " gives a time step of " + number(dt) + " s, which"};
+    }
     if (d.timeStep) {
         return {"/dynamics/time_step_s", "the time step " + number(dt) + " s"};
     }
@@ -59,6 +65,9 @@ double fastestWaveSpeed(const Model& model) {
 
 double dynamicTimeStep(const Model& model) {
     const DynamicsSpec& d = model.dynamics;
+    if (model.discretization.accuracy) {
+        return chooseDiscretization(model, *model.discretization.accuracy).timeStep_s;
+    }
     if (d.timeStep) {
         return *d.timeStep;
     }

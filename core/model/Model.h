@@ -121,6 +121,9 @@ enum class MassMatrix { Consistent, Lumped };
 
 struct DiscretizationSpec {
     double maxElementLength = 0.25; // m
+    // Relative tolerance: when set, the element length and the time step come from the rule of
+    // model/DiscretizationRule.h and max_element_length_m, time_step_s and courant are not used.
+    std::optional<double> accuracy;
     MassMatrix mass = MassMatrix::Consistent;
 };
 

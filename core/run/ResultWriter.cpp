@@ -3,6 +3,7 @@
 
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
+#include "model/DiscretizationRule.h"
 #include "run/ResultReader.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
@@ -297,8 +298,22 @@ std::string elasticityCsv(const JobResult& r) {
     return csv.take();
 }
 
+// The element length and time step of the run, and where they came from.
+json discretizationJson(const Model& model, const DynamicResult& d) {
+    json j = {{"element_m", elementLength(model)}, {"time_step_s", d.timeStep}};
+    if (model.discretization.accuracy) {
+        const DiscretizationChoice c = chooseDiscretization(model, *model.discretization.accuracy);
+        j["accuracy"] = c.accuracy;
+        j["rule"] = {{"wave_speed_m_per_s", c.waveSpeed_m_s}, {"band_top_Hz", c.bandTop_Hz},
+                     {"wavelength_m", c.wavelength_m},        {"wire_frequency_Hz", c.wireFrequency_Hz},
+                     {"integrator_error", c.integratorError}, {"time_step_capped", c.timeStepCapped}};
+    }
+    return j;
+}
+
 json runJson(const Model& model, const DynamicResult& d) {
     return {{"dofs", d.dofs},
+            {"discretization", discretizationJson(model, d)},
             {"bandwidth", d.bandwidth},
             {"steps", d.steps},
             {"time_step_s", d.timeStep},

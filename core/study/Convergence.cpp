@@ -3,6 +3,7 @@
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "io/RunBounds.h"
+#include "model/DiscretizationRule.h"
 #include "run/Job.h"
 #include "util/Csv.h"
 
@@ -134,6 +135,7 @@ void estimateQuantity(ConvergenceQuantity& q) {
 Model withDiscretization(const Model& model, double element_m, double timeStep_s) {
     Model m = model;
     m.discretization.maxElementLength = element_m;
+    m.discretization.accuracy.reset();
     m.dynamics.timeStep = timeStep_s;
     m.dynamics.courant.reset();
     validateModel(m);
@@ -188,7 +190,7 @@ LadderResult runLadder(const Model& model, const LadderOptions& options, Progres
     if (model.train.pantographs.empty() && model.probes.empty()) {
         throw ModelError("/probes", "without a train the ladder compares probe extremes; the model has no probe");
     }
-    const double h = options.finestElement_m.value_or(model.discretization.maxElementLength);
+    const double h = options.finestElement_m.value_or(elementLength(model));
     const double dt = options.finestTimeStep_s.value_or(dynamicTimeStep(model));
     const double dtBound = largestTimeStep(model);
     LadderResult r;
@@ -311,6 +313,43 @@ std::string ladderCsv(const LadderResult& r) {
         }
     }
     return csv.text();
+}
+
+std::vector<FinestDifference> differencesToFinest(const LadderResult& r) {
+    std::vector<FinestDifference> out(r.levels.size());
+    for (const ConvergenceQuantity& q : r.quantities) {
+        if (q.scaleName.empty() || q.value.size() != r.levels.size()) {
+            continue;
+        }
+        for (std::size_t k = 0; k < q.value.size(); ++k) {
+            const double d = std::abs(q.value[k] - q.value.back());
+            const double rel = q.scale > 0.0 ? d / q.scale : d;
+            if (rel > out[k].relative || out[k].quantity.empty()) {
+                out[k] = {rel, q.label};
+            }
+        }
+    }
+    return out;
+}
+
+std::string timeToAnswerMarkdown(const LadderResult& r, const std::string& title) {
+    const std::vector<FinestDifference> diff = differencesToFinest(r);
+    std::ostringstream out;
+    char buf[256];
+    out << "### " << title << "\n\n";
+    out << "| element m | time step s | DOFs | wall s | real-time factor | speed-up | largest difference from "
+           "the finest |\n|--:|--:|--:|--:|--:|--:|---|\n";
+    const double finestWall = r.levels.empty() ? 0.0 : r.levels.back().wall_s;
+    for (std::size_t k = 0; k < r.levels.size(); ++k) {
+        const LadderLevel& l = r.levels[k];
+        std::snprintf(buf, sizeof buf, "| %.4g | %.4g%s | %d | %.2f | %.2f | %.1f× | %.2f %% (%s) |\n", l.element_m,
+                      l.timeStep_s, l.timeStepCapped ? " (capped)" : "", l.dofs, l.wall_s,
+                      l.wall_s > 0 ? l.simulated_s / l.wall_s : 0.0, l.wall_s > 0 ? finestWall / l.wall_s : 0.0,
+                      100.0 * diff[k].relative, diff[k].quantity.c_str());
+        out << buf;
+    }
+    out << "\nσ and the uplift relative to themselves; Fm, Fm ± 3σ and the actual extremes relative to Fm.\n";
+    return out.str();
 }
 
 } // namespace catenary::study

@@ -74,6 +74,17 @@ LadderResult runLadder(const Model& model, const LadderOptions& options, Progres
 // from the values (used by runLadder; separate so that it can be tested on known sequences).
 void estimateErrors(LadderResult& result);
 
+// Per level: the largest relative difference of a judged quantity from the finest level's value
+// and the quantity that gives it (the time-to-answer table of `catenary-cli bench --answer`).
+struct FinestDifference {
+    double relative = 0.0;
+    std::string quantity;
+};
+std::vector<FinestDifference> differencesToFinest(const LadderResult& result);
+// Markdown: per level element, time step, DOFs, wall time, real-time factor and the largest
+// relative difference from the finest level.
+std::string timeToAnswerMarkdown(const LadderResult& result, const std::string& title);
+
 // Markdown table of the ladder (one row per quantity, one column per level).
 std::string ladderMarkdown(const LadderResult& result, const std::string& title);
 // The same as JSON (docs/output-format.md, "convergence.json") and as CSV (one row per
