@@ -3,6 +3,7 @@
 #include "analytic/ModelProblemStudy.h"
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
+#include "model/DiscretizationRule.h"
 #include "post/Assessment.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
@@ -219,14 +220,47 @@ void checkOutputFile(const std::filesystem::path& file) {
     }
 }
 
+namespace {
+
+void printDiscretization(const Model& model) {
+    const DiscretizationChoice c = chooseDiscretization(model, *model.discretization.accuracy);
+    std::printf("accuracy   %g: elements of %.4g m, time step %.4g ms%s (the band's shortest wave, %.3g m "
+                "ahead of the pantograph, %.3g Hz on the wire)\n",
+                c.accuracy, c.element_m, 1e3 * c.timeStep_s, c.timeStepCapped ? " (held at the sampling bound)" : "",
+                c.wavelength_m, c.wireFrequency_Hz);
+}
+
+void printErrorEstimate(const ErrorEstimate& e) {
+    std::printf("error      from a second run at %.4g m / %.4g ms (%.2f s):\n", e.coarseElement_m,
+                1e3 * e.coarseTimeStep_s, e.coarseWall_s);
+    for (const PantographError& p : e.pantographs) {
+        std::printf("  pantograph %s: Fm ±%.2f N, sigma ±%.2f N, max ±%.2f N, min ±%.2f N\n", p.name.c_str(),
+                    p.error.mean, p.error.std, p.error.max, p.error.min);
+    }
+    std::printf("  uplift ±%.2f mm; largest %.2f %% (%s)\n", 1e3 * e.uplift_m, 100.0 * e.largestRelative,
+                e.largestQuantity.c_str());
+}
+
+} // namespace
+
 int runCommand(const RunOptions& options, bool withDynamics) {
-    const Model model = loadJobModel(options.model);
+    Model model = loadJobModel(options.model);
+    if (options.accuracy) {
+        model.discretization.accuracy = options.accuracy;
+        validateModel(model);
+        printDiscretization(model);
+    }
     setPhase("preparing the output folder");
     prepareOutputFolder(options.outDir);
     checkResultFolder(options.outDir); // a folder that is not of results: refused before computing
     checkAndPrintEstimate(model, withDynamics, options);
     ConsoleProgress progress(options.quiet);
-    const JobResult result = runWithWarnings(model, withDynamics, progress, options.allowLarge);
+    JobResult result = runWithWarnings(model, withDynamics, progress, options.allowLarge);
+    if (options.errorEstimate && withDynamics) {
+        setPhase("the coarser run of the error estimate");
+        estimateDiscretizationError(model, result, &progress, {}, options.allowLarge);
+        printErrorEstimate(*result.errorEstimate);
+    }
     setPhase("writing the results");
     writeResults(model, result, options.outDir); // assessment.* of an earlier `validate` go with the old folder
     printSummary(model, result, options);

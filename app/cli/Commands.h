@@ -2,6 +2,7 @@
 // The subcommands of catenary-cli. Each returns the process exit code.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@ struct RunOptions {
     std::string outDir;
     bool quiet = false;
     bool allowLarge = false; // lifts the memory limit of one job to 80 % of the machine
+    std::optional<double> accuracy; // sets discretization.accuracy
+    bool errorEstimate = false;     // a second, coarser solution estimates the statistics' error
 };
 
 // What the command is doing ("reading the model", "the dynamic run", ...), for the message of

@@ -29,6 +29,12 @@ int main(int argc, char** argv) {
     runCmd->add_option("--out,-o", run.outDir, "Output folder (created if missing)")->required();
     runCmd->add_flag("--quiet,-q", run.quiet, "No progress output");
     runCmd->add_flag("--allow-large", run.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+    runCmd->add_option("--accuracy", run.accuracy, "Relative tolerance: the element length and the time step "
+                                                   "come from the accuracy rule (discretization.accuracy)")
+        ->check(CLI::Range(1e-4, 0.5));
+    runCmd->add_flag("--error-estimate", run.errorEstimate, "Runs a second solution with twice the element "
+                                                            "length and time step and records the difference "
+                                                            "of every statistic in summary.json (error_estimate)");
 
     catenary::cli::RunOptions stat;
     auto* staticCmd = app.add_subcommand("static", "Static analysis and form-finding only; writes summary.json "

@@ -264,6 +264,7 @@ constexpr Bound kLoadSpeed{1e-3, 300.0, false, false};      // m/s
 constexpr Bound kEventTime{0.0, 86400.0, false, false};     // s
 constexpr Bound kRayleighBeta{0.0, 1.0, false, false};      // s
 constexpr Bound kElementLength{1e-3, 1000.0, false, false}; // m
+constexpr Bound kAccuracy{1e-4, 0.5, false, false};        // relative: 0.01 % ... 50 %
 constexpr Bound kDuration{1e-6, 86400.0, false, false};     // s
 constexpr Bound kSampleRate{1e-3, 1e6, false, false};       // Hz
 constexpr Bound kFrameRate{0.0, 1000.0, false, false};      // Hz
@@ -708,6 +709,7 @@ const Field<DampingSpec> kDampingFields[] = {
 
 const Field<DiscretizationSpec> kDiscretizationFields[] = {
     {"max_element_length_m", &DiscretizationSpec::maxElementLength, kElementLength},
+    {"accuracy", &DiscretizationSpec::accuracy, kAccuracy},
 };
 
 const Field<StaticsSpec> kStaticsFields[] = {

@@ -42,8 +42,9 @@ double slowestWaveSpeed(const Model& model) {
     return c;
 }
 
-// Largest time step allowed by the model's sampling (the validator's bounds, io/RunBounds).
-double largestStep(const Model& model) {
+} // namespace
+
+double largestTimeStep(const Model& model) {
     double bound = model.dynamics.duration;
     if (model.dynamics.outputRate > 0.0) {
         bound = std::min(bound, 1.0 / model.dynamics.outputRate);
@@ -53,8 +54,6 @@ double largestStep(const Model& model) {
     }
     return bound;
 }
-
-} // namespace
 
 double integratorError(const IntegratorSpec& integrator, double omegaDt) {
     const Eigen::EigenSolver<Eigen::Matrix3d> es(amplification(integrator, omegaDt), false);
@@ -105,7 +104,7 @@ DiscretizationChoice chooseDiscretization(const Model& model, double accuracy) {
         (integratorError(model.dynamics.integrator, mid) <= accuracy ? lo : hi) = mid;
     }
     c.timeStep_s = lo / omega;
-    const double bound = largestStep(model);
+    const double bound = largestTimeStep(model);
     c.timeStepCapped = c.timeStep_s > bound;
     c.timeStep_s = std::min(c.timeStep_s, bound);
     c.integratorError = integratorError(model.dynamics.integrator, omega * c.timeStep_s);

@@ -21,6 +21,10 @@ struct DiscretizationChoice {
     double integratorError = 0.0;  // the integrator's error measure at the chosen step (<= accuracy)
 };
 
+// s, the longest time step the model's sampling allows: 1/output rate, 1/analysis sample rate
+// with a train, the duration (the validator's bounds, io/RunBounds).
+double largestTimeStep(const Model& model);
+
 // Relative error of one step of the integrator at Omega = omega dt on an undamped oscillator:
 // the larger of twice the algorithmic damping ratio and the relative period error, from the
 // eigenvalues of its amplification matrix. Infinity when the principal roots are not complex.

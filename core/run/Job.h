@@ -5,6 +5,7 @@
 #include "dynamics/TransientSolver.h"
 #include "fem/Mesh.h"
 #include "post/ContactAnalysis.h"
+#include "run/ErrorEstimate.h"
 #include "run/Warnings.h"
 #include "statics/StaticSolver.h"
 #include "util/ResultFolder.h"
@@ -24,6 +25,7 @@ struct JobResult {
     std::optional<post::ContactAnalysis> contact; // when the run has pantographs
     std::vector<ElasticityCurve> elasticity;      // static uplift per unit force of the contact wires
     std::vector<RunWarning> warnings;             // modelWarnings, then resultWarnings (run/Warnings.h)
+    std::optional<ErrorEstimate> errorEstimate;   // when asked for (estimateDiscretizationError)
 };
 
 // Throws ModelError for bad input (also a train that never reaches the line), Error when the
@@ -32,6 +34,12 @@ struct JobResult {
 // the memory limit, which `allowLarge` lifts to 80 % of the machine.
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
                  std::stop_token stop = {}, bool allowLarge = false);
+
+// Runs the model again with twice the element length and time step (the time step held at the
+// sampling bounds) and fills result.errorEstimate from the differences of the statistics.
+// Needs a run with pantographs (ModelError at /train/pantographs otherwise).
+void estimateDiscretizationError(const Model& model, JobResult& result, ProgressObserver* observer = nullptr,
+                                 std::stop_token stop = {}, bool allowLarge = false);
 
 // Output contract (docs/output-format.md, run/ResultWriter.cpp): summary.json, model.json (the
 // canonical text of `model`, read back by run/ResultReader), probes.csv,

@@ -216,6 +216,28 @@ json pantographsJson(const post::ContactAnalysis& c) {
     return list;
 }
 
+json errorEstimateJson(const ErrorEstimate& e) {
+    json list = json::array();
+    for (const PantographError& p : e.pantographs) {
+        list.push_back({{"name", p.name},
+                        {"mean_N", p.error.mean},
+                        {"std_N", p.error.std},
+                        {"stat_max_N", p.error.statMax},
+                        {"stat_min_N", p.error.statMin},
+                        {"max_N", p.error.max},
+                        {"min_N", p.error.min},
+                        {"contact_loss_percent", p.error.contactLossPercent}});
+    }
+    return {{"method", "|S(h, dt) - S(2h, 2dt)|, first order"},
+            {"coarse_element_m", e.coarseElement_m},
+            {"coarse_time_step_s", e.coarseTimeStep_s},
+            {"coarse_wall_s", e.coarseWall_s},
+            {"pantographs", list},
+            {"max_uplift_at_supports_mm", 1000.0 * e.uplift_m},
+            {"largest_relative", e.largestRelative},
+            {"largest_quantity", e.largestQuantity}};
+}
+
 std::string contactCsv(const post::ContactAnalysis& c) {
     CsvWriter csv;
     csv.field("t");
@@ -387,6 +409,9 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         if (result.contact) {
             summary["pantographs"] = pantographsJson(*result.contact);
             summary["max_uplift_at_supports_mm"] = 1000.0 * result.contact->maxUpliftAtSupports;
+            if (result.errorEstimate) {
+                summary["error_estimate"] = errorEstimateJson(*result.errorEstimate);
+            }
             summary["train"] = {{"speed_km_h", model.train.speed * 3.6}, {"pantographs", model.train.pantographs.size()}};
             files.push_back({"contact.csv", contactCsv(*result.contact)});
             files.push_back({"uplift.csv", upliftCsv(*result.contact)});

@@ -2,6 +2,7 @@
 
 #include "dynamics/StateCheck.h"
 #include "io/ModelError.h"
+#include "io/RunBounds.h"
 #include "run/Job.h"
 
 #include <algorithm>
@@ -189,6 +190,10 @@ std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
     }
     speedWarnings(model, out);
     pathWarnings(model, out);
+    if (model.discretization.accuracy && model.dynamics.timeStep) {
+        out.push_back({"/dynamics/time_step_s", "not used: discretization.accuracy chooses the time step (" +
+                                                    number(dynamicTimeStep(model), "%.4g") + " s)"});
+    }
     const std::string why = conditionalStability(coefficientsOf(model.dynamics.integrator));
     if (!why.empty()) {
         out.push_back(

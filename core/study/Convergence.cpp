@@ -4,6 +4,7 @@
 #include "io/ModelIO.h"
 #include "io/RunBounds.h"
 #include "model/DiscretizationRule.h"
+#include "run/ErrorEstimate.h"
 #include "run/Job.h"
 #include "util/Csv.h"
 
@@ -23,18 +24,6 @@ namespace {
 // time integration: 2 is the asymptotic order of a smooth solution).
 constexpr double kMinOrder = 1.0;
 constexpr double kMaxOrder = 4.0;
-
-// The largest time step the model's sampling allows (the validator's bounds, io/RunBounds).
-double largestTimeStep(const Model& model) {
-    double bound = model.dynamics.duration;
-    if (model.dynamics.outputRate > 0.0) {
-        bound = std::min(bound, 1.0 / model.dynamics.outputRate);
-    }
-    if (!model.train.pantographs.empty()) {
-        bound = std::min(bound, 1.0 / model.analysis.sampleRate);
-    }
-    return bound;
-}
 
 void addQuantity(LadderResult& r, std::string key, std::string label, std::string unit, std::string scale) {
     ConvergenceQuantity q;
@@ -131,16 +120,6 @@ void estimateQuantity(ConvergenceQuantity& q) {
 }
 
 } // namespace
-
-Model withDiscretization(const Model& model, double element_m, double timeStep_s) {
-    Model m = model;
-    m.discretization.maxElementLength = element_m;
-    m.discretization.accuracy.reset();
-    m.dynamics.timeStep = timeStep_s;
-    m.dynamics.courant.reset();
-    validateModel(m);
-    return m;
-}
 
 void estimateErrors(LadderResult& r) {
     const std::size_t levels = r.levels.size();

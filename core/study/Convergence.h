@@ -61,10 +61,6 @@ struct LadderResult {
     std::vector<std::string> worstQuantity;
 };
 
-// The model with element size h and time step dt (courant cleared). Throws ModelError when the
-// result does not validate.
-Model withDiscretization(const Model& model, double element_m, double timeStep_s);
-
 // Runs the ladder coarse to fine (each level is a complete job, statics included). Throws
 // ModelError for a model or option that cannot be honoured, Cancelled when stop is requested.
 LadderResult runLadder(const Model& model, const LadderOptions& options, ProgressObserver* observer = nullptr,
