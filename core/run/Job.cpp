@@ -1,6 +1,8 @@
 #include "run/Job.h"
 
 #include "io/ModelError.h"
+#include "io/ModelIO.h"
+#include "model/DiscretizationRule.h"
 #include "run/WorkEstimate.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
@@ -12,8 +14,18 @@
 
 namespace catenary {
 
+std::string staticKey(const Model& model) {
+    nlohmann::json j = nlohmann::json::parse(serializeModel(model));
+    for (const char* key : {"name", "description", "project", "dynamics", "train", "pantograph_models", "analysis",
+                            "probes", "snapshots", "damping"}) {
+        j.erase(key);
+    }
+    j["element_m"] = elementLength(model); // the accuracy rule's length depends on the train speed
+    return j.dump();
+}
+
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer, std::stop_token stop,
-                 bool allowLarge) {
+                 bool allowLarge, const JobResult* earlier) {
     JobResult result;
     checkWork(estimateWork(model, withDynamics), allowLarge); // before anything large is allocated
     if (withDynamics && model.dynamics.enabled) {
@@ -21,12 +33,20 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
         checkTrainOnLine(model);
     }
     result.warnings = modelWarnings(model, withDynamics && model.dynamics.enabled);
-    result.mesh = buildMesh(model);
-    result.statics = solveStatics(model, result.mesh, observer, stop);
-    if (!result.statics.converged) {
-        throw Error("static analysis failed: " + result.statics.message);
+    result.staticKey = staticKey(model);
+    if (earlier && earlier->staticKey == result.staticKey && earlier->statics.converged) {
+        result.mesh = earlier->mesh;
+        result.statics = earlier->statics;
+        result.elasticity = earlier->elasticity;
+        result.staticsReused = true;
+    } else {
+        result.mesh = buildMesh(model);
+        result.statics = solveStatics(model, result.mesh, observer, stop);
+        if (!result.statics.converged) {
+            throw Error("static analysis failed: " + result.statics.message);
+        }
+        result.elasticity = staticElasticity(model, result.mesh, result.statics);
     }
-    result.elasticity = staticElasticity(model, result.mesh, result.statics);
     if (withDynamics && model.dynamics.enabled) {
         TransientSolver solver(model, result.mesh, result.statics);
         result.dynamics = solver.run(observer, stop);

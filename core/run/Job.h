@@ -26,14 +26,23 @@ struct JobResult {
     std::vector<ElasticityCurve> elasticity;      // static uplift per unit force of the contact wires
     std::vector<RunWarning> warnings;             // modelWarnings, then resultWarnings (run/Warnings.h)
     std::optional<ErrorEstimate> errorEstimate;   // when asked for (estimateDiscretizationError)
+    std::string staticKey;                        // staticKey(model) of the model it was run on
+    bool staticsReused = false;                   // mesh and statics taken from an earlier result
 };
+
+// The part of a model that the mesh and the static analysis depend on (the canonical JSON
+// without the dynamic settings, the train, the pantographs, the analysis, probes, snapshots and
+// texts, plus the element length the run uses): equal keys give equal meshes and statics.
+std::string staticKey(const Model& model);
 
 // Throws ModelError for bad input (also a train that never reaches the line), Error when the
 // statics do not converge or the dynamics diverge (the message says why); Cancelled when `stop`
 // is requested. Fills `warnings`. Before any work, the work estimate (run/WorkEstimate) must fit
 // the memory limit, which `allowLarge` lifts to 80 % of the machine.
+// `earlier`, when given and of a model with the same staticKey, lends its mesh, statics and
+// elasticity (a re-run after an edit of the dynamic settings starts at the dynamics).
 JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observer = nullptr,
-                 std::stop_token stop = {}, bool allowLarge = false);
+                 std::stop_token stop = {}, bool allowLarge = false, const JobResult* earlier = nullptr);
 
 // Runs the model again with twice the element length and time step (the time step held at the
 // sampling bounds) and fills result.errorEstimate from the differences of the statistics.
