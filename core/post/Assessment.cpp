@@ -1,11 +1,11 @@
 #include "post/Assessment.h"
 
-#include "util/JsonText.h"
 #include "io/InputFile.h"
-#include "util/Markdown.h"
+#include "io/JsonNode.h"
 #include "io/JsonParse.h"
-
 #include "io/ModelError.h"
+#include "util/Markdown.h"
+#include "util/NumberText.h"
 
 #include <algorithm>
 #include <charconv>
@@ -20,33 +20,17 @@ namespace catenary::post {
 
 namespace {
 
-using Json = nlohmann::json;
-
-// Case names contain '/': escaped as JSON pointer tokens.
-std::string child(const std::string& path, std::string_view key) { return path + "/" + jsonPointerToken(key); }
+using Json = nlohmann::json; // written output: keys sorted, as before
+using json::Node;
+using json::ObjectReader;
 
 bool knownQuantity(std::string_view q) {
     return std::find(kQuantities.begin(), kQuantities.end(), q) != kQuantities.end();
 }
 
-std::string optionalString(const Json& root, const char* key) {
-    const auto it = root.find(key);
-    if (it == root.end()) {
-        return {};
-    }
-    if (!it->is_string()) {
-        throw ModelError(child("", key), "must be a string");
-    }
-    return it->get<std::string>();
-}
-
-std::string formatNumber(double v, int decimals) {
-    if (std::isnan(v)) {
-        return "n/a";
-    }
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(decimals) << v;
-    return s.str();
+std::string optionalString(const ObjectReader& root, std::string_view key) {
+    const std::optional<Node> node = root.find(key);
+    return node ? node->string() : std::string();
 }
 
 // Fewest decimals that show a range limit exactly (limits are usually whole numbers).
@@ -60,57 +44,62 @@ std::string formatLimit(double v) {
     return formatNumber(v, 3);
 }
 
+// One accepted range [lo, hi] of a case; errors at the range's own pointer.
+std::pair<double, double> readRange(const Node& node) {
+    const auto& range = node.json();
+    if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
+        node.fail("a range must be an array of two numbers [lo, hi]");
+    }
+    const double lo = range[0].get<double>();
+    const double hi = range[1].get<double>();
+    if (!std::isfinite(lo) || !std::isfinite(hi)) {
+        node.fail("range limits must be finite");
+    }
+    if (lo > hi) {
+        node.fail("lower limit " + formatLimit(lo) + " is above the upper limit " + formatLimit(hi));
+    }
+    return {lo, hi};
+}
+
+std::map<std::string, std::pair<double, double>> readCase(const Node& node) {
+    if (!node.json().is_object() || node.json().empty()) {
+        node.fail("a case must be a non-empty object of quantity ranges");
+    }
+    std::map<std::string, std::pair<double, double>> ranges;
+    for (const auto& [quantity, range] : ObjectReader(node).entries()) {
+        if (!knownQuantity(quantity)) {
+            std::string known;
+            for (const std::string_view q : kQuantities) {
+                known += (known.empty() ? "" : ", ") + std::string(q);
+            }
+            range.fail("unknown quantity (known: " + known + ")");
+        }
+        ranges[quantity] = readRange(range);
+    }
+    return ranges;
+}
+
 } // namespace
 
 RangeSpec parseRanges(const std::string& json) {
-    const Json root(parseStrictJson(json));
+    const nlohmann::ordered_json root = parseStrictJson(json);
     if (!root.is_object()) {
         throw ModelError("", "a ranges file must be a JSON object");
     }
-    for (const auto& [key, value] : root.items()) {
-        if (key != "name" && key != "signal" && key != "cases") {
-            throw ModelError(child("", key), "unknown key (expected name, signal, cases)");
-        }
-    }
+    const ObjectReader r(Node(root, ""));
+    r.checkKeys({"name", "signal", "cases"});
     RangeSpec spec;
-    spec.name = optionalString(root, "name");
-    spec.signal = optionalString(root, "signal");
-    const auto cases = root.find("cases");
-    if (cases == root.end()) {
+    spec.name = optionalString(r, "name");
+    spec.signal = optionalString(r, "signal");
+    const std::optional<Node> cases = r.find("cases");
+    if (!cases) {
         throw ModelError("/cases", "missing: a ranges file needs a \"cases\" object");
     }
-    if (!cases->is_object() || cases->empty()) {
-        throw ModelError("/cases", "must be a non-empty object of cases");
+    if (!cases->json().is_object() || cases->json().empty()) {
+        cases->fail("must be a non-empty object of cases");
     }
-    for (const auto& [caseName, quantities] : cases->items()) {
-        const std::string casePath = child("/cases", caseName);
-        if (!quantities.is_object() || quantities.empty()) {
-            throw ModelError(casePath, "a case must be a non-empty object of quantity ranges");
-        }
-        auto& ranges = spec.cases[caseName];
-        for (const auto& [quantity, range] : quantities.items()) {
-            const std::string path = child(casePath, quantity);
-            if (!knownQuantity(quantity)) {
-                std::string known;
-                for (const std::string_view q : kQuantities) {
-                    known += (known.empty() ? "" : ", ") + std::string(q);
-                }
-                throw ModelError(path, "unknown quantity (known: " + known + ")");
-            }
-            if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
-                throw ModelError(path, "a range must be an array of two numbers [lo, hi]");
-            }
-            const double lo = range[0].get<double>();
-            const double hi = range[1].get<double>();
-            if (!std::isfinite(lo) || !std::isfinite(hi)) {
-                throw ModelError(path, "range limits must be finite");
-            }
-            if (lo > hi) {
-                throw ModelError(path, "lower limit " + formatLimit(lo) + " is above the upper limit " +
-                                           formatLimit(hi));
-            }
-            ranges[quantity] = {lo, hi};
-        }
+    for (const auto& [caseName, quantities] : ObjectReader(*cases).entries()) {
+        spec.cases[caseName] = readCase(quantities);
     }
     return spec;
 }

@@ -1,12 +1,13 @@
 #include "study/Study.h"
 
-#include "util/JsonText.h"
 #include "io/InputFile.h"
+#include "io/JsonNode.h"
 #include "io/JsonParse.h"
-
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
+#include "util/JsonText.h"
+#include "util/NumberText.h"
 #include "util/Progress.h"
 
 #include <array>
@@ -26,83 +27,49 @@ using Json = nlohmann::ordered_json;
 constexpr std::size_t kMaxCases = 100000; // guards against a mistyped step or an absurd grid
 constexpr double kRangeSlack = 1e-9;      // relative: "to" counts as reached despite rounding
 
-std::string formatNumber(double value) {
-    std::array<char, 32> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
+using json::Node;
+using json::ObjectReader;
 
 std::string typeName(const Json& j) {
-    if (j.is_number()) {
-        return "a number";
-    }
-    if (j.is_string()) {
-        return "a string";
-    }
-    if (j.is_boolean()) {
-        return "a boolean";
-    }
-    if (j.is_array()) {
-        return "an array";
-    }
-    if (j.is_object()) {
-        return "an object";
-    }
-    return "null";
+    return json::describeType(j);
 }
 
-const Json& require(const Json& object, const std::string& path, const char* key) {
-    const auto it = object.find(key);
-    if (it == object.end()) {
-        throw ModelError(path + "/" + key, "missing");
+// Study files name a missing key by its own pointer ("/parameters/0/range/to: missing key 'to'").
+Node require(const ObjectReader& object, std::string_view key) {
+    if (const std::optional<Node> node = object.find(key)) {
+        return *node;
     }
-    return *it;
+    throw ModelError(json::child(object.path(), key), "missing key " + json::inQuotes(key));
 }
 
-void checkKeys(const Json& object, const std::string& path, std::initializer_list<const char*> allowed) {
-    for (auto it = object.begin(); it != object.end(); ++it) {
-        bool known = false;
-        for (const char* key : allowed) {
-            known = known || it.key() == key;
-        }
-        if (!known) {
-            throw ModelError(path + "/" + it.key(), "unknown key");
-        }
-    }
+double finiteNumber(const Node& node) {
+    return node.number(json::kAnyValue); // "must be a finite number (got inf)"
 }
 
-double finiteNumber(const Json& j, const std::string& path) {
-    if (!j.is_number()) {
-        throw ModelError(path, "expected a number, got " + typeName(j));
-    }
-    const double value = j.get<double>();
-    if (!std::isfinite(value)) {
-        throw ModelError(path, "must be a finite number");
-    }
-    return value;
-}
-
-ParameterValue valueOf(const Json& j, const std::string& path) {
+ParameterValue valueOf(const Node& node) {
+    const Json& j = node.json();
     if (!j.is_number() && !j.is_string() && !j.is_boolean()) {
-        throw ModelError(path, "expected a number, a string or a boolean, got " + typeName(j));
+        node.fail("expected a number, a string or a boolean (got " + typeName(j) + ")");
     }
     ParameterValue v;
     if (j.is_number()) {
-        v.number = finiteNumber(j, path);
+        v.number = finiteNumber(node);
     }
     v.json = j.dump();
     return v;
 }
 
 // from, from + step, ... up to `to` (included when reached within rounding).
-std::vector<ParameterValue> rangeValues(const Json& range, const std::string& path) {
-    if (!range.is_object()) {
-        throw ModelError(path, "expected an object {\"from\", \"to\", \"step\"}, got " + typeName(range));
+std::vector<ParameterValue> rangeValues(const Node& node) {
+    const std::string& path = node.path();
+    if (!node.json().is_object()) {
+        node.fail("expected an object {\"from\", \"to\", \"step\"} (got " + typeName(node.json()) + ")");
     }
-    checkKeys(range, path, {"from", "to", "step"});
-    const double from = finiteNumber(require(range, path, "from"), path + "/from");
-    const double to = finiteNumber(require(range, path, "to"), path + "/to");
-    const double step = finiteNumber(require(range, path, "step"), path + "/step");
+    const ObjectReader range(node);
+    range.checkKeys({"from", "to", "step"});
+    const double from = finiteNumber(require(range, "from"));
+    const double to = finiteNumber(require(range, "to"));
+    const double step = finiteNumber(require(range, "step"));
     if (step <= 0.0) {
         throw ModelError(path + "/step", "must be greater than 0 (got " + formatNumber(step) + ")");
     }
@@ -147,6 +114,53 @@ double numberOr(const Json& j, const char* key, double fallback) {
     return it != j.end() && it->is_number() ? it->get<double>() : fallback;
 }
 
+StudyMode modeOf(const Node& node) {
+    const Json& j = node.json();
+    const std::string mode = j.is_string() ? j.get<std::string>() : j.dump();
+    if (mode == "grid") {
+        return StudyMode::Grid;
+    }
+    if (mode == "zip") {
+        return StudyMode::Zip;
+    }
+    node.fail("unknown value \"" + mode + "\" (expected \"grid\" or \"zip\")");
+}
+
+ParameterSpec readParameter(const Node& node, const std::vector<ParameterSpec>& earlier) {
+    if (!node.json().is_object()) {
+        node.fail("expected an object {\"path\", \"values\" or \"range\"} (got " + typeName(node.json()) + ")");
+    }
+    const ObjectReader p(node);
+    p.checkKeys({"path", "values", "range"});
+    ParameterSpec param;
+    const Node pointer = require(p, "path");
+    if (!pointer.json().is_string() || pointer.string().empty() || pointer.string().front() != '/') {
+        pointer.fail("expected a JSON pointer into the model such as \"/train/speed_km_h\"");
+    }
+    param.path = pointer.string();
+    for (const ParameterSpec& other : earlier) {
+        if (other.path == param.path) {
+            pointer.fail("\"" + param.path + "\" is already a parameter");
+        }
+    }
+    const std::optional<Node> values = p.find("values");
+    const std::optional<Node> range = p.find("range");
+    if (values.has_value() == range.has_value()) {
+        node.fail("needs exactly one of \"values\" and \"range\"");
+    }
+    if (values) {
+        if (!values->json().is_array() || values->json().empty()) {
+            values->fail("expected a non-empty array");
+        }
+        for (const Node& value : values->items()) {
+            param.values.push_back(valueOf(value));
+        }
+    } else {
+        param.values = rangeValues(*range);
+    }
+    return param;
+}
+
 } // namespace
 
 std::string ParameterValue::label() const {
@@ -158,79 +172,36 @@ std::string ParameterValue::label() const {
 
 StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& baseDir) {
     const Json root = parseStrictJson(jsonText); // a parameter given twice is an error, not the last one
-    if (!root.is_object()) {
-        throw ModelError("", "expected an object, got " + typeName(root));
+    const ObjectReader r(Node(root, ""));
+    const Node format = require(r, "format");
+    if (!format.json().is_string() || format.json().get<std::string>() != kStudyFormatName) {
+        format.fail("unknown format " + format.json().dump() + " (expected \"" + kStudyFormatName + "\")");
     }
-    const Json& format = require(root, "", "format");
-    if (!format.is_string() || format.get<std::string>() != kStudyFormatName) {
-        throw ModelError("/format", "unknown format " + format.dump() + " (expected \"" + kStudyFormatName + "\")");
+    const Node version = require(r, "version");
+    if (!version.json().is_number_integer() || version.json().get<long long>() != kStudyFormatVersion) {
+        version.fail("unsupported study format version " + version.json().dump() + " (this program reads " +
+                     std::to_string(kStudyFormatVersion) + ")");
     }
-    const Json& version = require(root, "", "version");
-    if (!version.is_number_integer() || version.get<long long>() != kStudyFormatVersion) {
-        throw ModelError("/version", "unsupported study format version " + version.dump() + " (this program reads " +
-                                         std::to_string(kStudyFormatVersion) + ")");
-    }
-    checkKeys(root, "", {"format", "version", "name", "description", "model", "parameters", "mode"});
+    r.checkKeys({"format", "version", "name", "description", "model", "parameters", "mode"});
 
     StudySpec spec;
-    const Json& model = require(root, "", "model");
-    if (!model.is_string() || model.get<std::string>().empty()) {
-        throw ModelError("/model", "expected the path of a model file (a non-empty string)");
+    const Node model = require(r, "model");
+    if (!model.json().is_string() || model.string().empty()) {
+        model.fail("expected the path of a model file (a non-empty string)");
     }
-    spec.model = std::filesystem::path(model.get<std::string>());
+    spec.model = std::filesystem::path(model.string());
     if (spec.model.is_relative()) {
         spec.model = baseDir / spec.model;
     }
-
-    if (const auto it = root.find("mode"); it != root.end()) {
-        const std::string mode = it->is_string() ? it->get<std::string>() : it->dump();
-        if (mode == "grid") {
-            spec.mode = StudyMode::Grid;
-        } else if (mode == "zip") {
-            spec.mode = StudyMode::Zip;
-        } else {
-            throw ModelError("/mode", "unknown value \"" + mode + "\" (expected \"grid\" or \"zip\")");
-        }
+    if (const auto mode = r.find("mode")) {
+        spec.mode = modeOf(*mode);
     }
-
-    const Json& parameters = require(root, "", "parameters");
-    if (!parameters.is_array() || parameters.empty()) {
-        throw ModelError("/parameters", "expected a non-empty array of parameters");
+    const Node parameters = require(r, "parameters");
+    if (!parameters.json().is_array() || parameters.json().empty()) {
+        parameters.fail("expected a non-empty array of parameters");
     }
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
-        const std::string path = "/parameters/" + std::to_string(i);
-        const Json& p = parameters[i];
-        if (!p.is_object()) {
-            throw ModelError(path, "expected an object {\"path\", \"values\" or \"range\"}, got " + typeName(p));
-        }
-        checkKeys(p, path, {"path", "values", "range"});
-        ParameterSpec param;
-        const Json& pointer = require(p, path, "path");
-        if (!pointer.is_string() || pointer.get<std::string>().empty() || pointer.get<std::string>().front() != '/') {
-            throw ModelError(path + "/path", "expected a JSON pointer into the model such as \"/train/speed_km_h\"");
-        }
-        param.path = pointer.get<std::string>();
-        for (const ParameterSpec& earlier : spec.parameters) {
-            if (earlier.path == param.path) {
-                throw ModelError(path + "/path", "\"" + param.path + "\" is already a parameter");
-            }
-        }
-        const auto values = p.find("values");
-        const auto range = p.find("range");
-        if ((values == p.end()) == (range == p.end())) {
-            throw ModelError(path, "needs exactly one of \"values\" and \"range\"");
-        }
-        if (values != p.end()) {
-            if (!values->is_array() || values->empty()) {
-                throw ModelError(path + "/values", "expected a non-empty array");
-            }
-            for (std::size_t k = 0; k < values->size(); ++k) {
-                param.values.push_back(valueOf((*values)[k], path + "/values/" + std::to_string(k)));
-            }
-        } else {
-            param.values = rangeValues(*range, path + "/range");
-        }
-        spec.parameters.push_back(std::move(param));
+    for (const Node& item : parameters.items()) {
+        spec.parameters.push_back(readParameter(item, spec.parameters));
     }
     expandCases(spec); // the counts are part of the validation
     return spec;
