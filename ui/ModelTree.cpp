@@ -1,6 +1,7 @@
 #include "ModelTree.h"
 
 #include "ModelDocument.h"
+#include "util/Units.h"
 
 #include <QHeaderView>
 
@@ -330,7 +331,7 @@ void ModelTree::addItem() {
             pantograph.model = m.pantographModels.front().name;
             if (m.train.pantographs.empty()) {
                 if (m.train.speed <= 0.0) {
-                    m.train.speed = 250.0 / 3.6;
+                    m.train.speed = metresPerSecondFromKmPerHour(250.0);
                 }
                 if (!m.sections.empty()) {
                     m.train.start = m.sections.front().start;

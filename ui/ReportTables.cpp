@@ -1,6 +1,7 @@
 #include "ReportTables.h"
 
 #include "model/Model.h"
+#include "util/Units.h"
 
 #include <QCoreApplication>
 
@@ -148,7 +149,7 @@ QString pantographTables(const Model& model, int& tableNumber) {
     for (const PantographModel& p : model.pantographModels) {
         QStringList lift;
         for (const LiftTablePoint& point : p.liftTable) {
-            lift << tr("%1 N at %2 km/h").arg(g(point.force, 4), g(point.speed * 3.6, 6));
+            lift << tr("%1 N at %2 km/h").arg(g(point.force, 4), g(kmPerHourFromMetresPerSecond(point.speed), 6));
         }
         html += tableCaption(tableNumber,
                              tr("Pantograph model '%1': stages (stage 1 is the head, the last the frame "
@@ -181,7 +182,7 @@ QString trainTable(const Model& model, int& tableNumber) {
     }
     QString html =
         tableCaption(tableNumber, tr("Train: %1 km/h, reference at x = %2 m at t = 0")
-                                      .arg(fixed(model.train.speed * 3.6, 1), g(model.train.start)));
+                                      .arg(fixed(kmPerHourFromMetresPerSecond(model.train.speed), 1), g(model.train.start)));
     html += tableStart() + tableRow({tr("Pantograph"), tr("Model"), tr("Offset [m]")}, true);
     for (const PantographSpec& p : model.train.pantographs) {
         html += tableRow({cell(p.name), cell(p.model), g(p.offset)});

@@ -3,6 +3,7 @@
 #include "ChartView.h"
 
 #include "study/ParameterLabel.h"
+#include "util/Units.h"
 
 #include <QHeaderView>
 #include <QLineSeries>
@@ -154,7 +155,7 @@ void fillStudyChart(ChartView* chart, const study::PreparedStudy& study,
         xs.push_back(x);
         std::string caseName = ranges.caseName;
         if (ranges.ranges && caseName.empty()) {
-            caseName = post::caseForSpeed(*ranges.ranges, c.model.train.speed * 3.6).value_or(std::string());
+            caseName = post::caseForSpeed(*ranges.ranges, kmPerHourFromMetresPerSecond(c.model.train.speed)).value_or(std::string());
         }
         caseNames.push_back(ranges.ranges && ranges.ranges->cases.contains(caseName) ? caseName : std::string());
     }

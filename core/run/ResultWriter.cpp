@@ -7,6 +7,7 @@
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 #include "util/ResultFolder.h"
+#include "util/Units.h"
 
 #include <algorithm>
 #include <array>
@@ -372,7 +373,7 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         if (result.contact) {
             summary["pantographs"] = pantographsJson(*result.contact);
             summary["max_uplift_at_supports_mm"] = 1000.0 * result.contact->maxUpliftAtSupports;
-            summary["train"] = {{"speed_km_h", model.train.speed * 3.6}, {"pantographs", model.train.pantographs.size()}};
+            summary["train"] = {{"speed_km_h", kmPerHourFromMetresPerSecond(model.train.speed)}, {"pantographs", model.train.pantographs.size()}};
             files.push_back({"contact.csv", contactCsv(*result.contact)});
             files.push_back({"uplift.csv", upliftCsv(*result.contact)});
             files.push_back({"psd.csv", psdCsv(*result.contact)});

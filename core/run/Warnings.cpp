@@ -3,6 +3,7 @@
 #include "dynamics/StateCheck.h"
 #include "io/ModelError.h"
 #include "run/Job.h"
+#include "util/Units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,17 +50,17 @@ void speedWarnings(const Model& model, std::vector<RunWarning>& out) {
                 continue;
             }
             seen.emplace_back(wire.name, c);
-            const std::string wave = "the wave speed sqrt(T/m) = " + number(3.6 * c, "%.0f") +
+            const std::string wave = "the wave speed sqrt(T/m) = " + number(kmPerHourFromMetresPerSecond(c), "%.0f") +
                                      " km/h of wire " + wire.name + " (section " + section.name + ")";
             const bool contact = wire.role == WireRole::Contact;
             if (!model.train.pantographs.empty() && v >= c) {
                 out.push_back({"/train/speed_km_h",
-                               "the train speed " + number(3.6 * v, "%.0f") + " km/h exceeds " + wave +
+                               "the train speed " + number(kmPerHourFromMetresPerSecond(v), "%.0f") + " km/h exceeds " + wave +
                                    ": the pantograph outruns the waves it excites, a regime the model is not "
                                    "validated for (EN 50119 allows 70 % of the contact wire's wave speed)"});
             } else if (!model.train.pantographs.empty() && contact && v > kWaveSpeedFraction * c) {
                 out.push_back({"/train/speed_km_h",
-                               "the train speed " + number(3.6 * v, "%.0f") + " km/h is " +
+                               "the train speed " + number(kmPerHourFromMetresPerSecond(v), "%.0f") + " km/h is " +
                                    number(100.0 * v / c, "%.0f") + " % of " + wave +
                                    ", above the 70 % EN 50119 allows: expect large uplift and contact loss"});
             }
