@@ -1,9 +1,10 @@
 #include "AssessmentPanel.h"
 
+#include "AssessmentRun.h"
 #include "ModelDocument.h"
 
-#include "io/ModelError.h"
 #include "run/Job.h"
+#include "util/Units.h"
 
 #include <QComboBox>
 #include <QFile>
@@ -16,9 +17,6 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include <cmath>
-
-static void initCatenaryRangesResources() { Q_INIT_RESOURCE(catenary); }
 
 namespace catenary::ui {
 
@@ -26,77 +24,6 @@ namespace {
 QString qs(const std::string& text) { return QString::fromStdString(text); }
 constexpr int kCaseFromSpeed = 0;
 } // namespace
-
-post::RangeSpec bundledRanges() {
-    initCatenaryRangesResources();
-    QFile file(QStringLiteral(":/ranges/en50318-2002.json"));
-    if (!file.open(QIODevice::ReadOnly)) {
-        throw Error("the bundled ranges are missing from the application's resources");
-    }
-    return post::parseRanges(file.readAll().toStdString());
-}
-
-post::RangeSpec loadRangesFile(const QString& path) {
-    if (path.isEmpty()) {
-        return bundledRanges();
-    }
-    return post::loadRanges(path.toStdString());
-}
-
-std::string chooseCase(const post::RangeSpec& ranges, const Model& model, const std::string& caseName,
-                       QString* why) {
-    if (!caseName.empty()) {
-        if (!ranges.cases.contains(caseName)) {
-            if (why) {
-                *why = QObject::tr("The ranges file has no case '%1'.").arg(qs(caseName));
-            }
-            return {};
-        }
-        return caseName;
-    }
-    const double kmh = model.train.speed * 3.6;
-    if (const auto found = post::caseForSpeed(ranges, kmh)) {
-        return *found;
-    }
-    if (why) {
-        *why = QObject::tr("No case of the ranges file matches the train speed %1 km/h: choose one.").arg(kmh, 0, 'f', 1);
-    }
-    return {};
-}
-
-std::optional<post::Assessment> assessRun(const post::RangeSpec& ranges, const Model& model,
-                                          const JobResult& result, const std::string& caseName, QString* why) {
-    if (!result.contact || result.contact->pantographs.empty()) {
-        if (why) {
-            *why = QObject::tr("No contact analysis: the assessment needs a dynamic run with a train.");
-        }
-        return std::nullopt;
-    }
-    const std::string chosen = chooseCase(ranges, model, caseName, why);
-    if (chosen.empty()) {
-        return std::nullopt;
-    }
-    std::vector<std::pair<std::string, post::AssessedValues>> values;
-    for (const post::PantographAnalysis& p : result.contact->pantographs) {
-        values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));
-    }
-    try {
-        return post::assess(ranges, chosen, values);
-    } catch (const std::exception& e) {
-        if (why) {
-            *why = QString::fromUtf8(e.what());
-        }
-        return std::nullopt;
-    }
-}
-
-QString formatAssessedValue(const post::AssessmentRow& row) {
-    return std::isnan(row.value) ? QObject::tr("not computed") : QString::number(row.value, 'f', 1);
-}
-
-QString formatRange(const post::AssessmentRow& row) {
-    return QStringLiteral("%1 … %2").arg(row.lo, 0, 'g', 6).arg(row.hi, 0, 'g', 6);
-}
 
 AssessmentPanel::AssessmentPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
     setObjectName(QStringLiteral("assessmentPanel"));
@@ -181,9 +108,9 @@ void AssessmentPanel::updateCases() {
     const QString previous = m_case->currentData().toString();
     m_case->clear();
     const Model& model = m_document->model();
-    const auto fromSpeed = post::caseForSpeed(m_ranges, model.train.speed * 3.6);
+    const auto fromSpeed = post::caseForSpeed(m_ranges, kmPerHourFromMetresPerSecond(model.train.speed));
     m_case->addItem(fromSpeed ? tr("from the train speed: %1").arg(qs(*fromSpeed))
-                              : tr("from the train speed: none for %1 km/h").arg(model.train.speed * 3.6, 0, 'f', 0),
+                              : tr("from the train speed: none for %1 km/h").arg(kmPerHourFromMetresPerSecond(model.train.speed), 0, 'f', 0),
                     QString());
     for (const auto& [name, quantities] : m_ranges.cases) {
         m_case->addItem(qs(name), qs(name));

@@ -1,6 +1,6 @@
 #include "ReportWriter.h"
 
-#include "AssessmentPanel.h"
+#include "AssessmentRun.h"
 #include "ChartView.h"
 #include "LineView3D.h"
 #include "ReportPages.h"
@@ -9,6 +9,7 @@
 #include "StatisticsTable.h"
 
 #include "run/Job.h"
+#include "util/Units.h"
 
 #include <QBuffer>
 #include <QCoreApplication>
@@ -103,7 +104,7 @@ QString modelSummary(const Model& model, const JobResult& result, int& tables) {
                                   ? tr("none")
                                   : tr("%1 at %2 km/h")
                                         .arg(counted(model.train.pantographs.size(), "pantograph", "pantographs"),
-                                             num(model.train.speed * 3.6, 1))));
+                                             num(kmPerHourFromMetresPerSecond(model.train.speed), 1))));
     return html;
 }
 

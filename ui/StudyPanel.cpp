@@ -1,6 +1,6 @@
 #include "StudyPanel.h"
 
-#include "AssessmentPanel.h"
+#include "AssessmentRun.h"
 #include "ChartView.h"
 #include "ModelDocument.h"
 #include "StudyRunner.h"

@@ -4,6 +4,7 @@
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "post/Assessment.h"
+#include "post/AssessmentCase.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 #include "run/Job.h"
@@ -248,29 +249,22 @@ int validateCommand(const ValidateOptions& options) {
     if (model.train.pantographs.empty()) {
         throw Error("the model has no pantographs to assess (train.pantographs)");
     }
-    std::string caseName = options.caseName;
-    if (caseName.empty()) {
-        const auto found = post::caseForSpeed(ranges, model.train.speed * 3.6);
-        if (!found) {
-            throw Error("no case of " + rangesFile.string() + " matches the train speed " +
-                        std::to_string(model.train.speed * 3.6) + " km/h; choose one with --case");
-        }
-        caseName = *found;
+    const post::CaseChoice choice = post::chooseCase(ranges, model, options.caseName);
+    if (choice.unknownCase) {
+        throw Error("the ranges file has no case '" + options.caseName + "'");
     }
-    if (!ranges.cases.contains(caseName)) {
-        throw Error("the ranges file has no case '" + caseName + "'");
+    if (choice.name.empty()) {
+        throw Error("no case of " + rangesFile.string() + " matches the train speed " +
+                    std::to_string(choice.speedKmh) + " km/h; choose one with --case");
     }
+    const std::string& caseName = choice.name;
     setPhase("preparing the output folder");
     prepareOutputFolder(options.run.outDir);
     checkResultFolder(options.run.outDir);
     checkAndPrintEstimate(model, true, options.run);
     ConsoleProgress progress(options.run.quiet);
     const JobResult result = runWithWarnings(model, true, progress, options.run.allowLarge);
-    std::vector<std::pair<std::string, post::AssessedValues>> values;
-    for (const post::PantographAnalysis& p : result.contact->pantographs) {
-        values.emplace_back(p.name, post::assessedValues(p.statistics, 1000.0 * result.contact->maxUpliftAtSupports));
-    }
-    const post::Assessment assessment = post::assess(ranges, caseName, values);
+    const post::Assessment assessment = post::assess(ranges, caseName, post::assessedValues(*result.contact));
     // the assessment is part of the result folder, replaced with it in one step
     setPhase("writing the results");
     writeResults(model, result, options.run.outDir,

@@ -1,6 +1,6 @@
 #include "ReportCommand.h"
 
-#include "AssessmentPanel.h"
+#include "AssessmentRun.h"
 #include "Commands.h"
 #include "ReportWriter.h"
 
