@@ -1,6 +1,10 @@
 #include "EditorPanel.h"
 
+#include "EditorPageHelpers.h"
 #include "ModelDocument.h"
+
+#include "io/FieldInfo.h"
+#include "util/Units.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -17,6 +21,7 @@
 #include <QTableWidget>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,31 +29,27 @@ namespace catenary::ui {
 
 namespace {
 
-QString qs(const std::string& text) { return QString::fromStdString(text); }
-constexpr double kBig = 1.0e12;
+using editor::qs;
 
-QStringList sectionWireNames(const Model& model, int section) {
-    QStringList names;
-    if (section >= 0 && section < static_cast<int>(model.sections.size())) {
-        for (const WireSpec& wire : model.sections[section].wires) {
-            names << qs(wire.name);
-        }
+constexpr double kBig = 1.0e12;   // spin boxes need finite limits: an unbounded end stops here
+constexpr double kBigInt = 1.0e6; // the same for integer keys
+
+// The limits of a number field are those of the file validator (io/FieldInfo.h), so that the
+// editor neither refuses a valid value nor accepts one the file would refuse.
+struct FieldLimits {
+    double minimum = -kBig;
+    double maximum = kBig;
+    QString unit;
+};
+
+FieldLimits fieldLimits(const QString& path) {
+    FieldLimits limits;
+    if (const FieldInfo* info = fieldInfo(path.toStdString())) {
+        limits.minimum = std::max(info->minimum, -kBig);
+        limits.maximum = std::min(info->maximum, kBig);
+        limits.unit = qs(info->unit);
     }
-    return names;
-}
-
-QStringList allWireNames(const Model& model) {
-    QStringList names;
-    for (int s = 0; s < static_cast<int>(model.sections.size()); ++s) {
-        names << sectionWireNames(model, s);
-    }
-    return names;
-}
-
-QLabel* heading(const QString& text) {
-    auto* label = new QLabel(QStringLiteral("<b>%1</b>").arg(text.toHtmlEscaped()));
-    label->setContentsMargins(0, 8, 0, 2);
-    return label;
+    return limits;
 }
 
 } // namespace
@@ -257,11 +258,13 @@ void EditorPanel::addTextArea(QFormLayout* form, const QString& label, const QSt
 }
 
 void EditorPanel::addDouble(QFormLayout* form, const QString& label, const QString& key, const QString& path,
-                            const QString& suffix, double minimum, double maximum, int decimals,
-                            std::function<double(const Model&)> get, std::function<void(Model&, double)> set) {
+                            int decimals, std::function<double(const Model&)> get,
+                            std::function<void(Model&, double)> set) {
+    const FieldLimits limits = fieldLimits(path);
+    const QString& suffix = limits.unit;
     auto* spin = new QDoubleSpinBox;
     spin->setObjectName(key);
-    spin->setRange(minimum, maximum);
+    spin->setRange(limits.minimum, limits.maximum);
     spin->setDecimals(decimals);
     spin->setKeyboardTracking(false);
     spin->setAccelerated(true);
@@ -282,11 +285,11 @@ void EditorPanel::addDouble(QFormLayout* form, const QString& label, const QStri
 }
 
 void EditorPanel::addInt(QFormLayout* form, const QString& label, const QString& key, const QString& path,
-                         int minimum, int maximum, std::function<int(const Model&)> get,
-                         std::function<void(Model&, int)> set) {
+                         std::function<int(const Model&)> get, std::function<void(Model&, int)> set) {
+    const FieldLimits limits = fieldLimits(path);
     auto* spin = new QSpinBox;
     spin->setObjectName(key);
-    spin->setRange(minimum, maximum);
+    spin->setRange(static_cast<int>(std::max(limits.minimum, -kBigInt)), static_cast<int>(std::min(limits.maximum, kBigInt)));
     spin->setKeyboardTracking(false);
     form->addRow(label, spin);
     connect(spin, &QSpinBox::valueChanged, this, [this, get, set, label](int value) {
@@ -450,656 +453,6 @@ void EditorPanel::addTable(QFormLayout* form, const QString& label, const QStrin
                                   for (int c = 0; c < table->columnCount(); ++c) {
                                       const double value = c < static_cast<int>(rows[r].size()) ? rows[r][c] : 0.0;
                                       table->setItem(r, c, new QTableWidgetItem(QString::number(value, 'g', 10)));
-                                  }
-                              }
-                          }});
-}
-
-// ---- forms ----
-
-void EditorPanel::buildModel(QFormLayout* form) {
-    form->addRow(heading(tr("Model")));
-    addText(form, tr("Name"), QStringLiteral("model.name"), QStringLiteral("/name"),
-            [](const Model& m) { return m.name; }, [](Model& m, const std::string& v) { m.name = v; });
-    addTextArea(form, tr("Description"), QStringLiteral("model.description"), QStringLiteral("/description"),
-            [](const Model& m) { return m.description; },
-            [](Model& m, const std::string& v) { m.description = v; });
-    // the title block of the report and the drawing (optional "project" keys)
-    addText(form, tr("Project"), QStringLiteral("model.project.name"), QStringLiteral("/project/name"),
-            [](const Model& m) { return m.project.name; }, [](Model& m, const std::string& v) { m.project.name = v; });
-    addText(form, tr("Line"), QStringLiteral("model.project.line"), QStringLiteral("/project/line"),
-            [](const Model& m) { return m.project.line; }, [](Model& m, const std::string& v) { m.project.line = v; });
-    addText(form, tr("Revision"), QStringLiteral("model.project.revision"), QStringLiteral("/project/revision"),
-            [](const Model& m) { return m.project.revision; },
-            [](Model& m, const std::string& v) { m.project.revision = v; });
-    addText(form, tr("Author"), QStringLiteral("model.project.author"), QStringLiteral("/project/author"),
-            [](const Model& m) { return m.project.author; },
-            [](Model& m, const std::string& v) { m.project.author = v; });
-    addText(form, tr("Date"), QStringLiteral("model.project.date"), QStringLiteral("/project/date"),
-            [](const Model& m) { return m.project.date; }, [](Model& m, const std::string& v) { m.project.date = v; });
-    addDouble(form, tr("Gravity"), QStringLiteral("model.gravity"), QStringLiteral("/gravity_m_per_s2"),
-              QStringLiteral("m/s²"), 0.0, 100.0, 4, [](const Model& m) { return m.gravity; },
-              [](Model& m, double v) { m.gravity = v; });
-}
-
-void EditorPanel::buildSection(QFormLayout* form) {
-    const int s = m_ref.section;
-    const QString p = QStringLiteral("/sections/%1").arg(s);
-    form->addRow(heading(tr("Section")));
-    addText(form, tr("Name"), QStringLiteral("section.name"), p + "/name",
-            [s](const Model& m) { return m.sections[s].name; },
-            [s](Model& m, const std::string& v) { m.sections[s].name = v; });
-    addDouble(form, tr("Start"), QStringLiteral("section.start"), p + "/start_m", QStringLiteral("m"), -kBig, kBig, 3,
-              [s](const Model& m) { return m.sections[s].start; }, [s](Model& m, double v) { m.sections[s].start = v; });
-    addList(form, tr("Span lengths"), QStringLiteral("section.spans"), p + "/spans", QStringLiteral("m"),
-            [s](const Model& m) { return m.sections[s].spanLengths; },
-            [s](Model& m, const std::vector<double>& v) { m.sections[s].spanLengths = v; });
-    addDouble(form, tr("Contact height"), QStringLiteral("section.contactHeight"), p + "/contact_height_m",
-              QStringLiteral("m"), 0.0, 100.0, 4, [s](const Model& m) { return m.sections[s].contactHeight; },
-              [s](Model& m, double v) { m.sections[s].contactHeight = v; });
-    addDouble(form, tr("Encumbrance"), QStringLiteral("section.encumbrance"), p + "/encumbrance_m",
-              QStringLiteral("m"), 0.0, 100.0, 4, [s](const Model& m) { return m.sections[s].encumbrance; },
-              [s](Model& m, double v) { m.sections[s].encumbrance = v; });
-}
-
-void EditorPanel::buildWire(QFormLayout* form) {
-    const int s = m_ref.section;
-    const int w = m_ref.index;
-    const QString p = QStringLiteral("/sections/%1/wires/%2").arg(s).arg(w);
-    auto wire = [s, w](const Model& m) -> const WireSpec& { return m.sections[s].wires[w]; };
-    auto wireRef = [s, w](Model& m) -> WireSpec& { return m.sections[s].wires[w]; };
-    form->addRow(heading(tr("Wire")));
-    addText(form, tr("Name"), QStringLiteral("wire.name"), p + "/name", [wire](const Model& m) { return wire(m).name; },
-            [wireRef](Model& m, const std::string& v) { wireRef(m).name = v; });
-    addChoice(form, tr("Role"), QStringLiteral("wire.role"), p + "/role",
-              {tr("messenger"), tr("contact"), tr("stitch"), tr("auxiliary")},
-              [wire](const Model& m) { return static_cast<int>(wire(m).role); },
-              [wireRef](Model& m, int v) { wireRef(m).role = static_cast<WireRole>(v); });
-    addDouble(form, tr("Tension"), QStringLiteral("wire.tension"), p + "/tension_N", QStringLiteral("N"), -kBig, kBig,
-              1, [wire](const Model& m) { return wire(m).tension; },
-              [wireRef](Model& m, double v) { wireRef(m).tension = v; });
-    addDouble(form, tr("Mass per length"), QStringLiteral("wire.mass"), p + "/mass_kg_per_m", QStringLiteral("kg/m"),
-              -kBig, kBig, 4, [wire](const Model& m) { return wire(m).massPerLength; },
-              [wireRef](Model& m, double v) { wireRef(m).massPerLength = v; });
-    addDouble(form, tr("Axial stiffness EA"), QStringLiteral("wire.EA"), p + "/EA_N", QStringLiteral("N"), -kBig,
-              kBig, 0, [wire](const Model& m) { return wire(m).axialStiffness; },
-              [wireRef](Model& m, double v) { wireRef(m).axialStiffness = v; });
-    addDouble(form, tr("Bending stiffness EI"), QStringLiteral("wire.EI"), p + "/EI_Nm2", QStringLiteral("N m²"),
-              -kBig, kBig, 3, [wire](const Model& m) { return wire(m).bendingStiffness; },
-              [wireRef](Model& m, double v) { wireRef(m).bendingStiffness = v; });
-    addChoice(form, tr("Tensioning"), QStringLiteral("wire.tensioning"), p + "/tensioning",
-              {tr("automatic (balance weights)"), tr("fixed terminations")},
-              [wire](const Model& m) { return static_cast<int>(wire(m).tensioning); },
-              [wireRef](Model& m, int v) { wireRef(m).tensioning = static_cast<Tensioning>(v); });
-    addBool(form, tr("Own height at supports"), QStringLiteral("wire.hasHeight"), p + "/height_m",
-            [wire](const Model& m) { return wire(m).heightAtSupports.has_value(); },
-            [wireRef, s](Model& m, bool v) {
-                if (v) {
-                    wireRef(m).heightAtSupports = m.sections[s].contactHeight;
-                } else {
-                    wireRef(m).heightAtSupports.reset();
-                }
-            });
-    addDouble(form, tr("Height at supports"), QStringLiteral("wire.height"), p + "/height_m", QStringLiteral("m"),
-              -kBig, kBig, 4,
-              [wire, s](const Model& m) { return wire(m).heightAtSupports.value_or(m.sections[s].contactHeight); },
-              [wireRef](Model& m, double v) { wireRef(m).heightAtSupports = v; });
-    addDouble(form, tr("Presag at mid-span"), QStringLiteral("wire.presag"), p + "/presag_m", QStringLiteral("m"),
-              -kBig, kBig, 4, [wire](const Model& m) { return wire(m).presag; },
-              [wireRef](Model& m, double v) { wireRef(m).presag = v; });
-    addList(form, tr("Stagger at supports"), QStringLiteral("wire.stagger"), p + "/stagger_m", QStringLiteral("m"),
-            [wire](const Model& m) { return wire(m).stagger; },
-            [wireRef](Model& m, const std::vector<double>& v) { wireRef(m).stagger = v; });
-    addDouble(form, tr("Viscous damping 2D/m"), QStringLiteral("wire.viscousDamping"), p + "/viscous_damping_per_s",
-              QStringLiteral("1/s"), -kBig, kBig, 6, [wire](const Model& m) { return wire(m).viscousDamping; },
-              [wireRef](Model& m, double v) { wireRef(m).viscousDamping = v; });
-}
-
-void EditorPanel::buildDropper(QFormLayout* form) {
-    const int s = m_ref.section;
-    const int d = m_ref.index;
-    const QString p = QStringLiteral("/sections/%1/droppers/%2").arg(s).arg(d);
-    auto dropper = [s, d](const Model& m) -> const DropperSpec& { return m.sections[s].droppers[d]; };
-    auto dropperRef = [s, d](Model& m) -> DropperSpec& { return m.sections[s].droppers[d]; };
-    auto names = [s](const Model& m) { return sectionWireNames(m, s); };
-    form->addRow(heading(tr("Dropper pattern")));
-    addName(form, tr("Upper wire"), QStringLiteral("dropper.upper"), p + "/upper_wire", names,
-            [dropper](const Model& m) { return dropper(m).upperWire; },
-            [dropperRef](Model& m, const std::string& v) { dropperRef(m).upperWire = v; });
-    addName(form, tr("Lower wire"), QStringLiteral("dropper.lower"), p + "/lower_wire", names,
-            [dropper](const Model& m) { return dropper(m).lowerWire; },
-            [dropperRef](Model& m, const std::string& v) { dropperRef(m).lowerWire = v; });
-    addList(form, tr("Positions from left support"), QStringLiteral("dropper.positions"), p + "/positions_m",
-            QStringLiteral("m"), [dropper](const Model& m) { return dropper(m).positions; },
-            [dropperRef](Model& m, const std::vector<double>& v) { dropperRef(m).positions = v; });
-    addDouble(form, tr("Mass per length"), QStringLiteral("dropper.mass"), p + "/mass_kg_per_m",
-              QStringLiteral("kg/m"), -kBig, kBig, 4, [dropper](const Model& m) { return dropper(m).massPerLength; },
-              [dropperRef](Model& m, double v) { dropperRef(m).massPerLength = v; });
-    addDouble(form, tr("Axial stiffness EA"), QStringLiteral("dropper.EA"), p + "/EA_N", QStringLiteral("N"), -kBig,
-              kBig, 0, [dropper](const Model& m) { return dropper(m).axialStiffness; },
-              [dropperRef](Model& m, double v) { dropperRef(m).axialStiffness = v; });
-    addDouble(form, tr("Clamp mass, upper"), QStringLiteral("dropper.clampUpper"), p + "/clamp_mass_upper_kg",
-              QStringLiteral("kg"), -kBig, kBig, 4, [dropper](const Model& m) { return dropper(m).clampMassUpper; },
-              [dropperRef](Model& m, double v) { dropperRef(m).clampMassUpper = v; });
-    addDouble(form, tr("Clamp mass, lower"), QStringLiteral("dropper.clampLower"), p + "/clamp_mass_lower_kg",
-              QStringLiteral("kg"), -kBig, kBig, 4, [dropper](const Model& m) { return dropper(m).clampMassLower; },
-              [dropperRef](Model& m, double v) { dropperRef(m).clampMassLower = v; });
-    addList(form, tr("Spans (0-based, empty = all)"), QStringLiteral("dropper.spans"), p + "/spans", QString(),
-            [dropper](const Model& m) {
-                std::vector<double> v;
-                for (int span : dropper(m).spans) {
-                    v.push_back(span);
-                }
-                return v;
-            },
-            [dropperRef](Model& m, const std::vector<double>& v) {
-                dropperRef(m).spans.clear();
-                for (double span : v) {
-                    dropperRef(m).spans.push_back(static_cast<int>(std::lround(span)));
-                }
-            });
-}
-
-void EditorPanel::addSupportFields(QFormLayout* form, const QString& title, const QString& keyPrefix,
-                                   const QString& path, std::function<const SupportSpec*(const Model&)> get,
-                                   std::function<SupportSpec*(Model&)> access) {
-    form->addRow(heading(title));
-    static const SupportSpec fixedSupport;
-    auto value = [get](const Model& m) -> const SupportSpec& {
-        const SupportSpec* spec = get(m);
-        return spec ? *spec : fixedSupport;
-    };
-    addChoice(form, tr("Type"), keyPrefix + ".type", path + "/type", {tr("fixed"), tr("spring"), tr("truss")},
-              [value](const Model& m) { return static_cast<int>(value(m).kind); },
-              [access](Model& m, int v) {
-                  SupportSpec& spec = *access(m);
-                  spec.kind = static_cast<SupportKind>(v);
-                  if (spec.kind == SupportKind::Fixed) {
-                      spec = SupportSpec{};
-                  }
-                  if (spec.kind != SupportKind::Spring) {
-                      spec.stiffness = 0.0;
-                      spec.damping = 0.0;
-                  }
-                  if (spec.kind != SupportKind::Truss) {
-                      spec.members.clear();
-                  }
-              });
-    addDouble(form, tr("Vertical stiffness"), keyPrefix + ".stiffness", path + "/stiffness_N_per_m",
-              QStringLiteral("N/m"), -kBig, kBig, 1, [value](const Model& m) { return value(m).stiffness; },
-              [access](Model& m, double v) { access(m)->stiffness = v; });
-    addDouble(form, tr("Vertical damping"), keyPrefix + ".damping", path + "/damping_Ns_per_m",
-              QStringLiteral("N s/m"), -kBig, kBig, 2, [value](const Model& m) { return value(m).damping; },
-              [access](Model& m, double v) { access(m)->damping = v; });
-    addDouble(form, tr("Mass"), keyPrefix + ".mass", path + "/mass_kg", QStringLiteral("kg"), -kBig, kBig, 3,
-              [value](const Model& m) { return value(m).mass; }, [access](Model& m, double v) { access(m)->mass = v; });
-    auto* members = new QLabel;
-    form->addRow(tr("Truss members"), members);
-    m_bindings.push_back({members, path + "/members", [this, members, value] {
-                              members->setText(tr("%n member(s) (edit in the model file)", nullptr,
-                                                  static_cast<int>(value(m_document->model()).members.size())));
-                          }});
-}
-
-void EditorPanel::buildSupports(QFormLayout* form) {
-    const int s = m_ref.section;
-    const QString p = QStringLiteral("/sections/%1/supports").arg(s);
-    addSupportFields(form, tr("Section ends (all wires)"), QStringLiteral("ends"), p + "/ends",
-                     [s](const Model& m) { return &m.sections[s].ends; },
-                     [s](Model& m) { return &m.sections[s].ends; });
-    const SectionSpec& section = m_document->model().sections[s];
-    for (const WireSpec& wireSpec : section.wires) {
-        const std::string name = wireSpec.name;
-        auto find = [s, name](const Model& m) -> const SupportSpec* {
-            for (const WireSupportSpec& entry : m.sections[s].supports) {
-                if (entry.wire == name) {
-                    return &entry.support;
-                }
-            }
-            return nullptr;
-        };
-        auto access = [s, name](Model& m) -> SupportSpec* {
-            for (WireSupportSpec& entry : m.sections[s].supports) {
-                if (entry.wire == name) {
-                    return &entry.support;
-                }
-            }
-            m.sections[s].supports.push_back({name, SupportSpec{}});
-            return &m.sections[s].supports.back().support;
-        };
-        QString key = QString::fromStdString(name);
-        key.replace(QLatin1Char('~'), QStringLiteral("~0")).replace(QLatin1Char('/'), QStringLiteral("~1"));
-        addSupportFields(form, tr("Intermediate supports of %1").arg(qs(name)),
-                         QStringLiteral("intermediate.") + qs(name), p + "/intermediate/" + key, find, access);
-    }
-}
-
-void EditorPanel::buildLoad(QFormLayout* form) {
-    const int i = m_ref.index;
-    const QString p = QStringLiteral("/loads/%1").arg(i);
-    auto load = [i](const Model& m) -> const LoadSpec& { return m.loads[i]; };
-    auto loadRef = [i](Model& m) -> LoadSpec& { return m.loads[i]; };
-    form->addRow(heading(tr("Load")));
-    addChoice(form, tr("Type"), QStringLiteral("load.type"), p + "/type",
-              {tr("static point force"), tr("released force"), tr("impulse"), tr("moving force")},
-              [load](const Model& m) { return static_cast<int>(load(m).kind); },
-              [loadRef](Model& m, int v) {
-                  LoadSpec& l = loadRef(m);
-                  l.kind = static_cast<LoadKind>(v);
-                  // keys of the other types are not allowed in the file
-                  if (l.kind != LoadKind::StaticPoint) l.lateralForce = 0.0;
-                  if (l.kind != LoadKind::Impulse) l.impulse = 0.0;
-                  if (l.kind == LoadKind::Impulse) l.force = 0.0;
-                  if (l.kind != LoadKind::Moving) l.speed = 0.0;
-                  if (l.kind == LoadKind::StaticPoint) l.time = 0.0;
-              });
-    addName(form, tr("Wire"), QStringLiteral("load.wire"), p + "/wire", allWireNames,
-            [load](const Model& m) { return load(m).wire; },
-            [loadRef](Model& m, const std::string& v) { loadRef(m).wire = v; });
-    addDouble(form, tr("Position x (start)"), QStringLiteral("load.x"), p + "/x_m", QStringLiteral("m"), -kBig, kBig,
-              3, [load](const Model& m) { return load(m).x; }, [loadRef](Model& m, double v) { loadRef(m).x = v; });
-    addDouble(form, tr("Vertical force (up +)"), QStringLiteral("load.force"), p + "/force_N", QStringLiteral("N"),
-              -kBig, kBig, 2, [load](const Model& m) { return load(m).force; },
-              [loadRef](Model& m, double v) { loadRef(m).force = v; });
-    addDouble(form, tr("Lateral force"), QStringLiteral("load.lateralForce"), p + "/lateral_force_N",
-              QStringLiteral("N"), -kBig, kBig, 2, [load](const Model& m) { return load(m).lateralForce; },
-              [loadRef](Model& m, double v) { loadRef(m).lateralForce = v; });
-    addDouble(form, tr("Impulse (up +)"), QStringLiteral("load.impulse"), p + "/impulse_Ns", QStringLiteral("N s"),
-              -kBig, kBig, 4, [load](const Model& m) { return load(m).impulse; },
-              [loadRef](Model& m, double v) { loadRef(m).impulse = v; });
-    addDouble(form, tr("Speed"), QStringLiteral("load.speed"), p + "/speed_m_per_s", QStringLiteral("m/s"), -kBig,
-              kBig, 3, [load](const Model& m) { return load(m).speed; },
-              [loadRef](Model& m, double v) { loadRef(m).speed = v; });
-    addDouble(form, tr("Time"), QStringLiteral("load.time"), p + "/time_s", QStringLiteral("s"), -kBig, kBig, 4,
-              [load](const Model& m) { return load(m).time; }, [loadRef](Model& m, double v) { loadRef(m).time = v; });
-}
-
-void EditorPanel::buildProbe(QFormLayout* form) {
-    const int i = m_ref.index;
-    const QString p = QStringLiteral("/probes/%1").arg(i);
-    form->addRow(heading(tr("Probe")));
-    addText(form, tr("Name"), QStringLiteral("probe.name"), p + "/name", [i](const Model& m) { return m.probes[i].name; },
-            [i](Model& m, const std::string& v) { m.probes[i].name = v; });
-    addName(form, tr("Wire"), QStringLiteral("probe.wire"), p + "/wire", allWireNames,
-            [i](const Model& m) { return m.probes[i].wire; },
-            [i](Model& m, const std::string& v) { m.probes[i].wire = v; });
-    addDouble(form, tr("Position x"), QStringLiteral("probe.x"), p + "/x_m", QStringLiteral("m"), -kBig, kBig, 3,
-              [i](const Model& m) { return m.probes[i].x; }, [i](Model& m, double v) { m.probes[i].x = v; });
-}
-
-void EditorPanel::buildDamping(QFormLayout* form) {
-    form->addRow(heading(tr("Damping")));
-    addChoice(form, tr("Model"), QStringLiteral("damping.model"), QStringLiteral("/damping/model"),
-              {tr("none"), tr("Rayleigh"), tr("viscous (per wire)")},
-              [](const Model& m) { return static_cast<int>(m.damping.model); },
-              [](Model& m, int v) {
-                  m.damping.model = static_cast<DampingModel>(v);
-                  if (m.damping.model == DampingModel::Rayleigh) {
-                      if (m.damping.alpha == 0.0 && m.damping.beta == 0.0) {
-                          m.damping.alpha = 1.25e-2; // EN 50318
-                          m.damping.beta = 1e-4;
-                      }
-                  } else {
-                      m.damping.alpha = 0.0;
-                      m.damping.beta = 0.0;
-                  }
-              });
-    addDouble(form, tr("Rayleigh alpha (mass)"), QStringLiteral("damping.alpha"), QStringLiteral("/damping/alpha_per_s"),
-              QStringLiteral("1/s"), -kBig, kBig, 6, [](const Model& m) { return m.damping.alpha; },
-              [](Model& m, double v) { m.damping.alpha = v; });
-    addDouble(form, tr("Rayleigh beta (stiffness)"), QStringLiteral("damping.beta"), QStringLiteral("/damping/beta_s"),
-              QStringLiteral("s"), -kBig, kBig, 7, [](const Model& m) { return m.damping.beta; },
-              [](Model& m, double v) { m.damping.beta = v; });
-    form->addRow(new QLabel(tr("Viscous damping uses each wire's rate 2D/m (wire editor).")));
-}
-
-void EditorPanel::buildDiscretization(QFormLayout* form) {
-    form->addRow(heading(tr("Discretization")));
-    addDouble(form, tr("Maximum element length"), QStringLiteral("discretization.maxElementLength"),
-              QStringLiteral("/discretization/max_element_length_m"), QStringLiteral("m"), -kBig, kBig, 4,
-              [](const Model& m) { return m.discretization.maxElementLength; },
-              [](Model& m, double v) { m.discretization.maxElementLength = v; });
-    addChoice(form, tr("Mass matrix"), QStringLiteral("discretization.mass"),
-              QStringLiteral("/discretization/mass_matrix"), {tr("consistent"), tr("lumped")},
-              [](const Model& m) { return static_cast<int>(m.discretization.mass); },
-              [](Model& m, int v) { m.discretization.mass = static_cast<MassMatrix>(v); });
-}
-
-void EditorPanel::buildStatics(QFormLayout* form) {
-    const QString p = QStringLiteral("/statics");
-    form->addRow(heading(tr("Statics")));
-    addChoice(form, tr("Method"), QStringLiteral("statics.method"), p + "/method",
-              {tr("Newton (line search)"), tr("fixed point")},
-              [](const Model& m) { return static_cast<int>(m.statics.method); },
-              [](Model& m, int v) { m.statics.method = static_cast<StaticMethod>(v); });
-    addDouble(form, tr("Relaxation"), QStringLiteral("statics.relaxation"), p + "/relaxation", QString(), -kBig, kBig,
-              3, [](const Model& m) { return m.statics.relaxation; }, [](Model& m, double v) { m.statics.relaxation = v; });
-    addDouble(form, tr("Residual tolerance"), QStringLiteral("statics.tolerance"), p + "/tolerance_N",
-              QStringLiteral("N"), -kBig, kBig, 9, [](const Model& m) { return m.statics.tolerance; },
-              [](Model& m, double v) { m.statics.tolerance = v; });
-    addInt(form, tr("Maximum iterations"), QStringLiteral("statics.maxIterations"), p + "/max_iterations", -1000000,
-           1000000, [](const Model& m) { return m.statics.maxIterations; },
-           [](Model& m, int v) { m.statics.maxIterations = v; });
-    addBool(form, tr("Form-finding of dropper lengths"), QStringLiteral("statics.formFinding"), p + "/form_finding",
-            [](const Model& m) { return m.statics.formFinding; }, [](Model& m, bool v) { m.statics.formFinding = v; });
-    addDouble(form, tr("Height tolerance"), QStringLiteral("statics.heightTolerance"), p + "/height_tolerance_m",
-              QStringLiteral("m"), -kBig, kBig, 8, [](const Model& m) { return m.statics.heightTolerance; },
-              [](Model& m, double v) { m.statics.heightTolerance = v; });
-    addInt(form, tr("Maximum form iterations"), QStringLiteral("statics.maxFormIterations"),
-           p + "/max_form_iterations", -1000000, 1000000, [](const Model& m) { return m.statics.maxFormIterations; },
-           [](Model& m, int v) { m.statics.maxFormIterations = v; });
-}
-
-namespace {
-
-enum IntegratorChoice { Trapezoidal, NewmarkDissipative, GeneralizedAlpha01, NewmarkCustom, GeneralizedAlphaCustom };
-
-int integratorChoice(const IntegratorSpec& spec) {
-    if (spec.name == "trapezoidal") return Trapezoidal;
-    if (spec.name == "newmark-0.3025-0.6" || spec.name == "newmark-dissipative") return NewmarkDissipative;
-    if (spec.name == "generalized-alpha-0.1") return GeneralizedAlpha01;
-    return spec.rhoInf ? GeneralizedAlphaCustom : NewmarkCustom;
-}
-
-} // namespace
-
-void EditorPanel::buildDynamics(QFormLayout* form) {
-    const QString p = QStringLiteral("/dynamics");
-    form->addRow(heading(tr("Dynamics")));
-    addBool(form, tr("Enabled"), QStringLiteral("dynamics.enabled"), p + "/enabled",
-            [](const Model& m) { return m.dynamics.enabled; }, [](Model& m, bool v) { m.dynamics.enabled = v; });
-    addChoice(form, tr("Integrator"), QStringLiteral("dynamics.integrator"), p + "/integrator",
-              {tr("trapezoidal (Newmark 1/4, 1/2)"), tr("Newmark dissipative (0.3025, 0.6)"),
-               tr("generalized-alpha, rho_inf 0.1"), tr("Newmark (beta, gamma)"), tr("generalized-alpha (rho_inf)")},
-              [](const Model& m) { return integratorChoice(m.dynamics.integrator); },
-              [](Model& m, int v) {
-                  IntegratorSpec& spec = m.dynamics.integrator;
-                  switch (v) {
-                  case Trapezoidal: spec = *namedIntegrator("trapezoidal"); break;
-                  case NewmarkDissipative: spec = *namedIntegrator("newmark-0.3025-0.6"); break;
-                  case GeneralizedAlpha01: spec = *namedIntegrator("generalized-alpha-0.1"); break;
-                  case NewmarkCustom: spec = newmarkIntegrator(spec.beta, std::max(spec.gamma, 0.5)); break;
-                  default: spec = generalizedAlphaIntegrator(spec.rhoInf.value_or(0.5)); break;
-                  }
-              });
-    addDouble(form, tr("Newmark beta"), QStringLiteral("dynamics.beta"), p + "/integrator/beta", QString(), -kBig,
-              kBig, 5, [](const Model& m) { return m.dynamics.integrator.beta; },
-              [](Model& m, double v) { m.dynamics.integrator = newmarkIntegrator(v, m.dynamics.integrator.gamma); });
-    addDouble(form, tr("Newmark gamma"), QStringLiteral("dynamics.gamma"), p + "/integrator/gamma", QString(), -kBig,
-              kBig, 5, [](const Model& m) { return m.dynamics.integrator.gamma; },
-              [](Model& m, double v) { m.dynamics.integrator = newmarkIntegrator(m.dynamics.integrator.beta, v); });
-    addDouble(form, tr("Generalized-alpha rho_inf"), QStringLiteral("dynamics.rhoInf"), p + "/integrator/rho_inf",
-              QString(), -kBig, kBig, 4, [](const Model& m) { return m.dynamics.integrator.rhoInf.value_or(0.1); },
-              [](Model& m, double v) { m.dynamics.integrator = generalizedAlphaIntegrator(v); });
-    addChoice(form, tr("Time step from"), QStringLiteral("dynamics.stepMode"), p + "/time_step_s",
-              {tr("time step"), tr("Courant number")},
-              [](const Model& m) { return m.dynamics.timeStep ? 0 : 1; },
-              [](Model& m, int v) {
-                  if (v == 0) {
-                      m.dynamics.timeStep = 1e-3;
-                      m.dynamics.courant.reset();
-                  } else {
-                      m.dynamics.timeStep.reset();
-                      m.dynamics.courant = 0.5;
-                  }
-              });
-    addDouble(form, tr("Time step"), QStringLiteral("dynamics.timeStep"), p + "/time_step_s", QStringLiteral("s"),
-              -kBig, kBig, 6, [](const Model& m) { return m.dynamics.timeStep.value_or(0.0); },
-              [](Model& m, double v) {
-                  m.dynamics.timeStep = v;
-                  m.dynamics.courant.reset();
-              });
-    addDouble(form, tr("Courant number"), QStringLiteral("dynamics.courant"), p + "/courant", QString(), -kBig, kBig, 4,
-              [](const Model& m) { return m.dynamics.courant.value_or(m.dynamics.timeStep ? 0.0 : 0.5); },
-              [](Model& m, double v) {
-                  m.dynamics.courant = v;
-                  m.dynamics.timeStep.reset();
-              });
-    addDouble(form, tr("Duration"), QStringLiteral("dynamics.duration"), p + "/duration_s", QStringLiteral("s"), -kBig,
-              kBig, 4, [](const Model& m) { return m.dynamics.duration; },
-              [](Model& m, double v) { m.dynamics.duration = v; });
-    addDouble(form, tr("Output rate"), QStringLiteral("dynamics.outputRate"), p + "/output_rate_Hz",
-              QStringLiteral("Hz"), -kBig, kBig, 2, [](const Model& m) { return m.dynamics.outputRate; },
-              [](Model& m, double v) { m.dynamics.outputRate = v; });
-    addDouble(form, tr("Animation frame rate"), QStringLiteral("dynamics.frameRate"), p + "/frame_rate_Hz",
-              QStringLiteral("Hz"), -kBig, kBig, 2, [](const Model& m) { return m.dynamics.frameRate; },
-              [](Model& m, double v) { m.dynamics.frameRate = v; });
-    addChoice(form, tr("Plane"), QStringLiteral("dynamics.plane"), p + "/plane",
-              {tr("3D"), tr("vertical (x-z) only")}, [](const Model& m) { return static_cast<int>(m.dynamics.plane); },
-              [](Model& m, int v) { m.dynamics.plane = static_cast<Plane>(v); });
-    addChoice(form, tr("Formulation"), QStringLiteral("dynamics.formulation"), p + "/formulation",
-              {tr("full (x, y, z)"), tr("transverse only")},
-              [](const Model& m) { return static_cast<int>(m.dynamics.formulation); },
-              [](Model& m, int v) { m.dynamics.formulation = static_cast<Formulation>(v); });
-    addBool(form, tr("Slack droppers"), QStringLiteral("dynamics.dropperSlack"), p + "/dropper_slack",
-            [](const Model& m) { return m.dynamics.dropperSlack; },
-            [](Model& m, bool v) { m.dynamics.dropperSlack = v; });
-    addInt(form, tr("Maximum slack iterations"), QStringLiteral("dynamics.maxSlackIterations"),
-           p + "/max_slack_iterations", -1000000, 1000000,
-           [](const Model& m) { return m.dynamics.maxSlackIterations; },
-           [](Model& m, int v) { m.dynamics.maxSlackIterations = v; });
-    // Only the fields of the chosen integrator and time step mode are enabled.
-    m_bindings.push_back({m_form, QString(), [this] {
-                              const Model& m = m_document->model();
-                              const int choice = integratorChoice(m.dynamics.integrator);
-                              auto enable = [this](const char* name, bool on) {
-                                  if (auto* w = m_form->findChild<QWidget*>(QLatin1String(name))) {
-                                      w->setEnabled(on);
-                                  }
-                              };
-                              enable("dynamics.beta", choice == NewmarkCustom);
-                              enable("dynamics.gamma", choice == NewmarkCustom);
-                              enable("dynamics.rhoInf", choice == GeneralizedAlphaCustom);
-                              enable("dynamics.timeStep", m.dynamics.timeStep.has_value());
-                              enable("dynamics.courant", !m.dynamics.timeStep.has_value());
-                          }});
-}
-
-void EditorPanel::buildSnapshots(QFormLayout* form) {
-    form->addRow(heading(tr("Snapshots")));
-    addList(form, tr("Times"), QStringLiteral("snapshots.times"), QStringLiteral("/snapshots/times_s"),
-            QStringLiteral("s"), [](const Model& m) { return m.snapshots.times; },
-            [](Model& m, const std::vector<double>& v) { m.snapshots.times = v; });
-    auto* wires = new QLineEdit;
-    wires->setObjectName(QStringLiteral("snapshots.wires"));
-    wires->setPlaceholderText(tr("all wires"));
-    form->addRow(tr("Wires (comma-separated)"), wires);
-    connect(wires, &QLineEdit::editingFinished, this, [this, wires] {
-        std::vector<std::string> names;
-        for (const QString& name : wires->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-            names.push_back(name.trimmed().toStdString());
-        }
-        if (names != m_document->model().snapshots.wires) {
-            apply(tr("Change snapshot wires"), [names](Model& m) { m.snapshots.wires = names; });
-        }
-    });
-    m_bindings.push_back({wires, QStringLiteral("/snapshots/wires"), [this, wires] {
-                              QStringList names;
-                              for (const std::string& name : m_document->model().snapshots.wires) {
-                                  names << qs(name);
-                              }
-                              wires->setText(names.join(QStringLiteral(", ")));
-                          }});
-}
-
-void EditorPanel::buildPantographModel(QFormLayout* form) {
-    const int i = m_ref.index;
-    const QString p = QStringLiteral("/pantograph_models/%1").arg(i);
-    auto get = [i](const Model& m) -> const PantographModel& { return m.pantographModels[i]; };
-    auto access = [i](Model& m) -> PantographModel& { return m.pantographModels[i]; };
-    form->addRow(heading(tr("Pantograph model")));
-    addText(form, tr("Name"), QStringLiteral("pantographModel.name"), p + "/name",
-            [get](const Model& m) { return get(m).name; },
-            [i](Model& m, const std::string& v) {
-                // the train's pantographs follow the rename
-                for (PantographSpec& pantograph : m.train.pantographs) {
-                    if (pantograph.model == m.pantographModels[i].name) {
-                        pantograph.model = v;
-                    }
-                }
-                m.pantographModels[i].name = v;
-            });
-    addDouble(form, tr("Static force F0 (up)"), QStringLiteral("pantographModel.staticForce"), p + "/static_force_N",
-              QStringLiteral("N"), -kBig, kBig, 2, [get](const Model& m) { return get(m).staticForce; },
-              [access](Model& m, double v) { access(m).staticForce = v; });
-    addDouble(form, tr("Contact stiffness"), QStringLiteral("pantographModel.contactStiffness"),
-              p + "/contact_stiffness_N_per_m", QStringLiteral("N/m"), -kBig, kBig, 1,
-              [get](const Model& m) { return get(m).contactStiffness; },
-              [access](Model& m, double v) { access(m).contactStiffness = v; });
-    addDouble(form, tr("Head half-width"), QStringLiteral("pantographModel.headHalfWidth"), p + "/head_half_width_m",
-              QStringLiteral("m"), -kBig, kBig, 3, [get](const Model& m) { return get(m).headHalfWidth; },
-              [access](Model& m, double v) { access(m).headHalfWidth = v; });
-    addDouble(form, tr("Friction smoothing"), QStringLiteral("pantographModel.frictionSmoothing"),
-              p + "/friction_smoothing_m_per_s", QStringLiteral("m/s"), -kBig, kBig, 4,
-              [get](const Model& m) { return get(m).frictionSmoothing; },
-              [access](Model& m, double v) { access(m).frictionSmoothing = v; });
-    addTable(form, tr("Stages (first = head, last = frame on the roof)"), QStringLiteral("pantographModel.stages"),
-             p + "/stages",
-             {tr("m [kg]\tmass"), tr("k [N/m]\tstiffness to the next stage down"),
-              tr("c [N s/m]\tviscous damping to the next stage down"), tr("Ff [N]\tdry friction force"),
-              tr("cL [N s²/m²]\taerodynamic lift coefficient, F = cL v²")},
-             {10.0, 5000.0, 10.0, 0.0, 0.0}, 1,
-             [get](const Model& m) {
-                 Rows rows;
-                 for (const PantographStage& stage : get(m).stages) {
-                     rows.push_back({stage.mass, stage.stiffness, stage.damping, stage.friction, stage.liftCoefficient});
-                 }
-                 return rows;
-             },
-             [access](Model& m, const Rows& rows) {
-                 std::vector<PantographStage> stages;
-                 for (const std::vector<double>& row : rows) {
-                     stages.push_back({row[0], row[1], row[2], row[3], row[4]});
-                 }
-                 access(m).stages = stages;
-             });
-    addTable(form, tr("Aerodynamic lift on the head (linear in speed)"), QStringLiteral("pantographModel.liftTable"),
-             p + "/lift_table", {tr("speed [km/h]"), tr("force [N]")}, {0.0, 0.0}, 0,
-             [get](const Model& m) {
-                 Rows rows;
-                 for (const LiftTablePoint& point : get(m).liftTable) {
-                     rows.push_back({point.speed * 3.6, point.force});
-                 }
-                 return rows;
-             },
-             [access](Model& m, const Rows& rows) {
-                 std::vector<LiftTablePoint> table;
-                 for (const std::vector<double>& row : rows) {
-                     table.push_back({row[0] / 3.6, row[1]});
-                 }
-                 access(m).liftTable = table;
-             });
-}
-
-void EditorPanel::buildTrain(QFormLayout* form) {
-    const QString p = QStringLiteral("/train");
-    form->addRow(heading(tr("Train")));
-    addDouble(form, tr("Speed"), QStringLiteral("train.speed"), p + "/speed_km_h", QStringLiteral("km/h"), -kBig, kBig,
-              2, [](const Model& m) { return m.train.speed * 3.6; }, [](Model& m, double v) { m.train.speed = v / 3.6; });
-    addDouble(form, tr("Start of the reference"), QStringLiteral("train.start"), p + "/start_m", QStringLiteral("m"),
-              -kBig, kBig, 3, [](const Model& m) { return m.train.start; }, [](Model& m, double v) { m.train.start = v; });
-    auto* note = new QLabel(tr("Pantographs: add them with Add on the Train item; offsets are relative to the "
-                               "train reference (the leading pantograph usually at 0, the others behind, "
-                               "negative)."));
-    note->setWordWrap(true);
-    form->addRow(note);
-    // a read-only list of the pantographs
-    auto* list = new QLabel;
-    list->setObjectName(QStringLiteral("train.pantographs"));
-    list->setWordWrap(true);
-    form->addRow(tr("Pantographs"), list);
-    m_bindings.push_back({list, p + "/pantographs", [this, list] {
-                              QStringList lines;
-                              for (const PantographSpec& s : m_document->model().train.pantographs) {
-                                  lines << tr("%1: %2 at %3 m").arg(qs(s.name), qs(s.model)).arg(s.offset);
-                              }
-                              list->setText(lines.isEmpty() ? tr("none (no train)") : lines.join('\n'));
-                          }});
-}
-
-void EditorPanel::buildPantograph(QFormLayout* form) {
-    const int i = m_ref.index;
-    const QString p = QStringLiteral("/train/pantographs/%1").arg(i);
-    form->addRow(heading(tr("Pantograph")));
-    addText(form, tr("Name"), QStringLiteral("pantograph.name"), p + "/name",
-            [i](const Model& m) { return m.train.pantographs[i].name; },
-            [i](Model& m, const std::string& v) { m.train.pantographs[i].name = v; });
-    addName(form, tr("Model"), QStringLiteral("pantograph.model"), p + "/model",
-            [](const Model& m) {
-                QStringList names;
-                for (const PantographModel& model : m.pantographModels) {
-                    names << qs(model.name);
-                }
-                return names;
-            },
-            [i](const Model& m) { return m.train.pantographs[i].model; },
-            [i](Model& m, const std::string& v) { m.train.pantographs[i].model = v; });
-    addDouble(form, tr("Offset from the train reference"), QStringLiteral("pantograph.offset"), p + "/offset_m",
-              QStringLiteral("m"), -kBig, kBig, 3, [i](const Model& m) { return m.train.pantographs[i].offset; },
-              [i](Model& m, double v) { m.train.pantographs[i].offset = v; });
-}
-
-void EditorPanel::buildAnalysis(QFormLayout* form) {
-    const QString p = QStringLiteral("/analysis");
-    form->addRow(heading(tr("Contact-force analysis")));
-    addBool(form, tr("Limit to a section of the track"), QStringLiteral("analysis.limited"), p + "/from_m",
-            [](const Model& m) { return m.analysis.from.has_value() || m.analysis.to.has_value(); },
-            [](Model& m, bool v) {
-                if (!v) {
-                    m.analysis.from.reset();
-                    m.analysis.to.reset();
-                    return;
-                }
-                // default: the middle third of the line
-                double x0 = 0.0, x1 = 100.0;
-                if (!m.sections.empty()) {
-                    x0 = m.sections.front().start;
-                    x1 = x0;
-                    for (const SectionSpec& section : m.sections) {
-                        double end = section.start;
-                        for (double length : section.spanLengths) {
-                            end += length;
-                        }
-                        x0 = std::min(x0, section.start);
-                        x1 = std::max(x1, end);
-                    }
-                }
-                m.analysis.from = x0 + (x1 - x0) / 3.0;
-                m.analysis.to = x0 + 2.0 * (x1 - x0) / 3.0;
-            });
-    addDouble(form, tr("From"), QStringLiteral("analysis.from"), p + "/from_m", QStringLiteral("m"), -kBig, kBig, 3,
-              [](const Model& m) { return m.analysis.from.value_or(0.0); },
-              [](Model& m, double v) { m.analysis.from = v; });
-    addDouble(form, tr("To"), QStringLiteral("analysis.to"), p + "/to_m", QStringLiteral("m"), -kBig, kBig, 3,
-              [](const Model& m) { return m.analysis.to.value_or(0.0); }, [](Model& m, double v) { m.analysis.to = v; });
-    addDouble(form, tr("Sample rate"), QStringLiteral("analysis.sampleRate"), p + "/sample_rate_Hz",
-              QStringLiteral("Hz"), -kBig, kBig, 2, [](const Model& m) { return m.analysis.sampleRate; },
-              [](Model& m, double v) { m.analysis.sampleRate = v; });
-    addDouble(form, tr("Histogram bin"), QStringLiteral("analysis.histogramBin"), p + "/histogram_bin_N",
-              QStringLiteral("N"), -kBig, kBig, 3, [](const Model& m) { return m.analysis.histogramBin; },
-              [](Model& m, double v) { m.analysis.histogramBin = v; });
-    addTable(form, tr("Filters (low 0 = low-pass; the first is the assessed one)"), QStringLiteral("analysis.filters"),
-             p + "/filters", {tr("low [Hz]"), tr("high [Hz]")}, {0.0, 20.0}, 0,
-             [](const Model& m) {
-                 Rows rows;
-                 for (const FilterSpec& filter : m.analysis.filters) {
-                     rows.push_back({filter.low, filter.high});
-                 }
-                 return rows;
-             },
-             [](Model& m, const Rows& rows) {
-                 std::vector<FilterSpec> filters;
-                 for (const std::vector<double>& row : rows) {
-                     filters.push_back({row[0], row[1]});
-                 }
-                 m.analysis.filters = filters;
-             });
-    m_bindings.push_back({m_form, QString(), [this] {
-                              const Model& m = m_document->model();
-                              const bool limited = m.analysis.from.has_value() || m.analysis.to.has_value();
-                              for (const char* name : {"analysis.from", "analysis.to"}) {
-                                  if (auto* w = m_form->findChild<QWidget*>(QLatin1String(name))) {
-                                      w->setEnabled(limited);
                                   }
                               }
                           }});

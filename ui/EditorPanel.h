@@ -44,11 +44,11 @@ private:
     void addTextArea(QFormLayout* form, const QString& label, const QString& key, const QString& path,
                      std::function<std::string(const Model&)> get,
                      std::function<void(Model&, const std::string&)> set);
-    void addDouble(QFormLayout* form, const QString& label, const QString& key, const QString& path,
-                   const QString& suffix, double minimum, double maximum, int decimals,
+    // Numbers take their limits and unit from the format's field table for `path` (io/FieldInfo.h).
+    void addDouble(QFormLayout* form, const QString& label, const QString& key, const QString& path, int decimals,
                    std::function<double(const Model&)> get, std::function<void(Model&, double)> set);
-    void addInt(QFormLayout* form, const QString& label, const QString& key, const QString& path, int minimum,
-                int maximum, std::function<int(const Model&)> get, std::function<void(Model&, int)> set);
+    void addInt(QFormLayout* form, const QString& label, const QString& key, const QString& path,
+                std::function<int(const Model&)> get, std::function<void(Model&, int)> set);
     void addBool(QFormLayout* form, const QString& label, const QString& key, const QString& path,
                  std::function<bool(const Model&)> get, std::function<void(Model&, bool)> set);
     void addChoice(QFormLayout* form, const QString& label, const QString& key, const QString& path,
