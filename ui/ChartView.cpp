@@ -1,5 +1,7 @@
 #include "ChartView.h"
 
+#include "ImageFile.h"
+
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 
@@ -441,7 +443,7 @@ void ChartView::renderInto(QPainter& painter, const QRectF& target, const QSize&
 }
 
 bool ChartView::exportPng(const QString& file, const QSize& size) {
-    return renderImage(size).save(file, "PNG");
+    return writePngFile(renderImage(size), file);
 }
 
 bool ChartView::exportCsv(const QString& file) const {

@@ -2,8 +2,10 @@
 
 #include "fem/Mesh.h"
 #include "run/Job.h"
+#include "util/AtomicFile.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 
@@ -166,8 +168,12 @@ bool writeDxf(const QString& file, const Model& model, const JobResult* result, 
         }
     }
 
+    // dxflib writes to a file of its own beside the target; the finished drawing then replaces
+    // the target in one step (util/AtomicFile), so that no reader sees half a drawing.
+    const QFileInfo target(file);
+    const QString part = target.dir().filePath(QStringLiteral(".") + target.fileName() + QStringLiteral(".part"));
     DL_Dxf dxf;
-    std::unique_ptr<DL_WriterA> writer(dxf.out(QFile::encodeName(file).constData(), DL_Codes::AC1015));
+    std::unique_ptr<DL_WriterA> writer(dxf.out(QFile::encodeName(part).constData(), DL_Codes::AC1015));
     if (!writer || writer->openFailed()) {
         if (error) {
             *error = tr("cannot write %1").arg(file);
@@ -303,22 +309,28 @@ bool writeDxf(const QString& file, const Model& model, const JobResult* result, 
     }
     writer.reset();
     // dxflib starts the file with a 999 comment naming itself; begin with the header section instead
-    QFile written(file);
+    QFile written(part);
+    QByteArray data;
     if (written.open(QIODevice::ReadOnly)) {
-        QByteArray data = written.readAll();
+        data = written.readAll();
         written.close();
-        if (data.startsWith("999\n")) {
-            const qsizetype end = data.indexOf('\n', 4);
-            data.remove(0, end + 1);
-            if (written.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-                written.write(data);
-                written.close();
-            }
-        }
     }
-    if (QFileInfo(file).size() == 0) {
+    written.remove();
+    if (data.startsWith("999\n")) {
+        const qsizetype end = data.indexOf('\n', 4);
+        data.remove(0, end + 1);
+    }
+    if (data.isEmpty()) {
         if (error) {
             *error = tr("cannot write %1").arg(file);
+        }
+        return false;
+    }
+    try {
+        writeFileAtomically(QFile::encodeName(file).toStdString(), std::string_view(data.constData(), data.size()));
+    } catch (const std::exception& e) {
+        if (error) {
+            *error = QString::fromUtf8(e.what());
         }
         return false;
     }

@@ -14,6 +14,7 @@
 #include "StudyPanel.h"
 #include "ViewPanel.h"
 #include "WorkEstimateLabel.h"
+#include "ImageFile.h"
 
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
@@ -568,7 +569,7 @@ void MainWindow::cancelRun() {
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {
-    return grab().save(path, "PNG");
+    return writePngFile(grab().toImage(), path);
 }
 
 bool MainWindow::exportReport(const QString& pdfPath) {

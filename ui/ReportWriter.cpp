@@ -9,6 +9,7 @@
 #include "StatisticsTable.h"
 
 #include "run/Job.h"
+#include "util/AtomicFile.h"
 #include "util/Units.h"
 
 #include <QBuffer>
@@ -291,13 +292,10 @@ void buildReportDocument(QTextDocument& document, const Model& model, const JobR
 
 bool writeReport(const QString& pdfFile, const Model& model, const JobResult& result, const ReportOptions& options,
                  QString* error) {
-    QFile out(pdfFile);
-    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-        if (error) {
-            *error = tr("cannot write %1: %2").arg(pdfFile, out.errorString());
-        }
-        return false;
-    }
+    // Rendered in memory and written in one step (util/AtomicFile): a reader never sees half a report.
+    QByteArray pdf;
+    QBuffer out(&pdf);
+    out.open(QIODevice::WriteOnly);
     {
         std::vector<report::Figure> figures = report::reportFigures(model, result, options);
         QTextDocument body;
@@ -328,9 +326,17 @@ bool writeReport(const QString& pdfFile, const Model& model, const JobResult& re
         report::paintReport(writer, body, figures, tail, header.join(QStringLiteral(" · ")));
     } // the writer finishes the file here
     out.close();
-    if (out.error() != QFileDevice::NoError || QFileInfo(pdfFile).size() == 0) {
+    if (pdf.isEmpty()) {
         if (error) {
             *error = tr("cannot write %1").arg(pdfFile);
+        }
+        return false;
+    }
+    try {
+        writeFileAtomically(QFile::encodeName(pdfFile).toStdString(), std::string_view(pdf.constData(), pdf.size()));
+    } catch (const std::exception& e) {
+        if (error) {
+            *error = QString::fromUtf8(e.what());
         }
         return false;
     }

@@ -1,6 +1,7 @@
 #include "ViewPanel.h"
 
 #include "ElevationView.h"
+#include "ImageFile.h"
 #include "LineView3D.h"
 #include "ModelDocument.h"
 #include "PantographTrack.h"
@@ -233,7 +234,7 @@ void ViewPanel::showFrameAt(double fraction) {
 
 void ViewPanel::exportPng() {
     const QString file = QFileDialog::getSaveFileName(this, tr("Export 3D view"), QString(), tr("PNG images (*.png)"));
-    if (!file.isEmpty() && !m_view->renderImage().save(file, "PNG")) {
+    if (!file.isEmpty() && !writePngFile(m_view->renderImage(), file)) {
         QMessageBox::warning(this, tr("Export 3D view"), tr("Could not write %1.").arg(file));
     }
 }

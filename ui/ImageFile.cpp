@@ -1,0 +1,28 @@
+#include "ImageFile.h"
+
+#include "util/AtomicFile.h"
+
+#include <QBuffer>
+#include <QByteArray>
+#include <QFile>
+
+#include <exception>
+#include <string_view>
+
+namespace catenary::ui {
+
+bool writePngFile(const QImage& image, const QString& file) {
+    QByteArray data;
+    QBuffer buffer(&data);
+    if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG")) {
+        return false;
+    }
+    try {
+        writeFileAtomically(QFile::encodeName(file).toStdString(), std::string_view(data.constData(), data.size()));
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
+}
+
+} // namespace catenary::ui
