@@ -10,6 +10,7 @@
 #include "RunController.h"
 #include "UiTestSupport.h"
 
+#include "io/FieldInfo.h"
 #include "io/ModelIO.h"
 
 #include <QDoubleSpinBox>
@@ -69,6 +70,31 @@ protected:
 };
 
 } // namespace
+
+// The editor's number fields stop at the file validator's limits (io/FieldInfo.h) and show the
+// key's unit; before, they accepted -1e12..1e12 and the file refused the value afterwards.
+TEST_F(MainWindowTest, EditorLimitsAreTheFormatLimits) {
+    ASSERT_TRUE(m_window->tree()->select({ItemRef::Wire, 0, 1}));
+    QDoubleSpinBox* tension = spin("wire.tension");
+    ASSERT_NE(tension, nullptr);
+    const FieldInfo* info = fieldInfo("/sections/0/wires/1/tension_N");
+    ASSERT_NE(info, nullptr);
+    EXPECT_DOUBLE_EQ(tension->minimum(), info->minimum);
+    EXPECT_DOUBLE_EQ(tension->maximum(), info->maximum);
+    EXPECT_EQ(tension->suffix(), QStringLiteral(" N"));
+    tension->setValue(-5.0); // clamped to the minimum, not passed on as an invalid tension
+    EXPECT_DOUBLE_EQ(tension->value(), info->minimum);
+    QDoubleSpinBox* presag = spin("wire.presag");
+    ASSERT_NE(presag, nullptr);
+    EXPECT_DOUBLE_EQ(presag->maximum(), 5.0);
+    EXPECT_EQ(presag->suffix(), QStringLiteral(" m"));
+
+    ASSERT_TRUE(m_window->tree()->select({ItemRef::Train}));
+    QDoubleSpinBox* speed = spin("train.speed");
+    ASSERT_NE(speed, nullptr);
+    EXPECT_DOUBLE_EQ(speed->maximum(), 1000.0);
+    EXPECT_EQ(speed->suffix(), QStringLiteral(" km/h"));
+}
 
 TEST_F(MainWindowTest, EditThroughEditorAndUndo) {
     ModelDocument* document = m_window->document();
