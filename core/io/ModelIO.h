@@ -2,6 +2,8 @@
 // Reading and writing the JSON model format (docs/model-format.md, schema in
 // resources/schema/model.schema.json). Loading validates everything before any computing and
 // throws ModelError naming the JSON path of the first problem found.
+// Implemented in ModelReader.cpp, ModelValidator.cpp and ModelWriter.cpp; the keys, their
+// bounds and their variants are in FieldTable.h.
 
 #include "model/Model.h"
 

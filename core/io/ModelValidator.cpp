@@ -235,7 +235,12 @@ private:
             fail(path + "/lower_wire", "must differ from upper_wire (both " + inQuotes(d.lowerWire) + ")");
         }
         checkFields(d, path, kDropperFields);
+        checkDropperSpans(s, d, path);
+        checkDropperPositions(s, d, path);
+        checkDropperHeights(s, *upper, *lower, path);
+    }
 
+    void checkDropperSpans(const SectionSpec& s, const DropperSpec& d, const std::string& path) const {
         const std::size_t spanCount = s.spanLengths.size();
         std::set<int> spans;
         for (std::size_t q = 0; q < d.spans.size(); ++q) {
@@ -249,7 +254,11 @@ private:
                 fail(child(path + "/spans", q), "span " + std::to_string(span) + " is listed twice");
             }
         }
+    }
 
+    // Strictly increasing, and inside every span the pattern applies to.
+    void checkDropperPositions(const SectionSpec& s, const DropperSpec& d, const std::string& path) const {
+        const std::size_t spanCount = s.spanLengths.size();
         if (d.positions.empty()) {
             fail(path + "/positions_m", "needs at least one position");
         }
@@ -269,18 +278,23 @@ private:
                 }
             }
         }
+    }
 
-        const double upperHeight = supportHeight(s, *upper);
-        const double lowerHeight = supportHeight(s, *lower);
+    // The upper wire above the lower one at the supports, and the lower wire's presag smaller
+    // than the gap (a dropper of zero or negative length otherwise).
+    void checkDropperHeights(const SectionSpec& s, const WireSpec& upper, const WireSpec& lower,
+                             const std::string& path) const {
+        const double upperHeight = supportHeight(s, upper);
+        const double lowerHeight = supportHeight(s, lower);
         const double gap = upperHeight - lowerHeight;
         if (!(gap > kHeightTolerance)) {
-            fail(path, "upper wire " + inQuotes(upper->name) + " (" + formatDerived(upperHeight) +
-                           " m at the supports) must be higher than lower wire " + inQuotes(lower->name) +
+            fail(path, "upper wire " + inQuotes(upper.name) + " (" + formatDerived(upperHeight) +
+                           " m at the supports) must be higher than lower wire " + inQuotes(lower.name) +
                            " (" + formatDerived(lowerHeight) + " m)");
         }
-        if (!(lower->presag < gap - kHeightTolerance)) {
-            fail(path, "presag of lower wire " + inQuotes(lower->name) + " (" + formatNumber(lower->presag) +
-                           " m) must be less than its distance below " + inQuotes(upper->name) +
+        if (!(lower.presag < gap - kHeightTolerance)) {
+            fail(path, "presag of lower wire " + inQuotes(lower.name) + " (" + formatNumber(lower.presag) +
+                           " m) must be less than its distance below " + inQuotes(upper.name) +
                            " at the supports (" + formatDerived(gap) + " m)");
         }
     }
