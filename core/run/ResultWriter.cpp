@@ -8,6 +8,7 @@
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 #include "util/ResultFolder.h"
+#include "util/Units.h"
 
 #include <algorithm>
 #include <array>
@@ -412,7 +413,7 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
             if (result.errorEstimate) {
                 summary["error_estimate"] = errorEstimateJson(*result.errorEstimate);
             }
-            summary["train"] = {{"speed_km_h", model.train.speed * 3.6}, {"pantographs", model.train.pantographs.size()}};
+            summary["train"] = {{"speed_km_h", kmPerHourFromMetresPerSecond(model.train.speed)}, {"pantographs", model.train.pantographs.size()}};
             files.push_back({"contact.csv", contactCsv(*result.contact)});
             files.push_back({"uplift.csv", upliftCsv(*result.contact)});
             files.push_back({"psd.csv", psdCsv(*result.contact)});

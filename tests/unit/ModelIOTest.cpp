@@ -2014,7 +2014,7 @@ TEST(ModelSamples, SchemaMatchesTheFormat) {
     // The documentation example uses every key except the alternatives it cannot combine.
     std::set<std::string> used;
     documentKeys(Json::parse(docsExample()), used);
-    used.insert({"courant", "beta", "gamma"});
+    used.insert({"courant", "beta", "gamma", "accuracy"}); // accuracy replaces the explicit element length and step
     EXPECT_EQ(properties, used);
 }
 
