@@ -1,6 +1,6 @@
 #include "PantographTrack.h"
 
-#include "dynamics/TransientSolver.h"
+#include "dynamics/DynamicResult.h"
 
 #include <algorithm>
 #include <cmath>

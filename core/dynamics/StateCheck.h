@@ -7,7 +7,9 @@
 //   end during the run (negative: the contact wire above the messenger there).
 // And the stability of the time integrator's parameters, checked before the run.
 
-#include "dynamics/TransientSolver.h"
+#include "dynamics/DynamicResult.h"
+#include "fem/Assembly.h"
+#include "statics/StaticSolver.h"
 
 #include <limits>
 #include <string>

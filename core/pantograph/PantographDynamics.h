@@ -7,7 +7,7 @@
 // Dry friction is regularized, f tanh(v / v_s), and linearized about the current iterate, so
 // the head's response to a contact force within a step is linear: q_head = h0 - h1 F_c.
 
-#include "dynamics/TransientSolver.h"
+#include "dynamics/Integrator.h"
 #include "model/Model.h"
 
 #include <Eigen/Dense>

@@ -3,7 +3,7 @@
 // independent of the time step, zero-phase filtering, statistics over the analysis section,
 // per-span statistics, histogram, spectra and the uplift at the supports.
 
-#include "dynamics/TransientSolver.h"
+#include "dynamics/DynamicResult.h"
 #include "model/Model.h"
 #include "post/Filter.h"
 #include "post/Spectrum.h"

@@ -1,5 +1,7 @@
 #include "run/Job.h"
 
+#include "dynamics/TransientSolver.h"
+
 #include "io/ModelError.h"
 #include "run/WorkEstimate.h"
 #include "util/AtomicFile.h"

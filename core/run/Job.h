@@ -2,7 +2,7 @@
 // One analysis job on a model: mesh, static analysis, optional dynamic run. Used by the
 // command-line tool and the desktop application alike.
 
-#include "dynamics/TransientSolver.h"
+#include "dynamics/DynamicResult.h"
 #include "fem/Mesh.h"
 #include "post/ContactAnalysis.h"
 #include "run/Warnings.h"

@@ -1,6 +1,7 @@
 #include "statics/StaticSolver.h"
 
 #include "fem/Assembly.h"
+#include "fem/SupportConstraints.h"
 #include "io/ModelError.h"
 
 #include <algorithm>
@@ -22,22 +23,11 @@ using Eigen::Vector3d;
 // the static loads are added, so that the loaded state is consistent with the dynamic model.
 enum class Phase { Design, Loaded };
 
-// Slots held: everything at fixed supports; lateral at spring supports and, in the design
-// phase, vertical too; nothing at truss supports (the members hold the node).
+// Slots held (fem/SupportConstraints): in the design phase the spring supports also vertically.
 std::vector<std::array<bool, 3>> staticConstraints(const Mesh& mesh, Phase phase) {
-    std::vector<std::array<bool, 3>> fixed(mesh.nodes.size(), {false, false, false});
-    for (const MeshSupport& s : mesh.supports) {
-        auto& f = fixed[static_cast<std::size_t>(s.node)];
-        switch (s.spec.kind) {
-        case SupportKind::Fixed: f = {true, true, true}; break;
-        case SupportKind::Spring:
-            f[1] = true;
-            f[2] = phase == Phase::Design;
-            break;
-        case SupportKind::Truss: break;
-        }
-    }
-    return fixed;
+    SupportRules rules;
+    rules.springsHeldVertically = phase == Phase::Design;
+    return supportConstraints(mesh, rules);
 }
 
 std::vector<Vector3d> externalForces(const Model& model, const Mesh& mesh, Phase phase) {

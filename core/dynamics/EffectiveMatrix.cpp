@@ -1,0 +1,117 @@
+#include "dynamics/EffectiveMatrix.h"
+
+#include "io/ModelError.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+
+namespace catenary {
+
+struct EffectiveMatrix::Sparse {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> ldlt;
+};
+
+EffectiveMatrix::EffectiveMatrix(int size, int bandwidth, LinearSolverKind kind)
+    : m_n(size), m_S(size, bandwidth), m_kind(kind) {}
+
+EffectiveMatrix::~EffectiveMatrix() = default;
+
+void EffectiveMatrix::assemble(const BandMatrix& M, double massFactor, const BandMatrix& K, double stiffnessFactor,
+                               const std::vector<double>& C, double dampingFactor) {
+    m_S = BandMatrix(m_n, m_S.superDiagonals());
+    m_S.addScaled(massFactor, M);
+    m_S.addScaled(stiffnessFactor, K);
+    for (int i = 0; i < m_n; ++i) {
+        m_S.add(i, i, dampingFactor * C[static_cast<std::size_t>(i)]);
+    }
+    factorize();
+}
+
+void EffectiveMatrix::addLinkBlock(const DofMap& dofs, int node1, int node2, const Eigen::Matrix3d& k, double scale) {
+    catenary::addLinkBlock(m_S, dofs, node1, node2, k, scale);
+}
+
+void EffectiveMatrix::factorize(int firstColumn) {
+    ++m_version;
+    bool ok = false;
+    if (m_kind == LinearSolverKind::Band) {
+        ok = (firstColumn > 0 ? m_band.refactorize(m_S, firstColumn) : m_band.factorize(m_S)) == 0;
+    } else {
+        factorizeSparse();
+        ok = m_sparse->ldlt.info() == Eigen::Success && (m_sparse->ldlt.vectorD().array() > 0.0).all();
+    }
+    if (!ok) {
+        throw Error("the effective matrix of the time integration is not positive definite");
+    }
+    ++m_factorizations;
+}
+
+// Baseline: the same matrix as a general sparse one (upper triangle), AMD ordering.
+void EffectiveMatrix::factorizeSparse() {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(m_n) * static_cast<std::size_t>(m_S.superDiagonals() + 1));
+    for (int j = 0; j < m_n; ++j) {
+        for (int i = std::max(0, j - m_S.superDiagonals()); i <= j; ++i) {
+            const double v = m_S.at(i, j);
+            if (v != 0.0) {
+                entries.emplace_back(i, j, v);
+            }
+        }
+    }
+    Eigen::SparseMatrix<double> sparse(m_n, m_n);
+    sparse.setFromTriplets(entries.begin(), entries.end());
+    m_sparse = std::make_unique<Sparse>();
+    m_sparse->ldlt.compute(sparse);
+}
+
+void EffectiveMatrix::setKind(LinearSolverKind kind) {
+    if (kind == m_kind) {
+        return;
+    }
+    m_kind = kind;
+    factorize();
+    --m_factorizations; // the same matrix again: not a factorization of the run
+}
+
+void EffectiveMatrix::solveInPlace(double* b) const {
+    if (m_kind == LinearSolverKind::Band) {
+        m_band.solveInPlace(b);
+        return;
+    }
+    Eigen::Map<Eigen::VectorXd> x(b, m_n);
+    x = m_sparse->ldlt.solve(x).eval();
+}
+
+SparseColumn EffectiveMatrix::unitColumn(int d, double relativeCutoff) {
+    m_unit.resize(static_cast<std::size_t>(m_n), 0.0);
+    SparseColumn col;
+    if (m_kind == LinearSolverKind::Band) {
+        m_band.solveUnitInPlace(d, m_unit.data(), relativeCutoff, col.first, col.last);
+        col.values.assign(m_unit.begin() + col.first, m_unit.begin() + col.last + 1);
+        std::fill(m_unit.begin() + col.first, m_unit.begin() + col.last + 1, 0.0);
+        return col;
+    }
+    std::fill(m_unit.begin(), m_unit.end(), 0.0);
+    m_unit[static_cast<std::size_t>(d)] = 1.0;
+    solveInPlace(m_unit.data());
+    double xMax = 0.0;
+    for (double v : m_unit) {
+        xMax = std::max(xMax, std::abs(v));
+    }
+    col.first = 0;
+    col.last = m_n - 1;
+    while (col.last > col.first && std::abs(m_unit[static_cast<std::size_t>(col.last)]) < relativeCutoff * xMax) {
+        --col.last;
+    }
+    while (col.first < col.last && std::abs(m_unit[static_cast<std::size_t>(col.first)]) < relativeCutoff * xMax) {
+        ++col.first;
+    }
+    col.values.assign(m_unit.begin() + col.first, m_unit.begin() + col.last + 1);
+    std::fill(m_unit.begin(), m_unit.end(), 0.0);
+    return col;
+}
+
+} // namespace catenary
