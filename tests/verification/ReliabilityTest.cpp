@@ -5,6 +5,7 @@
 #include "io/ModelError.h"
 #include "TestModels.h"
 #include "dynamics/StateCheck.h"
+#include "dynamics/TransientSolver.h"
 #include "io/ModelIO.h"
 #include "run/Job.h"
 
