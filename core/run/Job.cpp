@@ -1,5 +1,7 @@
 #include "run/Job.h"
 
+#include "dynamics/TransientSolver.h"
+
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "model/DiscretizationRule.h"
@@ -33,8 +35,12 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
         checkTrainOnLine(model);
     }
     result.warnings = modelWarnings(model, withDynamics && model.dynamics.enabled);
-    result.staticKey = staticKey(model);
-    if (earlier && earlier->staticKey == result.staticKey && earlier->statics.converged) {
+    try {
+        result.staticKey = staticKey(model);
+    } catch (const ModelError&) {
+        // A model that does not validate (built in code) is never reused, and never lends.
+    }
+    if (earlier && !result.staticKey.empty() && earlier->staticKey == result.staticKey && earlier->statics.converged) {
         result.mesh = earlier->mesh;
         result.statics = earlier->statics;
         result.elasticity = earlier->elasticity;

@@ -2,7 +2,7 @@
 // One analysis job on a model: mesh, static analysis, optional dynamic run. Used by the
 // command-line tool and the desktop application alike.
 
-#include "dynamics/TransientSolver.h"
+#include "dynamics/DynamicResult.h"
 #include "fem/Mesh.h"
 #include "post/ContactAnalysis.h"
 #include "run/ErrorEstimate.h"
@@ -33,6 +33,7 @@ struct JobResult {
 // The part of a model that the mesh and the static analysis depend on (the canonical JSON
 // without the dynamic settings, the train, the pantographs, the analysis, probes, snapshots and
 // texts, plus the element length the run uses): equal keys give equal meshes and statics.
+// Throws ModelError when the model does not validate.
 std::string staticKey(const Model& model);
 
 // Throws ModelError for bad input (also a train that never reaches the line), Error when the
