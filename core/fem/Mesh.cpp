@@ -110,52 +110,74 @@ double designHeight(const Model& model, const MeshWire& wire, double x) {
     return wire.heightAtSupports + offsetAt(*wire.spec, xs, x) - 4.0 * wire.spec->presag * xi * (1.0 - xi);
 }
 
-Mesh buildMesh(const Model& model) {
-    Mesh mesh;
-    const double hMax = elementLength(model);
-    if (!(hMax > 0.0)) {
-        throw ModelError("/discretization/max_element_length_m", "must be > 0");
+namespace {
+
+struct RawNode {
+    Eigen::Vector3d position;
+    int wire;
+    double mass;
+};
+
+struct DropperPoint {
+    int upper, lower, span;
+    double x;
+    const DropperSpec* spec;
+    double previousGap, nextGap; // m, to the neighbouring dropper or support
+};
+
+// Builds the mesh section by section on raw node indices, then numbers the nodes along the
+// track (banded matrices) and adds the wire segments between the renumbered nodes.
+class MeshBuilder {
+public:
+    MeshBuilder(const Model& model, double hMax) : m_model(model), m_hMax(hMax) {}
+
+    Mesh build() {
+        for (std::size_t s = 0; s < m_model.sections.size(); ++s) {
+            addSection(s);
+        }
+        numberAlongTrack();
+        addWireSegments();
+        return std::move(m_mesh);
     }
-    checkMeshSize(model); // before anything is allocated
 
-    struct RawNode {
-        Eigen::Vector3d position;
-        int wire;
-        double mass;
-    };
-    std::vector<RawNode> raw;
-    // Per wire: sorted break points x -> raw node index, filled below.
-    std::vector<std::vector<std::pair<double, int>>> wireNodes;
-
-    for (std::size_t s = 0; s < model.sections.size(); ++s) {
-        const SectionSpec& section = model.sections[s];
+private:
+    void addSection(std::size_t s) {
+        const SectionSpec& section = m_model.sections[s];
         std::vector<double> supportX{section.start};
         for (double l : section.spanLengths) {
             supportX.push_back(supportX.back() + l);
         }
-        mesh.sectionSupportX.push_back(supportX);
-        const int firstWire = static_cast<int>(mesh.wires.size());
-
+        m_mesh.sectionSupportX.push_back(supportX);
+        m_firstWire = static_cast<int>(m_mesh.wires.size());
         // Break points per wire: supports and dropper attachment points.
         std::vector<std::vector<double>> breaks(section.wires.size(), supportX);
-        auto wireIndexInSection = [&](const std::string& name) {
-            for (std::size_t w = 0; w < section.wires.size(); ++w) {
-                if (section.wires[w].name == name) {
-                    return static_cast<int>(w);
-                }
+        const std::vector<DropperPoint> droppers = dropperPoints(s, supportX, breaks);
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            addWire(s, w, supportX, breaks[w]);
+        }
+        for (const DropperPoint& dp : droppers) {
+            addDropper(s, dp);
+        }
+        addSupports(s, supportX);
+    }
+
+    int wireIndexInSection(std::size_t s, const std::string& name) const {
+        const SectionSpec& section = m_model.sections[s];
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            if (section.wires[w].name == name) {
+                return static_cast<int>(w);
             }
-            throw ModelError("/sections/" + std::to_string(s), "unknown wire '" + name + "'");
-        };
-        struct DropperPoint {
-            int upper, lower, span;
-            double x;
-            const DropperSpec* spec;
-            double previousGap, nextGap; // m, to the neighbouring dropper or support
-        };
-        std::vector<DropperPoint> dropperPoints;
+        }
+        throw ModelError("/sections/" + std::to_string(s), "unknown wire '" + name + "'");
+    }
+
+    std::vector<DropperPoint> dropperPoints(std::size_t s, const std::vector<double>& supportX,
+                                            std::vector<std::vector<double>>& breaks) const {
+        const SectionSpec& section = m_model.sections[s];
+        std::vector<DropperPoint> points;
         for (const DropperSpec& d : section.droppers) {
-            const int up = wireIndexInSection(d.upperWire);
-            const int lo = wireIndexInSection(d.lowerWire);
+            const int up = wireIndexInSection(s, d.upperWire);
+            const int lo = wireIndexInSection(s, d.lowerWire);
             std::vector<int> spans = d.spans;
             if (spans.empty()) {
                 spans.resize(section.spanLengths.size());
@@ -170,110 +192,118 @@ Mesh buildMesh(const Model& model) {
                     breaks[static_cast<std::size_t>(lo)].push_back(x);
                     const double previous = k > 0 ? p - d.positions[k - 1] : p;
                     const double next = k + 1 < d.positions.size() ? d.positions[k + 1] - p : length - p;
-                    dropperPoints.push_back({up, lo, span, x, &d, previous, next});
+                    points.push_back({up, lo, span, x, &d, previous, next});
                 }
             }
         }
+        return points;
+    }
 
+    // The node positions of a wire: its break points, subdivided to at most hMax.
+    std::vector<double> nodePositions(std::vector<double>& breaks) const {
+        std::sort(breaks.begin(), breaks.end());
+        std::vector<double> xs;
+        for (double x : breaks) {
+            if (xs.empty() || x - xs.back() > kMergeTolerance) {
+                xs.push_back(x);
+            }
+        }
+        std::vector<double> fine{xs.front()};
+        for (std::size_t i = 1; i < xs.size(); ++i) {
+            const double gap = xs[i] - xs[i - 1];
+            const int n = std::max(1, static_cast<int>(std::ceil(gap / m_hMax - 1e-9)));
+            for (int k = 1; k <= n; ++k) {
+                fine.push_back(k == n ? xs[i] : xs[i - 1] + gap * k / n);
+            }
+        }
+        return fine;
+    }
+
+    void addWire(std::size_t s, std::size_t w, const std::vector<double>& supportX, std::vector<double>& breaks) {
+        const SectionSpec& section = m_model.sections[s];
+        const WireSpec& spec = section.wires[w];
+        if (spec.role == WireRole::Stitch) {
+            // A stitch wire is a short wire around a support, hung from the messenger; its
+            // geometry is not yet part of the solver.
+            throw ModelError("/sections/" + std::to_string(s) + "/wires/" + std::to_string(w) + "/role",
+                             "stitch wires are not yet supported by the solver");
+        }
+        MeshWire mw;
+        mw.name = spec.name;
+        mw.section = static_cast<int>(s);
+        mw.role = spec.role;
+        mw.spec = &spec;
+        mw.xStart = supportX.front();
+        mw.xEnd = supportX.back();
+        mw.heightAtSupports = wireHeightAtSupports(section, spec);
         // Total weight per length hanging from a messenger, for its initial sag guess only.
         double carriedWeight = 0.0; // N/m
-        for (const WireSpec& w : section.wires) {
-            carriedWeight += w.massPerLength * model.gravity;
+        for (const WireSpec& other : section.wires) {
+            carriedWeight += other.massPerLength * m_model.gravity;
         }
-
-        for (std::size_t w = 0; w < section.wires.size(); ++w) {
-            const WireSpec& spec = section.wires[w];
-            if (spec.role == WireRole::Stitch) {
-                // A stitch wire is a short wire around a support, hung from the messenger; its
-                // geometry is not yet part of the solver.
-                throw ModelError("/sections/" + std::to_string(s) + "/wires/" + std::to_string(w) + "/role",
-                                 "stitch wires are not yet supported by the solver");
+        std::vector<std::pair<double, int>> nodesOfWire;
+        const bool isMessenger = spec.role == WireRole::Messenger;
+        for (double x : nodePositions(breaks)) {
+            const SpanLocation loc = findSpan(supportX, x);
+            const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
+            double z = mw.heightAtSupports + offsetAt(spec, supportX, x) - 4.0 * spec.presag * xi * (1.0 - xi);
+            if (isMessenger && !section.droppers.empty() && m_model.gravity > 0.0) {
+                // Starting guess: parabolic sag of the messenger under everything it carries.
+                const double sag = carriedWeight * loc.length * loc.length / (8.0 * spec.tension);
+                z -= 4.0 * sag * xi * (1.0 - xi);
             }
-            MeshWire mw;
-            mw.name = spec.name;
-            mw.section = static_cast<int>(s);
-            mw.role = spec.role;
-            mw.spec = &spec;
-            mw.xStart = supportX.front();
-            mw.xEnd = supportX.back();
-            mw.heightAtSupports = wireHeightAtSupports(section, spec);
-
-            std::vector<double>& b = breaks[w];
-            std::sort(b.begin(), b.end());
-            std::vector<double> xs;
-            for (double x : b) {
-                if (xs.empty() || x - xs.back() > kMergeTolerance) {
-                    xs.push_back(x);
-                }
-            }
-            std::vector<double> fine{xs.front()};
-            for (std::size_t i = 1; i < xs.size(); ++i) {
-                const double gap = xs[i] - xs[i - 1];
-                const int n = std::max(1, static_cast<int>(std::ceil(gap / hMax - 1e-9)));
-                for (int k = 1; k <= n; ++k) {
-                    fine.push_back(k == n ? xs[i] : xs[i - 1] + gap * k / n);
-                }
-            }
-            std::vector<std::pair<double, int>> nodesOfWire;
-            const bool isMessenger = spec.role == WireRole::Messenger;
-            for (double x : fine) {
-                const SpanLocation loc = findSpan(supportX, x);
-                const double xi = std::clamp((x - loc.xLeft) / loc.length, 0.0, 1.0);
-                double z = mw.heightAtSupports + offsetAt(spec, supportX, x) - 4.0 * spec.presag * xi * (1.0 - xi);
-                if (isMessenger && !section.droppers.empty() && model.gravity > 0.0) {
-                    // Starting guess: parabolic sag of the messenger under everything it carries.
-                    const double sag = carriedWeight * loc.length * loc.length / (8.0 * spec.tension);
-                    z -= 4.0 * sag * xi * (1.0 - xi);
-                }
-                const double y = staggerAt(spec, supportX, x);
-                nodesOfWire.emplace_back(x, static_cast<int>(raw.size()));
-                raw.push_back({Eigen::Vector3d(x, y, z), firstWire + static_cast<int>(w), 0.0});
-            }
-            wireNodes.push_back(std::move(nodesOfWire));
-            mesh.wires.push_back(std::move(mw));
+            const double y = staggerAt(spec, supportX, x);
+            nodesOfWire.emplace_back(x, static_cast<int>(m_raw.size()));
+            m_raw.push_back({Eigen::Vector3d(x, y, z), m_firstWire + static_cast<int>(w), 0.0});
         }
+        m_wireNodes.push_back(std::move(nodesOfWire));
+        m_mesh.wires.push_back(std::move(mw));
+    }
 
-        auto nodeAt = [&](int wireInSection, double x) {
-            const auto& list = wireNodes[static_cast<std::size_t>(firstWire + wireInSection)];
-            const auto it = std::lower_bound(list.begin(), list.end(), x - kMergeTolerance,
-                                             [](const std::pair<double, int>& a, double v) { return a.first < v; });
-            return it->second;
-        };
+    int nodeAt(int wireInSection, double x) const {
+        const auto& list = m_wireNodes[static_cast<std::size_t>(m_firstWire + wireInSection)];
+        const auto it = std::lower_bound(list.begin(), list.end(), x - kMergeTolerance,
+                                         [](const std::pair<double, int>& a, double v) { return a.first < v; });
+        return it->second;
+    }
 
-        for (const DropperPoint& dp : dropperPoints) {
-            const int up = nodeAt(dp.upper, dp.x);
-            const int lo = nodeAt(dp.lower, dp.x);
-            raw[static_cast<std::size_t>(up)].mass += dp.spec->clampMassUpper;
-            raw[static_cast<std::size_t>(lo)].mass += dp.spec->clampMassLower;
-            MeshElement e;
-            e.kind = ElementKind::Dropper;
-            e.node1 = up;
-            e.node2 = lo;
-            e.designLength = (raw[static_cast<std::size_t>(up)].position - raw[static_cast<std::size_t>(lo)].position).norm();
-            // Start taut, carrying about its share of the lower wire's weight, so that the first
-            // iterations of the static analysis see the droppers' stiffness (form-finding then
-            // sets the exact length).
-            const double tributary = 0.5 * (dp.nextGap + dp.previousGap);                 // m
-            const double load = (section.wires[static_cast<std::size_t>(dp.lower)].massPerLength * tributary +
-                                 dp.spec->clampMassLower) * model.gravity;               // N
-            e.restLength = e.designLength * dp.spec->axialStiffness / (dp.spec->axialStiffness + load);
-            e.axialStiffness = dp.spec->axialStiffness;
-            e.massPerLength = dp.spec->massPerLength;
-            e.tensionOnly = true;
-            e.owner = static_cast<int>(mesh.droppers.size());
-            MeshDropper md;
-            md.element = static_cast<int>(mesh.elements.size());
-            md.section = static_cast<int>(s);
-            md.span = dp.span;
-            md.x = dp.x;
-            md.upperNode = up;
-            md.lowerNode = lo;
-            md.lowerWire = firstWire + dp.lower;
-            md.designLowerHeight = raw[static_cast<std::size_t>(lo)].position.z();
-            mesh.elements.push_back(e);
-            mesh.droppers.push_back(md);
-        }
+    void addDropper(std::size_t s, const DropperPoint& dp) {
+        const SectionSpec& section = m_model.sections[s];
+        const int up = nodeAt(dp.upper, dp.x);
+        const int lo = nodeAt(dp.lower, dp.x);
+        m_raw[static_cast<std::size_t>(up)].mass += dp.spec->clampMassUpper;
+        m_raw[static_cast<std::size_t>(lo)].mass += dp.spec->clampMassLower;
+        MeshElement e;
+        e.kind = ElementKind::Dropper;
+        e.node1 = up;
+        e.node2 = lo;
+        e.designLength = (m_raw[static_cast<std::size_t>(up)].position - m_raw[static_cast<std::size_t>(lo)].position).norm();
+        // Start taut, carrying about its share of the lower wire's weight, so that the first
+        // iterations of the static analysis see the droppers' stiffness (form-finding then
+        // sets the exact length).
+        const double tributary = 0.5 * (dp.nextGap + dp.previousGap);                 // m
+        const double load = (section.wires[static_cast<std::size_t>(dp.lower)].massPerLength * tributary +
+                             dp.spec->clampMassLower) * m_model.gravity;               // N
+        e.restLength = e.designLength * dp.spec->axialStiffness / (dp.spec->axialStiffness + load);
+        e.axialStiffness = dp.spec->axialStiffness;
+        e.massPerLength = dp.spec->massPerLength;
+        e.tensionOnly = true;
+        e.owner = static_cast<int>(m_mesh.droppers.size());
+        MeshDropper md;
+        md.element = static_cast<int>(m_mesh.elements.size());
+        md.section = static_cast<int>(s);
+        md.span = dp.span;
+        md.x = dp.x;
+        md.upperNode = up;
+        md.lowerNode = lo;
+        md.lowerWire = m_firstWire + dp.lower;
+        md.designLowerHeight = m_raw[static_cast<std::size_t>(lo)].position.z();
+        m_mesh.elements.push_back(e);
+        m_mesh.droppers.push_back(md);
+    }
 
+    void addSupports(std::size_t s, const std::vector<double>& supportX) {
+        const SectionSpec& section = m_model.sections[s];
         for (std::size_t k = 0; k < supportX.size(); ++k) {
             const bool isEnd = k == 0 || k + 1 == supportX.size();
             for (std::size_t w = 0; w < section.wires.size(); ++w) {
@@ -293,91 +323,119 @@ Mesh buildMesh(const Model& model) {
                 ms.index = static_cast<int>(k);
                 ms.isEnd = isEnd;
                 ms.x = supportX[k];
-                raw[static_cast<std::size_t>(ms.node)].mass += spec.mass;
+                m_raw[static_cast<std::size_t>(ms.node)].mass += spec.mass;
                 if (spec.kind == SupportKind::Truss) {
-                    for (const TrussMember& m : spec.members) {
-                        MeshElement e;
-                        e.kind = ElementKind::TrussMember;
-                        e.node1 = ms.node;
-                        e.node2 = -1;
-                        e.anchor = raw[static_cast<std::size_t>(ms.node)].position + Eigen::Vector3d(m.dx, m.dy, m.dz);
-                        e.designLength = Eigen::Vector3d(m.dx, m.dy, m.dz).norm();
-                        e.restLength = e.designLength; // stress-free in the design configuration
-                        e.axialStiffness = m.axialStiffness;
-                        e.massPerLength = m.massPerLength;
-                        e.tensionOnly = false;
-                        e.owner = static_cast<int>(mesh.supports.size());
-                        mesh.elements.push_back(e);
-                    }
+                    addTrussMembers(ms, spec);
                 }
-                mesh.supports.push_back(ms);
+                m_mesh.supports.push_back(ms);
             }
         }
     }
 
-    // Number the nodes along the track so that matrices are banded.
-    std::vector<int> order(raw.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        const double xa = raw[static_cast<std::size_t>(a)].position.x();
-        const double xb = raw[static_cast<std::size_t>(b)].position.x();
-        if (std::abs(xa - xb) > kMergeTolerance) {
-            return xa < xb;
-        }
-        return raw[static_cast<std::size_t>(a)].wire < raw[static_cast<std::size_t>(b)].wire;
-    });
-    std::vector<int> newIndex(raw.size());
-    mesh.nodes.resize(raw.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-        const RawNode& r = raw[static_cast<std::size_t>(order[i])];
-        newIndex[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
-        mesh.nodes[i].design = r.position;
-        mesh.nodes[i].wire = r.wire;
-        mesh.nodes[i].lumpedMass = r.mass;
-    }
-    auto remap = [&](int& n) {
-        if (n >= 0) {
-            n = newIndex[static_cast<std::size_t>(n)];
-        }
-    };
-    for (MeshElement& e : mesh.elements) {
-        remap(e.node1);
-        remap(e.node2);
-    }
-    for (MeshDropper& d : mesh.droppers) {
-        remap(d.upperNode);
-        remap(d.lowerNode);
-    }
-    for (MeshSupport& sp : mesh.supports) {
-        remap(sp.node);
-    }
-    // Wire segments, created after renumbering.
-    for (std::size_t w = 0; w < mesh.wires.size(); ++w) {
-        MeshWire& mw = mesh.wires[w];
-        for (const auto& [x, rawIndex] : wireNodes[w]) {
-            (void)x;
-            mw.nodes.push_back(newIndex[static_cast<std::size_t>(rawIndex)]);
-        }
-        for (std::size_t i = 0; i + 1 < mw.nodes.size(); ++i) {
+    void addTrussMembers(const MeshSupport& ms, const SupportSpec& spec) {
+        for (const TrussMember& m : spec.members) {
             MeshElement e;
-            e.kind = ElementKind::WireSegment;
-            e.node1 = mw.nodes[i];
-            e.node2 = mw.nodes[i + 1];
-            e.designLength = (mesh.nodes[static_cast<std::size_t>(e.node2)].design -
-                              mesh.nodes[static_cast<std::size_t>(e.node1)].design)
-                                 .norm();
-            const double ea = mw.spec->axialStiffness;
-            // Unstretched length that carries the design tension in the design configuration.
-            e.restLength = e.designLength * ea / (ea + mw.spec->tension);
-            e.axialStiffness = ea;
-            e.massPerLength = mw.spec->massPerLength;
-            e.tensionOnly = true;
-            e.owner = static_cast<int>(w);
-            mw.elements.push_back(static_cast<int>(mesh.elements.size()));
-            mesh.elements.push_back(e);
+            e.kind = ElementKind::TrussMember;
+            e.node1 = ms.node;
+            e.node2 = -1;
+            e.anchor = m_raw[static_cast<std::size_t>(ms.node)].position + Eigen::Vector3d(m.dx, m.dy, m.dz);
+            e.designLength = Eigen::Vector3d(m.dx, m.dy, m.dz).norm();
+            e.restLength = e.designLength; // stress-free in the design configuration
+            e.axialStiffness = m.axialStiffness;
+            e.massPerLength = m.massPerLength;
+            e.tensionOnly = false;
+            e.owner = static_cast<int>(m_mesh.supports.size());
+            m_mesh.elements.push_back(e);
         }
     }
-    return mesh;
+
+    // Number the nodes along the track so that matrices are banded.
+    void numberAlongTrack() {
+        std::vector<int> order(m_raw.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+            const double xa = m_raw[static_cast<std::size_t>(a)].position.x();
+            const double xb = m_raw[static_cast<std::size_t>(b)].position.x();
+            if (std::abs(xa - xb) > kMergeTolerance) {
+                return xa < xb;
+            }
+            return m_raw[static_cast<std::size_t>(a)].wire < m_raw[static_cast<std::size_t>(b)].wire;
+        });
+        m_newIndex.assign(m_raw.size(), 0);
+        m_mesh.nodes.resize(m_raw.size());
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            const RawNode& r = m_raw[static_cast<std::size_t>(order[i])];
+            m_newIndex[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+            m_mesh.nodes[i].design = r.position;
+            m_mesh.nodes[i].wire = r.wire;
+            m_mesh.nodes[i].lumpedMass = r.mass;
+        }
+        auto remap = [&](int& n) {
+            if (n >= 0) {
+                n = m_newIndex[static_cast<std::size_t>(n)];
+            }
+        };
+        for (MeshElement& e : m_mesh.elements) {
+            remap(e.node1);
+            remap(e.node2);
+        }
+        for (MeshDropper& d : m_mesh.droppers) {
+            remap(d.upperNode);
+            remap(d.lowerNode);
+        }
+        for (MeshSupport& sp : m_mesh.supports) {
+            remap(sp.node);
+        }
+    }
+
+    // Wire segments, created after renumbering.
+    void addWireSegments() {
+        for (std::size_t w = 0; w < m_mesh.wires.size(); ++w) {
+            MeshWire& mw = m_mesh.wires[w];
+            for (const auto& [x, rawIndex] : m_wireNodes[w]) {
+                (void)x;
+                mw.nodes.push_back(m_newIndex[static_cast<std::size_t>(rawIndex)]);
+            }
+            for (std::size_t i = 0; i + 1 < mw.nodes.size(); ++i) {
+                MeshElement e;
+                e.kind = ElementKind::WireSegment;
+                e.node1 = mw.nodes[i];
+                e.node2 = mw.nodes[i + 1];
+                e.designLength = (m_mesh.nodes[static_cast<std::size_t>(e.node2)].design -
+                                  m_mesh.nodes[static_cast<std::size_t>(e.node1)].design)
+                                     .norm();
+                const double ea = mw.spec->axialStiffness;
+                // Unstretched length that carries the design tension in the design configuration.
+                e.restLength = e.designLength * ea / (ea + mw.spec->tension);
+                e.axialStiffness = ea;
+                e.massPerLength = mw.spec->massPerLength;
+                e.tensionOnly = true;
+                e.owner = static_cast<int>(w);
+                mw.elements.push_back(static_cast<int>(m_mesh.elements.size()));
+                m_mesh.elements.push_back(e);
+            }
+        }
+    }
+
+    const Model& m_model;
+    double m_hMax;
+    Mesh m_mesh;
+    std::vector<RawNode> m_raw;
+    // Per wire: sorted break points x -> raw node index.
+    std::vector<std::vector<std::pair<double, int>>> m_wireNodes;
+    std::vector<int> m_newIndex; // raw node index -> node number along the track
+    int m_firstWire = 0;         // of the section being added
+};
+
+} // namespace
+
+Mesh buildMesh(const Model& model) {
+    const double hMax = elementLength(model);
+    if (!(hMax > 0.0)) {
+        throw ModelError("/discretization/max_element_length_m", "must be > 0");
+    }
+    checkMeshSize(model); // before anything is allocated
+    return MeshBuilder(model, hMax).build();
 }
 
 } // namespace catenary
