@@ -244,120 +244,95 @@ private:
 
 } // namespace
 
-StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* observer, std::stop_token stop) {
-    const auto t0 = std::chrono::steady_clock::now();
-    StaticResult result;
-    std::vector<Vector3d> u(mesh.nodes.size(), Vector3d::Zero()); // m, from the design positions
-    auto position = [&](int node) {
-        return Vector3d(mesh.nodes[static_cast<std::size_t>(node)].design + u[static_cast<std::size_t>(node)]);
-    };
-    const StaticsSpec& spec = model.statics;
+namespace {
 
-    // Equilibrium with the outer corrections (balance-weight tensions, dropper form-finding).
-    auto equilibrate = [&](const Equilibrium& eq, bool formFinding) {
-        bool done = false;
-        for (int outer = 0; outer < spec.maxFormIterations && !done; ++outer) {
-            ++result.formIterations;
-            if (observer) {
-                observer->progress("statics", std::min(0.95, 0.1 * outer), 0.0);
-            }
-            if (!eq.solve(u, result, stop)) {
-                return false;
-            }
-            std::vector<Vector3d> r;
-            std::vector<double> forces;
-            eq.evaluate(u, r, nullptr, &forces);
+Vector3d positionOf(const Mesh& mesh, const std::vector<Vector3d>& u, int node) {
+    return Vector3d(mesh.nodes[static_cast<std::size_t>(node)].design + u[static_cast<std::size_t>(node)]);
+}
 
-            // Corrections are applied only while some target is missed, so that the final
-            // state is an equilibrium of the final rest lengths.
-            std::vector<std::pair<int, double>> wireFactors; // wire, rest-length factor
-            for (std::size_t wi = 0; wi < mesh.wires.size(); ++wi) {
-                const MeshWire& w = mesh.wires[wi];
-                if (w.spec->tensioning != Tensioning::Automatic || w.elements.empty()) {
-                    continue;
-                }
-                // Balance weights: scale the rest lengths so the horizontal tension is the design one.
-                double h = 0.0;
-                for (int ei : w.elements) {
-                    const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
-                    const Vector3d d = position(e.node2) - position(e.node1);
-                    h += forces[static_cast<std::size_t>(ei)] * std::abs(d.x()) / d.norm();
-                }
-                h /= static_cast<double>(w.elements.size());
-                const double target = w.spec->tension;
-                if (std::abs(h - target) > 1e-7 * target) { // 2 mN at 20 kN: above the round-off of H
-                    const double ea = w.spec->axialStiffness;
-                    wireFactors.emplace_back(static_cast<int>(wi), (ea + h) / (ea + target));
-                }
-            }
-            double maxError = 0.0;
-            for (const MeshDropper& d : mesh.droppers) {
-                maxError = std::max(maxError, std::abs(u[static_cast<std::size_t>(d.lowerNode)].z()));
-            }
-            result.maxHeightError = maxError;
-            done = wireFactors.empty() && (!formFinding || maxError <= spec.heightTolerance);
-            if (done) {
-                break;
-            }
-            for (const auto& [wi, factor] : wireFactors) {
-                for (int ei : mesh.wires[static_cast<std::size_t>(wi)].elements) {
-                    mesh.elements[static_cast<std::size_t>(ei)].restLength *= factor;
-                }
-            }
-            if (formFinding) {
-                // A contact wire hanging too low needs a shorter dropper: the stretched length
-                // l = l0 (1 + N/EA) changes by the height error (u_z = height - design height).
-                for (const MeshDropper& d : mesh.droppers) {
-                    MeshElement& e = mesh.elements[static_cast<std::size_t>(d.element)];
-                    const double strain = forces[static_cast<std::size_t>(d.element)] / e.axialStiffness;
-                    const double error = u[static_cast<std::size_t>(d.lowerNode)].z();
-                    e.restLength = std::max(e.restLength + error / (1.0 + strain), 1e-4);
-                }
-            }
+// Balance weights: the rest-length factor of each automatically tensioned wire whose mean
+// horizontal tension misses the design one.
+std::vector<std::pair<int, double>> balanceWeightFactors(const Mesh& mesh, const std::vector<Vector3d>& u,
+                                                         const std::vector<double>& forces) {
+    std::vector<std::pair<int, double>> factors; // wire, rest-length factor
+    for (std::size_t wi = 0; wi < mesh.wires.size(); ++wi) {
+        const MeshWire& w = mesh.wires[wi];
+        if (w.spec->tensioning != Tensioning::Automatic || w.elements.empty()) {
+            continue;
         }
-        if (!done) {
-            result.message = "form-finding did not reach the design heights and tensions within " +
-                             std::to_string(spec.maxFormIterations) + " outer iterations (max height error " +
-                             std::to_string(result.maxHeightError) + " m)";
+        double h = 0.0;
+        for (int ei : w.elements) {
+            const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
+            const Vector3d d = positionOf(mesh, u, e.node2) - positionOf(mesh, u, e.node1);
+            h += forces[static_cast<std::size_t>(ei)] * std::abs(d.x()) / d.norm();
         }
-        return done;
-    };
-
-    const Equilibrium design(model, mesh, Phase::Design);
-    bool ok = equilibrate(design, spec.formFinding && !mesh.droppers.empty());
-    std::vector<double> preload(mesh.supports.size(), 0.0);
-    std::vector<Vector3d> r;
-    design.evaluate(u, r, nullptr, nullptr);
-    for (std::size_t i = 0; i < mesh.supports.size(); ++i) {
-        preload[i] = -r[static_cast<std::size_t>(mesh.supports[i].node)].z();
-    }
-    const bool loadedPhase = std::any_of(model.loads.begin(), model.loads.end(),
-                                         [](const LoadSpec& l) { return l.kind == LoadKind::StaticPoint; });
-    std::optional<Equilibrium> loaded;
-    if (ok && loadedPhase) {
-        const double designError = result.maxHeightError;
-        loaded.emplace(model, mesh, Phase::Loaded, preload);
-        ok = equilibrate(*loaded, false);
-        result.maxHeightError = designError; // the design state's error, not the loaded deflection
-    }
-    const Equilibrium& eq = loaded ? *loaded : design;
-    result.converged = ok;
-
-    // Final state.
-    eq.evaluate(u, r, nullptr, &result.elementForce);
-    result.positions.resize(u.size());
-    for (std::size_t n = 0; n < u.size(); ++n) {
-        result.positions[n] = position(static_cast<int>(n));
-    }
-    result.reactionZ.assign(mesh.supports.size(), 0.0);
-    for (std::size_t s = 0; s < mesh.supports.size(); ++s) {
-        const MeshSupport& sp = mesh.supports[s];
-        if (sp.spec.kind == SupportKind::Spring && loaded) {
-            result.reactionZ[s] = preload[s] - sp.spec.stiffness * u[static_cast<std::size_t>(sp.node)].z();
-        } else if (sp.spec.kind != SupportKind::Truss) {
-            result.reactionZ[s] = -r[static_cast<std::size_t>(sp.node)].z();
+        h /= static_cast<double>(w.elements.size());
+        const double target = w.spec->tension;
+        if (std::abs(h - target) > 1e-7 * target) { // 2 mN at 20 kN: above the round-off of H
+            const double ea = w.spec->axialStiffness;
+            factors.emplace_back(static_cast<int>(wi), (ea + h) / (ea + target));
         }
     }
+    return factors;
+}
+
+// Form-finding: a contact wire hanging too low needs a shorter dropper: the stretched length
+// l = l0 (1 + N/EA) changes by the height error (u_z = height - design height).
+void correctDropperLengths(Mesh& mesh, const std::vector<Vector3d>& u, const std::vector<double>& forces) {
+    for (const MeshDropper& d : mesh.droppers) {
+        MeshElement& e = mesh.elements[static_cast<std::size_t>(d.element)];
+        const double strain = forces[static_cast<std::size_t>(d.element)] / e.axialStiffness;
+        const double error = u[static_cast<std::size_t>(d.lowerNode)].z();
+        e.restLength = std::max(e.restLength + error / (1.0 + strain), 1e-4);
+    }
+}
+
+// Equilibrium with the outer corrections (balance-weight tensions, dropper form-finding).
+// Corrections are applied only while some target is missed, so that the final state is an
+// equilibrium of the final rest lengths.
+bool equilibrate(const Equilibrium& eq, bool formFinding, const StaticsSpec& spec, Mesh& mesh,
+                 std::vector<Vector3d>& u, StaticResult& result, ProgressObserver* observer, std::stop_token stop) {
+    bool done = false;
+    for (int outer = 0; outer < spec.maxFormIterations && !done; ++outer) {
+        ++result.formIterations;
+        if (observer) {
+            observer->progress("statics", std::min(0.95, 0.1 * outer), 0.0);
+        }
+        if (!eq.solve(u, result, stop)) {
+            return false;
+        }
+        std::vector<Vector3d> r;
+        std::vector<double> forces;
+        eq.evaluate(u, r, nullptr, &forces);
+        const std::vector<std::pair<int, double>> wireFactors = balanceWeightFactors(mesh, u, forces);
+        double maxError = 0.0;
+        for (const MeshDropper& d : mesh.droppers) {
+            maxError = std::max(maxError, std::abs(u[static_cast<std::size_t>(d.lowerNode)].z()));
+        }
+        result.maxHeightError = maxError;
+        done = wireFactors.empty() && (!formFinding || maxError <= spec.heightTolerance);
+        if (done) {
+            break;
+        }
+        for (const auto& [wi, factor] : wireFactors) {
+            for (int ei : mesh.wires[static_cast<std::size_t>(wi)].elements) {
+                mesh.elements[static_cast<std::size_t>(ei)].restLength *= factor;
+            }
+        }
+        if (formFinding) {
+            correctDropperLengths(mesh, u, forces);
+        }
+    }
+    if (!done) {
+        result.message = "form-finding did not reach the design heights and tensions within " +
+                         std::to_string(spec.maxFormIterations) + " outer iterations (max height error " +
+                         std::to_string(result.maxHeightError) + " m)";
+    }
+    return done;
+}
+
+// Tension summary of every wire and the count of slack droppers, from the final forces.
+void summarize(const Mesh& mesh, const std::vector<Vector3d>& u, StaticResult& result) {
     for (const MeshWire& w : mesh.wires) {
         WireTensionSummary ws;
         ws.wire = w.name;
@@ -367,7 +342,7 @@ StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* obse
         for (int ei : w.elements) {
             const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
             const double f = result.elementForce[static_cast<std::size_t>(ei)];
-            const Vector3d d = position(e.node2) - position(e.node1);
+            const Vector3d d = positionOf(mesh, u, e.node2) - positionOf(mesh, u, e.node1);
             ws.horizontalTension += f * std::abs(d.x()) / d.norm();
             ws.minForce = std::min(ws.minForce, f);
             ws.maxForce = std::max(ws.maxForce, f);
@@ -382,6 +357,52 @@ StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* obse
             ++result.slackDroppers;
         }
     }
+}
+
+} // namespace
+
+StaticResult solveStatics(const Model& model, Mesh& mesh, ProgressObserver* observer, std::stop_token stop) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StaticResult result;
+    std::vector<Vector3d> u(mesh.nodes.size(), Vector3d::Zero()); // m, from the design positions
+    const StaticsSpec& spec = model.statics;
+
+    const Equilibrium design(model, mesh, Phase::Design);
+    bool ok = equilibrate(design, spec.formFinding && !mesh.droppers.empty(), spec, mesh, u, result, observer, stop);
+    std::vector<double> preload(mesh.supports.size(), 0.0);
+    std::vector<Vector3d> r;
+    design.evaluate(u, r, nullptr, nullptr);
+    for (std::size_t i = 0; i < mesh.supports.size(); ++i) {
+        preload[i] = -r[static_cast<std::size_t>(mesh.supports[i].node)].z();
+    }
+    const bool loadedPhase = std::any_of(model.loads.begin(), model.loads.end(),
+                                         [](const LoadSpec& l) { return l.kind == LoadKind::StaticPoint; });
+    std::optional<Equilibrium> loaded;
+    if (ok && loadedPhase) {
+        const double designError = result.maxHeightError;
+        loaded.emplace(model, mesh, Phase::Loaded, preload);
+        ok = equilibrate(*loaded, false, spec, mesh, u, result, observer, stop);
+        result.maxHeightError = designError; // the design state's error, not the loaded deflection
+    }
+    const Equilibrium& eq = loaded ? *loaded : design;
+    result.converged = ok;
+
+    // Final state.
+    eq.evaluate(u, r, nullptr, &result.elementForce);
+    result.positions.resize(u.size());
+    for (std::size_t n = 0; n < u.size(); ++n) {
+        result.positions[n] = positionOf(mesh, u, static_cast<int>(n));
+    }
+    result.reactionZ.assign(mesh.supports.size(), 0.0);
+    for (std::size_t s = 0; s < mesh.supports.size(); ++s) {
+        const MeshSupport& sp = mesh.supports[s];
+        if (sp.spec.kind == SupportKind::Spring && loaded) {
+            result.reactionZ[s] = preload[s] - sp.spec.stiffness * u[static_cast<std::size_t>(sp.node)].z();
+        } else if (sp.spec.kind != SupportKind::Truss) {
+            result.reactionZ[s] = -r[static_cast<std::size_t>(sp.node)].z();
+        }
+    }
+    summarize(mesh, u, result);
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (observer) {
         observer->progress("statics", 1.0, 0.0);
