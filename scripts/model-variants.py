@@ -82,9 +82,9 @@ def table(results, variants):
                 cells = [f"{p[k]:.1f}" if k in p else "" for k in
                          ("mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N")]
                 cells.append(f"{p['contact_loss_percent']:.2f}" if p else "")
-                uplift = row["uplift_mm"]
+                uplift = "" if row["uplift_mm"] is None else f"{row['uplift_mm']:.1f}"
                 lines.append(f"| {model} | {name} | {p.get('name', '')} | " + " | ".join(cells) +
-                             f" | {uplift:.1f} | {row['dofs']} | {row['wall_s']:.1f} |")
+                             f" | {uplift} | {row['dofs']} | {row['wall_s']:.1f} |")
     return "\n".join(lines) + "\n"
 
 
@@ -94,8 +94,15 @@ def main():
     parser.add_argument("--out", required=True)
     parser.add_argument("--model", action="append", required=True)
     parser.add_argument("--variant", action="append", required=True)
+    parser.add_argument("--tabulate", action="store_true", help="only rewrite table.md from DIR/table.json")
     args = parser.parse_args()
     variants = [parse_variant(v) for v in args.variant]
+    if args.tabulate:
+        with open(os.path.join(args.out, "table.json")) as f:
+            results = json.load(f)
+        with open(os.path.join(args.out, "table.md"), "w") as f:
+            f.write(table(results, variants))
+        return
     results = {}
     for model_path in args.model:
         model = os.path.splitext(os.path.basename(model_path))[0]
