@@ -1,4 +1,5 @@
 #include "io/ModelIO.h"
+#include "model/DiscretizationRule.h"
 
 #include "io/ModelFormat.h"
 #include "io/ModelError.h"
@@ -106,6 +107,9 @@ public:
         checkTrain();
         checkAnalysis();
         checkWireSag(m); // the fields they use are checked above
+        if (m.discretization.accuracy) {
+            chooseDiscretization(m, *m.discretization.accuracy); // a rule that cannot apply is refused here
+        }
         checkTimeStep(m);
     }
 

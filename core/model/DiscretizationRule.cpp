@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -85,9 +86,11 @@ DiscretizationChoice chooseDiscretization(const Model& model, double accuracy) {
     c.speed_m_s = model.train.pantographs.empty() ? 0.0 : model.train.speed;
     c.bandTop_Hz = model.analysis.filters.empty() ? 20.0 : model.analysis.filters.front().high;
     if (c.speed_m_s >= 0.95 * c.waveSpeed_m_s) {
+        char share[32];
+        std::snprintf(share, sizeof share, "%.0f %%", 100.0 * c.speed_m_s / c.waveSpeed_m_s);
         throw ModelError("/discretization/accuracy",
-                         "the train runs at " + std::to_string(c.speed_m_s / c.waveSpeed_m_s) +
-                             " of the slowest wave speed; the rule needs less than 0.95 (give "
+                         std::string("the train runs at ") + share +
+                             " of the slowest wave speed; the rule needs less than 95 % (give "
                              "max_element_length_m and time_step_s and check them with catenary-cli converge)");
     }
     // Linear elements (either mass matrix): relative frequency error (k h)^2 / 24 at the band's

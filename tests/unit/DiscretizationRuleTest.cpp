@@ -54,3 +54,22 @@ TEST(DiscretizationRule, RefusesATrainNearTheWaveSpeed) {
     m.train.speed = 120.0; // m/s, 0.986 of the contact wire's wave speed
     EXPECT_THROW(chooseDiscretization(m, 0.02), ModelError);
 }
+
+TEST(DiscretizationRule, AccuracyKeyRoundTripsAndIsRefusedWhereTheRuleCannotApply) {
+    Model m = loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/en50318-2002-250.json");
+    m.discretization.accuracy = 0.02;
+    const Model back = parseModel(serializeModel(m));
+    ASSERT_TRUE(back.discretization.accuracy.has_value());
+    EXPECT_DOUBLE_EQ(*back.discretization.accuracy, 0.02);
+    m.train.speed = 430.0 / 3.6; // 98 % of the contact wire's wave speed
+    try {
+        validateModel(m);
+        ADD_FAILURE() << "accepted";
+    } catch (const ModelError& e) {
+        EXPECT_EQ(e.path(), "/discretization/accuracy");
+        EXPECT_NE(std::string(e.what()).find("98 % of the slowest wave speed"), std::string::npos) << e.what();
+    }
+    m.train.speed = 250.0 / 3.6;
+    m.discretization.accuracy = 0.9;
+    EXPECT_THROW(validateModel(m), ModelError); // above the bound 0.5
+}
