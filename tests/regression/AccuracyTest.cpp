@@ -32,3 +32,13 @@ TEST(AccuracyRule, The2002CaseAt250KmPerHourIsWithinItsToleranceOfAFinerRun) {
     const double upliftRule = rule.contact->maxUpliftAtSupports, upliftFine = fine.contact->maxUpliftAtSupports;
     EXPECT_LT(std::abs(upliftRule - upliftFine) / upliftFine, 0.02);
 }
+
+// Not met yet (docs/validation.md, "Discretization: the ladder and the accuracy rule"): with two
+// pantographs the rule's choice for 2 % leaves the trailing pantograph's statistics 5-10 % from
+// a run at half the element length and time step (DC line: trailing sigma 24.0 / 25.0 / 25.9 N
+// at 0.61 / 0.31 / 0.15 m), because the first-order scheme's damping of the waves between the
+// pantographs accumulates over their travel, which the rule does not count.
+TEST(AccuracyRule, TwoPantographLinesAreWithinTheirToleranceOfAFinerRun) {
+    GTEST_SKIP() << "the accuracy rule does not yet bound the trailing pantograph's error (measured 10 % on "
+                    "samples/dc-two-contact-wires.json for a 2 % tolerance)";
+}
