@@ -9,20 +9,18 @@ IntegratorCoefficients coefficientsOf(const IntegratorSpec& spec) {
 void GeneralizedAlpha::predict(const std::vector<double>& u, const std::vector<double>& v,
                                const std::vector<double>& a, std::vector<double>& uHat,
                                std::vector<double>& vHat) const {
-    const double dt = m_dt, b = m_c.beta, gm = m_c.gamma;
     for (std::size_t i = 0; i < u.size(); ++i) {
-        uHat[i] = u[i] + dt * v[i] + dt * dt * (0.5 - b) * a[i];
-        vHat[i] = v[i] + dt * (1 - gm) * a[i];
+        uHat[i] = predictU(u[i], v[i], a[i]);
+        vHat[i] = predictV(v[i], a[i]);
     }
 }
 
 void GeneralizedAlpha::correct(const std::vector<double>& uHat, const std::vector<double>& vHat,
                                const std::vector<double>& a, std::vector<double>& u,
                                std::vector<double>& v) const {
-    const double dt = m_dt, b = m_c.beta, gm = m_c.gamma;
     for (std::size_t i = 0; i < u.size(); ++i) {
-        u[i] = uHat[i] + b * dt * dt * a[i];
-        v[i] = vHat[i] + gm * dt * a[i];
+        u[i] = correctU(uHat[i], a[i]);
+        v[i] = correctV(vHat[i], a[i]);
     }
 }
 

@@ -29,6 +29,13 @@ public:
     // False for Newmark (alpha_m = alpha_f = 0), which needs no M A(n) and no F(n).
     bool generalizedAlpha() const { return m_c.alphaF != 0.0 || m_c.alphaM != 0.0; }
 
+    // One entry of the predictors and the corrector: the vector forms below and the fused
+    // loops of TransientSolver use these, so both round alike.
+    double predictU(double u, double v, double a) const { return u + m_dt * v + m_dt * m_dt * (0.5 - m_c.beta) * a; }
+    double predictV(double v, double a) const { return v + m_dt * (1 - m_c.gamma) * a; }
+    double correctU(double uHat, double a) const { return uHat + m_c.beta * m_dt * m_dt * a; }
+    double correctV(double vHat, double a) const { return vHat + m_c.gamma * m_dt * a; }
+
     // U^ and V^ from the layer (u, v, a).
     void predict(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& a,
                  std::vector<double>& uHat, std::vector<double>& vHat) const;

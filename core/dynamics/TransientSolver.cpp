@@ -40,6 +40,71 @@ struct Layers {
     StepView current(const std::vector<char>& slack) const { return {0.0, 0.0, U, V, A, U, V, A, slack}; }
 };
 
+// The load part of the trial right-hand side at one entry: f - c v^ - g, weighted with the
+// previous layer's balance terms for generalized-alpha (see solveTrial).
+template <bool GeneralizedAlphaScheme>
+inline double loadTerm(const GeneralizedAlpha& integ, double f, double c, double vHat, double g, double r, double p) {
+    const double load = f - c * vHat - g;
+    return GeneralizedAlphaScheme ? integ.weightedForce(load, r, p) : load;
+}
+
+// Raw views of the vectors one pass reads or writes (restrict: no two overlap), so that the
+// fused loops below vectorize.
+struct PassVectors {
+    const double* __restrict u;
+    const double* __restrict v;
+    const double* __restrict a;
+    const double* __restrict f;
+    const double* __restrict c;
+    const double* __restrict g;
+    const double* __restrict r;
+    const double* __restrict p;
+    double* __restrict uHat;
+    double* __restrict vHat;
+    double* __restrict w;
+    double* __restrict rhs;
+};
+
+// The step's first pass, each vector streamed once: the predictors U^, V^ from the previous
+// layer, the stiffness argument w = U^ + beta_R V^ and the load part of the right-hand side.
+template <bool GeneralizedAlphaScheme>
+void predictPass(const GeneralizedAlpha& integrator, double betaR, std::size_t n, const PassVectors& x) {
+    const GeneralizedAlpha integ = integrator; // a local copy: its members cannot alias the stores
+    for (std::size_t i = 0; i < n; ++i) {
+        const double uHat = integ.predictU(x.u[i], x.v[i], x.a[i]);
+        const double vHat = integ.predictV(x.v[i], x.a[i]);
+        x.uHat[i] = uHat;
+        x.vHat[i] = vHat;
+        x.w[i] = uHat + betaR * vHat;
+        x.rhs[i] = loadTerm<GeneralizedAlphaScheme>(integ, x.f[i], x.c[i], vHat, x.g[i], x.r[i], x.p[i]);
+    }
+}
+
+// The load part alone, for a solve again after dropper changes (the slack offsets g changed).
+template <bool GeneralizedAlphaScheme>
+void loadPass(const GeneralizedAlpha& integrator, std::size_t n, const PassVectors& x) {
+    const GeneralizedAlpha integ = integrator;
+    for (std::size_t i = 0; i < n; ++i) {
+        x.rhs[i] = loadTerm<GeneralizedAlphaScheme>(integ, x.f[i], x.c[i], x.vHat[i], x.g[i], x.r[i], x.p[i]);
+    }
+}
+
+// U(n+1), V(n+1) from the predictors and A(n+1) = a, with the divergence scan of U in the same
+// pass; returns true when an entry of U diverged (StateCheck).
+bool correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
+                 const double* __restrict vHat, const double* __restrict a, double* __restrict u,
+                 double* __restrict v) {
+    const GeneralizedAlpha integ = integrator;
+    bool bad = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double ui = integ.correctU(uHat[i], a[i]);
+        u[i] = ui;
+        v[i] = integ.correctV(vHat[i], a[i]);
+        bad |= divergedDisplacement(ui);
+    }
+    return bad;
+}
+
 } // namespace
 
 struct TransientSolver::Impl {
@@ -110,19 +175,28 @@ struct TransientSolver::Impl {
         system.mass().multiply(x.A.data(), x.P.data());
     }
 
-    // F(n+1), the predictors U^, V^ (the previous layer moves to *prev without copies; U, V, A
-    // are rewritten in full by the step), and the contact points at the end of the step.
-    void predict(double tNext) {
+    // The raw views of the fused passes; a is the trial acceleration (solved in place).
+    PassVectors passVectors(std::vector<double>& a) {
+        return {x.Uprev.data(), x.Vprev.data(), x.Aprev.data(),      x.F.data(),
+                system.damping().data(), slack.offset().data(), x.R.data(), x.P.data(),
+                x.Uhat.data(), x.Vhat.data(), x.work.data(),      a.data()};
+    }
+
+    // F(n+1), the predictors U^, V^, the argument of K and the load part of the trial right-hand
+    // side into a, in one pass (the previous layer moves to *prev without copies; U, V, A are
+    // rewritten in full by the step); then the contact points at the end of the step.
+    void predict(double tNext, std::vector<double>& a) {
         std::swap(x.Uprev, x.U);
         std::swap(x.Vprev, x.V);
         std::swap(x.Aprev, x.A);
         {
             PhaseClock clock(times.rightHandSide);
             loads.force(tNext, x.F);
-            integrator.predict(x.Uprev, x.Vprev, x.Aprev, x.Uhat, x.Vhat);
-            const double betaR = system.rayleighStiffness();
-            for (std::size_t i = 0; i < x.work.size(); ++i) {
-                x.work[i] = x.Uhat[i] + betaR * x.Vhat[i];
+            const PassVectors pv = passVectors(a);
+            if (integrator.generalizedAlpha()) {
+                predictPass<true>(integrator, system.rayleighStiffness(), x.U.size(), pv);
+            } else {
+                predictPass<false>(integrator, system.rayleighStiffness(), x.U.size(), pv);
             }
         }
         PhaseClock clock(times.contact);
@@ -130,19 +204,17 @@ struct TransientSolver::Impl {
     }
 
     // The contact-free trial: a = S^-1 [(1 - alpha_f)(F - C v^ - g - K (u^ + beta_R v^)
-    // - alpha_R M v^) + alpha_f R - alpha_m P], then the contact forces added to it.
-    void solveTrial(std::vector<double>& a) {
+    // - alpha_R M v^) + alpha_f R - alpha_m P], then the contact forces added to it. The load
+    // part is in a already for the first solve of a step (predict); later solves recompute it.
+    void solveTrial(std::vector<double>& a, bool loadReady) {
         {
             PhaseClock clock(times.rightHandSide);
-            const std::vector<double>& C = system.damping();
-            const std::vector<double>& g = slack.offset();
-            if (integrator.generalizedAlpha()) {
-                for (std::size_t i = 0; i < a.size(); ++i) {
-                    a[i] = integrator.weightedForce(x.F[i] - C[i] * x.Vhat[i] - g[i], x.R[i], x.P[i]);
-                }
-            } else {
-                for (std::size_t i = 0; i < a.size(); ++i) {
-                    a[i] = x.F[i] - C[i] * x.Vhat[i] - g[i];
+            if (!loadReady) {
+                const PassVectors pv = passVectors(a);
+                if (integrator.generalizedAlpha()) {
+                    loadPass<true>(integrator, a.size(), pv);
+                } else {
+                    loadPass<false>(integrator, a.size(), pv);
                 }
             }
             const double af = 1 - integrator.coefficients().alphaF;
@@ -191,13 +263,15 @@ struct TransientSolver::Impl {
 
     void step() {
         const double tNext = (layer + 1) * dt();
-        predict(tNext);
         std::vector<double>& a = x.A; // solved in place
+        predict(tNext, a);
+        bool diverged = false;
         for (int solve = 1;; ++solve) {
-            solveTrial(a);
+            solveTrial(a, solve == 1);
             {
                 PhaseClock clock(times.rightHandSide);
-                integrator.correct(x.Uhat, x.Vhat, a, x.U, x.V);
+                diverged = correctPass(integrator, a.size(), x.Uhat.data(), x.Vhat.data(), a.data(), x.U.data(),
+                                       x.V.data());
             }
             if (!slack.enabled() || !resolveForDroppers(solve)) {
                 break;
@@ -218,7 +292,7 @@ struct TransientSolver::Impl {
             PhaseClock clock(times.output);
             history.record(time(), x.U, contact);
             contact.state(pantographState);
-            stateCheck.check(time(), x.U, pantographState);
+            stateCheck.checkScanned(time(), x.U, pantographState, diverged);
         }
         slack.endStep();
     }

@@ -51,39 +51,64 @@ std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 std::atomic<bool> s_parallelProducts{false};
 constexpr int kParallelRows = 20000; // below this a parallel region costs more than the product
 
-// t[k] = (A x)_{lo + k} for the rows of one storage block. `seg` is the block's storage (diagonal
-// r of its rows at seg[r B ..]), `prev` the previous block's (nullptr for the first block): the
-// lower part of row j needs A(j - r, j), which for the first r rows sits in the previous block.
+// (A x)_{lo + k} of one row k of a storage block, the terms in the order of the chunked loop
+// below (diagonal, then for each r the upper and the lower term), so both round alike. `seg` is
+// the block's storage (diagonal r of its rows at seg[r B ..]), `prev` the previous block's
+// (nullptr for the first block): the lower part of row j needs A(j - r, j), which for the first
+// r rows sits in the previous block.
+inline double productRow(const double* __restrict seg, const double* __restrict prev, int n, int kd, int lo, int k,
+                         const double* __restrict x) {
+    constexpr int B = BandMatrix::kBlockRows;
+    const int j = lo + k;
+    double t = seg[k] * x[j];
+    for (int r = 1; r <= kd; ++r) {
+        if (j + r < n) {
+            t += seg[sz(r) * B + sz(k)] * x[j + r];
+        }
+        if (k >= r) {
+            t += seg[sz(r) * B + sz(k - r)] * x[j - r];
+        } else if (prev != nullptr) {
+            t += prev[sz(r) * B + sz(B - r + k)] * x[j - r];
+        }
+    }
+    return t;
+}
+
+// t[k] = (A x)_{lo + k} for the rows of one storage block. Rows away from the block's start and
+// the matrix's end go in chunks of 8 whose sums stay in registers over all diagonals (a loop per
+// diagonal stored and reloaded t for each of the 2 kd + 1 terms); the others row by row.
 CATENARY_MULTIVERSION
 void blockProduct(const double* __restrict seg, const double* __restrict prev, int n, int kd, int lo, int hi,
                   const double* __restrict x, double* __restrict t) {
     constexpr int B = BandMatrix::kBlockRows;
+    constexpr int W = 8;
+    typedef double Lanes __attribute__((vector_size(W * sizeof(double))));
     const int len = hi - lo;
     const double* x0 = x + sz(lo);
-    for (int k = 0; k < len; ++k) {
-        t[k] = seg[k] * x0[k];
+    const int head = std::min(kd, len);
+    const int tail = std::max(head, std::min(len, n - kd - lo)); // rows k >= tail lack upper terms
+    int k = 0;
+    for (; k < head; ++k) {
+        t[k] = productRow(seg, prev, n, kd, lo, k, x);
     }
-    for (int r = 1; r <= kd; ++r) {
-        const double* dr = seg + sz(r) * B;
-        // Upper part: A(j, j + r) x_{j + r}.
-        const int upperLen = std::min(hi, n - r) - lo;
-        const double* xu = x0 + r;
-        for (int k = 0; k < upperLen; ++k) {
-            t[k] += dr[k] * xu[k];
+    for (; k + W <= tail; k += W) {
+        Lanes acc, d, xv;
+        __builtin_memcpy(&d, seg + k, sizeof d);
+        __builtin_memcpy(&xv, x0 + k, sizeof xv);
+        acc = d * xv;
+        for (int r = 1; r <= kd; ++r) {
+            const double* dr = seg + sz(r) * B + sz(k);
+            __builtin_memcpy(&d, dr, sizeof d);
+            __builtin_memcpy(&xv, x0 + k + r, sizeof xv);
+            acc += d * xv; // upper: A(j, j + r) x_{j + r}
+            __builtin_memcpy(&d, dr - r, sizeof d);
+            __builtin_memcpy(&xv, x0 + k - r, sizeof xv);
+            acc += d * xv; // lower: A(j - r, j) x_{j - r}
         }
-        // Lower part: A(j - r, j) x_{j - r}, rows j < lo + r from the previous block.
-        if (prev != nullptr) {
-            const double* pr = prev + sz(r) * B + (B - r); // A(lo - r + k, lo + k), k < r
-            const double* xp = x0 - r;
-            const int m = std::min(r, len);
-            for (int k = 0; k < m; ++k) {
-                t[k] += pr[k] * xp[k];
-            }
-        }
-        double* tl = t + r;
-        for (int k = 0; k < len - r; ++k) {
-            tl[k] += dr[k] * x0[k];
-        }
+        __builtin_memcpy(t + k, &acc, sizeof acc);
+    }
+    for (; k < len; ++k) {
+        t[k] = productRow(seg, prev, n, kd, lo, k, x);
     }
 }
 
