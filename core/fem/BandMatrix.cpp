@@ -81,8 +81,8 @@ CATENARY_MULTIVERSION
 void blockProduct(const double* __restrict seg, const double* __restrict prev, int n, int kd, int lo, int hi,
                   const double* __restrict x, double* __restrict t) {
     constexpr int B = BandMatrix::kBlockRows;
-    constexpr int W = 8;
-    typedef double Lanes __attribute__((vector_size(W * sizeof(double))));
+    constexpr int W = 8; // two registers of 4
+    typedef double Lanes __attribute__((vector_size(4 * sizeof(double))));
     const int len = hi - lo;
     const double* x0 = x + sz(lo);
     const int head = std::min(kd, len);
@@ -92,20 +92,32 @@ void blockProduct(const double* __restrict seg, const double* __restrict prev, i
         t[k] = productRow(seg, prev, n, kd, lo, k, x);
     }
     for (; k + W <= tail; k += W) {
-        Lanes acc, d, xv;
-        __builtin_memcpy(&d, seg + k, sizeof d);
-        __builtin_memcpy(&xv, x0 + k, sizeof xv);
-        acc = d * xv;
+        Lanes acc0, acc1, d0, d1, x0v, x1v;
+        __builtin_memcpy(&d0, seg + k, sizeof d0);
+        __builtin_memcpy(&d1, seg + k + 4, sizeof d1);
+        __builtin_memcpy(&x0v, x0 + k, sizeof x0v);
+        __builtin_memcpy(&x1v, x0 + k + 4, sizeof x1v);
+        acc0 = d0 * x0v;
+        acc1 = d1 * x1v;
         for (int r = 1; r <= kd; ++r) {
             const double* dr = seg + sz(r) * B + sz(k);
-            __builtin_memcpy(&d, dr, sizeof d);
-            __builtin_memcpy(&xv, x0 + k + r, sizeof xv);
-            acc += d * xv; // upper: A(j, j + r) x_{j + r}
-            __builtin_memcpy(&d, dr - r, sizeof d);
-            __builtin_memcpy(&xv, x0 + k - r, sizeof xv);
-            acc += d * xv; // lower: A(j - r, j) x_{j - r}
+            const double* xu = x0 + k + r; // upper: A(j, j + r) x_{j + r}
+            __builtin_memcpy(&d0, dr, sizeof d0);
+            __builtin_memcpy(&d1, dr + 4, sizeof d1);
+            __builtin_memcpy(&x0v, xu, sizeof x0v);
+            __builtin_memcpy(&x1v, xu + 4, sizeof x1v);
+            acc0 += d0 * x0v;
+            acc1 += d1 * x1v;
+            const double* xl = x0 + k - r; // lower: A(j - r, j) x_{j - r}
+            __builtin_memcpy(&d0, dr - r, sizeof d0);
+            __builtin_memcpy(&d1, dr - r + 4, sizeof d1);
+            __builtin_memcpy(&x0v, xl, sizeof x0v);
+            __builtin_memcpy(&x1v, xl + 4, sizeof x1v);
+            acc0 += d0 * x0v;
+            acc1 += d1 * x1v;
         }
-        __builtin_memcpy(t + k, &acc, sizeof acc);
+        __builtin_memcpy(t + k, &acc0, sizeof acc0);
+        __builtin_memcpy(t + k + 4, &acc1, sizeof acc1);
     }
     for (; k < len; ++k) {
         t[k] = productRow(seg, prev, n, kd, lo, k, x);
