@@ -114,17 +114,13 @@ StateCheck::StateCheck(const Model& model, const Mesh& mesh, const StaticResult&
 }
 
 void StateCheck::check(double t, const std::vector<double>& u, const std::vector<double>& pantograph) {
-    // One pass over the displacement without branches (vectorized).
+    // One pass over the displacement without branches (vectorized): is any entry not finite or
+    // beyond the bound? `!(a <= bound)` is also true for NaN.
     bool bad = false;
     for (const double v : u) {
-        bad |= divergedDisplacement(v);
+        bad |= !(std::abs(v) <= kDivergedDisplacement_m);
     }
-    checkScanned(t, u, pantograph, bad);
-}
-
-void StateCheck::checkScanned(double t, const std::vector<double>& u, const std::vector<double>& pantograph,
-                              bool uDiverged) {
-    if (uDiverged) {
+    if (bad) {
         diverged(t, u, 0);
     }
     for (std::size_t k = 0; k < pantograph.size(); ++k) {

@@ -11,7 +11,6 @@
 #include "fem/Assembly.h"
 #include "statics/StaticSolver.h"
 
-#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -36,10 +35,6 @@ std::string integratorKey(const Model& model);
 // an estimate from below (the top of the spectrum is dense), within a few per cent.
 double largestFrequency(const BandMatrix& M, const BandMatrix& K, int iterations = 60);
 
-// True when a displacement (m) is not finite or beyond kDivergedDisplacement_m (`!(a <= b)` is
-// also true for NaN); branch-free, so that a loop over a vector with it vectorizes.
-inline bool divergedDisplacement(double v) { return !(std::abs(v) <= kDivergedDisplacement_m); }
-
 class StateCheck {
 public:
     StateCheck(const Model& model, const Mesh& mesh, const StaticResult& statics, const DofMap& dofs,
@@ -55,9 +50,6 @@ public:
     // contact force (N) and head displacement (m) of every pantograph. Throws Error when the
     // state diverged; records the dropper clearance otherwise.
     void check(double t, const std::vector<double>& u, const std::vector<double>& pantograph);
-    // As check, with u already scanned by the caller in its own pass over it: uDiverged tells
-    // whether divergedDisplacement() held for any entry.
-    void checkScanned(double t, const std::vector<double>& u, const std::vector<double>& pantograph, bool uDiverged);
 
     const DropperClearance& clearance() const { return m_clearance; }
 

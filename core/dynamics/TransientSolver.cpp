@@ -48,35 +48,29 @@ inline double loadTerm(const GeneralizedAlpha& integ, double f, double c, double
     return GeneralizedAlphaScheme ? integ.weightedForce(load, r, p) : load;
 }
 
-// Raw views of the vectors one pass reads or writes (restrict: no two overlap), so that the
-// fused loops below vectorize.
+// The vectors of the fused passes below (no two overlap).
 struct PassVectors {
-    const double* __restrict u;
-    const double* __restrict v;
-    const double* __restrict a;
-    const double* __restrict f;
-    const double* __restrict c;
-    const double* __restrict g;
-    const double* __restrict r;
-    const double* __restrict p;
-    double* __restrict uHat;
-    double* __restrict vHat;
-    double* __restrict w;
-    double* __restrict rhs;
+    const double *u, *v, *a;         // previous layer
+    const double *f, *c, *g, *r, *p; // external force, damping, slack offset, balance terms
+    double *uHat, *vHat, *w, *rhs;   // predictors, stiffness argument, right-hand side
 };
 
 // The step's first pass, each vector streamed once: the predictors U^, V^ from the previous
 // layer, the stiffness argument w = U^ + beta_R V^ and the load part of the right-hand side.
+// ivdep: the vectors do not overlap (twelve of them are beyond the compiler's alias checks).
 template <bool GeneralizedAlphaScheme>
 void predictPass(const GeneralizedAlpha& integrator, double betaR, std::size_t n, const PassVectors& x) {
-    const GeneralizedAlpha integ = integrator; // a local copy: its members cannot alias the stores
+    const GeneralizedAlpha integ = integrator;
+    const double *u = x.u, *v = x.v, *a = x.a, *f = x.f, *c = x.c, *g = x.g, *r = x.r, *p = x.p;
+    double *uHat = x.uHat, *vHat = x.vHat, *w = x.w, *rhs = x.rhs;
+#pragma GCC ivdep
     for (std::size_t i = 0; i < n; ++i) {
-        const double uHat = integ.predictU(x.u[i], x.v[i], x.a[i]);
-        const double vHat = integ.predictV(x.v[i], x.a[i]);
-        x.uHat[i] = uHat;
-        x.vHat[i] = vHat;
-        x.w[i] = uHat + betaR * vHat;
-        x.rhs[i] = loadTerm<GeneralizedAlphaScheme>(integ, x.f[i], x.c[i], vHat, x.g[i], x.r[i], x.p[i]);
+        const double uh = integ.predictU(u[i], v[i], a[i]);
+        const double vh = integ.predictV(v[i], a[i]);
+        uHat[i] = uh;
+        vHat[i] = vh;
+        w[i] = uh + betaR * vh;
+        rhs[i] = loadTerm<GeneralizedAlphaScheme>(integ, f[i], c[i], vh, g[i], r[i], p[i]);
     }
 }
 
@@ -84,25 +78,24 @@ void predictPass(const GeneralizedAlpha& integrator, double betaR, std::size_t n
 template <bool GeneralizedAlphaScheme>
 void loadPass(const GeneralizedAlpha& integrator, std::size_t n, const PassVectors& x) {
     const GeneralizedAlpha integ = integrator;
+    const double *f = x.f, *c = x.c, *vHat = x.vHat, *g = x.g, *r = x.r, *p = x.p;
+    double* rhs = x.rhs;
+#pragma GCC ivdep
     for (std::size_t i = 0; i < n; ++i) {
-        x.rhs[i] = loadTerm<GeneralizedAlphaScheme>(integ, x.f[i], x.c[i], x.vHat[i], x.g[i], x.r[i], x.p[i]);
+        rhs[i] = loadTerm<GeneralizedAlphaScheme>(integ, f[i], c[i], vHat[i], g[i], r[i], p[i]);
     }
 }
 
-// U(n+1), V(n+1) from the predictors and A(n+1) = a, with the divergence scan of U in the same
-// pass; returns true when an entry of U diverged (StateCheck).
-bool correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
+// U(n+1), V(n+1) from the predictors and A(n+1) = a.
+void correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
                  const double* __restrict vHat, const double* __restrict a, double* __restrict u,
                  double* __restrict v) {
     const GeneralizedAlpha integ = integrator;
-    bool bad = false;
+#pragma GCC ivdep
     for (std::size_t i = 0; i < n; ++i) {
-        const double ui = integ.correctU(uHat[i], a[i]);
-        u[i] = ui;
+        u[i] = integ.correctU(uHat[i], a[i]);
         v[i] = integ.correctV(vHat[i], a[i]);
-        bad |= divergedDisplacement(ui);
     }
-    return bad;
 }
 
 } // namespace
@@ -265,12 +258,11 @@ struct TransientSolver::Impl {
         const double tNext = (layer + 1) * dt();
         std::vector<double>& a = x.A; // solved in place
         predict(tNext, a);
-        bool diverged = false;
         for (int solve = 1;; ++solve) {
             solveTrial(a, solve == 1);
             {
                 PhaseClock clock(times.rightHandSide);
-                diverged = correctPass(integrator, a.size(), x.Uhat.data(), x.Vhat.data(), a.data(), x.U.data(),
+                correctPass(integrator, a.size(), x.Uhat.data(), x.Vhat.data(), a.data(), x.U.data(),
                                        x.V.data());
             }
             if (!slack.enabled() || !resolveForDroppers(solve)) {
@@ -292,7 +284,7 @@ struct TransientSolver::Impl {
             PhaseClock clock(times.output);
             history.record(time(), x.U, contact);
             contact.state(pantographState);
-            stateCheck.checkScanned(time(), x.U, pantographState, diverged);
+            stateCheck.check(time(), x.U, pantographState);
         }
         slack.endStep();
     }
