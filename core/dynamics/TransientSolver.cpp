@@ -48,6 +48,15 @@ inline double loadTerm(const GeneralizedAlpha& integ, double f, double c, double
     return GeneralizedAlphaScheme ? integ.weightedForce(load, r, p) : load;
 }
 
+// The fused passes below are compiled for x86-64-v3 (AVX2) and the baseline, picked at load
+// time as the band kernels; without contraction to FMA, so that both round as the scalar
+// formulas of GeneralizedAlpha (the results stay those of the baseline build).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define CATENARY_PASS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("fp-contract=off")))
+#else
+#define CATENARY_PASS_CLONES
+#endif
+
 // The vectors of the fused passes below (no two overlap).
 struct PassVectors {
     const double *u, *v, *a;         // previous layer
@@ -59,7 +68,7 @@ struct PassVectors {
 // layer, the stiffness argument w = U^ + beta_R V^ and the load part of the right-hand side.
 // ivdep: the vectors do not overlap (twelve of them are beyond the compiler's alias checks).
 template <bool GeneralizedAlphaScheme>
-void predictPass(const GeneralizedAlpha& integrator, double betaR, std::size_t n, const PassVectors& x) {
+CATENARY_PASS_CLONES void predictPass(const GeneralizedAlpha& integrator, double betaR, std::size_t n, const PassVectors& x) {
     const GeneralizedAlpha integ = integrator;
     const double *u = x.u, *v = x.v, *a = x.a, *f = x.f, *c = x.c, *g = x.g, *r = x.r, *p = x.p;
     double *uHat = x.uHat, *vHat = x.vHat, *w = x.w, *rhs = x.rhs;
@@ -76,7 +85,7 @@ void predictPass(const GeneralizedAlpha& integrator, double betaR, std::size_t n
 
 // The load part alone, for a solve again after dropper changes (the slack offsets g changed).
 template <bool GeneralizedAlphaScheme>
-void loadPass(const GeneralizedAlpha& integrator, std::size_t n, const PassVectors& x) {
+CATENARY_PASS_CLONES void loadPass(const GeneralizedAlpha& integrator, std::size_t n, const PassVectors& x) {
     const GeneralizedAlpha integ = integrator;
     const double *f = x.f, *c = x.c, *vHat = x.vHat, *g = x.g, *r = x.r, *p = x.p;
     double* rhs = x.rhs;
@@ -87,7 +96,7 @@ void loadPass(const GeneralizedAlpha& integrator, std::size_t n, const PassVecto
 }
 
 // U(n+1), V(n+1) from the predictors and A(n+1) = a.
-void correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
+CATENARY_PASS_CLONES void correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
                  const double* __restrict vHat, const double* __restrict a, double* __restrict u,
                  double* __restrict v) {
     const GeneralizedAlpha integ = integrator;
