@@ -167,3 +167,22 @@ TEST(BandMatrix, RefactorizingFromAColumnEqualsAFullFactorization) {
     full.solveInPlace(x2.data());
     EXPECT_LT((x1 - x2).lpNorm<Eigen::Infinity>(), 1e-14 * x2.lpNorm<Eigen::Infinity>());
 }
+
+TEST(BandMatrix, PairProductMatchesDenseForEveryShapeOfBlockEdges) {
+    // The product runs rows near a block's start and the matrix's end one by one and the others
+    // in chunks of 8: sizes around those edges, kd from 0 (diagonal) to wider than a chunk.
+    for (const int n : {1, 3, 8, 17, BandMatrix::kBlockRows - 3, BandMatrix::kBlockRows + 9, 2 * BandMatrix::kBlockRows}) {
+        for (const int kd : {0, 1, 4, 9, 14}) {
+            const int kdM = kd / 2; // the mass matrix's narrower band, as in the step
+            Eigen::MatrixXd k, m;
+            const BandMatrix a = randomSpd(n, kd, k, 3u + static_cast<unsigned>(n + kd));
+            const BandMatrix b = randomSpd(n, kdM, m, 5u + static_cast<unsigned>(n + kd));
+            const Eigen::VectorXd x = Eigen::VectorXd::Random(n);
+            const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+            Eigen::VectorXd y = Eigen::VectorXd::Ones(n);
+            a.multiplyAddPair(-0.5, x.data(), 2.0, b, v.data(), y.data());
+            const Eigen::VectorXd expected = Eigen::VectorXd::Ones(n) - 0.5 * k * x + 2.0 * m * v;
+            EXPECT_LT((y - expected).norm(), 1e-13 * expected.norm()) << "n " << n << " kd " << kd;
+        }
+    }
+}
