@@ -81,6 +81,21 @@ void StepHistory::record(double t, const std::vector<double>& u, const PenaltyCo
     }
 }
 
+void StepHistory::copyContact(std::size_t from, double dt, const PenaltyContact& contact,
+                              ProgressObserver::PartialContact& out) const {
+    out.pantographs.resize(m_pantographs.size());
+    for (std::size_t k = 0; k < m_pantographs.size(); ++k) {
+        const Pantograph& h = m_pantographs[k];
+        ProgressObserver::PartialContact::Pantograph& p = out.pantographs[k];
+        p.name = contact.pantographs()[k].name;
+        for (std::size_t j = from; j < h.force.size(); ++j) {
+            p.time.push_back(static_cast<double>(j) * dt);
+            p.position.push_back(h.position[j]);
+            p.force.push_back(h.force[j]);
+        }
+    }
+}
+
 void StepHistory::finish(DynamicResult& result, const PenaltyContact& contact) {
     for (std::size_t k = 0; k < m_pantographs.size(); ++k) {
         const PantographOnLine& p = contact.pantographs()[k];

@@ -9,6 +9,7 @@
 #include "dynamics/PenaltyContact.h"
 #include "dynamics/UpliftEnvelope.h"
 #include "dynamics/WirePoint.h"
+#include "util/Progress.h"
 
 #include <cstdint>
 #include <vector>
@@ -38,6 +39,12 @@ public:
     void record(double t, const std::vector<double>& u, const PenaltyContact& contact);
     // Moves the histories into the result (once, at the end of run()).
     void finish(DynamicResult& result, const PenaltyContact& contact);
+    // Layers taken so far.
+    std::size_t layers() const { return m_pantographs.empty() ? 0 : m_pantographs.front().force.size(); }
+    // Appends layers [from, layers()) of time (layer j at j * dt), position and total force of
+    // every pantograph to `out` (one entry per pantograph, named after the contact's).
+    void copyContact(std::size_t from, double dt, const PenaltyContact& contact,
+                     ProgressObserver::PartialContact& out) const;
 
 private:
     struct Pantograph {

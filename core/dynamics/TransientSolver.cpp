@@ -282,6 +282,9 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
     Recorder recorder(s.model, s.mesh, s.statics, s.system.dofs(), s.dt());
     recorder.begin(s.x.current(s.slack.slackStates()));
     auto lastReport = std::chrono::steady_clock::now();
+    auto lastPartial = lastReport;
+    const bool partial = observer && observer->wantsPartialContact();
+    std::size_t partialFrom = 0; // first layer not yet offered
     for (std::int64_t k = 0; k < s.steps; ++k) {
         if (stop.stop_requested()) {
             throw Cancelled();
@@ -292,9 +295,18 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
         recorder.afterStep(s.x.view(tPrev, s.time(), s.slack.slackStates()));
         if (observer) {
             const auto now = std::chrono::steady_clock::now();
-            if (now - lastReport > std::chrono::milliseconds(100) || k + 1 == s.steps) {
+            const bool last = k + 1 == s.steps;
+            if (now - lastReport > std::chrono::milliseconds(100) || last) {
                 lastReport = now;
                 observer->progress("dynamics", static_cast<double>(k + 1) / static_cast<double>(s.steps), s.time());
+            }
+            // display rate: copies only the layers since the last call
+            if (partial && (now - lastPartial > std::chrono::milliseconds(50) || last)) {
+                lastPartial = now;
+                ProgressObserver::PartialContact out;
+                s.history.copyContact(partialFrom, s.dt(), s.contact, out);
+                partialFrom = s.history.layers();
+                observer->partialContact(out);
             }
         }
     }
