@@ -78,6 +78,8 @@ private:
     void buildProbe(QFormLayout* form);
     void buildDamping(QFormLayout* form);
     void buildDiscretization(QFormLayout* form);
+    // What discretization.accuracy chooses (element length, time step, work), or why it cannot.
+    QString accuracyChoiceText(const Model& model);
     void buildStatics(QFormLayout* form);
     void buildDynamics(QFormLayout* form);
     void buildSnapshots(QFormLayout* form);

@@ -3,6 +3,9 @@
 #include "EditorPageHelpers.h"
 #include "ModelDocument.h"
 
+#include "io/FieldInfo.h"
+#include "model/DiscretizationRule.h"
+#include "run/WorkEstimate.h"
 #include "util/Units.h"
 
 #include <QCheckBox>
@@ -58,15 +61,94 @@ void EditorPanel::buildDamping(QFormLayout* form) {
 }
 
 void EditorPanel::buildDiscretization(QFormLayout* form) {
+    const QString path = QStringLiteral("/discretization/accuracy");
     form->addRow(heading(tr("Discretization")));
+    addChoice(form, tr("Element length and time step"), QStringLiteral("discretization.mode"), path,
+              {tr("explicit"), tr("from an accuracy")},
+              [](const Model& m) { return m.discretization.accuracy ? 1 : 0; },
+              [](Model& m, int v) {
+                  if (v == 0) {
+                      m.discretization.accuracy.reset();
+                  } else {
+                      m.discretization.accuracy = 0.01;
+                  }
+              });
+    // The key is a fraction; the editor shows it in percent.
+    auto* accuracy = new QDoubleSpinBox;
+    accuracy->setObjectName(QStringLiteral("discretization.accuracy"));
+    if (const FieldInfo* info = fieldInfo(path.toStdString())) { // the validator's bounds
+        accuracy->setRange(100.0 * info->minimum, 100.0 * info->maximum);
+    }
+    accuracy->setDecimals(2);
+    accuracy->setSuffix(QStringLiteral(" %"));
+    accuracy->setKeyboardTracking(false);
+    accuracy->setToolTip(tr("Relative tolerance of the discretization (discretization.accuracy, stored as a "
+                            "fraction: 1 % is 0.01)"));
+    form->addRow(tr("Accuracy"), accuracy);
+    connect(accuracy, &QDoubleSpinBox::valueChanged, this, [this](double percent) {
+        const std::optional<double>& current = m_document->model().discretization.accuracy;
+        if (m_refreshing || !current || std::abs(100.0 * *current - percent) < 0.005) {
+            return;
+        }
+        apply(tr("Change Accuracy"), [percent](Model& m) { m.discretization.accuracy = percent / 100.0; });
+    });
+    m_bindings.push_back({accuracy, path, [this, accuracy] {
+                              const std::optional<double>& a = m_document->model().discretization.accuracy;
+                              accuracy->setValue(100.0 * a.value_or(0.01));
+                              accuracy->setEnabled(a.has_value());
+                          }});
+    // What the rule chooses, read only, updated with every edit.
+    auto* chosen = new QLabel;
+    chosen->setObjectName(QStringLiteral("discretization.chosen"));
+    chosen->setWordWrap(true);
+    form->addRow(QString(), chosen);
+    m_bindings.push_back({chosen, QString(), [this, chosen] {
+                              const Model& m = m_document->model();
+                              chosen->setVisible(m.discretization.accuracy.has_value());
+                              if (m.discretization.accuracy) {
+                                  chosen->setText(accuracyChoiceText(m));
+                              }
+                          }});
     addDouble(form, tr("Maximum element length"), QStringLiteral("discretization.maxElementLength"),
               QStringLiteral("/discretization/max_element_length_m"), 4,
               [](const Model& m) { return m.discretization.maxElementLength; },
               [](Model& m, double v) { m.discretization.maxElementLength = v; });
+    auto* note = new QLabel(tr("Not used with an accuracy: the rule sets the element length, and the time step "
+                               "instead of the Dynamics page's time step or Courant number."));
+    note->setObjectName(QStringLiteral("discretization.note"));
+    note->setWordWrap(true);
+    form->addRow(QString(), note);
+    m_bindings.push_back({note, QString(), [this, note] {
+                              const bool fromAccuracy = m_document->model().discretization.accuracy.has_value();
+                              note->setVisible(fromAccuracy);
+                              if (auto* w = m_form->findChild<QWidget*>(QStringLiteral("discretization.maxElementLength"))) {
+                                  w->setEnabled(!fromAccuracy);
+                              }
+                          }});
     addChoice(form, tr("Mass matrix"), QStringLiteral("discretization.mass"),
               QStringLiteral("/discretization/mass_matrix"), {tr("consistent"), tr("lumped")},
               [](const Model& m) { return static_cast<int>(m.discretization.mass); },
               [](Model& m, int v) { m.discretization.mass = static_cast<MassMatrix>(v); });
+}
+
+QString EditorPanel::accuracyChoiceText(const Model& model) {
+    try {
+        const DiscretizationChoice c = chooseDiscretization(model, model.discretization.accuracy.value_or(0.01));
+        QString text = tr("The rule chooses elements of %1 m and a time step of %2 ms%3 (shortest wave %4 m).")
+                           .arg(c.element_m, 0, 'g', 3)
+                           .arg(1000.0 * c.timeStep_s, 0, 'g', 3)
+                           .arg(c.timeStepCapped ? tr(", held at the sampling bound") : QString())
+                           .arg(c.wavelength_m, 0, 'g', 3);
+        if (m_document->problems().isEmpty()) {
+            Model run = model;
+            run.dynamics.enabled = true;
+            text += QStringLiteral("\n");
+            text += tr("Estimate: %1").arg(QString::fromStdString(describeWork(estimateWork(run, true))));
+        }
+        return text;
+    } catch (const std::exception& e) {
+        return tr("The rule cannot be applied: %1").arg(QString::fromUtf8(e.what()));
+    }
 }
 
 void EditorPanel::buildStatics(QFormLayout* form) {
@@ -154,6 +236,10 @@ void EditorPanel::buildDynamics(QFormLayout* form) {
                   m.dynamics.courant = v;
                   m.dynamics.timeStep.reset();
               });
+    auto* stepNote = new QLabel(tr("Not used: the accuracy on the Discretization page chooses the time step."));
+    stepNote->setObjectName(QStringLiteral("dynamics.stepNote"));
+    stepNote->setWordWrap(true);
+    form->addRow(QString(), stepNote);
     addDouble(form, tr("Duration"), QStringLiteral("dynamics.duration"), p + "/duration_s", 4, [](const Model& m) { return m.dynamics.duration; },
               [](Model& m, double v) { m.dynamics.duration = v; });
     addDouble(form, tr("Output rate"), QStringLiteral("dynamics.outputRate"), p + "/output_rate_Hz",
@@ -187,8 +273,14 @@ void EditorPanel::buildDynamics(QFormLayout* form) {
                               enable("dynamics.beta", choice == NewmarkCustom);
                               enable("dynamics.gamma", choice == NewmarkCustom);
                               enable("dynamics.rhoInf", choice == GeneralizedAlphaCustom);
-                              enable("dynamics.timeStep", m.dynamics.timeStep.has_value());
-                              enable("dynamics.courant", !m.dynamics.timeStep.has_value());
+                              // an accuracy chooses the time step (Discretization page)
+                              const bool fromAccuracy = m.discretization.accuracy.has_value();
+                              enable("dynamics.stepMode", !fromAccuracy);
+                              enable("dynamics.timeStep", !fromAccuracy && m.dynamics.timeStep.has_value());
+                              enable("dynamics.courant", !fromAccuracy && !m.dynamics.timeStep.has_value());
+                              if (auto* note = m_form->findChild<QWidget*>(QStringLiteral("dynamics.stepNote"))) {
+                                  note->setVisible(fromAccuracy);
+                              }
                           }});
 }
 

@@ -162,11 +162,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     connect(m_runner, &RunController::started, this, [this](bool withDynamics) {
         m_stage->setText(withDynamics ? tr("Dynamic run…") : tr("Static analysis…"));
+        if (withDynamics && !m_document->model().train.pantographs.empty()) {
+            m_results->beginLiveContact(m_document->model());
+        }
         m_progress->setValue(0);
         m_progress->setFormat(tr("starting"));
         m_progress->show();
         m_cancelButton->show();
         updateActions();
+    });
+    connect(m_runner, &RunController::partialContact, this,
+            [this](std::shared_ptr<const ProgressObserver::PartialContact> partial) {
+                m_results->appendLiveContact(*partial);
+            });
+    connect(m_runner, &RunController::errorEstimateFailed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("No error estimate: %1").arg(message), 15000);
     });
     connect(m_runner, &RunController::progress, this, [this](const QString& stage, double fraction, double remaining) {
         m_progress->setValue(static_cast<int>(fraction * 1000.0));
@@ -184,12 +194,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         keepRun(result);
         m_document->setResults(std::move(result));
         const JobResult& r = *m_document->results();
-        QString message = r.statics.converged ? tr("Statics converged in %1 iterations").arg(r.statics.iterations)
-                                              : tr("Statics did not converge: %1")
-                                                    .arg(QString::fromStdString(r.statics.message));
+        QString message = r.staticsReused ? tr("Statics reused from the previous run")
+                          : r.statics.converged ? tr("Statics converged in %1 iterations").arg(r.statics.iterations)
+                                                : tr("Statics did not converge: %1")
+                                                      .arg(QString::fromStdString(r.statics.message));
         if (r.dynamics) {
             message += tr("; dynamics: %1 steps of %2 s in %3 s")
                            .arg(r.dynamics->steps).arg(r.dynamics->timeStep).arg(r.dynamics->wallSeconds, 0, 'f', 1);
+        }
+        if (r.errorEstimate) {
+            message += tr("; estimated error at most %1 % (%2)")
+                           .arg(100.0 * r.errorEstimate->largestRelative, 0, 'f', 1)
+                           .arg(QString::fromStdString(r.errorEstimate->largestQuantity));
         }
         if (!r.warnings.empty()) {
             message += tr("; %n warning(s), see Problems", nullptr, static_cast<int>(r.warnings.size()));
@@ -201,6 +217,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_runner, &RunController::cancelled, this,
             [this] { statusBar()->showMessage(tr("Run cancelled."), 8000); });
     connect(m_runner, &RunController::stopped, this, [this] {
+        m_results->endLiveContact(); // cancelled, failed or discarded: the charts of the results kept
         m_progress->hide();
         m_cancelButton->hide();
         m_stage->clear();
@@ -316,6 +333,12 @@ void MainWindow::createActions() {
     m_dynamicAction = run->addAction(QIcon(QStringLiteral(":/icons/run.svg")), tr("&Dynamic run"), this,
                                      [this] { startRun(true); });
     m_dynamicAction->setShortcut(QKeySequence(Qt::Key_F5));
+    m_errorEstimateAction = run->addAction(tr("with &error estimate"));
+    m_errorEstimateAction->setObjectName(QStringLiteral("errorEstimateAction"));
+    m_errorEstimateAction->setCheckable(true);
+    m_errorEstimateAction->setToolTip(tr("After a dynamic run, a second run at twice the element length and time "
+                                         "step estimates the discretization error of every statistic (about 1/4 "
+                                         "more time)"));
     m_cancelAction = run->addAction(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("&Cancel"), this,
                                     &MainWindow::cancelRun);
     m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
@@ -351,6 +374,7 @@ void MainWindow::createActions() {
     toolbar->addSeparator();
     toolbar->addAction(m_staticAction);
     toolbar->addAction(m_dynamicAction);
+    toolbar->addAction(m_errorEstimateAction);
     toolbar->addAction(m_cancelAction);
     m_estimate = new WorkEstimateLabel;
     toolbar->addWidget(m_estimate);
@@ -558,8 +582,12 @@ bool MainWindow::startRun(bool withDynamics) {
         model.dynamics.enabled = true;
     }
     m_runGeneration = m_generation;
-    return m_runner->start(model, withDynamics);
+    return m_runner->start(model, withDynamics, withDynamics && m_errorEstimateAction->isChecked());
 }
+
+void MainWindow::setErrorEstimate(bool on) { m_errorEstimateAction->setChecked(on); }
+
+bool MainWindow::errorEstimate() const { return m_errorEstimateAction->isChecked(); }
 
 void MainWindow::cancelRun() {
     if (m_runner->isRunning()) {

@@ -75,6 +75,9 @@ public:
     void newModel();
     bool startRun(bool withDynamics);   // false when refused (invalid model, running)
     void cancelRun();
+    // Dynamic runs followed by a second run at twice h and dt (JobResult::errorEstimate).
+    void setErrorEstimate(bool on);
+    bool errorEstimate() const;
     bool saveScreenshot(const QString& path);
     // Exports of the current results (false and a reported error when there are none or the
     // file cannot be written). The report includes a 3D picture when OpenGL can render.
@@ -164,6 +167,7 @@ private:
     QAction* m_staticAction = nullptr;
     QAction* m_dynamicAction = nullptr;
     QAction* m_cancelAction = nullptr;
+    QAction* m_errorEstimateAction = nullptr; // checkable: dynamic runs with an error estimate
     QAction* m_addAction = nullptr;
     QAction* m_removeAction = nullptr;
 

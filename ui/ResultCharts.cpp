@@ -352,13 +352,26 @@ QString contactStatisticsText(const JobResult& result) {
         return QString();
     }
     QStringList lines;
-    for (const post::PantographAnalysis& p : result.contact->pantographs) {
+    for (std::size_t k = 0; k < result.contact->pantographs.size(); ++k) {
+        const post::PantographAnalysis& p = result.contact->pantographs[k];
         const post::ForceStatistics& s = p.statistics;
+        // with the error estimate: "27.9 ± 0.1"
+        const post::ForceStatistics* e = result.errorEstimate && k < result.errorEstimate->pantographs.size()
+                                             ? &result.errorEstimate->pantographs[k].error
+                                             : nullptr;
+        auto v = [e](double value, double post::ForceStatistics::*field, int decimals = 1) {
+            QString text = QString::number(value, 'f', decimals);
+            if (e) {
+                text += QStringLiteral(" ± ") + QString::number(e->*field, 'f', decimals);
+            }
+            return text;
+        };
+        using S = post::ForceStatistics;
         lines << tr("%1 (%2-%3 m):").arg(qs(p.name)).arg(p.from, 0, 'f', 0).arg(p.to, 0, 'f', 0);
-        lines << tr("  Fm %1 N   sigma %2 N").arg(s.mean, 0, 'f', 1).arg(s.std, 0, 'f', 1);
-        lines << tr("  Fm+3s %1 N   Fm-3s %2 N").arg(s.statMax, 0, 'f', 1).arg(s.statMin, 0, 'f', 1);
-        lines << tr("  max %1 N   min %2 N").arg(s.max, 0, 'f', 1).arg(s.min, 0, 'f', 1);
-        lines << tr("  contact loss %1 %").arg(p.contactLossPercent, 0, 'f', 2);
+        lines << tr("  Fm %1 N   sigma %2 N").arg(v(s.mean, &S::mean), v(s.std, &S::std));
+        lines << tr("  Fm+3s %1 N   Fm-3s %2 N").arg(v(s.statMax, &S::statMax), v(s.statMin, &S::statMin));
+        lines << tr("  max %1 N   min %2 N").arg(v(s.max, &S::max), v(s.min, &S::min));
+        lines << tr("  contact loss %1 %").arg(v(p.contactLossPercent, &S::contactLossPercent, 2));
     }
     return lines.join('\n');
 }

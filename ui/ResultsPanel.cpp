@@ -15,6 +15,7 @@
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLineSeries>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
@@ -25,8 +26,13 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace catenary::ui {
+
+namespace {
+constexpr double kLiveBucket_m = 0.2; // stretch of track drawn as its smallest and largest force
+}
 
 ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
     setObjectName(QStringLiteral("resultsPanel"));
@@ -148,6 +154,71 @@ void ResultsPanel::setContactOptions(bool rawForce, int pantograph) {
               m_options);
 }
 
+void ResultsPanel::beginLiveContact(const Model& model) {
+    m_live = true;
+    m_liveCurves.clear();
+    ChartView* chart = m_charts[ContactForce];
+    chart->clearSeries(tr("Contact force along the track (running, unfiltered)"), tr("pantograph position x [m]"),
+                       tr("contact force [N]"));
+    for (const PantographSpec& p : model.train.pantographs) {
+        LiveCurve curve;
+        curve.series = chart->addSeries(tr("%1 raw").arg(QString::fromStdString(p.name)), {});
+        QPen pen = curve.series->pen();
+        pen.setWidthF(1.0);
+        curve.series->setPen(pen);
+        m_liveCurves.push_back(curve);
+    }
+    chart->setYFromZero(true);
+    chart->finish();
+    m_tabs->setTabVisible(ContactForce, true);
+}
+
+void ResultsPanel::appendLiveContact(const ProgressObserver::PartialContact& partial) {
+    if (!m_live) {
+        return;
+    }
+    bool grew = false;
+    for (std::size_t k = 0; k < partial.pantographs.size() && k < m_liveCurves.size(); ++k) {
+        const ProgressObserver::PartialContact::Pantograph& p = partial.pantographs[k];
+        LiveCurve& c = m_liveCurves[k];
+        QList<QPointF> points;
+        const std::size_t n = std::min(p.position.size(), p.force.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = p.position[i], f = p.force[i];
+            if (c.open && std::abs(x - c.bucketStart) < kLiveBucket_m) {
+                if (f < c.lo) {
+                    c.lo = f;
+                    c.xLo = x;
+                }
+                if (f > c.hi) {
+                    c.hi = f;
+                    c.xHi = x;
+                }
+                continue;
+            }
+            if (c.open) {
+                // the extremes of the closed stretch, in the order they occurred
+                points.append(c.xLo <= c.xHi ? QPointF(c.xLo, c.lo) : QPointF(c.xHi, c.hi));
+                points.append(c.xLo <= c.xHi ? QPointF(c.xHi, c.hi) : QPointF(c.xLo, c.lo));
+            }
+            c = {c.series, x, f, f, x, x, true};
+        }
+        if (!points.isEmpty()) {
+            c.series->append(points);
+            grew = true;
+        }
+    }
+    if (grew) {
+        m_charts[ContactForce]->finish();
+    }
+}
+
+void ResultsPanel::endLiveContact() {
+    if (m_live) {
+        updateCharts();
+    }
+}
+
 void ResultsPanel::updateContactControls() {
     m_contactBar->setVisible(m_tabs->currentIndex() == ContactForce);
 }
@@ -188,6 +259,8 @@ int ResultsPanel::exportAllCharts(const QString& folder, const QSize& size, QStr
 }
 
 void ResultsPanel::updateCharts() {
+    m_live = false;
+    m_liveCurves.clear();
     const std::shared_ptr<const JobResult> result = m_document->results();
     {
         // the pantograph choice of the contact-force chart follows the train

@@ -6,11 +6,15 @@
 
 #include "ResultCharts.h"
 
+#include "util/Progress.h"
+
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
 class QCheckBox;
+class QLineSeries;
 class QComboBox;
 class QLabel;
 class QSize;
@@ -19,6 +23,7 @@ class QTabWidget;
 
 namespace catenary {
 struct JobResult;
+struct Model;
 }
 
 namespace catenary::ui {
@@ -54,6 +59,13 @@ public:
     // Contact-force chart: the unfiltered force too; one pantograph (-1: all).
     void setContactOptions(bool rawForce, int pantograph);
 
+    // The contact-force chart while a dynamic run goes: the unfiltered force of each pantograph
+    // of `model` grows with appendLiveContact; the next results (or endLiveContact) replace it.
+    void beginLiveContact(const Model& model);
+    void appendLiveContact(const ProgressObserver::PartialContact& partial);
+    void endLiveContact(); // back to the charts of the document's results
+    bool isLive() const { return m_live; }
+
 private:
     void updateCharts();
     void updateContactControls();
@@ -69,6 +81,16 @@ private:
     QComboBox* m_pantograph = nullptr;
     QWidget* m_contactBar = nullptr;
     ChartOptions m_options;
+
+    // Live chart: per pantograph the series and the open bucket of positions (the force is drawn
+    // as the smallest and largest value of each short stretch, so that long runs stay light).
+    struct LiveCurve {
+        QLineSeries* series = nullptr;
+        double bucketStart = 0.0, lo = 0.0, hi = 0.0, xLo = 0.0, xHi = 0.0;
+        bool open = false;
+    };
+    bool m_live = false;
+    std::vector<LiveCurve> m_liveCurves;
 };
 
 } // namespace catenary::ui

@@ -13,10 +13,19 @@ namespace {
 
 enum Outcome { Finished = 0, Failed = 1, WasCancelled = 2 };
 
-// Forwards the core's progress from the worker thread, at most about 30 times a second.
+// Forwards the core's progress from the worker thread, at most about 30 times a second, and the
+// partial contact force of the main run (not of the error estimate's second run).
 class QueuedObserver : public ProgressObserver {
 public:
     explicit QueuedObserver(RunController* target) : m_target(target) {}
+    void stopPartials() { m_partials = false; }
+    bool wantsPartialContact() const override { return m_partials; }
+    void partialContact(const PartialContact& partial) override {
+        auto copy = std::make_shared<const PartialContact>(partial);
+        RunController* target = m_target;
+        QMetaObject::invokeMethod(
+            target, [target, copy] { target->onWorkerPartial(copy); }, Qt::QueuedConnection);
+    }
     void progress(std::string_view stage, double fraction, double /*simulatedSeconds*/) override {
         const auto now = std::chrono::steady_clock::now();
         const bool stageChanged = stage != m_lastStage;
@@ -36,6 +45,7 @@ private:
     RunController* m_target;
     std::chrono::steady_clock::time_point m_last{};
     std::string m_lastStage;
+    bool m_partials = true;
 };
 
 } // namespace
@@ -57,7 +67,7 @@ double RunController::remainingSeconds(double elapsedSeconds, double fraction) {
     return elapsedSeconds * (1.0 - fraction) / fraction;
 }
 
-bool RunController::start(const Model& model, bool withDynamics) {
+bool RunController::start(const Model& model, bool withDynamics, bool errorEstimate) {
     if (m_running) {
         return false;
     }
@@ -69,13 +79,29 @@ bool RunController::start(const Model& model, bool withDynamics) {
     m_stageClock.start();
     Q_EMIT started(withDynamics);
     QPointer<RunController> self(this);
-    m_worker = std::jthread([self, model, withDynamics](std::stop_token stop) {
+    std::shared_ptr<const JobResult> earlier = m_last; // read only on the worker; kept alive by the copy
+    m_worker = std::jthread([self, model, withDynamics, errorEstimate, earlier](std::stop_token stop) {
         QueuedObserver observer(self.data());
         int outcome = Finished;
         std::shared_ptr<const JobResult> result;
         QString message;
         try {
-            result = std::make_shared<const JobResult>(runJob(model, withDynamics, &observer, stop));
+            auto job = std::make_shared<JobResult>(runJob(model, withDynamics, &observer, stop, false, earlier.get()));
+            if (errorEstimate && job->dynamics && job->contact && !job->contact->pantographs.empty()) {
+                observer.stopPartials();
+                try {
+                    estimateDiscretizationError(model, *job, &observer, stop);
+                } catch (const Cancelled&) {
+                    throw;
+                } catch (const std::exception& e) {
+                    // the run stands; only the estimate is missing
+                    const QString why = QString::fromUtf8(e.what());
+                    RunController* target = self.data();
+                    QMetaObject::invokeMethod(
+                        target, [target, why] { Q_EMIT target->errorEstimateFailed(why); }, Qt::QueuedConnection);
+                }
+            }
+            result = std::move(job);
         } catch (const Cancelled&) {
             outcome = WasCancelled;
         } catch (const std::exception& e) {
@@ -115,6 +141,12 @@ void RunController::onWorkerProgress(const QString& stage, double fraction) {
     Q_EMIT progress(stage, fraction, remainingSeconds(elapsed, fraction));
 }
 
+void RunController::onWorkerPartial(std::shared_ptr<const catenary::ProgressObserver::PartialContact> partial) {
+    if (m_running) {
+        Q_EMIT partialContact(std::move(partial));
+    }
+}
+
 void RunController::onWorkerDone(int outcome, std::shared_ptr<const catenary::JobResult> result,
                                  const QString& message) {
     m_running = false;
@@ -122,7 +154,10 @@ void RunController::onWorkerDone(int outcome, std::shared_ptr<const catenary::Jo
         m_worker.join();
     }
     switch (outcome) {
-    case Finished: Q_EMIT finished(std::move(result)); break;
+    case Finished:
+        m_last = result;
+        Q_EMIT finished(std::move(result));
+        break;
     case WasCancelled: Q_EMIT cancelled(); break;
     default: Q_EMIT failed(message); break;
     }

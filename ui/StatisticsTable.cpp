@@ -23,14 +23,19 @@ std::vector<StatisticsRow> statisticsRows(const JobResult& result) {
     if (!result.contact) {
         return rows;
     }
-    for (const post::PantographAnalysis& p : result.contact->pantographs) {
+    for (std::size_t k = 0; k < result.contact->pantographs.size(); ++k) {
+        const post::PantographAnalysis& p = result.contact->pantographs[k];
         const QString name = QString::fromStdString(p.name);
         for (std::size_t b = 0; b < p.bands.size() && b < p.bandStatistics.size(); ++b) {
-            rows.push_back({name, bandName(p.bands[b].band), p.bandStatistics[b]});
+            rows.push_back({name, bandName(p.bands[b].band), p.bandStatistics[b], std::nullopt});
+            // the estimate compares the statistics of the first band (PantographAnalysis::statistics)
+            if (b == 0 && result.errorEstimate && k < result.errorEstimate->pantographs.size()) {
+                rows.back().error = result.errorEstimate->pantographs[k].error;
+            }
         }
         for (const post::SpanStatistics& span : p.spans) { // on the first band
             rows.push_back({name, tr("span %1-%2 m").arg(span.from, 0, 'f', 0).arg(span.to, 0, 'f', 0),
-                            span.statistics});
+                            span.statistics, std::nullopt});
         }
     }
     return rows;
@@ -47,9 +52,25 @@ QStringList statisticsCells(const StatisticsRow& row) {
         const QString text = QString::number(v, 'f', decimals);
         return text.startsWith(QLatin1Char('-')) && text.toDouble() == 0.0 ? text.mid(1) : text; // no "-0.0"
     };
-    return {row.pantograph, row.part,  n(s.mean), n(s.std),
-            n(s.statMax),   n(s.statMin), n(s.max), n(s.min),
-            QString::number(s.samples), n(s.contactLossPercent, 2)};
+    const std::optional<post::ForceStatistics>& e = row.error;
+    auto pm = [&n, &e](double v, double error, int decimals = 1) {
+        return e ? QStringLiteral("%1 ± %2").arg(n(v, decimals), n(error, decimals)) : n(v, decimals);
+    };
+    if (!e) {
+        return {row.pantograph, row.part,  n(s.mean), n(s.std),
+                n(s.statMax),   n(s.statMin), n(s.max), n(s.min),
+                QString::number(s.samples), n(s.contactLossPercent, 2)};
+    }
+    return {row.pantograph,
+            row.part,
+            pm(s.mean, e->mean),
+            pm(s.std, e->std),
+            pm(s.statMax, e->statMax),
+            pm(s.statMin, e->statMin),
+            pm(s.max, e->max),
+            pm(s.min, e->min),
+            QString::number(s.samples),
+            pm(s.contactLossPercent, e->contactLossPercent, 2)};
 }
 
 void fillStatisticsTable(QTableWidget* table, const JobResult* result) {

@@ -8,6 +8,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
 #include <vector>
 
 class QTableWidget;
@@ -22,11 +23,12 @@ struct StatisticsRow {
     QString pantograph;
     QString part;              // "0-20 Hz", or "span 240-300 m" (on the first band)
     post::ForceStatistics s;
+    std::optional<post::ForceStatistics> error; // estimated discretization error (analysis section row)
 };
 
 std::vector<StatisticsRow> statisticsRows(const JobResult& result);
 QStringList statisticsHeader(); // the column titles, with units
-QStringList statisticsCells(const StatisticsRow& row); // one text per column
+QStringList statisticsCells(const StatisticsRow& row); // one text per column; "27.9 ± 0.1" with an error
 // Fills `table` with the rows (cleared when the result has no contact analysis).
 void fillStatisticsTable(QTableWidget* table, const JobResult* result);
 

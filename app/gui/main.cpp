@@ -1,6 +1,7 @@
 // catenary-studio [MODEL.json|RESULTS_FOLDER] [--compare RESULTS_FOLDER]... [--run] [--model-problem N]
 //                 [--study STUDY.json] [--tab NAME] [--select ITEM] [--frame F] [--follow]
-//                 [--size WxH] [--screenshot FILE.png] [--report FILE.pdf] [--dxf FILE.dxf]
+//                 [--size WxH] [--screenshot FILE.png] [--screenshot-during-run SECONDS]
+//                 [--error-estimate] [--report FILE.pdf] [--dxf FILE.dxf]
 //                 [--animation FILE.gif|FILE.mp4|FILE.webm|FILE.ogv]
 #include "AnimationExport.h"
 #include "LineView3D.h"
@@ -112,6 +113,14 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption screenshotOption(
         QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG once loaded (and run), then exit"),
         QStringLiteral("FILE.png"));
+    const QCommandLineOption duringRunOption(
+        QStringLiteral("screenshot-during-run"),
+        QStringLiteral("With --run: take the --screenshot this many seconds after the run starts (the --tab is shown "
+                       "then), while the run goes, instead of after it"),
+        QStringLiteral("SECONDS"));
+    const QCommandLineOption errorEstimateOption(
+        QStringLiteral("error-estimate"),
+        QStringLiteral("With --run: a dynamic run with the error estimate (Run > with error estimate)"));
     const QCommandLineOption tabOption(
         QStringLiteral("tab"),
         QStringLiteral("Show a tab or chart: %1").arg(catenary::ui::MainWindow::tabNames().join(QStringLiteral(", "))),
@@ -159,6 +168,8 @@ int main(int argc, char* argv[]) {
     parser.addOption(modelProblemOption);
     parser.addOption(studyOption);
     parser.addOption(runOption);
+    parser.addOption(duringRunOption);
+    parser.addOption(errorEstimateOption);
     parser.addOption(tabOption);
     parser.addOption(selectOption);
     parser.addOption(frameOption);
@@ -219,6 +230,7 @@ int main(int argc, char* argv[]) {
                 return 1; // the error is printed; a picture or report of the empty model would mislead
             }
         }
+        bool shotDuringRun = false;
         if (ok && parser.isSet(runOption)) {
             QEventLoop loop;
             bool succeeded = false;
@@ -227,6 +239,19 @@ int main(int argc, char* argv[]) {
                 loop.quit();
             });
             const bool dynamics = window.document()->model().dynamics.enabled;
+            window.setErrorEstimate(parser.isSet(errorEstimateOption));
+            if (parser.isSet(duringRunOption) && parser.isSet(screenshotOption)) {
+                // the picture of the running job (the live contact-force chart); none after the run
+                const int ms = static_cast<int>(1000.0 * std::max(0.0, parser.value(duringRunOption).toDouble()));
+                QTimer::singleShot(ms, &window, [&window, &parser, &tabOption] {
+                    if (parser.isSet(tabOption)) {
+                        window.showTab(parser.value(tabOption));
+                    }
+                });
+                QTimer::singleShot(ms + 300, &window, [&window, &parser, &screenshotOption, &shotDuringRun] {
+                    shotDuringRun = window.saveScreenshot(parser.value(screenshotOption));
+                });
+            }
             if (window.startRun(dynamics)) {
                 loop.exec();
             }
@@ -308,7 +333,7 @@ int main(int argc, char* argv[]) {
             QEventLoop settle;
             QTimer::singleShot(300, &settle, &QEventLoop::quit);
             settle.exec();
-            if (parser.isSet(screenshotOption)) {
+            if (parser.isSet(screenshotOption) && !shotDuringRun) {
                 const QString file = parser.value(screenshotOption);
                 if (!window.saveScreenshot(file)) {
                     std::fprintf(stderr, "catenary-studio: cannot write %s\n", qPrintable(file));
