@@ -42,6 +42,8 @@ protected:
         ASSERT_TRUE(m_window->openFile(samplePath("dc-two-contact-wires.json")));
         m_window->document()->edit(QStringLiteral("short"), [](Model& m) {
             m.dynamics.duration = 1.5;
+            m.analysis.from.reset(); // the whole run: the train does not reach the sample's section
+            m.analysis.to.reset();
             m.dynamics.frameRate = 0.0;
             m.snapshots.times.clear();
         });

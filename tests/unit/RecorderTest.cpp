@@ -98,3 +98,61 @@ TEST(Recorder, SampleAtALayerIsTheLayer) {
     }
     EXPECT_GT(std::abs(layers.back()), 0.0);
 }
+
+namespace {
+
+// Keeps every partial contact force a run offers.
+class PartialCollector : public ProgressObserver {
+public:
+    explicit PartialCollector(bool wants) : m_wants(wants) {}
+    void progress(std::string_view, double, double) override {}
+    bool wantsPartialContact() const override { return m_wants; }
+    void partialContact(const PartialContact& partial) override {
+        ++calls;
+        if (all.pantographs.empty()) {
+            all.pantographs.resize(partial.pantographs.size());
+        }
+        for (std::size_t k = 0; k < partial.pantographs.size(); ++k) {
+            all.pantographs[k].name = partial.pantographs[k].name;
+            for (std::size_t i = 0; i < partial.pantographs[k].force.size(); ++i) {
+                all.pantographs[k].time.push_back(partial.pantographs[k].time[i]);
+                all.pantographs[k].position.push_back(partial.pantographs[k].position[i]);
+                all.pantographs[k].force.push_back(partial.pantographs[k].force[i]);
+            }
+        }
+    }
+    int calls = 0;
+    PartialContact all;
+
+private:
+    bool m_wants;
+};
+
+} // namespace
+
+// The partial contact force offered during run() adds up to the step-rate history, each layer
+// once and in order; an observer that does not ask gets none.
+TEST(Recorder, PartialContactAddsUpToTheHistory) {
+    Model model = test::singleWire();
+    test::addTrain(model, test::twoMassPantograph(), 20.0, 10.0, {0.0, -8.0});
+    model.dynamics.duration = 0.05;
+    model.dynamics.timeStep = 1e-3;
+    Mesh mesh = buildMesh(model);
+    const StaticResult statics = solveStatics(model, mesh);
+    PartialCollector collector(true);
+    const DynamicResult r = TransientSolver(model, mesh, statics).run(&collector);
+    EXPECT_GE(collector.calls, 1); // at least the last step
+    ASSERT_EQ(collector.all.pantographs.size(), 2u);
+    ASSERT_EQ(r.pantographs.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+        const auto& p = collector.all.pantographs[k];
+        EXPECT_EQ(p.name, r.pantographs[k].name);
+        EXPECT_EQ(p.force, r.pantographs[k].force);
+        EXPECT_EQ(p.position, r.pantographs[k].position);
+        ASSERT_EQ(p.time.size(), r.pantographs[k].force.size());
+        EXPECT_NEAR(p.time.back(), 0.05, 1e-12);
+    }
+    PartialCollector ignoring(false);
+    TransientSolver(model, mesh, statics).run(&ignoring);
+    EXPECT_EQ(ignoring.calls, 0);
+}
