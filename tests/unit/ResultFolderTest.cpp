@@ -316,9 +316,28 @@ KillStats killWriters(const fs::path& parent, const fs::path& dir, int points, u
 
 } // namespace
 
+// Kills in batches until every outcome has been seen at least once (or `maxBatches` batches):
+// on a loaded machine the write takes longer than when its time was measured, and one batch can
+// miss a window. Every kill of every batch is checked all the same.
+KillStats killUntilSeen(const fs::path& parent, const fs::path& dir, int points, unsigned seed, Mode mode,
+                        bool needOldAndNew, int maxBatches = 6) {
+    KillStats total;
+    for (int b = 0; b < maxBatches; ++b) {
+        const KillStats s = killWriters(parent, dir, points, seed + static_cast<unsigned>(b), mode);
+        total.old += s.old;
+        total.fresh += s.fresh;
+        total.leftovers += s.leftovers;
+        total.incomplete += s.incomplete;
+        if (total.leftovers > 0 && (!needOldAndNew || (total.old > 0 && total.fresh > 0))) {
+            break;
+        }
+    }
+    return total;
+}
+
 TEST_F(ResultFolder, AWriterKilledAtRandomPointsLeavesTheOldResultOrTheNewOne) {
-    const KillStats s = killWriters(m_parent, m_dir, 40, 20261216u, Mode::Exchange);
-    std::printf("40 kills: %d left the old result, %d the new one, %d left a staging folder behind\n", s.old,
+    const KillStats s = killUntilSeen(m_parent, m_dir, 40, 20261216u, Mode::Exchange, true);
+    std::printf("kills: %d left the old result, %d the new one, %d left a staging folder behind\n", s.old,
                 s.fresh, s.leftovers);
     // the kills fell before, inside and after the write phase
     EXPECT_GT(s.old, 0);
@@ -327,8 +346,8 @@ TEST_F(ResultFolder, AWriterKilledAtRandomPointsLeavesTheOldResultOrTheNewOne) {
 }
 
 TEST_F(ResultFolder, AWriterKilledAtRandomPointsWithTheRenameFallback) {
-    const KillStats s = killWriters(m_parent, m_dir, 20, 7u, Mode::Fallback);
-    std::printf("20 kills: %d left the old result, %d the new one, %d left a folder behind\n", s.old, s.fresh,
+    const KillStats s = killUntilSeen(m_parent, m_dir, 20, 7u, Mode::Fallback, false);
+    std::printf("kills: %d left the old result, %d the new one, %d left a folder behind\n", s.old, s.fresh,
                 s.leftovers);
     EXPECT_GT(s.leftovers, 0);
 }
