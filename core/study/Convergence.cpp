@@ -311,23 +311,60 @@ std::vector<FinestDifference> differencesToFinest(const LadderResult& r) {
     return out;
 }
 
+// Per pantograph (or the uplift) and level: the largest relative difference from the finest level.
+std::vector<std::pair<std::string, std::vector<double>>> differencesByOwner(const LadderResult& r) {
+    std::vector<std::pair<std::string, std::vector<double>>> out;
+    for (const ConvergenceQuantity& q : r.quantities) {
+        if (q.scaleName.empty() || q.value.size() != r.levels.size()) {
+            continue;
+        }
+        const std::size_t slash = q.key.find('/');
+        const std::string owner = slash == std::string::npos ? q.label : q.key.substr(0, slash);
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == owner; });
+        if (it == out.end()) {
+            out.emplace_back(owner, std::vector<double>(r.levels.size(), 0.0));
+            it = out.end() - 1;
+        }
+        for (std::size_t k = 0; k < q.value.size(); ++k) {
+            const double d = std::abs(q.value[k] - q.value.back());
+            it->second[k] = std::max(it->second[k], q.scale > 0.0 ? d / q.scale : d);
+        }
+    }
+    return out;
+}
+
 std::string timeToAnswerMarkdown(const LadderResult& r, const std::string& title) {
     const std::vector<FinestDifference> diff = differencesToFinest(r);
+    const auto owners = differencesByOwner(r);
     std::ostringstream out;
     char buf[256];
     out << "### " << title << "\n\n";
     out << "| element m | time step s | DOFs | wall s | real-time factor | speed-up | largest difference from "
-           "the finest |\n|--:|--:|--:|--:|--:|--:|---|\n";
+           "the finest |";
+    for (const auto& owner : owners) {
+        out << " " << owner.first << " |";
+    }
+    out << "\n|--:|--:|--:|--:|--:|--:|---|";
+    for (std::size_t i = 0; i < owners.size(); ++i) {
+        out << "--:|";
+    }
+    out << "\n";
     const double finestWall = r.levels.empty() ? 0.0 : r.levels.back().wall_s;
     for (std::size_t k = 0; k < r.levels.size(); ++k) {
         const LadderLevel& l = r.levels[k];
-        std::snprintf(buf, sizeof buf, "| %.4g | %.4g%s | %d | %.2f | %.2f | %.1f× | %.2f %% (%s) |\n", l.element_m,
+        std::snprintf(buf, sizeof buf, "| %.4g | %.4g%s | %d | %.2f | %.2f | %.1f× | %.2f %% (%s) |", l.element_m,
                       l.timeStep_s, l.timeStepCapped ? " (capped)" : "", l.dofs, l.wall_s,
                       l.wall_s > 0 ? l.simulated_s / l.wall_s : 0.0, l.wall_s > 0 ? finestWall / l.wall_s : 0.0,
                       100.0 * diff[k].relative, diff[k].quantity.c_str());
         out << buf;
+        for (const auto& owner : owners) {
+            std::snprintf(buf, sizeof buf, " %.2f %% |", 100.0 * owner.second[k]);
+            out << buf;
+        }
+        out << "\n";
     }
-    out << "\nσ and the uplift relative to themselves; Fm, Fm ± 3σ and the actual extremes relative to Fm.\n";
+    out << "\nσ and the uplift relative to themselves; Fm, Fm ± 3σ and the actual extremes relative to Fm. "
+           "The last columns: the largest difference of each pantograph's statistics, and of the uplift.\n";
     return out.str();
 }
 
