@@ -191,6 +191,12 @@ std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
     }
     speedWarnings(model, out);
     pathWarnings(model, out);
+    if (model.discretization.accuracy && model.train.pantographs.size() > 1) {
+        out.push_back({"/discretization/accuracy",
+                       "the accuracy rule bounds the error of a leading pantograph, not of a trailing one (measured "
+                       "5-10 % for a 2 % tolerance, docs/validation.md): check the trailing pantographs with "
+                       "catenary-cli converge or run --error-estimate"});
+    }
     if (model.discretization.accuracy && model.dynamics.timeStep) {
         out.push_back({"/dynamics/time_step_s", "not used: discretization.accuracy chooses the time step (" +
                                                     number(dynamicTimeStep(model), "%.4g") + " s)"});

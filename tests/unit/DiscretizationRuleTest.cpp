@@ -3,6 +3,7 @@
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "model/DiscretizationRule.h"
+#include "run/Warnings.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -72,4 +73,18 @@ TEST(DiscretizationRule, AccuracyKeyRoundTripsAndIsRefusedWhereTheRuleCannotAppl
     m.train.speed = 250.0 / 3.6;
     m.discretization.accuracy = 0.9;
     EXPECT_THROW(validateModel(m), ModelError); // above the bound 0.5
+}
+
+TEST(DiscretizationRule, TwoPantographsWithAnAccuracyAreWarnedAbout) {
+    Model m = loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/dc-two-contact-wires.json");
+    m.discretization.accuracy = 0.02;
+    bool warned = false;
+    for (const RunWarning& w : modelWarnings(m, true)) {
+        warned = warned || (w.key == "/discretization/accuracy" && w.message.find("trailing") != std::string::npos);
+    }
+    EXPECT_TRUE(warned);
+    m.train.pantographs.resize(1);
+    for (const RunWarning& w : modelWarnings(m, true)) {
+        EXPECT_NE(w.key, "/discretization/accuracy") << w.message;
+    }
 }
