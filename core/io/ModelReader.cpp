@@ -102,12 +102,18 @@ void readSupports(const Node& node, SectionSpec& section) {
     }
 }
 
+// An object whose keys are exactly the fields of its table.
+template <class S, std::size_t N> S readFieldObject(const Node& node, const Field<S> (&fields)[N]) {
+    const ObjectReader r(node);
+    r.checkKeys(keysOf(fields, kAllKinds, {}));
+    S object;
+    readFields(r, object, fields);
+    return object;
+}
+
 void readSpans(const Node& node, std::vector<double>& lengths) {
     for (const Node& item : node.items()) {
-        const ObjectReader r(item);
-        r.checkKeys(keysOf(kSpanFields, kAllKinds, {}));
-        SpanGroup group;
-        readFields(r, group, kSpanFields);
+        const SpanGroup group = readFieldObject(item, kSpanFields);
         if (lengths.size() + static_cast<std::size_t>(group.count) > kMaxSpansPerSection) {
             item.fail("too many spans in one section (at most " + std::to_string(kMaxSpansPerSection) + ")");
         }
@@ -272,18 +278,11 @@ SnapshotSpec readSnapshots(const Node& node) {
 }
 
 PantographStage readStage(const Node& node) {
-    const ObjectReader r(node);
-    r.checkKeys(keysOf(kStageFields, kAllKinds, {}));
-    PantographStage stage;
-    readFields(r, stage, kStageFields);
-    return stage;
+    return readFieldObject(node, kStageFields);
 }
 
 LiftTablePoint readLiftPoint(const Node& node) {
-    const ObjectReader r(node);
-    r.checkKeys(keysOf(kLiftPointFields, kAllKinds, {}));
-    LiftPointParams params;
-    readFields(r, params, kLiftPointFields);
+    const LiftPointParams params = readFieldObject(node, kLiftPointFields);
     return {metresPerSecond(params.speedKmh), params.force};
 }
 
@@ -338,11 +337,7 @@ TrainSpec readTrain(const Node& node, const std::vector<SectionSpec>& sections) 
 }
 
 FilterSpec readFilter(const Node& node) {
-    const ObjectReader r(node);
-    r.checkKeys(keysOf(kFilterFields, kAllKinds, {}));
-    FilterSpec filter;
-    readFields(r, filter, kFilterFields);
-    return filter;
+    return readFieldObject(node, kFilterFields);
 }
 
 AnalysisSpec readAnalysis(const Node& node) {
