@@ -126,7 +126,7 @@ void EditorPanel::buildDiscretization(QFormLayout* form) {
                               }
                           }});
     addChoice(form, tr("Mass matrix"), QStringLiteral("discretization.mass"),
-              QStringLiteral("/discretization/mass_matrix"), {tr("consistent"), tr("lumped")},
+              QStringLiteral("/discretization/mass_matrix"), {tr("consistent"), tr("lumped"), tr("averaged (½ consistent + ½ lumped)")},
               [](const Model& m) { return static_cast<int>(m.discretization.mass); },
               [](Model& m, int v) { m.discretization.mass = static_cast<MassMatrix>(v); });
 }

@@ -212,7 +212,9 @@ QString settingsTable(const Model& model, int& tableNumber) {
     html +=
         tableRow({tr("Element length (largest)"), tr("%1 m").arg(g(model.discretization.maxElementLength))});
     html += tableRow({tr("Mass matrix"),
-                      model.discretization.mass == MassMatrix::Lumped ? tr("lumped") : tr("consistent")});
+                      model.discretization.mass == MassMatrix::Lumped     ? tr("lumped")
+                      : model.discretization.mass == MassMatrix::Averaged ? tr("averaged")
+                                                                          : tr("consistent")});
     html += tableRow({tr("Dynamic run"), dyn.enabled ? tr("yes") : tr("no (statics only)")});
     html += tableRow({tr("Integrator"), tr("%1 (αm = %2, αf = %3, β = %4, γ = %5)")
                                             .arg(cell(integ.name), g(integ.alphaM, 4), g(integ.alphaF, 4),

@@ -61,7 +61,7 @@ void LinearSystem::assembleElements(const Model& model, const Mesh& mesh, const 
         switch (e.kind) {
         case ElementKind::WireSegment: {
             const double rate = viscous ? mesh.wires[static_cast<std::size_t>(e.owner)].spec->viscousDamping : 0.0;
-            addWireSegment(e, k, lumped, viscous, rate);
+            addWireSegment(e, k, model.discretization.mass, viscous, rate);
             break;
         }
         case ElementKind::Dropper: {
@@ -93,24 +93,23 @@ void LinearSystem::assembleElements(const Model& model, const Mesh& mesh, const 
 }
 
 // viscousRate (1/s) acts on the segment's lumped mass.
-void LinearSystem::addWireSegment(const MeshElement& e, const Matrix3d& k, bool lumped, bool viscous,
+// The element mass matrix is m [[d, o], [o, d]] per direction: consistent d = 1/3, o = 1/6;
+// lumped 1/2, 0; averaged their mean, 5/12, 1/12.
+void LinearSystem::addWireSegment(const MeshElement& e, const Matrix3d& k, MassMatrix kind, bool viscous,
                                   double viscousRate) {
     const double mass = e.massPerLength * e.designLength; // kg
-    if (lumped) {
-        addNodalDiagonal(m_M, e.node1, 0.5 * mass);
-        addNodalDiagonal(m_M, e.node2, 0.5 * mass);
-    } else {
-        for (int comp = 0; comp < 3; ++comp) {
-            const int d1 = m_dofs.dof(e.node1, comp), d2 = m_dofs.dof(e.node2, comp);
-            if (d1 >= 0) {
-                m_M.add(d1, d1, mass / 3.0);
-            }
-            if (d2 >= 0) {
-                m_M.add(d2, d2, mass / 3.0);
-            }
-            if (d1 >= 0 && d2 >= 0) {
-                m_M.add(d1, d2, mass / 6.0);
-            }
+    const double off = kind == MassMatrix::Lumped ? 0.0 : kind == MassMatrix::Averaged ? 1.0 / 12.0 : 1.0 / 6.0;
+    const double diagonal = 0.5 - off;
+    for (int comp = 0; comp < 3; ++comp) {
+        const int d1 = m_dofs.dof(e.node1, comp), d2 = m_dofs.dof(e.node2, comp);
+        if (d1 >= 0) {
+            m_M.add(d1, d1, diagonal * mass);
+        }
+        if (d2 >= 0) {
+            m_M.add(d2, d2, diagonal * mass);
+        }
+        if (off > 0.0 && d1 >= 0 && d2 >= 0) {
+            m_M.add(d1, d2, off * mass);
         }
     }
     addLinkBlock(m_K, m_dofs, e.node1, e.node2, k);

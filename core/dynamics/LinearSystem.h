@@ -51,7 +51,7 @@ public:
 
 private:
     void assembleElements(const Model& model, const Mesh& mesh, const StaticResult& statics);
-    void addWireSegment(const MeshElement& e, const Eigen::Matrix3d& k, bool lumped, bool viscous, double viscousRate);
+    void addWireSegment(const MeshElement& e, const Eigen::Matrix3d& k, MassMatrix kind, bool viscous, double viscousRate);
     void addBending(const Mesh& mesh, const StaticResult& statics);
     void addSupportSprings(const Mesh& mesh);
     void addNodalDiagonal(BandMatrix& mat, int node, double value) const;

@@ -108,8 +108,8 @@ constexpr std::array<Named<LoadKind>, 4> kLoadKinds{{{LoadKind::StaticPoint, "st
                                                      {LoadKind::Moving, "moving"}}};
 constexpr std::array<Named<DampingModel>, 3> kDampingModels{
     {{DampingModel::None, "none"}, {DampingModel::Rayleigh, "rayleigh"}, {DampingModel::Viscous, "viscous"}}};
-constexpr std::array<Named<MassMatrix>, 2> kMassMatrices{
-    {{MassMatrix::Consistent, "consistent"}, {MassMatrix::Lumped, "lumped"}}};
+constexpr std::array<Named<MassMatrix>, 3> kMassMatrices{
+    {{MassMatrix::Consistent, "consistent"}, {MassMatrix::Lumped, "lumped"}, {MassMatrix::Averaged, "averaged"}}};
 constexpr std::array<Named<StaticMethod>, 2> kStaticMethods{
     {{StaticMethod::Newton, "newton"}, {StaticMethod::FixedPoint, "fixed-point"}}};
 constexpr std::array<Named<Plane>, 2> kPlanes{{{Plane::Full3D, "3d"}, {Plane::Vertical, "vertical"}}};

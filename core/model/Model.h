@@ -117,7 +117,9 @@ struct DampingSpec {
     // Viscous: the per-wire rate WireSpec::viscousDamping is used (diagonal damping matrix).
 };
 
-enum class MassMatrix { Consistent, Lumped };
+// Averaged: half consistent, half lumped. On linear string elements its frequency error is
+// fourth order in k h (the consistent and lumped second-order errors cancel; docs/theory.md).
+enum class MassMatrix { Consistent, Lumped, Averaged };
 
 struct DiscretizationSpec {
     double maxElementLength = 0.25; // m

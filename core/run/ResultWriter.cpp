@@ -331,7 +331,8 @@ json discretizationJson(const Model& model, const DynamicResult& d) {
         j["accuracy"] = c.accuracy;
         j["rule"] = {{"wave_speed_m_per_s", c.waveSpeed_m_s}, {"band_top_Hz", c.bandTop_Hz},
                      {"wavelength_m", c.wavelength_m},        {"wire_frequency_Hz", c.wireFrequency_Hz},
-                     {"integrator_error", c.integratorError}, {"time_step_capped", c.timeStepCapped}};
+                     {"mesh_error", c.meshError},             {"integrator_error", c.integratorError},
+                     {"combined_error", c.combinedError},     {"time_step_capped", c.timeStepCapped}};
     }
     return j;
 }

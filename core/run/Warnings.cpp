@@ -193,8 +193,9 @@ std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
     pathWarnings(model, out);
     if (model.discretization.accuracy && model.train.pantographs.size() > 1) {
         out.push_back({"/discretization/accuracy",
-                       "the accuracy rule bounds the error of a leading pantograph, not of a trailing one (measured "
-                       "5-10 % for a 2 % tolerance, docs/validation.md): check the trailing pantographs with "
+                       "the accuracy rule bounds the error of a leading pantograph, not of a trailing one (up to "
+                       "8 % of Fm on its extremes for a 2 % tolerance with the averaged mass or the first-order "
+                       "Newmark scheme, docs/validation.md): check the trailing pantographs with "
                        "catenary-cli converge or run --error-estimate"});
     }
     if (model.discretization.accuracy && model.dynamics.timeStep) {

@@ -5,11 +5,15 @@
 
 #include "fem/Mesh.h"
 #include "fem/SupportConstraints.h"
+#include "model/DiscretizationRule.h"
+#include "statics/StaticSolver.h"
 #include "TestModels.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 using namespace catenary;
@@ -155,4 +159,45 @@ TEST(LinearSystem, RayleighCoefficientsAndSupportDampers) {
     EXPECT_GT(springs, 0);
     EXPECT_NEAR(total, 25.0 * springs, 1e-12);
     EXPECT_FALSE(system.droppers().empty());
+}
+
+// The vertical modes of a taut wire held at both ends are sin(n pi x / L) on the mesh too, so
+// their frequencies are those of the dispersion relation the accuracy rule uses
+// (model/DiscretizationRule.h), for each mass matrix, with and without bending.
+TEST(LinearSystem, StringModesFollowTheDispersionRelation) {
+    const double length = 10.0, tension = 20000.0, mass = 1.35; // m, N, kg/m
+    for (const double ei : {0.0, 195.0}) {
+        for (const MassMatrix kind : {MassMatrix::Consistent, MassMatrix::Lumped, MassMatrix::Averaged}) {
+            Model model = test::singleWire(length, tension, mass, 1.5e7, 0.0, 0.25);
+            model.sections[0].wires[0].bendingStiffness = ei;
+            model.discretization.mass = kind;
+            Mesh mesh = buildMesh(model);
+            const StaticResult statics = solveStatics(model, mesh);
+            const LinearSystem system(model, mesh, statics);
+            std::vector<int> vertical;
+            for (const auto& slots : system.dofs().index) {
+                if (slots[2] >= 0) {
+                    vertical.push_back(slots[2]);
+                }
+            }
+            const int n = static_cast<int>(vertical.size());
+            ASSERT_EQ(n, 39);
+            Eigen::MatrixXd M(n, n), K(n, n);
+            for (int i = 0; i < n; ++i) {
+                for (int j = 0; j < n; ++j) {
+                    M(i, j) = system.mass().at(vertical[i], vertical[j]);
+                    K(i, j) = system.stiffness().at(vertical[i], vertical[j]);
+                }
+            }
+            const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(K, M);
+            for (int mode = 1; mode <= 12; ++mode) {
+                const double k = mode * std::numbers::pi / length; // 1/m
+                const double exact = std::sqrt((tension * k * k + ei * k * k * k * k) / mass);
+                const double discrete = std::sqrt(modes.eigenvalues()[mode - 1]);
+                const double predicted = dispersionError(tension, mass, ei, kind, 2.0 * length / mode, 0.25);
+                EXPECT_NEAR(std::abs(discrete / exact - 1.0), predicted, 1e-6 + 1e-4 * predicted)
+                    << "mode " << mode << ", EI " << ei << ", mass " << static_cast<int>(kind);
+            }
+        }
+    }
 }
