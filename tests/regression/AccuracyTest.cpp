@@ -1,8 +1,8 @@
 // The accuracy rule on the EN 50318:2002-style case (docs/validation.md, "The accuracy rule"):
 // the run at the rule's discretization for 2 % is within 2 % of a run with half the element
 // length and half the time step, on every statistic (sigma and the uplift relative to
-// themselves, Fm and the extremes relative to Fm). Measured: 0.7 % (sigma), 0.4 % (max),
-// 0.4 % (uplift).
+// themselves, Fm and the extremes relative to Fm). Measured: 0.4 % (sigma), 0.3 % (Fm + 3 sigma),
+// 0.2 % (uplift), at 0.209 m / 0.375 ms.
 #include "io/ModelIO.h"
 #include "model/DiscretizationRule.h"
 #include "run/ErrorEstimate.h"
@@ -34,10 +34,12 @@ TEST(AccuracyRule, The2002CaseAt250KmPerHourIsWithinItsToleranceOfAFinerRun) {
 }
 
 // Not met yet (docs/validation.md, "Discretization: the ladder and the accuracy rule"): with two
-// pantographs the rule's choice for 2 % leaves the trailing pantograph's statistics 5-10 % from
-// a run at half the element length and time step (DC line: trailing sigma 24.0 / 25.0 / 25.9 N
-// at 0.61 / 0.31 / 0.15 m), because the first-order scheme's damping of the waves between the
-// pantographs accumulates over their travel, which the rule does not count.
+// pantographs and the first-order Newmark scheme of the samples, the rule's choice for 2 %
+// leaves the trailing pantograph's statistics 5-10 % from a run at half the element length and
+// time step (DC line, measured with the earlier rule: trailing sigma 24.0 / 25.0 / 25.9 N at
+// 0.61 / 0.31 / 0.15 m), because the scheme's damping of the waves between the pantographs
+// accumulates over their travel, which the rule does not count. (With the trapezoidal rule and
+// the consistent mass the etalon's trailing pantograph is within 2.2 %.)
 TEST(AccuracyRule, TwoPantographLinesAreWithinTheirToleranceOfAFinerRun) {
     GTEST_SKIP() << "the accuracy rule does not yet bound the trailing pantograph's error (measured 10 % on "
                     "samples/dc-two-contact-wires.json for a 2 % tolerance)";
