@@ -1257,7 +1257,7 @@ TEST(ModelIOErrors, UnknownEnumValues) {
     EXPECT_TRUE(failsWith(with(minimal(), "/damping/model", "coulomb"), "/damping/model",
                           "unknown value 'coulomb' (expected 'none', 'rayleigh' or 'viscous')"));
     EXPECT_TRUE(failsWith(with(minimal(), "/discretization/mass_matrix", "diagonal"),
-                          "/discretization/mass_matrix", "expected 'consistent' or 'lumped'"));
+                          "/discretization/mass_matrix", "expected 'consistent', 'lumped' or 'averaged'"));
     EXPECT_TRUE(failsWith(with(minimal(), "/statics/method", "bfgs"), "/statics/method",
                           "expected 'newton' or 'fixed-point'"));
     EXPECT_TRUE(failsWith(with(catenaryDoc(), "/sections/0/supports/ends/type", "pinned"),
