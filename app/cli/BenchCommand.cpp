@@ -2,11 +2,13 @@
 #include "Commands.h"
 
 #include "bench/Bench.h"
+#include "io/FieldTable.h"
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
 #include "study/Convergence.h"
 #include "util/AtomicFile.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +30,8 @@ std::filesystem::path etalonPath(const std::string& given) {
 
 // The ladder of the whole etalon run per plane and formulation; the statistics of every level
 // against the finest (the etalon's own element size and time step).
-std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, int levels) {
+std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, int levels,
+                         std::optional<double> accuracy) {
     std::string md = "## Time to answer\n\n";
     for (Plane plane : planes) {
         for (Formulation f : {Formulation::Full, Formulation::Transverse}) {
@@ -38,9 +41,15 @@ std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, 
             study::LadderOptions lo;
             lo.levels = levels;
             const study::LadderResult r = study::runLadder(m, lo);
+            std::optional<study::RuleLevel> rule;
+            if (accuracy) {
+                rule = study::runRuleLevel(m, *accuracy);
+            }
             const std::string title = std::string(plane == Plane::Vertical ? "vertical plane" : "3D") + ", " +
-                                      (f == Formulation::Transverse ? "transverse" : "full") + " formulation";
-            const std::string table = study::timeToAnswerMarkdown(r, title);
+                                      (f == Formulation::Transverse ? "transverse" : "full") + " formulation, " +
+                                      m.dynamics.integrator.name + ", " + std::string(json::nameOf(m.discretization.mass, modelformat::kMassMatrices)) +
+                                      " mass";
+            const std::string table = study::timeToAnswerMarkdown(r, title, rule ? &*rule : nullptr);
             std::printf("%s\n", table.c_str());
             std::fflush(stdout);
             md += table + "\n";
@@ -51,8 +60,33 @@ std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, 
 
 } // namespace
 
+} // namespace
+
+// The etalon with the scheme and mass matrix of --integrator and --mass-matrix.
+Model benchModel(const BenchOptions& options) {
+    Model etalon = loadModel(etalonPath(options.model));
+    if (!options.integrator.empty()) {
+        const std::optional<IntegratorSpec> spec = namedIntegrator(options.integrator);
+        if (!spec) {
+            throw ModelError("--integrator", "unknown scheme '" + options.integrator +
+                                                 "' (trapezoidal, newmark-0.3025-0.6, generalized-alpha-0.1)");
+        }
+        etalon.dynamics.integrator = *spec;
+    }
+    if (!options.massMatrix.empty()) {
+        const auto named = std::find_if(modelformat::kMassMatrices.begin(), modelformat::kMassMatrices.end(),
+                                        [&](const auto& n) { return n.name == options.massMatrix; });
+        if (named == modelformat::kMassMatrices.end()) {
+            throw ModelError("--mass-matrix", "unknown mass matrix '" + options.massMatrix +
+                                                  "' (consistent, lumped, averaged)");
+        }
+        etalon.discretization.mass = named->value;
+    }
+    return etalon;
+}
+
 int benchCommand(const BenchOptions& options) {
-    const Model etalon = loadModel(etalonPath(options.model));
+    const Model etalon = benchModel(options);
     if (!options.outDir.empty()) {
         prepareOutputFolder(options.outDir);
     }
@@ -68,7 +102,7 @@ int benchCommand(const BenchOptions& options) {
         planes.push_back(Plane::Vertical);
     }
     if (options.answer) {
-        const std::string md = timeToAnswer(etalon, planes, options.answerLevels);
+        const std::string md = timeToAnswer(etalon, planes, options.answerLevels, options.answerAccuracy);
         if (!options.outDir.empty()) {
             writeFileAtomically(std::filesystem::path(options.outDir) / "time-to-answer.md", md);
             std::printf("results    %s/time-to-answer.md\n", options.outDir.c_str());

@@ -85,6 +85,9 @@ struct BenchOptions {
     bool noLumped = false;           // skip the lumped-mass run
     bool answer = false;             // the time-to-answer ladder on the whole etalon run
     int answerLevels = 5;            // levels of that ladder (finest: the etalon's own setting)
+    std::optional<double> answerAccuracy; // with --answer: a row for the accuracy rule's choice
+    std::string integrator;          // a named scheme instead of the etalon's ("trapezoidal", ...)
+    std::string massMatrix;          // "consistent", "lumped" or "averaged" instead of the etalon's
     std::string outDir;
     std::string commandLine;         // recorded in bench.json/bench.md
 };

@@ -118,6 +118,14 @@ int main(int argc, char** argv) {
                                                  "largest difference of the statistics from the finest level");
     benchCmd->add_option("--answer-levels", bench.answerLevels, "Levels of that ladder (default 5)")
         ->check(CLI::Range(2, 8));
+    benchCmd->add_option("--answer-accuracy", bench.answerAccuracy, "With --answer: a last row per table for the "
+                                                                   "accuracy rule's own choice for this tolerance "
+                                                                   "(e.g. 0.02)")
+        ->check(CLI::Range(1e-4, 0.5));
+    benchCmd->add_option("--integrator", bench.integrator, "A named scheme instead of the etalon's: trapezoidal, "
+                                                           "newmark-0.3025-0.6, generalized-alpha-0.1");
+    benchCmd->add_option("--mass-matrix", bench.massMatrix, "consistent, lumped or averaged instead of the etalon's")
+        ->check(CLI::IsMember({"consistent", "lumped", "averaged"}));
     benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md (and time-to-answer.md)");
 
     catenary::cli::ConvergeOptions converge;

@@ -43,6 +43,106 @@ double meanAround(const std::vector<double>& v, double dt, double t, double h) {
     return sum / (n - 1);
 }
 
+// The pantograph's signals at the analysis sample times, and the filtered bands.
+PantographAnalysis sampled(const PantographHistory& h, const AnalysisSpec& spec, const std::vector<double>& time,
+                           double dt) {
+    PantographAnalysis a;
+    a.name = h.name;
+    a.staticContactForce = h.staticContactForce;
+    a.workingUplift = h.workingUplift;
+    a.wireNames = h.wireNames;
+    a.wireForce.resize(h.wireForce.size());
+    for (double t : time) {
+        a.position.push_back(at(h.position, dt, t));
+        a.rawForce.push_back(at(h.force, dt, t));
+        a.meanForce.push_back(meanAround(h.force, dt, t, 0.5 / spec.sampleRate));
+        a.headHeight.push_back(at(h.headHeight, dt, t));
+        a.lateral.push_back(at(h.lateral, dt, t));
+        for (std::size_t w = 0; w < h.wireForce.size(); ++w) {
+            a.wireForce[w].push_back(at(h.wireForce[w], dt, t));
+        }
+    }
+    for (const FilterSpec& f : spec.filters) {
+        FilterBand band;
+        band.low = f.low;
+        band.high = f.high;
+        a.bands.push_back({band, filterZeroPhase(a.meanForce, spec.sampleRate, band)});
+    }
+    return a;
+}
+
+// Contact loss from the raw force at every time step in the section: the share of steps and
+// the number of separate losses.
+void countContactLoss(const PantographHistory& h, PantographAnalysis& a) {
+    int steps = 0, lost = 0;
+    bool wasLost = false;
+    for (std::size_t j = 0; j < h.force.size(); ++j) {
+        if (h.position[j] < a.from || h.position[j] > a.to) {
+            continue;
+        }
+        ++steps;
+        const bool isLost = h.force[j] <= 0.0;
+        lost += isLost ? 1 : 0;
+        a.contactLosses += (isLost && !wasLost) ? 1 : 0;
+        wasLost = isLost;
+    }
+    a.contactLossPercent = steps > 0 ? 100.0 * lost / steps : 0.0;
+    a.statistics.contactLossPercent = a.contactLossPercent;
+    for (ForceStatistics& b : a.bandStatistics) {
+        b.contactLossPercent = a.contactLossPercent; // of the raw force: the same in every band
+    }
+}
+
+// The supports inside the analysis section of the first section the pantograph runs on.
+std::vector<double> supportsInSection(const Model& model, double from, double to) {
+    std::vector<double> supports;
+    for (const SectionSpec& s : model.sections) {
+        double x = s.start;
+        std::vector<double> xs{x};
+        for (double l : s.spanLengths) {
+            xs.push_back(x += l);
+        }
+        if (xs.front() <= from + 1e-9 && from < xs.back()) {
+            for (double v : xs) {
+                if (v >= from - 1e-9 && v <= to + 1e-9) {
+                    supports.push_back(v);
+                }
+            }
+            break;
+        }
+    }
+    return supports;
+}
+
+// The statistics of one pantograph over its analysis section.
+void analyseSection(const Model& model, const PantographHistory& h, PantographAnalysis& a) {
+    const AnalysisSpec& spec = model.analysis;
+    a.from = spec.from.value_or(h.position.front());
+    a.to = spec.to.value_or(h.position.back());
+    const std::vector<double>& main = a.bands.empty() ? a.meanForce : a.bands.front().force;
+    const std::vector<double> inSection = select(main, a.position, a.from, a.to);
+    if (inSection.size() < 2) {
+        throw Error("analysis section " + shortNumber(a.from) + ".." + shortNumber(a.to) +
+                    " m holds fewer than 2 samples of pantograph '" + h.name +
+                    "' (analysis.from_m/to_m, dynamics.duration_s)");
+    }
+    a.statistics = forceStatistics(inSection);
+    for (const BandSignal& band : a.bands) {
+        a.bandStatistics.push_back(forceStatistics(select(band.force, a.position, a.from, a.to)));
+    }
+    countContactLoss(h, a);
+    a.histogram = histogram(inSection, spec.histogramBin);
+    const std::vector<double> supports = supportsInSection(model, a.from, a.to);
+    if (supports.size() >= 2) {
+        a.spans = spanStatistics(main, a.position, supports);
+    }
+    const std::vector<double> rawSection = select(a.rawForce, a.position, a.from, a.to);
+    const std::size_t segment = std::min<std::size_t>(rawSection.size(), 256);
+    if (segment >= 8) {
+        a.psd = welchPsd(rawSection, spec.sampleRate, segment);
+    }
+}
+
 } // namespace
 
 ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) {
@@ -62,88 +162,10 @@ ContactAnalysis analyseContact(const Model& model, const DynamicResult& result) 
     }
     double sectionFrom = std::numeric_limits<double>::infinity(), sectionTo = -sectionFrom;
     for (const PantographHistory& h : result.pantographs) {
-        PantographAnalysis a;
-        a.name = h.name;
-        a.staticContactForce = h.staticContactForce;
-        a.workingUplift = h.workingUplift;
-        a.wireNames = h.wireNames;
-        a.wireForce.resize(h.wireForce.size());
-        for (double t : out.time) {
-            a.position.push_back(at(h.position, dt, t));
-            a.rawForce.push_back(at(h.force, dt, t));
-            a.meanForce.push_back(meanAround(h.force, dt, t, 0.5 / spec.sampleRate));
-            a.headHeight.push_back(at(h.headHeight, dt, t));
-            const double y = at(h.lateral, dt, t);
-            a.lateral.push_back(y);
-            for (std::size_t w = 0; w < h.wireForce.size(); ++w) {
-                a.wireForce[w].push_back(at(h.wireForce[w], dt, t));
-            }
-        }
-        for (const FilterSpec& f : spec.filters) {
-            FilterBand band;
-            band.low = f.low;
-            band.high = f.high;
-            a.bands.push_back({band, filterZeroPhase(a.meanForce, spec.sampleRate, band)});
-        }
-        a.from = spec.from.value_or(h.position.front());
-        a.to = spec.to.value_or(h.position.back());
+        PantographAnalysis a = sampled(h, spec, out.time, dt);
+        analyseSection(model, h, a);
         sectionFrom = std::min(sectionFrom, a.from);
         sectionTo = std::max(sectionTo, a.to);
-        const std::vector<double>& main = a.bands.empty() ? a.meanForce : a.bands.front().force;
-        const std::vector<double> inSection = select(main, a.position, a.from, a.to);
-        if (inSection.size() < 2) {
-            throw Error("analysis section " + shortNumber(a.from) + ".." + shortNumber(a.to) +
-                        " m holds fewer than 2 samples of pantograph '" + h.name +
-                        "' (analysis.from_m/to_m, dynamics.duration_s)");
-        }
-        a.statistics = forceStatistics(inSection);
-        for (const BandSignal& band : a.bands) {
-            a.bandStatistics.push_back(forceStatistics(select(band.force, a.position, a.from, a.to)));
-        }
-        // Contact loss from the raw force at every time step in the section.
-        int steps = 0, lost = 0;
-        bool wasLost = false;
-        for (std::size_t j = 0; j < h.force.size(); ++j) {
-            if (h.position[j] < a.from || h.position[j] > a.to) {
-                continue;
-            }
-            ++steps;
-            const bool isLost = h.force[j] <= 0.0;
-            lost += isLost ? 1 : 0;
-            a.contactLosses += (isLost && !wasLost) ? 1 : 0;
-            wasLost = isLost;
-        }
-        a.contactLossPercent = steps > 0 ? 100.0 * lost / steps : 0.0;
-        a.statistics.contactLossPercent = a.contactLossPercent;
-        for (ForceStatistics& b : a.bandStatistics) {
-            b.contactLossPercent = a.contactLossPercent; // of the raw force: the same in every band
-        }
-        a.histogram = histogram(inSection, spec.histogramBin);
-        // Per-span statistics for the spans of the first section the pantograph runs on.
-        std::vector<double> supports;
-        for (const SectionSpec& s : model.sections) {
-            double x = s.start;
-            std::vector<double> xs{x};
-            for (double l : s.spanLengths) {
-                xs.push_back(x += l);
-            }
-            if (xs.front() <= a.from + 1e-9 && a.from < xs.back()) {
-                for (double v : xs) {
-                    if (v >= a.from - 1e-9 && v <= a.to + 1e-9) {
-                        supports.push_back(v);
-                    }
-                }
-                break;
-            }
-        }
-        if (supports.size() >= 2) {
-            a.spans = spanStatistics(main, a.position, supports);
-        }
-        const std::vector<double> rawSection = select(a.rawForce, a.position, a.from, a.to);
-        const std::size_t segment = std::min<std::size_t>(rawSection.size(), 256);
-        if (segment >= 8) {
-            a.psd = welchPsd(rawSection, spec.sampleRate, segment);
-        }
         out.pantographs.push_back(std::move(a));
     }
     for (const SupportUplift& u : out.supportUplift) {

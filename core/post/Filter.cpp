@@ -83,79 +83,96 @@ double cascadeMagnitude(const std::vector<Section>& sections, double omega) {
     return m;
 }
 
-Design design(const FilterBand& band, double sampleRate) {
-    validate(band, sampleRate);
-    const int n = band.order;
-    // Two passes square the Butterworth magnitude 1/sqrt(1 + r^(2n)) (r: prewarped frequency over
-    // the one-pass cut-off); it is 1/sqrt(2) where r^(2n) = sqrt(2) - 1.
-    const double q = std::pow(std::numbers::sqrt2 - 1.0, 1.0 / (2.0 * n));
-
-    // liquid-dsp designs the digital Butterworth low-pass (bilinear transform, prewarped cut-off).
-    // A band-pass is that low-pass prototype moved to the band by the digital low-pass to band-pass
-    // transform, done here in double precision: liquid's own transform runs in single precision
-    // and shifts narrow bands far below the Nyquist frequency by up to a few percent.
-    const bool bandPass = band.low > 0.0;
-    double fc = 0.0;       // one-pass low-pass (prototype) cut-off, cycles per sample
+// The one-pass low-pass prototype of a band: its cut-off and where the band-pass transform
+// puts it.
+struct Prototype {
+    bool bandPass = false;
+    double fc = 0.0;       // one-pass low-pass cut-off, cycles per sample
     double c0 = 1.0;       // band-pass centre: cos(w0) = cos((wh + wl) / 2) / cos((wh - wl) / 2)
     double omegaRef = 0.0; // where the gain is normalized to 1, rad per sample
-    if (!bandPass) {
-        fc = std::atan(std::tan(kPi * band.high / sampleRate) / q) / kPi;
+};
+
+Prototype prototype(const FilterBand& band, double sampleRate) {
+    // Two passes square the Butterworth magnitude 1/sqrt(1 + r^(2n)) (r: prewarped frequency over
+    // the one-pass cut-off); it is 1/sqrt(2) where r^(2n) = sqrt(2) - 1.
+    const double q = std::pow(std::numbers::sqrt2 - 1.0, 1.0 / (2.0 * band.order));
+    Prototype p;
+    p.bandPass = band.low > 0.0;
+    if (!p.bandPass) {
+        p.fc = std::atan(std::tan(kPi * band.high / sampleRate) / q) / kPi;
     } else {
         // The transform maps the prototype's prewarped cut-off m = tan(pi fc) to the band edges
         // with m = tan((wh - wl) / 2); widening m by 1/q keeps the centre and meets -3 dB twice.
         const double wl = 2.0 * kPi * band.low / sampleRate;
         const double wh = 2.0 * kPi * band.high / sampleRate;
-        c0 = std::cos(0.5 * (wh + wl)) / std::cos(0.5 * (wh - wl));
-        fc = std::atan(std::tan(0.5 * (wh - wl)) / q) / kPi;
-        omegaRef = std::acos(c0);
+        p.c0 = std::cos(0.5 * (wh + wl)) / std::cos(0.5 * (wh - wl));
+        p.fc = std::atan(std::tan(0.5 * (wh - wl)) / q) / kPi;
+        p.omegaRef = std::acos(p.c0);
     }
-    if (fc < kMinNormalizedCutoff || static_cast<float>(fc) >= 0.5f) {
+    if (p.fc < kMinNormalizedCutoff || static_cast<float>(p.fc) >= 0.5f) {
         throw Error("filter: band " + str(band.low) + " to " + str(band.high) + " Hz cannot be designed at " +
                     str(sampleRate) + " Hz sampling (cut-off too close to 0 or to the Nyquist frequency)");
     }
+    return p;
+}
 
-    const std::size_t lowPassSections = static_cast<std::size_t>(n + 1) / 2;
-    std::vector<float> b(3 * lowPassSections), a(3 * lowPassSections);
+// liquid-dsp designs the digital Butterworth low-pass (bilinear transform, prewarped cut-off).
+std::vector<Section> lowPassSections(int order, double fc) {
+    const std::size_t count = static_cast<std::size_t>(order + 1) / 2;
+    std::vector<float> b(3 * count), a(3 * count);
     // Ripple and stop-band arguments are unused by a Butterworth design but must be positive.
     const int rc = liquid_iirdes(LIQUID_IIRDES_BUTTER, LIQUID_IIRDES_LOWPASS, LIQUID_IIRDES_SOS,
-                                 static_cast<unsigned>(n), static_cast<float>(fc), 0.0f, 1.0f, 60.0f,
+                                 static_cast<unsigned>(order), static_cast<float>(fc), 0.0f, 1.0f, 60.0f,
                                  b.data(), a.data());
     if (rc != LIQUID_OK) {
         throw Error(std::string("filter: liquid-dsp design failed: ") +
                     liquid_error_info(static_cast<liquid_error_code>(rc)));
     }
-
-    std::vector<Section> raw;
-    for (std::size_t i = 0; i < lowPassSections; ++i) {
+    std::vector<Section> sections;
+    for (std::size_t i = 0; i < count; ++i) {
         const double a0 = a[3 * i];
-        const Section s{b[3 * i] / a0, b[3 * i + 1] / a0, b[3 * i + 2] / a0, a[3 * i + 1] / a0,
-                        a[3 * i + 2] / a0};
-        if (!bandPass) {
+        sections.push_back({b[3 * i] / a0, b[3 * i + 1] / a0, b[3 * i + 2] / a0, a[3 * i + 1] / a0, a[3 * i + 2] / a0});
+    }
+    return sections;
+}
+
+// The digital low-pass to band-pass transform, in double precision: liquid's own runs in single
+// precision and shifts narrow bands far below the Nyquist frequency by up to a few percent.
+// Each prototype pole p becomes the two roots of z^2 - c0 (1 + p) z + p; the zeros at z = -1
+// become z = +1 and z = -1.
+void appendBandPass(const Section& s, double c0, std::vector<Section>& out) {
+    const auto bandPassSection = [](double a1, double a2) { return Section{1.0, 0.0, -1.0, a1, a2}; };
+    const double disc = s.a1 * s.a1 - 4.0 * s.a2;
+    if (s.a2 == 0.0 || disc >= 0.0) {
+        // Real prototype poles (the first-order section of an odd order has a2 = 0).
+        const double sq = std::sqrt(std::max(disc, 0.0));
+        std::vector<double> poles{-s.a1};
+        if (s.a2 != 0.0) {
+            poles = {0.5 * (-s.a1 + sq), 0.5 * (-s.a1 - sq)};
+        }
+        for (const double p : poles) {
+            out.push_back(bandPassSection(-c0 * (1.0 + p), p));
+        }
+        return;
+    }
+    // A conjugate pair: the images of p and of conj(p) pair up into two real sections.
+    const std::complex<double> p(-0.5 * s.a1, 0.5 * std::sqrt(-disc));
+    const std::complex<double> t = c0 * (1.0 + p);
+    const std::complex<double> root = std::sqrt(t * t - 4.0 * p);
+    for (const std::complex<double> z : {0.5 * (t + root), 0.5 * (t - root)}) {
+        out.push_back(bandPassSection(-2.0 * z.real(), std::norm(z)));
+    }
+}
+
+Design design(const FilterBand& band, double sampleRate) {
+    validate(band, sampleRate);
+    const Prototype proto = prototype(band, sampleRate);
+    std::vector<Section> raw;
+    for (const Section& s : lowPassSections(band.order, proto.fc)) {
+        if (proto.bandPass) {
+            appendBandPass(s, proto.c0, raw);
+        } else {
             raw.push_back(s);
-            continue;
-        }
-        // Each prototype pole p becomes the two roots of z^2 - c0 (1 + p) z + p; the zeros at
-        // z = -1 become z = +1 and z = -1.
-        const auto bandPassSection = [](double a1, double a2) { return Section{1.0, 0.0, -1.0, a1, a2}; };
-        const double disc = s.a1 * s.a1 - 4.0 * s.a2;
-        if (s.a2 == 0.0 || disc >= 0.0) {
-            // Real prototype poles (the first-order section of an odd order has a2 = 0).
-            const double sq = std::sqrt(std::max(disc, 0.0));
-            std::vector<double> poles{-s.a1};
-            if (s.a2 != 0.0) {
-                poles = {0.5 * (-s.a1 + sq), 0.5 * (-s.a1 - sq)};
-            }
-            for (const double p : poles) {
-                raw.push_back(bandPassSection(-c0 * (1.0 + p), p));
-            }
-            continue;
-        }
-        // A conjugate pair: the images of p and of conj(p) pair up into two real sections.
-        const std::complex<double> p(-0.5 * s.a1, 0.5 * std::sqrt(-disc));
-        const std::complex<double> t = c0 * (1.0 + p);
-        const std::complex<double> root = std::sqrt(t * t - 4.0 * p);
-        for (const std::complex<double> z : {0.5 * (t + root), 0.5 * (t - root)}) {
-            raw.push_back(bandPassSection(-2.0 * z.real(), std::norm(z)));
         }
     }
 
@@ -164,7 +181,7 @@ Design design(const FilterBand& band, double sampleRate) {
     for (Section s : raw) {
         // Unit gain per section at DC (low-pass) or the centre (band-pass), in double precision:
         // the single-precision coefficients would leave a small gain error in the pass band.
-        const double g = std::abs(s.response(omegaRef));
+        const double g = std::abs(s.response(proto.omegaRef));
         if (!(g > 0.0) || !std::isfinite(g)) {
             throw Error("filter: liquid-dsp returned a degenerate section");
         }
@@ -178,7 +195,6 @@ Design design(const FilterBand& band, double sampleRate) {
         slowest = std::max(slowest, r);
         d.sections.push_back(s);
     }
-    const std::size_t sectionCount = d.sections.size();
 
     // Check the design on its actual two-pass response at the requested cut-off(s).
     const double target = 1.0 / std::numbers::sqrt2;
@@ -196,7 +212,7 @@ Design design(const FilterBand& band, double sampleRate) {
     // Odd reflection over ten time constants of the slowest pole: its start-up transient has
     // decayed to e^-10 when the real signal begins.
     const double tau = slowest > 0.0 ? -1.0 / std::log(slowest) : 1.0;
-    d.padding = static_cast<int>(std::ceil(10.0 * tau)) + 6 * static_cast<int>(sectionCount);
+    d.padding = static_cast<int>(std::ceil(10.0 * tau)) + 6 * static_cast<int>(d.sections.size());
     return d;
 }
 

@@ -155,6 +155,39 @@ void estimateErrors(LadderResult& r) {
     }
 }
 
+namespace {
+
+// One complete job of a discretized model: its level record and the values of the quantities.
+LadderLevel runLevel(const Model& m, std::vector<double>& values, ProgressObserver* observer, std::stop_token stop,
+                     bool allowLarge) {
+    LadderLevel level;
+    level.element_m = elementLength(m);
+    level.timeStep_s = dynamicTimeStep(m);
+    const auto start = std::chrono::steady_clock::now();
+    const JobResult job = runJob(m, true, observer, stop, allowLarge);
+    level.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    level.dofs = job.dynamics->dofs;
+    level.steps = job.dynamics->steps;
+    level.dynamics_s = job.dynamics->wallSeconds;
+    level.simulated_s = job.dynamics->simulated;
+    values = levelValues(m, job);
+    return level;
+}
+
+} // namespace
+
+RuleLevel runRuleLevel(const Model& model, double accuracy, bool allowLarge) {
+    Model m = model;
+    m.discretization.accuracy = accuracy;
+    m.dynamics.courant.reset();
+    m.dynamics.timeStep.reset();
+    RuleLevel r;
+    r.accuracy = accuracy;
+    r.level = runLevel(m, r.values, nullptr, {}, allowLarge);
+    r.level.timeStepCapped = chooseDiscretization(m, accuracy).timeStepCapped;
+    return r;
+}
+
 LadderResult runLadder(const Model& model, const LadderOptions& options, ProgressObserver* observer,
                        std::stop_token stop) {
     if (options.levels < 2 || options.levels > 8) {
@@ -177,19 +210,12 @@ LadderResult runLadder(const Model& model, const LadderOptions& options, Progres
     defineQuantities(r, model);
     for (int k = 0; k < options.levels; ++k) {
         const double factor = std::exp2(options.levels - 1 - k);
-        LadderLevel level;
+        const Model m = withDiscretization(model, h * factor, std::min(dt * factor, dtBound));
+        std::vector<double> values;
+        LadderLevel level = runLevel(m, values, observer, stop, options.allowLarge);
         level.element_m = h * factor;
         level.timeStep_s = std::min(dt * factor, dtBound);
         level.timeStepCapped = dt * factor > dtBound;
-        const Model m = withDiscretization(model, level.element_m, level.timeStep_s);
-        const auto start = std::chrono::steady_clock::now();
-        const JobResult job = runJob(m, true, observer, stop, options.allowLarge);
-        level.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        level.dofs = job.dynamics->dofs;
-        level.steps = job.dynamics->steps;
-        level.dynamics_s = job.dynamics->wallSeconds;
-        level.simulated_s = job.dynamics->simulated;
-        const std::vector<double> values = levelValues(m, job);
         for (std::size_t i = 0; i < r.quantities.size() && i < values.size(); ++i) {
             r.quantities[i].value.push_back(values[i]);
         }
@@ -333,7 +359,39 @@ std::vector<std::pair<std::string, std::vector<double>>> differencesByOwner(cons
     return out;
 }
 
-std::string timeToAnswerMarkdown(const LadderResult& r, const std::string& title) {
+namespace {
+
+// The rule's run against the ladder's finest level: the largest relative difference over the
+// judged quantities with its label, and the largest per owner (in the order of `owners`).
+std::pair<FinestDifference, std::vector<double>>
+ruleDifferences(const LadderResult& r, const RuleLevel& rule,
+                const std::vector<std::pair<std::string, std::vector<double>>>& owners) {
+    FinestDifference worst;
+    std::vector<double> byOwner(owners.size(), 0.0);
+    for (std::size_t i = 0; i < r.quantities.size() && i < rule.values.size(); ++i) {
+        const ConvergenceQuantity& q = r.quantities[i];
+        if (q.scaleName.empty() || q.value.empty()) {
+            continue;
+        }
+        const double d = std::abs(rule.values[i] - q.value.back());
+        const double rel = q.scale > 0.0 ? d / q.scale : d;
+        if (rel > worst.relative || worst.quantity.empty()) {
+            worst = {rel, q.label};
+        }
+        const std::size_t slash = q.key.find('/');
+        const std::string owner = slash == std::string::npos ? q.label : q.key.substr(0, slash);
+        for (std::size_t o = 0; o < owners.size(); ++o) {
+            if (owners[o].first == owner) {
+                byOwner[o] = std::max(byOwner[o], rel);
+            }
+        }
+    }
+    return {worst, byOwner};
+}
+
+} // namespace
+
+std::string timeToAnswerMarkdown(const LadderResult& r, const std::string& title, const RuleLevel* rule) {
     const std::vector<FinestDifference> diff = differencesToFinest(r);
     const auto owners = differencesByOwner(r);
     std::ostringstream out;
@@ -350,21 +408,37 @@ std::string timeToAnswerMarkdown(const LadderResult& r, const std::string& title
     }
     out << "\n";
     const double finestWall = r.levels.empty() ? 0.0 : r.levels.back().wall_s;
-    for (std::size_t k = 0; k < r.levels.size(); ++k) {
-        const LadderLevel& l = r.levels[k];
-        std::snprintf(buf, sizeof buf, "| %.4g | %.4g%s | %d | %.2f | %.2f | %.1f× | %.2f %% (%s) |", l.element_m,
-                      l.timeStep_s, l.timeStepCapped ? " (capped)" : "", l.dofs, l.wall_s,
+    const auto row = [&](const LadderLevel& l, const std::string& prefix, const FinestDifference& d,
+                         const std::vector<double>& perOwner) {
+        std::snprintf(buf, sizeof buf, "| %s%.4g | %.4g%s | %d | %.2f | %.2f | %.1f× | %.2f %% (%s) |", prefix.c_str(),
+                      l.element_m, l.timeStep_s, l.timeStepCapped ? " (capped)" : "", l.dofs, l.wall_s,
                       l.wall_s > 0 ? l.simulated_s / l.wall_s : 0.0, l.wall_s > 0 ? finestWall / l.wall_s : 0.0,
-                      100.0 * diff[k].relative, diff[k].quantity.c_str());
+                      100.0 * d.relative, d.quantity.c_str());
         out << buf;
-        for (const auto& owner : owners) {
-            std::snprintf(buf, sizeof buf, " %.2f %% |", 100.0 * owner.second[k]);
+        for (const double v : perOwner) {
+            std::snprintf(buf, sizeof buf, " %.2f %% |", 100.0 * v);
             out << buf;
         }
         out << "\n";
+    };
+    for (std::size_t k = 0; k < r.levels.size(); ++k) {
+        std::vector<double> perOwner;
+        for (const auto& owner : owners) {
+            perOwner.push_back(owner.second[k]);
+        }
+        row(r.levels[k], "", diff[k], perOwner);
+    }
+    if (rule) {
+        const auto [worst, perOwner] = ruleDifferences(r, *rule, owners);
+        std::snprintf(buf, sizeof buf, "rule for %g %%: ", 100.0 * rule->accuracy);
+        row(rule->level, buf, worst, perOwner);
     }
     out << "\nσ and the uplift relative to themselves; Fm, Fm ± 3σ and the actual extremes relative to Fm. "
-           "The last columns: the largest difference of each pantograph's statistics, and of the uplift.\n";
+           "The last columns: the largest difference of each pantograph's statistics, and of the uplift.";
+    if (rule) {
+        out << " The last row: the accuracy rule's own choice of element and step (docs/theory.md).";
+    }
+    out << "\n";
     return out.str();
 }
 

@@ -66,6 +66,16 @@ struct LadderResult {
 LadderResult runLadder(const Model& model, const LadderOptions& options, ProgressObserver* observer = nullptr,
                        std::stop_token stop = {});
 
+// A run of the model at the accuracy rule's discretization for `accuracy` (model/
+// DiscretizationRule.h), with the values of the ladder's quantities: the time-to-answer
+// table's row of the rule, judged against a ladder's finest level.
+struct RuleLevel {
+    double accuracy = 0.0;
+    LadderLevel level;
+    std::vector<double> values; // in the order of LadderResult::quantities
+};
+RuleLevel runRuleLevel(const Model& model, double accuracy, bool allowLarge = false);
+
 // Fills estimatedError, extrapolated, order and scale of every quantity and the chosen level
 // from the values (used by runLadder; separate so that it can be tested on known sequences).
 void estimateErrors(LadderResult& result);
@@ -78,8 +88,9 @@ struct FinestDifference {
 };
 std::vector<FinestDifference> differencesToFinest(const LadderResult& result);
 // Markdown: per level element, time step, DOFs, wall time, real-time factor and the largest
-// relative difference from the finest level.
-std::string timeToAnswerMarkdown(const LadderResult& result, const std::string& title);
+// relative difference from the finest level; with `rule`, a last row for the rule's run.
+std::string timeToAnswerMarkdown(const LadderResult& result, const std::string& title,
+                                 const RuleLevel* rule = nullptr);
 
 // Markdown table of the ladder (one row per quantity, one column per level).
 std::string ladderMarkdown(const LadderResult& result, const std::string& title);

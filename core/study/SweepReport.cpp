@@ -218,30 +218,39 @@ std::string sweepMarkdown(const PreparedStudy& study, const std::vector<CaseResu
     return md;
 }
 
-std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& results) {
-    constexpr double width = 640.0, height = 400.0;
-    constexpr double left = 70.0, right = 20.0, top = 40.0, bottom = 60.0;
-    constexpr double plotW = width - left - right, plotH = height - top - bottom;
+namespace {
+
+constexpr double kSvgWidth = 640.0, kSvgHeight = 400.0;
+constexpr double kLeft = 70.0, kRight = 20.0, kTop = 40.0, kBottom = 60.0;
+constexpr double kPlotW = kSvgWidth - kLeft - kRight, kPlotH = kSvgHeight - kTop - kBottom;
+
+struct SweepPoint {
+    double x, mean, std;
+};
+
+// An SVG document being written, with one format buffer.
+struct Svg {
+    std::string out;
     char buf[256];
-    std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"400\" viewBox=\"0 0 640 400\" "
-                      "font-family=\"sans-serif\" font-size=\"12\">\n"
-                      "<rect width=\"640\" height=\"400\" fill=\"white\"/>\n";
-    const auto text = [&](double x, double y, const std::string& s, const char* anchor, const char* extra = "") {
+    void text(double x, double y, const std::string& s, const char* anchor, const char* extra = "") {
         std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\"%s>", x, y, anchor, extra);
-        svg += buf + xmlEscaped(s) + "</text>\n";
-    };
+        out += buf + xmlEscaped(s) + "</text>\n";
+    }
+};
 
+// The plot's axes: ranges with round ticks, and the maps to SVG coordinates.
+struct PlotAxes {
+    double xLo = 0.0, xHi = 0.0, yLo = 0.0, yHi = 0.0;
+    std::vector<double> xTicks, yTicks;
+    double px(double x) const { return kLeft + (x - xLo) / (xHi - xLo) * kPlotW; }
+    double py(double y) const { return kTop + kPlotH - (y - yLo) / (yHi - yLo) * kPlotH; }
+};
+
+// The cases along the first parameter, the others held at the values of case 1, sorted by x.
+std::vector<SweepPoint> sweepPoints(const PreparedStudy& study, const std::vector<CaseResult>& results, bool numeric,
+                                    const std::string& pantograph) {
     const ParameterSpec& param = study.spec.parameters.front();
-    const bool numeric = std::all_of(param.values.begin(), param.values.end(),
-                                     [](const ParameterValue& v) { return v.number.has_value(); });
-    const std::string pantograph = study.pantographs.empty() ? std::string() : study.pantographs.front();
-
-    // The cases along the first parameter, the others held at the values of case 1.
-    struct Point {
-        double x, mean, std;
-    };
-    std::vector<Point> points;
+    std::vector<SweepPoint> points;
     for (const CaseResult& r : results) {
         const StudyCase& c = caseOf(study, r);
         bool onLine = true; // random cases differ in every parameter: all are drawn
@@ -254,23 +263,19 @@ std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& 
             points.push_back({numeric ? *param.values[k].number : static_cast<double>(k), row->mean, row->std});
         }
     }
-    std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
+    std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
+    return points;
+}
 
-    const std::string axisName = parameterLabel(param.path); // "train speed [km/h]", not the pointer
-    text(width / 2, 22, "Contact force of " + (pantograph.empty() ? std::string("-") : pantograph) + " against " +
-                            axisName.substr(0, axisName.find(" [")), "middle", " font-size=\"14\"");
-    if (points.empty()) {
-        text(width / 2, height / 2, "no finished case with a pantograph to plot", "middle");
-        return svg + "</svg>\n";
-    }
-
+// x over the points (or the value indices of a non-numeric parameter), y over Fm +- 3 sigma.
+PlotAxes plotAxes(const std::vector<SweepPoint>& points, const ParameterSpec& param, bool numeric) {
     double xLo = points.front().x, xHi = points.back().x;
     if (!numeric) {
         xLo = 0.0;
         xHi = static_cast<double>(param.values.size() - 1);
     }
     double yLo = std::numeric_limits<double>::infinity(), yHi = -yLo;
-    for (const Point& p : points) {
+    for (const SweepPoint& p : points) {
         yLo = std::min(yLo, p.mean - 3.0 * p.std);
         yHi = std::max(yHi, p.mean + 3.0 * p.std);
     }
@@ -284,48 +289,52 @@ std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& 
     };
     widen(xLo, xHi);
     widen(yLo, yHi);
-    double axisXLo = xLo, axisXHi = xHi, axisYLo = 0.0, axisYHi = 0.0;
-    std::vector<double> xTicks;
+    PlotAxes axes;
+    axes.xLo = xLo;
+    axes.xHi = xHi;
     if (numeric) {
-        xTicks = niceTicks(xLo, xHi, axisXLo, axisXHi);
+        axes.xTicks = niceTicks(xLo, xHi, axes.xLo, axes.xHi);
     } else {
-        axisXLo = -0.5;
-        axisXHi = static_cast<double>(param.values.size()) - 0.5;
+        axes.xLo = -0.5;
+        axes.xHi = static_cast<double>(param.values.size()) - 0.5;
         for (std::size_t k = 0; k < param.values.size(); ++k) {
-            xTicks.push_back(static_cast<double>(k));
+            axes.xTicks.push_back(static_cast<double>(k));
         }
     }
-    const std::vector<double> yTicks = niceTicks(yLo, yHi, axisYLo, axisYHi);
-    const auto px = [&](double x) { return left + (x - axisXLo) / (axisXHi - axisXLo) * plotW; };
-    const auto py = [&](double y) { return top + plotH - (y - axisYLo) / (axisYHi - axisYLo) * plotH; };
+    axes.yTicks = niceTicks(yLo, yHi, axes.yLo, axes.yHi);
+    return axes;
+}
 
-    // Grid, ticks and labels.
-    for (double t : yTicks) {
-        std::snprintf(buf, sizeof buf,
+// Grid, ticks, tick labels, frame and axis titles.
+void drawFrame(Svg& svg, const PlotAxes& axes, const ParameterSpec& param, bool numeric, const std::string& axisName) {
+    for (double t : axes.yTicks) {
+        std::snprintf(svg.buf, sizeof svg.buf,
                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#dddddd\"/>\n"
                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n",
-                      left, py(t), left + plotW, py(t), left - 5, py(t), left, py(t));
-        svg += buf;
-        text(left - 8, py(t) + 4, tickLabel(t), "end");
+                      kLeft, axes.py(t), kLeft + kPlotW, axes.py(t), kLeft - 5, axes.py(t), kLeft, axes.py(t));
+        svg.out += svg.buf;
+        svg.text(kLeft - 8, axes.py(t) + 4, tickLabel(t), "end");
     }
-    for (std::size_t k = 0; k < xTicks.size(); ++k) {
-        const double t = xTicks[k];
-        std::snprintf(buf, sizeof buf,
+    for (std::size_t k = 0; k < axes.xTicks.size(); ++k) {
+        const double x = axes.px(axes.xTicks[k]);
+        std::snprintf(svg.buf, sizeof svg.buf,
                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#dddddd\"/>\n"
                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>\n",
-                      px(t), top, px(t), top + plotH, px(t), top + plotH, px(t), top + plotH + 5);
-        svg += buf;
-        text(px(t), top + plotH + 18, numeric ? tickLabel(t) : param.values[k].label(), "middle");
+                      x, kTop, x, kTop + kPlotH, x, kTop + kPlotH, x, kTop + kPlotH + 5);
+        svg.out += svg.buf;
+        svg.text(x, kTop + kPlotH + 18, numeric ? tickLabel(axes.xTicks[k]) : param.values[k].label(), "middle");
     }
-    std::snprintf(buf, sizeof buf, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
-                                   "stroke=\"black\"/>\n", left, top, plotW, plotH);
-    svg += buf;
-    text(left + plotW / 2, height - 15, axisName, "middle");
+    std::snprintf(svg.buf, sizeof svg.buf, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
+                                           "stroke=\"black\"/>\n", kLeft, kTop, kPlotW, kPlotH);
+    svg.out += svg.buf;
+    svg.text(kLeft + kPlotW / 2, kSvgHeight - 15, axisName, "middle");
     // text() formats into buf itself: the rotation needs its own storage.
-    const std::string rotation = " transform=\"rotate(-90 18 " + tickLabel(top + plotH / 2) + ")\"";
-    text(18, top + plotH / 2, "contact force (N)", "middle", rotation.c_str());
+    const std::string rotation = " transform=\"rotate(-90 18 " + tickLabel(kTop + kPlotH / 2) + ")\"";
+    svg.text(18, kTop + kPlotH / 2, "contact force (N)", "middle", rotation.c_str());
+}
 
-    // Curves: mean solid, statistical extremes dashed.
+// Curves (mean solid, statistical extremes dashed) and their legend, top right in the plot.
+void drawCurves(Svg& svg, const PlotAxes& axes, const std::vector<SweepPoint>& points) {
     struct Curve {
         double sigmas;
         const char* colour;
@@ -337,30 +346,56 @@ std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& 
                                           {-3.0, "#c0392b", "2 3", "Fm − 3σ"}}};
     for (const Curve& c : curves) {
         std::string pts;
-        for (const Point& p : points) {
-            std::snprintf(buf, sizeof buf, "%s%.1f,%.1f", pts.empty() ? "" : " ", px(p.x), py(p.mean + c.sigmas * p.std));
-            pts += buf;
+        for (const SweepPoint& p : points) {
+            std::snprintf(svg.buf, sizeof svg.buf, "%s%.1f,%.1f", pts.empty() ? "" : " ", axes.px(p.x),
+                          axes.py(p.mean + c.sigmas * p.std));
+            pts += svg.buf;
         }
-        svg += std::string("<polyline fill=\"none\" stroke=\"") + c.colour + "\" stroke-width=\"2\"" +
-               (*c.dash ? std::string(" stroke-dasharray=\"") + c.dash + "\"" : std::string()) + " points=\"" + pts +
-               "\"/>\n";
-        for (const Point& p : points) {
-            std::snprintf(buf, sizeof buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>\n", px(p.x),
-                          py(p.mean + c.sigmas * p.std), c.colour);
-            svg += buf;
+        svg.out += std::string("<polyline fill=\"none\" stroke=\"") + c.colour + "\" stroke-width=\"2\"" +
+                   (*c.dash ? std::string(" stroke-dasharray=\"") + c.dash + "\"" : std::string()) + " points=\"" +
+                   pts + "\"/>\n";
+        for (const SweepPoint& p : points) {
+            std::snprintf(svg.buf, sizeof svg.buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>\n",
+                          axes.px(p.x), axes.py(p.mean + c.sigmas * p.std), c.colour);
+            svg.out += svg.buf;
         }
     }
-    // Legend, top right inside the plot.
     for (std::size_t k = 0; k < curves.size(); ++k) {
-        const double y = top + 16 + 16 * static_cast<double>(k);
-        const double x = left + plotW - 110;
-        std::snprintf(buf, sizeof buf, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                                       "stroke-width=\"2\"%s/>\n", x, y - 4, x + 24, y - 4, curves[k].colour,
+        const double y = kTop + 16 + 16 * static_cast<double>(k);
+        const double x = kLeft + kPlotW - 110;
+        std::snprintf(svg.buf, sizeof svg.buf, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                                               "stroke-width=\"2\"%s/>\n", x, y - 4, x + 24, y - 4, curves[k].colour,
                       *curves[k].dash ? (std::string(" stroke-dasharray=\"") + curves[k].dash + "\"").c_str() : "");
-        svg += buf;
-        text(x + 30, y, curves[k].label, "start");
+        svg.out += svg.buf;
+        svg.text(x + 30, y, curves[k].label, "start");
     }
-    return svg + "</svg>\n";
+}
+
+} // namespace
+
+std::string sweepSvg(const PreparedStudy& study, const std::vector<CaseResult>& results) {
+    Svg svg;
+    svg.out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+              "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"400\" viewBox=\"0 0 640 400\" "
+              "font-family=\"sans-serif\" font-size=\"12\">\n"
+              "<rect width=\"640\" height=\"400\" fill=\"white\"/>\n";
+    const ParameterSpec& param = study.spec.parameters.front();
+    const bool numeric = std::all_of(param.values.begin(), param.values.end(),
+                                     [](const ParameterValue& v) { return v.number.has_value(); });
+    const std::string pantograph = study.pantographs.empty() ? std::string() : study.pantographs.front();
+    const std::vector<SweepPoint> points = sweepPoints(study, results, numeric, pantograph);
+    const std::string axisName = parameterLabel(param.path); // "train speed [km/h]", not the pointer
+    svg.text(kSvgWidth / 2, 22, "Contact force of " + (pantograph.empty() ? std::string("-") : pantograph) +
+                                    " against " + axisName.substr(0, axisName.find(" [")), "middle",
+             " font-size=\"14\"");
+    if (points.empty()) {
+        svg.text(kSvgWidth / 2, kSvgHeight / 2, "no finished case with a pantograph to plot", "middle");
+        return svg.out + "</svg>\n";
+    }
+    const PlotAxes axes = plotAxes(points, param, numeric);
+    drawFrame(svg, axes, param, numeric, axisName);
+    drawCurves(svg, axes, points);
+    return svg.out + "</svg>\n";
 }
 
 void writeSweepOutputs(const PreparedStudy& study, const std::vector<CaseResult>& results,
