@@ -45,10 +45,10 @@ std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, 
             if (accuracy) {
                 rule = study::runRuleLevel(m, *accuracy);
             }
+            const std::string mass(json::nameOf(m.discretization.mass, modelformat::kMassMatrices));
             const std::string title = std::string(plane == Plane::Vertical ? "vertical plane" : "3D") + ", " +
                                       (f == Formulation::Transverse ? "transverse" : "full") + " formulation, " +
-                                      m.dynamics.integrator.name + ", " + std::string(json::nameOf(m.discretization.mass, modelformat::kMassMatrices)) +
-                                      " mass";
+                                      m.dynamics.integrator.name + ", " + mass + " mass";
             const std::string table = study::timeToAnswerMarkdown(r, title, rule ? &*rule : nullptr);
             std::printf("%s\n", table.c_str());
             std::fflush(stdout);
@@ -57,10 +57,6 @@ std::string timeToAnswer(const Model& etalon, const std::vector<Plane>& planes, 
     }
     return md;
 }
-
-} // namespace
-
-} // namespace
 
 // The etalon with the scheme and mass matrix of --integrator and --mass-matrix.
 Model benchModel(const BenchOptions& options) {
@@ -84,6 +80,8 @@ Model benchModel(const BenchOptions& options) {
     }
     return etalon;
 }
+
+} // namespace
 
 int benchCommand(const BenchOptions& options) {
     const Model etalon = benchModel(options);
