@@ -19,6 +19,7 @@
 #include <QGuiApplication>
 #include <QMap>
 #include <QMessageBox>
+#include <QSize>
 #include <QTimer>
 
 #include <algorithm>
@@ -63,41 +64,99 @@ bool runStudy(catenary::ui::MainWindow& window, const QString& studyFile, bool o
     return !cancelled;
 }
 
-} // namespace
-
-int main(int argc, char* argv[]) {
-    catenary::ui::LineView3D::setDefaultSurfaceFormat();
-
-    // Without a display Qt aborts in the QApplication constructor. --help and --version need
-    // none; anything else gets a one-line hint instead of the abort.
+// Without a display Qt aborts in the QApplication constructor. --help and --version need none;
+// anything else gets a one-line hint instead of the abort: the exit code then, else 0.
+int checkDisplay(int argc, char* argv[]) {
     const auto env = [](const char* name) {
         const char* value = std::getenv(name);
         return value != nullptr && *value != '\0';
     };
-    if (!env("DISPLAY") && !env("WAYLAND_DISPLAY") && !env("QT_QPA_PLATFORM")) {
-        bool onlyInformation = false, platformGiven = false;
-        for (int i = 1; i < argc; ++i) {
-            const std::string_view arg(argv[i]);
-            onlyInformation = onlyInformation || arg == "-h" || arg == "--help" || arg == "--help-all" ||
-                              arg == "-v" || arg == "--version";
-            platformGiven = platformGiven || arg == "-platform" || arg == "--platform";
-        }
-        if (onlyInformation) {
-            setenv("QT_QPA_PLATFORM", "offscreen", 1);
-        } else if (!platformGiven) {
-            std::fprintf(stderr, "catenary-studio: no display (DISPLAY is not set): run it on a desktop or under "
-                                 "xvfb-run -a (for a report without the window: catenary-cli report)\n");
-            return 2;
+    if (env("DISPLAY") || env("WAYLAND_DISPLAY") || env("QT_QPA_PLATFORM")) {
+        return 0;
+    }
+    bool onlyInformation = false, platformGiven = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        onlyInformation = onlyInformation || arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" ||
+                          arg == "--version";
+        platformGiven = platformGiven || arg == "-platform" || arg == "--platform";
+    }
+    if (onlyInformation) {
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    } else if (!platformGiven) {
+        std::fprintf(stderr, "catenary-studio: no display (DISPLAY is not set): run it on a desktop or under "
+                             "xvfb-run -a (for a report without the window: catenary-cli report)\n");
+        return 2;
+    }
+    return 0;
+}
+
+// The unattended switches (docs/user-guide.md, "Unattended use").
+struct Options {
+    QCommandLineOption run{QStringLiteral("run"), QStringLiteral("Run the model after loading it")};
+    QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                  QStringLiteral("Save the window as PNG once loaded (and run), then exit"),
+                                  QStringLiteral("FILE.png")};
+    QCommandLineOption duringRun{
+        QStringLiteral("screenshot-during-run"),
+        QStringLiteral("With --run: take the --screenshot this many seconds after the run starts (the --tab is shown "
+                       "then), while the run goes, instead of after it"),
+        QStringLiteral("SECONDS")};
+    QCommandLineOption errorEstimate{
+        QStringLiteral("error-estimate"),
+        QStringLiteral("With --run: a dynamic run with the error estimate (Run > with error estimate)")};
+    QCommandLineOption tab{
+        QStringLiteral("tab"),
+        QStringLiteral("Show a tab or chart: %1").arg(catenary::ui::MainWindow::tabNames().join(QStringLiteral(", "))),
+        QStringLiteral("NAME")};
+    QCommandLineOption select{
+        QStringLiteral("select"),
+        QStringLiteral("Select a model tree item for the editor: model, section, wire, pantograph-model, train, "
+                       "pantograph, analysis, discretization, dynamics, geometry-deviations"),
+        QStringLiteral("ITEM")};
+    QCommandLineOption frame{QStringLiteral("frame"),
+                             QStringLiteral("Show the animation frame at this fraction (0-1) of the run"),
+                             QStringLiteral("F")};
+    QCommandLineOption follow{QStringLiteral("follow"), QStringLiteral("3D view: follow the leading pantograph")};
+    QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Window size, e.g. 1200x700"),
+                            QStringLiteral("WxH")};
+    QCommandLineOption report{
+        QStringLiteral("report"),
+        QStringLiteral("Export the PDF report (File > Export report) once loaded and run, then exit; needs --run"),
+        QStringLiteral("FILE.pdf")};
+    QCommandLineOption dxf{
+        QStringLiteral("dxf"), QStringLiteral("Export the DXF drawing (File > Export DXF) once loaded (and run), then exit"),
+        QStringLiteral("FILE.dxf")};
+    QCommandLineOption modelProblem{
+        QStringLiteral("model-problem"),
+        QStringLiteral("Run model problem N (1-3) with the three integrators on the model-problems page and show it"),
+        QStringLiteral("N")};
+    QCommandLineOption compare{
+        QStringLiteral("compare"),
+        QStringLiteral("Compare with the run in this results folder on the Compare tab (repeatable; the opened "
+                       "folder or the run of --run comes first)"),
+        QStringLiteral("RESULTS_FOLDER")};
+    QCommandLineOption animation{
+        QStringLiteral("animation"),
+        QStringLiteral("Save the 3D view's animation (File > Export animation) after --run, then exit; the extension "
+                       "chooses the format: .%1; the frames take the --size")
+            .arg(catenary::ui::animationExtensions().join(QStringLiteral(", ."))),
+        QStringLiteral("FILE")};
+    QCommandLineOption study{
+        QStringLiteral("study"),
+        QStringLiteral("Run the parameter study of a study file (catenary-cli sweep) on the Study page: on MODEL.json "
+                       "when given, else on the study's model"),
+        QStringLiteral("STUDY.json")};
+
+    void addTo(QCommandLineParser& parser) const {
+        for (const QCommandLineOption* o : {&compare, &modelProblem, &study, &run, &duringRun, &errorEstimate, &tab,
+                                            &select, &frame, &follow, &size, &screenshot, &report, &dxf, &animation}) {
+            parser.addOption(*o);
         }
     }
+};
 
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("CatenaryStudio"));
-    QApplication::setApplicationName(QStringLiteral("catenary-studio"));
-    QApplication::setApplicationDisplayName(QStringLiteral("Catenary Studio"));
-    QApplication::setApplicationVersion(QStringLiteral(CATENARY_VERSION));
-
-    QCommandLineParser parser;
+void describe(QCommandLineParser& parser) {
     parser.setApplicationDescription(
         QStringLiteral("Design and dynamic simulation of overhead contact lines\n"
                        "Examples:\n"
@@ -109,76 +168,230 @@ int main(int argc, char* argv[]) {
     parser.addPositionalArgument(QStringLiteral("model"),
                                  QStringLiteral("Model file (.json) or results folder (its model and saved run) to open"),
                                  QStringLiteral("[MODEL.json|RESULTS_FOLDER]"));
-    const QCommandLineOption runOption(QStringLiteral("run"), QStringLiteral("Run the model after loading it"));
-    const QCommandLineOption screenshotOption(
-        QStringLiteral("screenshot"), QStringLiteral("Save the window as PNG once loaded (and run), then exit"),
-        QStringLiteral("FILE.png"));
-    const QCommandLineOption duringRunOption(
-        QStringLiteral("screenshot-during-run"),
-        QStringLiteral("With --run: take the --screenshot this many seconds after the run starts (the --tab is shown "
-                       "then), while the run goes, instead of after it"),
-        QStringLiteral("SECONDS"));
-    const QCommandLineOption errorEstimateOption(
-        QStringLiteral("error-estimate"),
-        QStringLiteral("With --run: a dynamic run with the error estimate (Run > with error estimate)"));
-    const QCommandLineOption tabOption(
-        QStringLiteral("tab"),
-        QStringLiteral("Show a tab or chart: %1").arg(catenary::ui::MainWindow::tabNames().join(QStringLiteral(", "))),
-        QStringLiteral("NAME"));
-    const QCommandLineOption selectOption(
-        QStringLiteral("select"),
-        QStringLiteral("Select a model tree item for the editor: model, section, wire, pantograph-model, train, "
-                       "pantograph, analysis, discretization, dynamics, geometry-deviations"),
-        QStringLiteral("ITEM"));
-    const QCommandLineOption frameOption(
-        QStringLiteral("frame"), QStringLiteral("Show the animation frame at this fraction (0-1) of the run"),
-        QStringLiteral("F"));
-    const QCommandLineOption followOption(QStringLiteral("follow"),
-                                          QStringLiteral("3D view: follow the leading pantograph"));
-    const QCommandLineOption sizeOption(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1200x700"),
-                                        QStringLiteral("WxH"));
-    const QCommandLineOption reportOption(
-        QStringLiteral("report"),
-        QStringLiteral("Export the PDF report (File > Export report) once loaded and run, then exit; needs --run"),
-        QStringLiteral("FILE.pdf"));
-    const QCommandLineOption dxfOption(
-        QStringLiteral("dxf"), QStringLiteral("Export the DXF drawing (File > Export DXF) once loaded (and run), then exit"),
-        QStringLiteral("FILE.dxf"));
-    const QCommandLineOption modelProblemOption(
-        QStringLiteral("model-problem"),
-        QStringLiteral("Run model problem N (1-3) with the three integrators on the model-problems page and show it"),
-        QStringLiteral("N"));
-    const QCommandLineOption compareOption(
-        QStringLiteral("compare"),
-        QStringLiteral("Compare with the run in this results folder on the Compare tab (repeatable; the opened "
-                       "folder or the run of --run comes first)"),
-        QStringLiteral("RESULTS_FOLDER"));
-    parser.addOption(compareOption);
-    const QCommandLineOption animationOption(
-        QStringLiteral("animation"),
-        QStringLiteral("Save the 3D view's animation (File > Export animation) after --run, then exit; the extension "
-                       "chooses the format: .%1; the frames take the --size")
-            .arg(catenary::ui::animationExtensions().join(QStringLiteral(", ."))),
-        QStringLiteral("FILE"));
-    const QCommandLineOption studyOption(
-        QStringLiteral("study"),
-        QStringLiteral("Run the parameter study of a study file (catenary-cli sweep) on the Study page: on MODEL.json "
-                       "when given, else on the study's model"),
-        QStringLiteral("STUDY.json"));
-    parser.addOption(modelProblemOption);
-    parser.addOption(studyOption);
-    parser.addOption(runOption);
-    parser.addOption(duringRunOption);
-    parser.addOption(errorEstimateOption);
-    parser.addOption(tabOption);
-    parser.addOption(selectOption);
-    parser.addOption(frameOption);
-    parser.addOption(followOption);
-    parser.addOption(sizeOption);
-    parser.addOption(screenshotOption);
-    parser.addOption(reportOption);
-    parser.addOption(dxfOption);
-    parser.addOption(animationOption);
+}
+
+// --size WxH: false (and the message printed) when it is not of that form.
+bool parseSize(const QString& text, QSize& size) {
+    const QStringList parts = text.split(QLatin1Char('x'));
+    if (parts.size() == 2 && parts[0].toInt() > 100 && parts[1].toInt() > 100) {
+        size = QSize(parts[0].toInt(), parts[1].toInt());
+        return true;
+    }
+    std::fprintf(stderr, "catenary-studio: --size expects WxH, e.g. 1200x700\n");
+    return false;
+}
+
+// --run: runs the opened model and waits for it; with --screenshot-during-run the picture of
+// the running job (the live contact-force chart) is taken while it goes. The run's success.
+bool runModel(catenary::ui::MainWindow& window, const QCommandLineParser& parser, const Options& o,
+              const bool& errorPrinted, bool& shotDuringRun) {
+    QEventLoop loop;
+    bool succeeded = false;
+    QObject::connect(&window, &catenary::ui::MainWindow::runFinished, &loop, [&](bool result) {
+        succeeded = result;
+        loop.quit();
+    });
+    const bool dynamics = window.document()->model().dynamics.enabled;
+    window.setErrorEstimate(parser.isSet(o.errorEstimate));
+    if (parser.isSet(o.duringRun) && parser.isSet(o.screenshot)) {
+        const int ms = static_cast<int>(1000.0 * std::max(0.0, parser.value(o.duringRun).toDouble()));
+        QTimer::singleShot(ms, &window, [&window, &parser, &o] {
+            if (parser.isSet(o.tab)) {
+                window.showTab(parser.value(o.tab));
+            }
+        });
+        QTimer::singleShot(ms + 300, &window, [&window, &parser, &o, &shotDuringRun] {
+            shotDuringRun = window.saveScreenshot(parser.value(o.screenshot));
+        });
+    }
+    if (window.startRun(dynamics)) {
+        loop.exec();
+    }
+    if (!succeeded && !errorPrinted) {
+        std::fprintf(stderr, "catenary-studio: the run did not succeed\n");
+    }
+    return succeeded;
+}
+
+// --select ITEM: the model tree item shown in the editor (a message when there is none).
+void selectItem(catenary::ui::MainWindow& window, const QString& item) {
+    using catenary::ui::ItemRef;
+    const QMap<QString, ItemRef> refs{{QStringLiteral("model"), {ItemRef::Model}},
+                                      {QStringLiteral("section"), {ItemRef::Section, 0}},
+                                      {QStringLiteral("wire"), {ItemRef::Wire, 0, 0}},
+                                      {QStringLiteral("pantograph-model"), {ItemRef::PantographModel, -1, 0}},
+                                      {QStringLiteral("train"), {ItemRef::Train}},
+                                      {QStringLiteral("pantograph"), {ItemRef::Pantograph, -1, 0}},
+                                      {QStringLiteral("analysis"), {ItemRef::Analysis}},
+                                      {QStringLiteral("discretization"), {ItemRef::Discretization}},
+                                      {QStringLiteral("dynamics"), {ItemRef::Dynamics}},
+                                      {QStringLiteral("geometry-deviations"), {ItemRef::GeometryDeviations}}};
+    if (!refs.contains(item) || !window.tree()->select(refs.value(item))) {
+        std::fprintf(stderr, "catenary-studio: cannot select '%s'\n", qPrintable(item));
+    }
+}
+
+// --model-problem N: solves it on the model-problems page. 2 for a bad N, 1 when it failed, else 0.
+int solveModelProblem(catenary::ui::MainWindow& window, const QString& text) {
+    bool valid = false;
+    const int problem = text.toInt(&valid);
+    if (!valid || problem < 1 || problem > 3) {
+        std::fprintf(stderr, "catenary-studio: --model-problem expects 1, 2 or 3\n");
+        return 2;
+    }
+    catenary::ui::ModelProblemPage* page = window.modelProblems();
+    page->setProblem(problem);
+    window.showTab(QStringLiteral("problems"));
+    QEventLoop loop;
+    bool solved = false;
+    QObject::connect(page, &catenary::ui::ModelProblemPage::finished, &loop, [&] {
+        solved = true;
+        loop.quit();
+    });
+    QObject::connect(page, &catenary::ui::ModelProblemPage::failed, &loop, [&](const QString& message) {
+        std::fprintf(stderr, "catenary-studio: model problem %d: %s\n", problem, qPrintable(message));
+        loop.quit();
+    });
+    page->run();
+    if (page->isRunning()) {
+        loop.exec();
+    }
+    return solved ? 0 : 1;
+}
+
+// --animation FILE: the 3D view's frames written; 0 on success, else 2 (the reason printed).
+int exportAnimation(catenary::ui::MainWindow& window, const QString& file, const QSize& frameSize) {
+    if (window.viewPanel()->view()->frameCount() <= 0) {
+        std::fprintf(stderr, "catenary-studio: --animation needs animation frames: add --run with a "
+                             "dynamic run (dynamics enabled, frame_rate_Hz > 0)\n");
+        return 2;
+    }
+    const catenary::ui::AnimationExportResult written = window.exportAnimation(file, frameSize);
+    if (written.status != catenary::ui::AnimationExportResult::Written) {
+        return 2; // the reason is printed
+    }
+    std::printf("catenary-studio: %s: %d frames of %dx%d, %lld bytes, in %.1f s (%.1f frames/s)\n", qPrintable(file),
+                written.frames, written.size.width(), written.size.height(), static_cast<long long>(written.bytes),
+                written.seconds, written.frames / std::max(written.seconds, 1e-3));
+    return 0;
+}
+
+// The batch outputs once the window has settled: screenshot, report, DXF, animation. The exit
+// code: 2 when one cannot be written, else 0 (1 when the run before had failed).
+int writeBatchOutputs(catenary::ui::MainWindow& window, const QCommandLineParser& parser, const Options& o,
+                      const QSize& frameSize, bool shotDuringRun, bool ok) {
+    // let the window lay out and the 3D view render before grabbing
+    QEventLoop settle;
+    QTimer::singleShot(300, &settle, &QEventLoop::quit);
+    settle.exec();
+    if (parser.isSet(o.screenshot) && !shotDuringRun) {
+        const QString file = parser.value(o.screenshot);
+        if (!window.saveScreenshot(file)) {
+            std::fprintf(stderr, "catenary-studio: cannot write %s\n", qPrintable(file));
+            return 2;
+        }
+    }
+    if (parser.isSet(o.report)) {
+        if (!window.document()->results()) {
+            std::fprintf(stderr, "catenary-studio: --report needs results: add --run\n");
+            return 2;
+        }
+        if (!window.exportReport(parser.value(o.report))) {
+            return 2; // the reason is printed
+        }
+    }
+    if (parser.isSet(o.dxf) && !window.exportDxf(parser.value(o.dxf))) {
+        return 2;
+    }
+    if (parser.isSet(o.animation) && exportAnimation(window, parser.value(o.animation), frameSize) != 0) {
+        return 2;
+    }
+    return ok ? 0 : 1;
+}
+
+// The window opened, run and shown as the switches say; the exit code in batch use, -1 to
+// continue interactively. errorPrinted turns true once an error has gone to the terminal.
+int openAndRun(catenary::ui::MainWindow& window, const QCommandLineParser& parser, const Options& o,
+               const bool& errorPrinted) {
+    const bool batch = parser.isSet(o.screenshot) || parser.isSet(o.report) || parser.isSet(o.dxf) ||
+                       parser.isSet(o.animation);
+    window.setInteractive(!batch);
+    QSize frameSize;
+    if (parser.isSet(o.size)) {
+        if (!parseSize(parser.value(o.size), frameSize)) {
+            return 2;
+        }
+        window.resize(frameSize);
+    }
+    window.show();
+    if (!batch) {
+        window.offerRecovery();
+    }
+    bool ok = true;
+    const QStringList files = parser.positionalArguments();
+    if (!files.isEmpty()) {
+        ok = window.openFile(files.front());
+        if (!ok && batch) {
+            return 1; // the error is printed; a picture or report of the empty model would mislead
+        }
+    }
+    bool shotDuringRun = false;
+    if (ok && parser.isSet(o.run)) {
+        ok = runModel(window, parser, o, errorPrinted, shotDuringRun);
+        if (!ok && batch) {
+            return 1;
+        }
+    }
+    for (const QString& folder : parser.values(o.compare)) {
+        if (!window.addComparison(folder)) {
+            return 2; // the reason is printed
+        }
+    }
+    if (parser.isSet(o.select)) {
+        selectItem(window, parser.value(o.select));
+    }
+    if (parser.isSet(o.modelProblem)) {
+        const int code = solveModelProblem(window, parser.value(o.modelProblem));
+        if (code == 2 || (code != 0 && batch)) {
+            return code;
+        }
+    }
+    if (parser.isSet(o.study) && !runStudy(window, parser.value(o.study), files.isEmpty()) && batch) {
+        return 1;
+    }
+    if (parser.isSet(o.tab) && !window.showTab(parser.value(o.tab))) {
+        std::fprintf(stderr, "catenary-studio: unknown tab '%s'\n", qPrintable(parser.value(o.tab)));
+        return 2;
+    }
+    if (parser.isSet(o.follow)) {
+        window.viewPanel()->setFollowLeadingPantograph(true);
+    }
+    if (parser.isSet(o.frame)) {
+        const double fraction = std::clamp(parser.value(o.frame).toDouble(), 0.0, 1.0);
+        if (window.viewPanel()->view()->frameCount() > 0) {
+            window.viewPanel()->showFrameAt(fraction);
+        }
+    }
+    return batch ? writeBatchOutputs(window, parser, o, frameSize, shotDuringRun, ok) : -1;
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+    catenary::ui::LineView3D::setDefaultSurfaceFormat();
+    if (const int code = checkDisplay(argc, argv); code != 0) {
+        return code;
+    }
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("CatenaryStudio"));
+    QApplication::setApplicationName(QStringLiteral("catenary-studio"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Catenary Studio"));
+    QApplication::setApplicationVersion(QStringLiteral(CATENARY_VERSION));
+
+    QCommandLineParser parser;
+    describe(parser);
+    const Options options;
+    options.addTo(parser);
     parser.process(app);
     if (!catenary::ui::canRender3D()) {
         // The 3D view is an OpenGL widget: the offscreen and minimal platforms crash in Qt when it is shown.
@@ -187,19 +400,15 @@ int main(int argc, char* argv[]) {
                      qPrintable(QGuiApplication::platformName()));
         return 2;
     }
-
     try {
         catenary::ui::AnimationFormat animationFormat = catenary::ui::AnimationFormat::Gif;
-        if (parser.isSet(animationOption) &&
-            !catenary::ui::animationFormatFor(parser.value(animationOption), animationFormat)) {
+        if (parser.isSet(options.animation) &&
+            !catenary::ui::animationFormatFor(parser.value(options.animation), animationFormat)) {
             std::fprintf(stderr, "catenary-studio: %s\n",
-                         qPrintable(catenary::ui::unsupportedAnimationFormatMessage(parser.value(animationOption))));
+                         qPrintable(catenary::ui::unsupportedAnimationFormatMessage(parser.value(options.animation))));
             return 2; // before any run
         }
         catenary::ui::MainWindow window;
-        const bool batch = parser.isSet(screenshotOption) || parser.isSet(reportOption) || parser.isSet(dxfOption) ||
-                           parser.isSet(animationOption);
-        window.setInteractive(!batch);
         // Errors go to the terminal too, on one line: in batch use there is no message box to read them in.
         bool errorPrinted = false;
         QObject::connect(&window, &catenary::ui::MainWindow::errorReported, &window,
@@ -209,175 +418,8 @@ int main(int argc, char* argv[]) {
                              std::fprintf(stderr, "catenary-studio: %s\n", qPrintable(line));
                              errorPrinted = true;
                          });
-        if (parser.isSet(sizeOption)) {
-            const QStringList parts = parser.value(sizeOption).split(QLatin1Char('x'));
-            if (parts.size() == 2 && parts[0].toInt() > 100 && parts[1].toInt() > 100) {
-                window.resize(parts[0].toInt(), parts[1].toInt());
-            } else {
-                std::fprintf(stderr, "catenary-studio: --size expects WxH, e.g. 1200x700\n");
-                return 2;
-            }
-        }
-        window.show();
-        if (!batch) {
-            window.offerRecovery();
-        }
-        bool ok = true;
-        const QStringList files = parser.positionalArguments();
-        if (!files.isEmpty()) {
-            ok = window.openFile(files.front());
-            if (!ok && batch) {
-                return 1; // the error is printed; a picture or report of the empty model would mislead
-            }
-        }
-        bool shotDuringRun = false;
-        if (ok && parser.isSet(runOption)) {
-            QEventLoop loop;
-            bool succeeded = false;
-            QObject::connect(&window, &catenary::ui::MainWindow::runFinished, &loop, [&](bool result) {
-                succeeded = result;
-                loop.quit();
-            });
-            const bool dynamics = window.document()->model().dynamics.enabled;
-            window.setErrorEstimate(parser.isSet(errorEstimateOption));
-            if (parser.isSet(duringRunOption) && parser.isSet(screenshotOption)) {
-                // the picture of the running job (the live contact-force chart); none after the run
-                const int ms = static_cast<int>(1000.0 * std::max(0.0, parser.value(duringRunOption).toDouble()));
-                QTimer::singleShot(ms, &window, [&window, &parser, &tabOption] {
-                    if (parser.isSet(tabOption)) {
-                        window.showTab(parser.value(tabOption));
-                    }
-                });
-                QTimer::singleShot(ms + 300, &window, [&window, &parser, &screenshotOption, &shotDuringRun] {
-                    shotDuringRun = window.saveScreenshot(parser.value(screenshotOption));
-                });
-            }
-            if (window.startRun(dynamics)) {
-                loop.exec();
-            }
-            ok = succeeded;
-            if (!ok && !errorPrinted) {
-                std::fprintf(stderr, "catenary-studio: the run did not succeed\n");
-            }
-            if (!ok && batch) {
-                return 1;
-            }
-        }
-        for (const QString& folder : parser.values(compareOption)) {
-            if (!window.addComparison(folder)) {
-                return 2; // the reason is printed
-            }
-        }
-        if (parser.isSet(selectOption)) {
-            using catenary::ui::ItemRef;
-            const QString item = parser.value(selectOption);
-            const QMap<QString, ItemRef> refs{{QStringLiteral("model"), {ItemRef::Model}},
-                                              {QStringLiteral("section"), {ItemRef::Section, 0}},
-                                              {QStringLiteral("wire"), {ItemRef::Wire, 0, 0}},
-                                              {QStringLiteral("pantograph-model"), {ItemRef::PantographModel, -1, 0}},
-                                              {QStringLiteral("train"), {ItemRef::Train}},
-                                              {QStringLiteral("pantograph"), {ItemRef::Pantograph, -1, 0}},
-                                              {QStringLiteral("analysis"), {ItemRef::Analysis}},
-                                              {QStringLiteral("discretization"), {ItemRef::Discretization}},
-                                              {QStringLiteral("dynamics"), {ItemRef::Dynamics}},
-                                              {QStringLiteral("geometry-deviations"), {ItemRef::GeometryDeviations}}};
-            if (!refs.contains(item) || !window.tree()->select(refs.value(item))) {
-                std::fprintf(stderr, "catenary-studio: cannot select '%s'\n", qPrintable(item));
-            }
-        }
-        if (parser.isSet(modelProblemOption)) {
-            bool valid = false;
-            const int problem = parser.value(modelProblemOption).toInt(&valid);
-            if (!valid || problem < 1 || problem > 3) {
-                std::fprintf(stderr, "catenary-studio: --model-problem expects 1, 2 or 3\n");
-                return 2;
-            }
-            catenary::ui::ModelProblemPage* page = window.modelProblems();
-            page->setProblem(problem);
-            window.showTab(QStringLiteral("problems"));
-            QEventLoop loop;
-            bool solved = false;
-            QObject::connect(page, &catenary::ui::ModelProblemPage::finished, &loop, [&] {
-                solved = true;
-                loop.quit();
-            });
-            QObject::connect(page, &catenary::ui::ModelProblemPage::failed, &loop, [&](const QString& message) {
-                std::fprintf(stderr, "catenary-studio: model problem %d: %s\n", problem, qPrintable(message));
-                loop.quit();
-            });
-            page->run();
-            if (page->isRunning()) {
-                loop.exec();
-            }
-            if (!solved && batch) {
-                return 1;
-            }
-        }
-        if (parser.isSet(studyOption) && !runStudy(window, parser.value(studyOption), files.isEmpty()) && batch) {
-            return 1;
-        }
-        if (parser.isSet(tabOption) && !window.showTab(parser.value(tabOption))) {
-            std::fprintf(stderr, "catenary-studio: unknown tab '%s'\n", qPrintable(parser.value(tabOption)));
-            return 2;
-        }
-        if (parser.isSet(followOption)) {
-            window.viewPanel()->setFollowLeadingPantograph(true);
-        }
-        if (parser.isSet(frameOption)) {
-            catenary::ui::LineView3D* view = window.viewPanel()->view();
-            const double fraction = std::clamp(parser.value(frameOption).toDouble(), 0.0, 1.0);
-            if (view->frameCount() > 0) {
-                window.viewPanel()->showFrameAt(fraction);
-            }
-        }
-        if (batch) {
-            // let the window lay out and the 3D view render before grabbing
-            QEventLoop settle;
-            QTimer::singleShot(300, &settle, &QEventLoop::quit);
-            settle.exec();
-            if (parser.isSet(screenshotOption) && !shotDuringRun) {
-                const QString file = parser.value(screenshotOption);
-                if (!window.saveScreenshot(file)) {
-                    std::fprintf(stderr, "catenary-studio: cannot write %s\n", qPrintable(file));
-                    return 2;
-                }
-            }
-            if (parser.isSet(reportOption)) {
-                if (!window.document()->results()) {
-                    std::fprintf(stderr, "catenary-studio: --report needs results: add --run\n");
-                    return 2;
-                }
-                if (!window.exportReport(parser.value(reportOption))) {
-                    return 2; // the reason is printed
-                }
-            }
-            if (parser.isSet(dxfOption) && !window.exportDxf(parser.value(dxfOption))) {
-                return 2;
-            }
-            if (parser.isSet(animationOption)) {
-                if (window.viewPanel()->view()->frameCount() <= 0) {
-                    std::fprintf(stderr, "catenary-studio: --animation needs animation frames: add --run with a "
-                                         "dynamic run (dynamics enabled, frame_rate_Hz > 0)\n");
-                    return 2;
-                }
-                QSize frameSize;
-                if (parser.isSet(sizeOption)) {
-                    const QStringList parts = parser.value(sizeOption).split(QLatin1Char('x'));
-                    frameSize = QSize(parts[0].toInt(), parts[1].toInt());
-                }
-                const QString file = parser.value(animationOption);
-                const catenary::ui::AnimationExportResult written = window.exportAnimation(file, frameSize);
-                if (written.status != catenary::ui::AnimationExportResult::Written) {
-                    return 2; // the reason is printed
-                }
-                std::printf("catenary-studio: %s: %d frames of %dx%d, %lld bytes, in %.1f s (%.1f frames/s)\n",
-                            qPrintable(file), written.frames, written.size.width(), written.size.height(),
-                            static_cast<long long>(written.bytes), written.seconds,
-                            written.frames / std::max(written.seconds, 1e-3));
-            }
-            return ok ? 0 : 1;
-        }
-        return QApplication::exec();
+        const int code = openAndRun(window, parser, options, errorPrinted);
+        return code >= 0 ? code : QApplication::exec();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "catenary-studio: %s\n", e.what());
         QMessageBox::critical(nullptr, QStringLiteral("Catenary Studio"), QString::fromUtf8(e.what()));
