@@ -68,8 +68,8 @@ std::vector<int> DropperSlack::settle(const std::vector<double>& u, int layer) {
     return changed;
 }
 
-int DropperSlack::lowestDof(const std::vector<int>& droppers) const {
-    int lowest = m_dofs.count;
+std::pair<int, int> DropperSlack::dofRange(const std::vector<int>& droppers) const {
+    int lowest = m_dofs.count, highest = -1;
     for (int i : droppers) {
         const DropperLink& d = link(i);
         for (int comp = 0; comp < 3; ++comp) {
@@ -77,11 +77,12 @@ int DropperSlack::lowestDof(const std::vector<int>& droppers) const {
                 const int dof = node >= 0 ? m_dofs.dof(node, comp) : -1;
                 if (dof >= 0) {
                     lowest = std::min(lowest, dof);
+                    highest = std::max(highest, dof);
                 }
             }
         }
     }
-    return lowest;
+    return {lowest, highest};
 }
 
 int DropperSlack::slackCount() const {

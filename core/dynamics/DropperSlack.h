@@ -6,6 +6,7 @@
 
 #include "dynamics/LinearSystem.h"
 
+#include <utility>
 #include <vector>
 
 namespace catenary {
@@ -25,8 +26,9 @@ public:
     std::vector<int> settle(const std::vector<double>& u, int layer);
     // The step ends with changes after its last solve: they act from the next step on.
     void markUnsettled() { ++m_unsettled; }
-    // Lowest DOF touched by the droppers (n when none): S changes only from there.
-    int lowestDof(const std::vector<int>& droppers) const;
+    // Lowest and highest DOF touched by the droppers (n and -1 when none): S changes only
+    // between them.
+    std::pair<int, int> dofRange(const std::vector<int>& droppers) const;
     // Takes the number of slack droppers of a completed step into maxSlack().
     void endStep();
 

@@ -34,11 +34,11 @@ void EffectiveMatrix::addLinkBlock(const DofMap& dofs, int node1, int node2, con
     catenary::addLinkBlock(m_S, dofs, node1, node2, k, scale);
 }
 
-void EffectiveMatrix::factorize(int firstColumn) {
+void EffectiveMatrix::factorize(int firstColumn, int lastColumn) {
     ++m_version;
     bool ok = false;
     if (m_kind == LinearSolverKind::Band) {
-        ok = (firstColumn > 0 ? m_band.refactorize(m_S, firstColumn) : m_band.factorize(m_S)) == 0;
+        ok = (firstColumn > 0 ? m_band.refactorize(m_S, firstColumn, lastColumn) : m_band.factorize(m_S)) == 0;
     } else {
         factorizeSparse();
         ok = m_sparse->ldlt.info() == Eigen::Success && (m_sparse->ldlt.vectorD().array() > 0.0).all();

@@ -34,9 +34,10 @@ public:
     // Adds scale times a link's block [k -k; -k k] to S (a dropper's slack/taut change); the
     // caller re-factorizes.
     void addLinkBlock(const DofMap& dofs, int node1, int node2, const Eigen::Matrix3d& k, double scale);
-    // firstColumn > 0: S changed only from that row/column on, and the band factor is
-    // recomputed from there. Throws Error when S is not positive definite.
-    void factorize(int firstColumn = 0);
+    // firstColumn > 0: S changed only in rows and columns firstColumn .. lastColumn (< 0: to
+    // the end), and the band factor is recomputed from there until it is the old one again
+    // (BandCholesky::refactorize). Throws Error when S is not positive definite.
+    void factorize(int firstColumn = 0, int lastColumn = -1);
     // Switches the factorization and refactorizes the same matrix (not counted).
     void setKind(LinearSolverKind kind);
     LinearSolverKind kind() const { return m_kind; }

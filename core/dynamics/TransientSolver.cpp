@@ -275,7 +275,8 @@ struct TransientSolver::Impl {
             system.addDropperStiffness(d, sign);
             effective.addLinkBlock(system.dofs(), d.node1, d.node2, d.block, sign * cK);
         }
-        effective.factorize(slack.lowestDof(changed));
+        const auto [lowest, highest] = slack.dofRange(changed);
+        effective.factorize(lowest, highest);
         if (solve >= slack.maxSolves()) {
             // The step keeps the last solve; the new states act from the next step on
             // (max_slack_iterations = 1: every change one step late, docs/theory.md).

@@ -235,18 +235,19 @@ CATENARY_MULTIVERSION void backwardKernel(const double* ab, const double* inv, i
     backwardColumns<Kd>(ab, inv, n, kd, x);
 }
 
-// Right-looking band Cholesky (as LAPACK's dpbtf2), column `first` on: column j is final once
-// the columns left of it have updated it; row j of U then updates the kd x kd block below-right.
-// Within that block each column is a unit-stride update, and nothing is a library call.
+// Right-looking band Cholesky (as LAPACK's dpbtf2), rows `first` to `end` - 1: column j is final
+// once the columns left of it have updated it; row j of U then updates the kd x kd block
+// below-right (which must hold A there). Within that block each column is a unit-stride update,
+// and nothing is a library call.
 template <int Kd>
 __attribute__((always_inline)) inline int eliminateRows(double* __restrict ab, double* __restrict inv, int n,
-                                                         int kdRun, int first) {
+                                                         int kdRun, int first, int end) {
     const int kd = Kd == 0 ? kdRun : Kd;
     const std::size_t ld = sz(kd) + 1;
     double fixedRow[Kd + 1];
     std::vector<double> runtimeRow(Kd == 0 ? sz(kd) + 1 : 0);
     double* u = Kd == 0 ? runtimeRow.data() : fixedRow;
-    for (int j = first; j < n; ++j) {
+    for (int j = first; j < end; ++j) {
         double* diag = ab + sz(j) * ld + sz(kd);
         const double ajj = *diag;
         if (!(ajj > 0.0)) {
@@ -290,11 +291,11 @@ void restartUpdates(double* ab, int n, int kd, int first) {
 }
 
 using RestartFn = void (*)(double*, int, int, int);
-using EliminateFn = int (*)(double*, double*, int, int, int);
+using EliminateFn = int (*)(double*, double*, int, int, int, int);
 
 template <int Kd>
-CATENARY_MULTIVERSION int eliminateKernel(double* ab, double* inv, int n, int kd, int first) {
-    return eliminateRows<Kd>(ab, inv, n, kd, first);
+CATENARY_MULTIVERSION int eliminateKernel(double* ab, double* inv, int n, int kd, int first, int end) {
+    return eliminateRows<Kd>(ab, inv, n, kd, first, end);
 }
 
 template <int... Kds> std::pair<RestartFn, EliminateFn> eliminationFor(int kd, std::integer_sequence<int, Kds...>) {
@@ -409,11 +410,75 @@ int BandCholesky::factorize(const BandMatrix& A) {
     return factorFrom(A, 0);
 }
 
-int BandCholesky::refactorize(const BandMatrix& A, int firstColumn) {
+int BandCholesky::refactorize(const BandMatrix& A, int firstColumn, int lastColumn) {
     if (!m_valid || A.size() != m_n || A.superDiagonals() != m_kd) {
         return factorize(A);
     }
-    return factorFrom(A, std::clamp(firstColumn, 0, m_n));
+    const int first = std::clamp(firstColumn, 0, m_n);
+    if (lastColumn < 0 || lastColumn >= m_n - 1) {
+        return factorFrom(A, first);
+    }
+    return factorUntilUnchanged(A, first, std::max(first, lastColumn));
+}
+
+void BandCholesky::loadColumns(const BandMatrix& A, int from, int to) {
+    const std::size_t ld = sz(m_kd) + 1;
+    const std::size_t offset = sz(from - m_savedFrom) * ld;
+    if (m_saved.size() < offset + sz(to - from) * ld) {
+        m_saved.resize(offset + sz(to - from) * ld);
+    }
+    for (int c = from; c < to; ++c) {
+        double* column = m_ab.data() + sz(c) * ld; // column[i] = U(c - kd + i, c)
+        std::copy(column, column + ld, m_saved.data() + sz(c - m_savedFrom) * ld);
+        for (int i = std::max(0, m_kd - c); i <= m_kd; ++i) {
+            column[i] = A.m_d[A.index(c - m_kd + i, m_kd - i)]; // A(c - kd + i, c): row c - kd + i, diagonal kd - i
+        }
+    }
+}
+
+int BandCholesky::factorUntilUnchanged(const BandMatrix& A, int first, int last) {
+    m_valid = false;
+    const int n = m_n, kd = m_kd;
+    const std::size_t ld = sz(kd) + 1;
+    double* ab = m_ab.data();
+    m_savedFrom = first;
+    int loaded = std::min(n, first + kd); // columns [first, loaded) hold A
+    loadColumns(A, first, loaded);
+    const auto [restart, eliminate] = eliminationFor(kd, UnrolledKds{});
+    restart(ab, n, kd, first);
+    // A changed only in rows and columns first .. last. Past `last`, once kd rows in a row of
+    // the new factor equal the old one bit for bit, the updates they owe the columns after them
+    // are the old ones too, and with A unchanged there every later column is the old factor's:
+    // the refactorization stops there and puts the old values back where it had loaded A.
+    constexpr int kChunk = 64;
+    int equalRows = 0;
+    for (int j0 = first; j0 < n; j0 += kChunk) {
+        const int j1 = std::min(n, j0 + kChunk);
+        const int need = std::min(n, j1 + kd);
+        loadColumns(A, loaded, need);
+        loaded = need;
+        if (const int info = eliminate(ab, m_inverseDiagonal.data(), n, kd, j0, j1); info != 0) {
+            return info;
+        }
+        for (int j = j0; j < j1; ++j) {
+            bool same = true;
+            for (int r = 0; r <= kd && j + r < n && same; ++r) {
+                same = ab[sz(j + r) * ld + sz(kd - r)] == m_saved[sz(j + r - first) * ld + sz(kd - r)];
+            }
+            equalRows = same ? equalRows + 1 : 0;
+        }
+        if (j1 - 1 >= last && equalRows >= kd) {
+            for (int c = j1; c < loaded; ++c) {
+                std::copy_n(m_saved.data() + sz(c - first) * ld, ld, ab + sz(c) * ld);
+            }
+            m_lastRefactorized = j1 - 1;
+            m_valid = true;
+            return 0;
+        }
+    }
+    m_lastRefactorized = n - 1;
+    m_valid = true;
+    return 0;
 }
 
 int BandCholesky::factorFrom(const BandMatrix& A, int first) {
@@ -443,7 +508,8 @@ int BandCholesky::factorFrom(const BandMatrix& A, int first) {
     }
     const auto [restart, eliminate] = eliminationFor(kd, UnrolledKds{});
     restart(ab, n, kd, first);
-    const int info = eliminate(ab, m_inverseDiagonal.data(), n, kd, first);
+    const int info = eliminate(ab, m_inverseDiagonal.data(), n, kd, first, n);
+    m_lastRefactorized = n - 1;
     m_valid = info == 0;
     return info;
 }

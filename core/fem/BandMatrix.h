@@ -98,10 +98,14 @@ public:
     // Factorizes a copy of A. Returns 0 on success, else the 1-based index of the first
     // non-positive pivot (the matrix is not positive definite there).
     int factorize(const BandMatrix& A);
-    // After A changed only in rows and columns >= firstColumn (a dropper or support toggled):
-    // recomputes the factor from that column on; the columns before it are unchanged. Falls back
-    // to factorize() without a valid factor of a matrix of the same shape.
-    int refactorize(const BandMatrix& A, int firstColumn);
+    // After A changed only in rows and columns firstColumn .. lastColumn (a dropper or support
+    // toggled; lastColumn < 0: to the end): recomputes the factor from firstColumn on, and past
+    // lastColumn only until the new factor equals the old one bit for bit over kd rows, after
+    // which it is the old factor exactly. Falls back to factorize() without a valid factor of a
+    // matrix of the same shape.
+    int refactorize(const BandMatrix& A, int firstColumn, int lastColumn = -1);
+    // The last column the latest factorization computed (n - 1 when it ran to the end).
+    int lastRefactorizedColumn() const { return m_lastRefactorized; }
     bool valid() const { return m_valid; }
     // Solves A x = b in place (b holds x on return); `columns` right-hand sides stored one after another.
     void solveInPlace(double* b, int columns = 1) const;
@@ -114,11 +118,17 @@ public:
 
 private:
     int factorFrom(const BandMatrix& A, int first);
+    int factorUntilUnchanged(const BandMatrix& A, int first, int last);
+    // Columns [from, to) of A into the factor's storage, their old values into m_saved.
+    void loadColumns(const BandMatrix& A, int from, int to);
     int m_n = 0;
     int m_kd = 0;
     // U in LAPACK's upper band layout: column j holds U(j - kd .. j, j) at ab[j (kd + 1) ..].
     BandStorage m_ab;
     std::vector<double> m_inverseDiagonal; // 1 / U(j, j)
+    std::vector<double> m_saved;           // the old factor's columns m_savedFrom.. during a refactorization
+    int m_savedFrom = 0;
+    int m_lastRefactorized = -1;
     bool m_valid = false;
 };
 

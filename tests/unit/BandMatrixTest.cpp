@@ -130,6 +130,64 @@ TEST(BandMatrix, FactorMatchesLapackAndSolvesAcrossBlockBoundaries) {
     }
 }
 
+namespace {
+
+// A long band of the kind a wire gives: a string Laplacian with a small mass shift (the slow
+// decay of the axial coupling) plus random positive semidefinite couplings within the band.
+BandMatrix wireLikeSpd(int n, int kd, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    BandMatrix a(n, kd);
+    for (int j = 0; j < n; ++j) {
+        a.add(j, j, 2.005);
+        if (j + 1 < n) {
+            a.add(j, j + 1, -1.0);
+        }
+        std::vector<double> w(static_cast<std::size_t>(kd) + 1);
+        for (double& v : w) {
+            v = u(rng);
+        }
+        for (int p = 0; p <= kd && j + p < n; ++p) {
+            for (int q = p; q <= kd && j + q < n; ++q) {
+                a.add(j + p, j + q, 0.1 * w[static_cast<std::size_t>(p)] * w[static_cast<std::size_t>(q)]);
+            }
+        }
+    }
+    return a;
+}
+
+} // namespace
+
+// Refactorizing after a local change stops once the new factor is the old one bit for bit over
+// kd rows past the change: the solves are then bitwise those of a full factorization.
+TEST(BandMatrix, RefactorizingStopsWhereTheFactorIsUnchangedAndEqualsAFullOne) {
+    const int n = 20000, kd = 14;
+    BandMatrix a = wireLikeSpd(n, kd, 5);
+    BandCholesky partial;
+    ASSERT_EQ(partial.factorize(a), 0);
+    EXPECT_EQ(partial.lastRefactorizedColumn(), n - 1);
+    const int first = 3000;
+    const int dofs[4] = {first, first + 3, first + 5, first + 8};
+    const double w[4] = {0.8, -0.4, -0.8, 0.4};
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    for (const double sign : {-0.9, 0.9}) { // a dropper going slack, then taut again
+        for (int p = 0; p < 4; ++p) {
+            for (int q = p; q < 4; ++q) {
+                a.add(dofs[p], dofs[q], sign * w[p] * w[q]);
+            }
+        }
+        ASSERT_EQ(partial.refactorize(a, first, first + 8), 0);
+        EXPECT_GT(partial.lastRefactorizedColumn(), first + 8);
+        EXPECT_LT(partial.lastRefactorizedColumn(), first + 4000) << "the change did not die out";
+        BandCholesky full;
+        ASSERT_EQ(full.factorize(a), 0);
+        Eigen::VectorXd x1 = b, x2 = b;
+        partial.solveInPlace(x1.data());
+        full.solveInPlace(x2.data());
+        EXPECT_EQ((x1 - x2).lpNorm<Eigen::Infinity>(), 0.0);
+    }
+}
+
 TEST(BandMatrix, RefactorizingFromAColumnEqualsAFullFactorization) {
     const int n = 2 * BandMatrix::kBlockRows + 31, kd = 14;
     Eigen::MatrixXd dense;

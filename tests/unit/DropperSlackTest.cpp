@@ -44,7 +44,7 @@ TEST(DropperSlack, SlackDropperReleasesItsStaticForce) {
     EXPECT_EQ(slack.slackCount(), 1);
     EXPECT_DOUBLE_EQ(-slack.offset()[0], 100.0);
     EXPECT_DOUBLE_EQ(-slack.offset()[1], -100.0);
-    EXPECT_EQ(slack.lowestDof(changed), 0);
+    EXPECT_EQ(slack.dofRange(changed).first, 0);
 
     // Taut again within the same step: held slack (no flip-flop within a step).
     const std::vector<double> back{0.0, 0.0};
