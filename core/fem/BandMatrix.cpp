@@ -430,7 +430,8 @@ void BandCholesky::loadColumns(const BandMatrix& A, int from, int to) {
     for (int c = from; c < to; ++c) {
         double* column = m_ab.data() + sz(c) * ld; // column[i] = U(c - kd + i, c)
         std::copy(column, column + ld, m_saved.data() + sz(c - m_savedFrom) * ld);
-        for (int i = std::max(0, m_kd - c); i <= m_kd; ++i) {
+        // Rows from m_savedFrom on: the rows above keep U (A changed only from there).
+        for (int i = std::max(0, m_kd - c + m_savedFrom); i <= m_kd; ++i) {
             column[i] = A.m_d[A.index(c - m_kd + i, m_kd - i)]; // A(c - kd + i, c): row c - kd + i, diagonal kd - i
         }
     }

@@ -119,7 +119,8 @@ public:
 private:
     int factorFrom(const BandMatrix& A, int first);
     int factorUntilUnchanged(const BandMatrix& A, int first, int last);
-    // Columns [from, to) of A into the factor's storage, their old values into m_saved.
+    // Columns [from, to) of A, rows from m_savedFrom on, into the factor's storage; the
+    // columns' old values into m_saved.
     void loadColumns(const BandMatrix& A, int from, int to);
     int m_n = 0;
     int m_kd = 0;

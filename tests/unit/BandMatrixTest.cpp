@@ -159,32 +159,39 @@ BandMatrix wireLikeSpd(int n, int kd, unsigned seed) {
 } // namespace
 
 // Refactorizing after a local change stops once the new factor is the old one bit for bit over
-// kd rows past the change: the solves are then bitwise those of a full factorization.
+// kd rows past the change: the solves are then bitwise those of a refactorization to the end,
+// and within round-off of a fresh factorization (whose updates from the rows before the change
+// are rounded by the kernel, not by the restart).
 TEST(BandMatrix, RefactorizingStopsWhereTheFactorIsUnchangedAndEqualsAFullOne) {
     const int n = 20000, kd = 14;
     BandMatrix a = wireLikeSpd(n, kd, 5);
-    BandCholesky partial;
+    BandCholesky partial, toTheEnd;
     ASSERT_EQ(partial.factorize(a), 0);
+    ASSERT_EQ(toTheEnd.factorize(a), 0);
     EXPECT_EQ(partial.lastRefactorizedColumn(), n - 1);
     const int first = 3000;
     const int dofs[4] = {first, first + 3, first + 5, first + 8};
     const double w[4] = {0.8, -0.4, -0.8, 0.4};
     const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
-    for (const double sign : {-0.9, 0.9}) { // a dropper going slack, then taut again
+    for (const double sign : {0.9, -0.9}) { // a dropper going taut, then slack again
         for (int p = 0; p < 4; ++p) {
             for (int q = p; q < 4; ++q) {
                 a.add(dofs[p], dofs[q], sign * w[p] * w[q]);
             }
         }
         ASSERT_EQ(partial.refactorize(a, first, first + 8), 0);
+        ASSERT_EQ(toTheEnd.refactorize(a, first), 0);
         EXPECT_GT(partial.lastRefactorizedColumn(), first + 8);
         EXPECT_LT(partial.lastRefactorizedColumn(), first + 4000) << "the change did not die out";
+        EXPECT_EQ(toTheEnd.lastRefactorizedColumn(), n - 1);
         BandCholesky full;
         ASSERT_EQ(full.factorize(a), 0);
-        Eigen::VectorXd x1 = b, x2 = b;
+        Eigen::VectorXd x1 = b, x2 = b, x3 = b;
         partial.solveInPlace(x1.data());
-        full.solveInPlace(x2.data());
+        toTheEnd.solveInPlace(x2.data());
+        full.solveInPlace(x3.data());
         EXPECT_EQ((x1 - x2).lpNorm<Eigen::Infinity>(), 0.0);
+        EXPECT_LT((x1 - x3).lpNorm<Eigen::Infinity>(), 1e-14 * x3.lpNorm<Eigen::Infinity>());
     }
 }
 
@@ -244,3 +251,4 @@ TEST(BandMatrix, PairProductMatchesDenseForEveryShapeOfBlockEdges) {
         }
     }
 }
+
