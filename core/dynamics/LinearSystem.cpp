@@ -98,18 +98,22 @@ void LinearSystem::assembleElements(const Model& model, const Mesh& mesh, const 
 void LinearSystem::addWireSegment(const MeshElement& e, const Matrix3d& k, MassMatrix kind, bool viscous,
                                   double viscousRate) {
     const double mass = e.massPerLength * e.designLength; // kg
-    const double off = kind == MassMatrix::Lumped ? 0.0 : kind == MassMatrix::Averaged ? 1.0 / 12.0 : 1.0 / 6.0;
-    const double diagonal = 0.5 - off;
+    // Written as m / 3, m / 6 and 0.5 m, not 0.5 - 1/6: the consistent and lumped entries stay
+    // bit for bit what they were before the averaged mass existed.
+    const double diagonal = kind == MassMatrix::Lumped     ? 0.5 * mass
+                            : kind == MassMatrix::Averaged ? 5.0 * mass / 12.0
+                                                           : mass / 3.0;
+    const double off = kind == MassMatrix::Lumped ? 0.0 : kind == MassMatrix::Averaged ? mass / 12.0 : mass / 6.0;
     for (int comp = 0; comp < 3; ++comp) {
         const int d1 = m_dofs.dof(e.node1, comp), d2 = m_dofs.dof(e.node2, comp);
         if (d1 >= 0) {
-            m_M.add(d1, d1, diagonal * mass);
+            m_M.add(d1, d1, diagonal);
         }
         if (d2 >= 0) {
-            m_M.add(d2, d2, diagonal * mass);
+            m_M.add(d2, d2, diagonal);
         }
         if (off > 0.0 && d1 >= 0 && d2 >= 0) {
-            m_M.add(d1, d2, off * mass);
+            m_M.add(d1, d2, off);
         }
     }
     addLinkBlock(m_K, m_dofs, e.node1, e.node2, k);
