@@ -1,9 +1,13 @@
 #include "ReportTables.h"
 
+#include "model/DiscretizationRule.h"
 #include "model/Model.h"
 #include "util/Units.h"
 
 #include <QCoreApplication>
+
+#include <exception>
+#include <optional>
 
 namespace catenary::ui::report {
 
@@ -209,8 +213,20 @@ QString settingsTable(const Model& model, int& tableNumber) {
     const DynamicsSpec& dyn = model.dynamics;
     const IntegratorSpec& integ = dyn.integrator;
     html += tableRow({tr("Damping"), damping});
-    html +=
-        tableRow({tr("Element length (largest)"), tr("%1 m").arg(g(model.discretization.maxElementLength))});
+    // With an accuracy the rule's element and step are the run's; the explicit keys are not used.
+    std::optional<DiscretizationChoice> rule;
+    if (model.discretization.accuracy) {
+        try {
+            rule = chooseDiscretization(model, *model.discretization.accuracy);
+        } catch (const std::exception&) {
+            // refused by the validator before any run; the explicit settings are shown
+        }
+    }
+    const QString fromRule = rule ? tr(" (accuracy rule for %1 %)").arg(g(100.0 * rule->accuracy, 3)) : QString();
+    html += tableRow({tr("Element length (largest)"),
+                      (rule ? tr("%1 m").arg(g(rule->element_m, 4))
+                            : tr("%1 m").arg(g(model.discretization.maxElementLength))) +
+                          fromRule});
     html += tableRow({tr("Mass matrix"),
                       model.discretization.mass == MassMatrix::Lumped     ? tr("lumped")
                       : model.discretization.mass == MassMatrix::Averaged ? tr("averaged")
@@ -219,9 +235,9 @@ QString settingsTable(const Model& model, int& tableNumber) {
     html += tableRow({tr("Integrator"), tr("%1 (αm = %2, αf = %3, β = %4, γ = %5)")
                                             .arg(cell(integ.name), g(integ.alphaM, 4), g(integ.alphaF, 4),
                                                  g(integ.beta, 4), g(integ.gamma, 4))});
-    html += tableRow({tr("Time step"), dyn.timeStep
-                                           ? tr("%1 s").arg(g(*dyn.timeStep, 4))
-                                           : tr("Courant number %1").arg(g(dyn.courant.value_or(0.5), 4))});
+    html += tableRow({tr("Time step"), rule           ? tr("%1 s").arg(g(rule->timeStep_s, 4)) + fromRule
+                                       : dyn.timeStep ? tr("%1 s").arg(g(*dyn.timeStep, 4))
+                                                      : tr("Courant number %1").arg(g(dyn.courant.value_or(0.5), 4))});
     html += tableRow({tr("Duration"), tr("%1 s").arg(g(dyn.duration))});
     html += tableRow({tr("Probe output rate / animation frame rate"),
                       tr("%1 Hz / %2 Hz").arg(g(dyn.outputRate), g(dyn.frameRate))});
