@@ -14,21 +14,48 @@
 #include <new>
 #include <string>
 
-int main(int argc, char** argv) {
-    CLI::App app{"catenary-cli " CATENARY_VERSION
-                 " - static and dynamic analysis of railway overhead contact lines\n"
-                 "Example: catenary-cli run samples/model-problem-1.json --out out/mp1"};
-    app.set_version_flag("--version", "catenary-cli " CATENARY_VERSION);
-    app.require_subcommand(1);
+namespace {
 
+// Every subcommand's options, filled by the parser and read by dispatch().
+struct Cli {
     catenary::cli::RunOptions run;
+    catenary::cli::RunOptions stat;
+    catenary::cli::ValidateOptions val;
+    std::string mpSamples, mpOut;
+    bool mpQuick = false;
+    catenary::cli::SweepOptions sweep;
+    catenary::cli::BenchOptions bench;
+    catenary::cli::ConvergeOptions converge;
+#ifdef CATENARY_HAVE_REPORT
+    catenary::cli::ReportCommandOptions report;
+#endif
+    CLI::App* runCmd = nullptr;
+    CLI::App* staticCmd = nullptr;
+    CLI::App* validateCmd = nullptr;
+    CLI::App* mpCmd = nullptr;
+    CLI::App* sweepCmd = nullptr;
+    CLI::App* benchCmd = nullptr;
+    CLI::App* convergeCmd = nullptr;
+    CLI::App* reportCmd = nullptr;
+    CLI::Option* sweepRanges = nullptr;
+    CLI::Option* spansOpt = nullptr;
+};
+
+void addAllowLarge(CLI::App* cmd, bool& flag) {
+    cmd->add_flag("--allow-large", flag,
+                  "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+}
+
+// run, static and validate: one model, one run.
+void addRunCommands(CLI::App& app, Cli& c) {
+    auto& run = c.run;
     auto* runCmd = app.add_subcommand("run", "Static analysis, then the dynamic run; writes summary.json, "
                                              "probes.csv, snapshots.csv and the static results.\n"
                                              "Example: catenary-cli run samples/simple-catenary.json --out out/sc");
     runCmd->add_option("model", run.model, "Model file (JSON, docs/model-format.md)")->required();
     runCmd->add_option("--out,-o", run.outDir, "Output folder (created if missing)")->required();
     runCmd->add_flag("--quiet,-q", run.quiet, "No progress output");
-    runCmd->add_flag("--allow-large", run.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+    addAllowLarge(runCmd, run.allowLarge);
     runCmd->add_option("--accuracy", run.accuracy, "Relative tolerance: the element length and the time step "
                                                    "come from the accuracy rule (discretization.accuracy)")
         ->check(CLI::Range(1e-4, 0.5));
@@ -36,7 +63,7 @@ int main(int argc, char** argv) {
                                                             "length and time step and records the difference "
                                                             "of every statistic in summary.json (error_estimate)");
 
-    catenary::cli::RunOptions stat;
+    auto& stat = c.stat;
     auto* staticCmd = app.add_subcommand("static", "Static analysis and form-finding only; writes summary.json "
                                                    "and the static results.\n"
                                                    "Example: catenary-cli static samples/simple-catenary.json "
@@ -44,9 +71,12 @@ int main(int argc, char** argv) {
     staticCmd->add_option("model", stat.model, "Model file (JSON)")->required();
     staticCmd->add_option("--out,-o", stat.outDir, "Output folder (created if missing)")->required();
     staticCmd->add_flag("--quiet,-q", stat.quiet, "No progress output");
-    staticCmd->add_flag("--allow-large", stat.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+    addAllowLarge(staticCmd, stat.allowLarge);
 
-    catenary::cli::ValidateOptions val;
+    c.runCmd = runCmd;
+    c.staticCmd = staticCmd;
+
+    auto& val = c.val;
     auto* validateCmd = app.add_subcommand(
         "validate", "Runs the model and assesses each pantograph's contact force against accepted ranges; "
                     "prints the table and writes assessment.json and assessment.md beside the results. "
@@ -60,10 +90,16 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--case,-c", val.caseName, "Case of the ranges file (default: from the train speed)");
     validateCmd->add_option("--out,-o", val.run.outDir, "Output folder (created if missing)")->required();
     validateCmd->add_flag("--quiet,-q", val.run.quiet, "No progress output");
-    validateCmd->add_flag("--allow-large", val.run.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+    addAllowLarge(validateCmd, val.run.allowLarge);
 
-    std::string mpSamples, mpOut;
-    bool mpQuick = false;
+    c.validateCmd = validateCmd;
+}
+
+// The model problems and the parameter study: many runs.
+void addStudyCommands(CLI::App& app, Cli& c) {
+    auto& mpSamples = c.mpSamples;
+    auto& mpOut = c.mpOut;
+    auto& mpQuick = c.mpQuick;
     auto* mpCmd = app.add_subcommand(
         "model-problems", "Runs the seed paper's model problems 1-3 with the three schemes and both damping "
                           "models against the closed-form solutions; writes the error table and the curves.\n"
@@ -72,7 +108,9 @@ int main(int argc, char** argv) {
     mpCmd->add_option("--out,-o", mpOut, "Output folder (created if missing)")->required();
     mpCmd->add_flag("--quick", mpQuick, "Skip the finest refinement level");
 
-    catenary::cli::SweepOptions sweep;
+    c.mpCmd = mpCmd;
+
+    auto& sweep = c.sweep;
     auto* sweepCmd = app.add_subcommand(
         "sweep", "Parameter study: runs the model of a study file for every combination of parameter values "
                  "or for random samples of their distributions (Monte Carlo), in parallel (threads; processes "
@@ -93,7 +131,12 @@ int main(int argc, char** argv) {
                        "Take the cases finished by an earlier run of the same study in --out from their "
                        "records and run only the others");
 
-    catenary::cli::BenchOptions bench;
+    c.sweepCmd = sweepCmd;
+    c.sweepRanges = sweepRanges;
+}
+
+void addBenchCommand(CLI::App& app, Cli& c) {
+    auto& bench = c.bench;
     auto* benchCmd = app.add_subcommand(
         "bench", "Measures the dynamic run on the etalon (samples/benchmark-ac-55m-320.json, optionally with "
                  "another span count): wall time, steps/s, real-time factor, peak memory, phase breakdown and "
@@ -128,7 +171,13 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"consistent", "lumped", "averaged"}));
     benchCmd->add_option("--out,-o", bench.outDir, "Folder for bench.json and bench.md (and time-to-answer.md)");
 
-    catenary::cli::ConvergeOptions converge;
+    c.benchCmd = benchCmd;
+    c.spansOpt = spansOpt;
+}
+
+// The discretization ladder.
+void addConvergeCommand(CLI::App& app, Cli& c) {
+    auto& converge = c.converge;
     auto* convergeCmd = app.add_subcommand(
         "converge", "Discretization ladder: runs the model with the element size and the time step halved "
                     "level by level (finest: the model's own, or --finest-*), tabulates every contact statistic "
@@ -149,10 +198,14 @@ int main(int argc, char** argv) {
                             "Time step of the finest level (default: the model's)")
         ->check(CLI::PositiveNumber);
     convergeCmd->add_flag("--quiet,-q", converge.quiet, "No progress output");
-    convergeCmd->add_flag("--allow-large", converge.allowLarge, "Lifts the memory limit of one job (2 GiB, or half the memory) to 80 % of the machine's memory");
+    addAllowLarge(convergeCmd, converge.allowLarge);
 
+    c.convergeCmd = convergeCmd;
+}
+
+void addReportCommand(CLI::App& app, Cli& c) {
 #ifdef CATENARY_HAVE_REPORT
-    catenary::cli::ReportCommandOptions report;
+    auto& report = c.report;
     auto* reportCmd = app.add_subcommand(
         "report", "Runs the model and writes a PDF report (A4): model summary, static results, run summary, "
                   "the assessment when there is a train, the charts and, with a display, a 3D picture.\n"
@@ -173,49 +226,71 @@ int main(int argc, char** argv) {
     reportCmd->allow_extras();
 #endif
 
+    c.reportCmd = reportCmd;
+}
+
+int dispatch(Cli& c, int argc, char** argv) {
+    if (c.runCmd->parsed()) {
+        return catenary::cli::runCommand(c.run, true);
+    }
+    if (c.mpCmd->parsed()) {
+        return catenary::cli::modelProblemsCommand(c.mpSamples, c.mpOut, c.mpQuick);
+    }
+    if (c.sweepCmd->parsed()) {
+        c.sweep.rangesGiven = c.sweepRanges->count() > 0;
+        return catenary::cli::sweepCommand(c.sweep);
+    }
+    if (c.convergeCmd->parsed()) {
+        return catenary::cli::convergeCommand(c.converge);
+    }
+    if (c.benchCmd->parsed()) {
+        c.bench.spansGiven = c.spansOpt->count() > 0;
+        if (c.bench.scaling && c.benchCmd->get_option("--plane")->count() == 0) {
+            c.bench.plane = "vertical";
+        }
+        c.bench.commandLine = "catenary-cli";
+        for (int i = 1; i < argc; ++i) {
+            c.bench.commandLine += std::string(" ") + argv[i];
+        }
+        return catenary::cli::benchCommand(c.bench);
+    }
+    if (c.validateCmd->parsed()) {
+        return catenary::cli::validateCommand(c.val);
+    }
+    if (c.reportCmd->parsed()) {
+#ifdef CATENARY_HAVE_REPORT
+        return catenary::cli::reportCommand(c.report, argc, argv);
+#else
+        std::fprintf(stderr, "catenary-cli: error: this catenary-cli was built without the desktop application, "
+                             "so it has no report command: configure with -DCATENARY_BUILD_GUI=ON\n");
+        return 1;
+#endif
+    }
+    return catenary::cli::runCommand(c.stat, false);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"catenary-cli " CATENARY_VERSION
+                 " - static and dynamic analysis of railway overhead contact lines\n"
+                 "Example: catenary-cli run samples/model-problem-1.json --out out/mp1"};
+    app.set_version_flag("--version", "catenary-cli " CATENARY_VERSION);
+    app.require_subcommand(1);
+
+    Cli c;
+    addRunCommands(app, c);
+    addStudyCommands(app, c);
+    addBenchCommand(app, c);
+    addConvergeCommand(app, c);
+    addReportCommand(app, c);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
     try {
-        if (runCmd->parsed()) {
-            return catenary::cli::runCommand(run, true);
-        }
-        if (mpCmd->parsed()) {
-            return catenary::cli::modelProblemsCommand(mpSamples, mpOut, mpQuick);
-        }
-        if (sweepCmd->parsed()) {
-            sweep.rangesGiven = sweepRanges->count() > 0;
-            return catenary::cli::sweepCommand(sweep);
-        }
-        if (convergeCmd->parsed()) {
-            return catenary::cli::convergeCommand(converge);
-        }
-        if (benchCmd->parsed()) {
-            bench.spansGiven = spansOpt->count() > 0;
-            if (bench.scaling && benchCmd->get_option("--plane")->count() == 0) {
-                bench.plane = "vertical";
-            }
-            bench.commandLine = "catenary-cli";
-            for (int i = 1; i < argc; ++i) {
-                bench.commandLine += std::string(" ") + argv[i];
-            }
-            return catenary::cli::benchCommand(bench);
-        }
-        if (validateCmd->parsed()) {
-            return catenary::cli::validateCommand(val);
-        }
-        if (reportCmd->parsed()) {
-#ifdef CATENARY_HAVE_REPORT
-            return catenary::cli::reportCommand(report, argc, argv);
-#else
-            std::fprintf(stderr, "catenary-cli: error: this catenary-cli was built without the desktop application, "
-                                 "so it has no report command: configure with -DCATENARY_BUILD_GUI=ON\n");
-            return 1;
-#endif
-        }
-        return catenary::cli::runCommand(stat, false);
+        return dispatch(c, argc, argv);
     } catch (const catenary::Error& e) {
         std::fprintf(stderr, "catenary-cli: error: %s\n", e.what());
         return 1;

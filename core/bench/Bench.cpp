@@ -2,6 +2,7 @@
 
 #include "fem/BandMatrix.h"
 #include "fem/Mesh.h"
+#include "io/ModelError.h"
 #include "statics/StaticSolver.h"
 #include "util/AtomicFile.h"
 
@@ -85,10 +86,10 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
 
 Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds) {
     if (etalon.sections.empty() || etalon.sections.front().spanLengths.empty()) {
-        throw std::invalid_argument("benchmark: the etalon has no spans");
+        throw Error("benchmark: the etalon has no spans");
     }
     if (spans < 2 || !(seconds > 0.0)) {
-        throw std::invalid_argument("benchmark: needs at least 2 spans and a positive duration");
+        throw Error("benchmark: needs at least 2 spans and a positive duration");
     }
     Model m = etalon;
     SectionSpec& section = m.sections.front();
@@ -99,8 +100,10 @@ Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds)
     const double from = m.train.start;               // m, leading pantograph at t = 0
     const double to = from + speed * seconds;
     if (to > section.start + length) {
-        throw std::invalid_argument("benchmark: the leading pantograph leaves the line within " +
-                                    format("%.3g", seconds) + " s; use more spans or fewer seconds");
+        throw Error("benchmark: with " + std::to_string(spans) + " spans the line ends at " +
+                    format("%.1f", section.start + length) + " m, but the leading pantograph starts at " +
+                    format("%.1f", from) + " m and reaches " + format("%.1f", to) + " m within " +
+                    format("%.3g", seconds) + " s; use more spans or fewer seconds");
     }
     m.dynamics.duration = seconds;
     m.dynamics.plane = plane;

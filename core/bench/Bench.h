@@ -14,7 +14,7 @@ namespace catenary::bench {
 
 // The etalon with `spans` spans of its first span length, the given plane and `seconds`
 // simulated; the analysis section becomes the stretch the leading pantograph travels, the probes
-// move to the middle spans. Throws std::invalid_argument when the train does not fit.
+// move to the middle spans. Throws catenary::Error when the train does not fit.
 Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds);
 
 // OpenMP threads of the core (1 without OpenMP).
