@@ -170,69 +170,85 @@ void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatri
 
 namespace {
 
-// Forward solve U^T y = b in place: row j of U^T is column j of U, contiguous in ab. The terms
-// with x_{j-kd} .. x_{j-2} are summed in four independent partial sums; x_{j-1}, computed just
-// before, enters last, so consecutive rows overlap in the pipeline.
+// The solves use A = L D L^T with L unit lower triangular (L^T = S^{-1} U, S = diag U, D = S^2),
+// stored like U: column j holds L^T(j - kd + i, j) = U(j - kd + i, j) / U(j - kd + i, j - kd + i)
+// at i = 0 .. kd - 1 and 1 / D(j, j) at i = kd. With a unit diagonal, each row's recurrence on
+// the unknown computed just before is one multiply and one subtraction (about 8 cycles) instead
+// of a further multiply by 1 / U(j, j) on top (about 12).
+
+// Forward solve L z = b and scaling w = D^{-1} z in place. The terms with z_{j-kd} .. z_{j-2} are
+// summed in four independent partial sums; z_{j-1}, computed just before, enters last, so
+// consecutive rows overlap in the pipeline. Row j is the last to read z_{j-kd}, which is then
+// scaled, outside the recurrence.
 template <int Kd>
-__attribute__((always_inline)) inline void forwardRows(const double* __restrict ab, const double* __restrict inv, int n, int kdRun, double* __restrict x) {
+__attribute__((always_inline)) inline void forwardRows(const double* __restrict lt, int n, int kdRun,
+                                                        double* __restrict x) {
     const int kd = Kd == 0 ? kdRun : Kd;
     const std::size_t ld = sz(kd) + 1;
+    if (kd == 0) { // diagonal: L = I
+        for (int j = 0; j < n; ++j) {
+            x[j] *= lt[j];
+        }
+        return;
+    }
     const int head = std::min(n, kd);
     for (int j = 0; j < head; ++j) {
-        const double* col = ab + sz(j) * ld + sz(kd);
+        const double* col = lt + sz(j) * ld + sz(kd);
         double s = x[j];
         for (int i = 0; i < j; ++i) {
             s -= col[i - j] * x[i];
         }
-        x[j] = s * inv[j];
+        x[j] = s;
     }
     for (int j = head; j < n; ++j) {
-        const double* c = ab + sz(j) * ld; // c[i] = U(j - kd + i, j), i = 0 .. kd
-        const double* xx = x + sz(j) - sz(kd);
+        const double* c = lt + sz(j) * ld; // c[i] = L^T(j - kd + i, j), i = 0 .. kd - 1
+        double* xx = x + sz(j) - sz(kd);
         double acc[4] = {0.0, 0.0, 0.0, 0.0};
         for (int i = 0; i < kd - 1; ++i) {
             acc[i % 4] += c[i] * xx[i];
         }
         const double older = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-        x[j] = (x[j] - older - c[kd - 1] * xx[kd - 1]) * inv[j];
+        x[j] = (x[j] - older) - c[kd - 1] * xx[kd - 1];
+        xx[0] *= lt[sz(j - kd) * ld + sz(kd)]; // 1 / D of row j - kd
+    }
+    for (int j = std::max(0, n - kd); j < n; ++j) {
+        x[j] *= lt[sz(j) * ld + sz(kd)];
     }
 }
 
-// Backward solve U x = y in place, column by column from the end: x_j is final once the
+// Backward solve L^T x = w in place, column by column from the end: x_j is final once the
 // columns right of it are done, and its column updates the kd entries above it (unit stride).
 template <int Kd>
-__attribute__((always_inline)) inline void backwardColumns(const double* __restrict ab, const double* __restrict inv, int n, int kdRun,
-                     double* __restrict x) {
+__attribute__((always_inline)) inline void backwardColumns(const double* __restrict lt, int n, int kdRun,
+                                                            double* __restrict x) {
     const int kd = Kd == 0 ? kdRun : Kd;
     const std::size_t ld = sz(kd) + 1;
     for (int j = n - 1; j >= kd; --j) {
-        const double* c = ab + sz(j) * ld; // c[i] = U(j - kd + i, j)
-        const double xj = x[j] * inv[j];
-        x[j] = xj;
+        const double* c = lt + sz(j) * ld; // c[i] = L^T(j - kd + i, j)
+        const double xj = x[j];
         double* xx = x + sz(j) - sz(kd);
         for (int i = 0; i < kd; ++i) {
             xx[i] -= c[i] * xj;
         }
     }
     for (int j = std::min(n, kd) - 1; j >= 0; --j) {
-        const double* col = ab + sz(j) * ld + sz(kd);
-        const double xj = x[j] * inv[j];
-        x[j] = xj;
+        const double* col = lt + sz(j) * ld + sz(kd);
+        const double xj = x[j];
         for (int i = 0; i < j; ++i) {
             x[i] -= col[i - j] * xj;
         }
     }
 }
 
-using SolveFn = void (*)(const double*, const double*, int, int, double*);
+using SolveFn = void (*)(const double*, int, int, double*);
 
 template <int Kd>
-CATENARY_MULTIVERSION void forwardKernel(const double* ab, const double* inv, int n, int kd, double* x) {
-    forwardRows<Kd>(ab, inv, n, kd, x);
+CATENARY_MULTIVERSION void forwardKernel(const double* lt, int n, int kd, double* x) {
+    forwardRows<Kd>(lt, n, kd, x);
 }
 template <int Kd>
-CATENARY_MULTIVERSION void backwardKernel(const double* ab, const double* inv, int n, int kd, double* x) {
-    backwardColumns<Kd>(ab, inv, n, kd, x);
+CATENARY_MULTIVERSION void backwardKernel(const double* lt, int n, int kd, double* x) {
+    backwardColumns<Kd>(lt, n, kd, x);
 }
 
 // Right-looking band Cholesky (as LAPACK's dpbtf2), rows `first` to `end` - 1: column j is final
@@ -407,6 +423,7 @@ int BandCholesky::factorize(const BandMatrix& A) {
     m_kd = A.superDiagonals();
     m_ab.assign(sz(m_n) * (sz(m_kd) + 1), 0.0);
     m_inverseDiagonal.assign(sz(m_n), 0.0);
+    m_unit.assign(m_ab.size(), 0.0);
     return factorFrom(A, 0);
 }
 
@@ -473,11 +490,13 @@ int BandCholesky::factorUntilUnchanged(const BandMatrix& A, int first, int last)
                 std::copy_n(m_saved.data() + sz(c - first) * ld, ld, ab + sz(c) * ld);
             }
             m_lastRefactorized = j1 - 1;
+            unitColumns(first, std::min(n, j1 + kd));
             m_valid = true;
             return 0;
         }
     }
     m_lastRefactorized = n - 1;
+    unitColumns(first, n);
     m_valid = true;
     return 0;
 }
@@ -512,7 +531,23 @@ int BandCholesky::factorFrom(const BandMatrix& A, int first) {
     const int info = eliminate(ab, m_inverseDiagonal.data(), n, kd, first, n);
     m_lastRefactorized = n - 1;
     m_valid = info == 0;
+    if (m_valid) {
+        unitColumns(first, n);
+    }
     return info;
+}
+
+void BandCholesky::unitColumns(int from, int to) {
+    const std::size_t ld = sz(m_kd) + 1;
+    const double* inv = m_inverseDiagonal.data();
+    for (int j = from; j < to; ++j) {
+        const double* u = m_ab.data() + sz(j) * ld; // u[i] = U(j - kd + i, j)
+        double* l = m_unit.data() + sz(j) * ld;
+        for (int i = std::max(0, m_kd - j); i < m_kd; ++i) {
+            l[i] = u[i] * inv[j - m_kd + i];
+        }
+        l[m_kd] = inv[j] * inv[j];
+    }
 }
 
 void BandCholesky::solveInPlace(double* b, int columns) const {
@@ -527,8 +562,8 @@ void BandCholesky::solveInPlace(double* b, int columns) const {
     const auto [forward, backward] = solversFor(m_kd, UnrolledKds{});
     for (int c = 0; c < columns; ++c) {
         double* x = b + sz(c) * sz(m_n);
-        forward(m_ab.data(), m_inverseDiagonal.data(), m_n, m_kd, x);
-        backward(m_ab.data(), m_inverseDiagonal.data(), m_n, m_kd, x);
+        forward(m_unit.data(), m_n, m_kd, x);
+        backward(m_unit.data(), m_n, m_kd, x);
     }
 }
 

@@ -122,11 +122,15 @@ private:
     // Columns [from, to) of A, rows from m_savedFrom on, into the factor's storage; the
     // columns' old values into m_saved.
     void loadColumns(const BandMatrix& A, int from, int to);
+    // Columns [from, to) of the unit factor the solves use, from U.
+    void unitColumns(int from, int to);
     int m_n = 0;
     int m_kd = 0;
     // U in LAPACK's upper band layout: column j holds U(j - kd .. j, j) at ab[j (kd + 1) ..].
     BandStorage m_ab;
     std::vector<double> m_inverseDiagonal; // 1 / U(j, j)
+    // L^T = diag(U)^{-1} U with 1 / U(j, j)^2 on its diagonal, same layout (see the solves).
+    BandStorage m_unit;
     std::vector<double> m_saved;           // the old factor's columns m_savedFrom.. during a refactorization
     int m_savedFrom = 0;
     int m_lastRefactorized = -1;

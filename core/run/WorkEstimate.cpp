@@ -52,10 +52,10 @@ void addDynamics(const Model& model, const MeshSize& mesh, WorkEstimate& e) {
     e.steps = dynamicStepCount(model); // refuses beyond kMaxTimeSteps
     const double steps = static_cast<double>(e.steps);
     const double band = e.dofs * (e.bandwidth + 1.0) * kDouble;
-    // M, K, the effective matrix and its factor
+    // M, K, the effective matrix, its Cholesky factor and the unit factor the solves read
     e.parts.push_back({"/discretization/max_element_length_m",
                        grouped(e.dofs) + " DOFs in the dynamic matrices",
-                       4.0 * band + kVectorsPerDof * kDouble * e.dofs});
+                       5.0 * band + kVectorsPerDof * kDouble * e.dofs});
 
     const double probes = static_cast<double>(model.probes.size());
     e.probeSamples = samplesOver(d.duration, d.outputRate);

@@ -52,14 +52,23 @@ TEST(BandMatrix, StoresSymmetricEntriesAndMultipliesLikeDense) {
 }
 
 TEST(BandMatrix, CholeskySolvesToMachinePrecision) {
-    Eigen::MatrixXd dense;
-    const BandMatrix a = randomSpd(200, 9, dense, 2);
-    BandCholesky chol;
-    ASSERT_EQ(chol.factorize(a), 0);
-    Eigen::VectorXd b = Eigen::VectorXd::Random(200);
-    Eigen::VectorXd x = b;
-    chol.solveInPlace(x.data());
-    EXPECT_LT((dense * x - b).norm(), 1e-12 * b.norm());
+    // Every unrolled kd (2..16), the diagonal and the run-time fallback (kd 17, 20); n below,
+    // at and above kd, where the solves' head and tail rows meet.
+    for (const int kd : {0, 1, 2, 4, 9, 14, 16, 17, 20}) {
+        for (const int n : {1, kd, kd + 1, 2 * kd + 3, 200}) {
+            if (n < 1) {
+                continue;
+            }
+            Eigen::MatrixXd dense;
+            const BandMatrix a = randomSpd(n, std::min(kd, n - 1), dense, 2u + static_cast<unsigned>(kd));
+            BandCholesky chol;
+            ASSERT_EQ(chol.factorize(a), 0);
+            Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 2); // two right-hand sides at once
+            Eigen::MatrixXd x = b;
+            chol.solveInPlace(x.data(), 2);
+            EXPECT_LT((dense * x - b).norm(), 1e-12 * b.norm()) << "kd " << kd << ", n " << n;
+        }
+    }
 }
 
 TEST(BandMatrix, ReportsTheFirstNonPositivePivot) {
