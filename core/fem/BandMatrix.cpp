@@ -57,17 +57,19 @@ constexpr int kParallelRows = 20000; // below this a parallel region costs more 
 // (nullptr for the first block): the lower part of row j needs A(j - r, j), which for the first
 // r rows sits in the previous block.
 inline double productRow(const double* __restrict seg, const double* __restrict prev, int n, int kd, int lo, int k,
-                         const double* __restrict x) {
+                         const double* __restrict x, const unsigned char* zero, const unsigned char* prevZero) {
     constexpr int B = BandMatrix::kBlockRows;
     const int j = lo + k;
     double t = seg[k] * x[j];
     for (int r = 1; r <= kd; ++r) {
-        if (j + r < n) {
+        if (j + r < n && !zero[r]) {
             t += seg[sz(r) * B + sz(k)] * x[j + r];
         }
         if (k >= r) {
-            t += seg[sz(r) * B + sz(k - r)] * x[j - r];
-        } else if (prev != nullptr) {
+            if (!zero[r]) {
+                t += seg[sz(r) * B + sz(k - r)] * x[j - r];
+            }
+        } else if (prev != nullptr && !prevZero[r]) {
             t += prev[sz(r) * B + sz(B - r + k)] * x[j - r];
         }
     }
@@ -79,7 +81,8 @@ inline double productRow(const double* __restrict seg, const double* __restrict 
 // diagonal stored and reloaded t for each of the 2 kd + 1 terms); the others row by row.
 CATENARY_MULTIVERSION
 void blockProduct(const double* __restrict seg, const double* __restrict prev, int n, int kd, int lo, int hi,
-                  const double* __restrict x, double* __restrict t) {
+                  const double* __restrict x, double* __restrict t, const unsigned char* zero,
+                  const unsigned char* prevZero) {
     constexpr int B = BandMatrix::kBlockRows;
     constexpr int W = 8; // two registers of 4
     typedef double Lanes __attribute__((vector_size(4 * sizeof(double))));
@@ -89,7 +92,7 @@ void blockProduct(const double* __restrict seg, const double* __restrict prev, i
     const int tail = std::max(head, std::min(len, n - kd - lo)); // rows k >= tail lack upper terms
     int k = 0;
     for (; k < head; ++k) {
-        t[k] = productRow(seg, prev, n, kd, lo, k, x);
+        t[k] = productRow(seg, prev, n, kd, lo, k, x, zero, prevZero);
     }
     for (; k + W <= tail; k += W) {
         Lanes acc0, acc1, d0, d1, x0v, x1v;
@@ -100,6 +103,9 @@ void blockProduct(const double* __restrict seg, const double* __restrict prev, i
         acc0 = d0 * x0v;
         acc1 = d1 * x1v;
         for (int r = 1; r <= kd; ++r) {
+            if (zero[r]) {
+                continue; // exact zeros: the sum is the same without them
+            }
             const double* dr = seg + sz(r) * B + sz(k);
             const double* xu = x0 + k + r; // upper: A(j, j + r) x_{j + r}
             __builtin_memcpy(&d0, dr, sizeof d0);
@@ -120,7 +126,7 @@ void blockProduct(const double* __restrict seg, const double* __restrict prev, i
         __builtin_memcpy(t + k + 4, &acc1, sizeof acc1);
     }
     for (; k < len; ++k) {
-        t[k] = productRow(seg, prev, n, kd, lo, k, x);
+        t[k] = productRow(seg, prev, n, kd, lo, k, x, zero, prevZero);
     }
 }
 
@@ -150,6 +156,10 @@ void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatri
     const int blocks = (n + B - 1) / B;
     const std::size_t strideA = sz(A.m_kd + 1) * B;
     const std::size_t strideB = Bm != nullptr ? sz(Bm->m_kd + 1) * B : 0;
+    A.refreshZeros();
+    if (Bm != nullptr) {
+        Bm->refreshZeros();
+    }
 #ifdef CATENARY_HAVE_OPENMP
 #pragma omp parallel for schedule(static) if (n > kParallelRows && s_parallelProducts.load(std::memory_order_relaxed))
 #endif
@@ -159,10 +169,14 @@ void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatri
         double t[B];
         double s[B];
         const double* segA = A.m_d.data() + sz(blk) * strideA;
-        blockProduct(segA, blk > 0 ? segA - strideA : nullptr, n, A.m_kd, lo, hi, x, t);
+        const unsigned char* zeroA = A.m_zeroDiagonal.data() + sz(blk) * sz(A.m_kd + 1);
+        blockProduct(segA, blk > 0 ? segA - strideA : nullptr, n, A.m_kd, lo, hi, x, t, zeroA,
+                     blk > 0 ? zeroA - sz(A.m_kd + 1) : nullptr);
         if (Bm != nullptr) {
             const double* segB = Bm->m_d.data() + sz(blk) * strideB;
-            blockProduct(segB, blk > 0 ? segB - strideB : nullptr, n, Bm->m_kd, lo, hi, v, s);
+            const unsigned char* zeroB = Bm->m_zeroDiagonal.data() + sz(blk) * sz(Bm->m_kd + 1);
+            blockProduct(segB, blk > 0 ? segB - strideB : nullptr, n, Bm->m_kd, lo, hi, v, s, zeroB,
+                         blk > 0 ? zeroB - sz(Bm->m_kd + 1) : nullptr);
         }
         blockCombine(y + sz(lo), hi - lo, a, t, b, Bm != nullptr ? s : nullptr);
     }
@@ -339,7 +353,27 @@ BandMatrix::BandMatrix(int size, int superDiagonals) : m_n(size), m_kd(superDiag
     m_d.assign(blocks * sz(superDiagonals + 1) * kBlockRows, 0.0); // the last block is padded with zeros
 }
 
-void BandMatrix::setZero() { std::fill(m_d.begin(), m_d.end(), 0.0); }
+void BandMatrix::setZero() {
+    std::fill(m_d.begin(), m_d.end(), 0.0);
+    m_zerosKnown = false;
+}
+
+void BandMatrix::refreshZeros() const {
+    if (m_zerosKnown) {
+        return;
+    }
+    const std::size_t blocks = (sz(m_n) + kBlockRows - 1) / kBlockRows;
+    m_zeroDiagonal.assign(blocks * sz(m_kd + 1), 0);
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+        const double* seg = m_d.data() + blk * sz(m_kd + 1) * kBlockRows;
+        for (int r = 1; r <= m_kd; ++r) { // the main diagonal is always read
+            const double* d = seg + sz(r) * kBlockRows;
+            m_zeroDiagonal[blk * sz(m_kd + 1) + sz(r)] =
+                std::all_of(d, d + kBlockRows, [](double v) { return v == 0.0; }) ? 1 : 0;
+        }
+    }
+    m_zerosKnown = true;
+}
 
 double BandMatrix::at(int i, int j) const {
     if (i > j) {
@@ -400,6 +434,7 @@ void BandMatrix::assignCombination(double a, const BandMatrix& A, double b, cons
     for (double& v : m_d) {
         v *= a;
     }
+    m_zerosKnown = false;
     addScaled(b, B);
 }
 
@@ -408,6 +443,7 @@ void BandMatrix::addScaled(double a, const BandMatrix& B) {
         throw std::invalid_argument("BandMatrix::addScaled: incompatible matrices");
     }
     const std::size_t blocks = (sz(m_n) + kBlockRows - 1) / kBlockRows;
+    m_zerosKnown = false;
     const std::size_t own = sz(m_kd + 1) * kBlockRows, other = sz(B.m_kd + 1) * kBlockRows;
     for (std::size_t blk = 0; blk < blocks; ++blk) {
         double* dst = m_d.data() + blk * own; // diagonals 0..B.kd lead each block in both

@@ -46,6 +46,7 @@ public:
             j = t;
         }
         m_d[index(i, j - i)] += v;
+        m_zerosKnown = false;
     }
     double at(int i, int j) const;
     // A(i, i + r), 0 <= r <= kd (0 past the end).
@@ -83,6 +84,15 @@ private:
     // sequential stream (a layout with kd + 1 separate diagonals had 2 (kd + 1) streams in
     // flight for a pair product, more than the hardware prefetchers follow).
     BandStorage m_d;
+    // For each block and diagonal r: 1 when the block holds only zeros there. A product skips
+    // such diagonals and then does not read their storage (on a catenary half of K's and most of
+    // M's diagonals are zero: the wires' DOF directions do not couple everywhere); the terms it
+    // leaves out are exact zeros, so the sums are bitwise those of the full band. Refreshed at
+    // the first product after a change (so a changed matrix must not be shared by concurrent
+    // products before its first one).
+    mutable std::vector<unsigned char> m_zeroDiagonal;
+    mutable bool m_zerosKnown = false;
+    void refreshZeros() const;
     std::size_t index(int i, int r) const {
         const std::size_t block = static_cast<std::size_t>(i / kBlockRows);
         return (block * static_cast<std::size_t>(m_kd + 1) + static_cast<std::size_t>(r)) * kBlockRows +
