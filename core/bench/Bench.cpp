@@ -75,6 +75,7 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
     c.bandwidth = d.bandwidth;
     if (label == "band") {
         c.massBandwidth = d.massBandwidth;
+        c.productBytes = d.productBytes;
     }
     c.steps = static_cast<int>(d.steps); // at most kMaxTimeSteps
     c.timeStep = d.timeStep;
@@ -119,11 +120,11 @@ Model benchmarkCase(const Model& etalon, int spans, Plane plane, double seconds)
     return m;
 }
 
-double stepTraffic(int dofs, int bandwidth, int massBandwidth) {
+// The product reads K's and M's nonzero diagonals, the two solves the factor each.
+double stepTraffic(int dofs, int bandwidth, double productBytes) {
     const double n = dofs, band = 8.0 * n * (bandwidth + 1); // B
-    const double mass = 8.0 * n * (massBandwidth + 1);
     constexpr double kVectorPasses = 12.0; // predictors, effective load, update, in and out
-    return band + mass + 2.0 * band + kVectorPasses * 8.0 * n;
+    return productBytes + 2.0 * band + kVectorPasses * 8.0 * n;
 }
 
 double streamReadBandwidth() {
@@ -196,7 +197,7 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
     BandMatrix::setParallelProducts(false);
     setThreadCount(1);
     c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band", c));
-    c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, c.massBandwidth);
+    c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, c.productBytes);
     note(c.runs.back());
     if (options.lumped && model.discretization.mass != MassMatrix::Lumped) {
         // Same run with a diagonal mass matrix: less to stream per step, a slightly different model.
@@ -327,7 +328,7 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
               formatTable(cases) + "\n";
     }
     if (!cases.empty() && bandwidth > 0.0) {
-        md += "## Memory traffic\n\nMB/step: data a band step streams at least (K and M bands, the factor "
+        md += "## Memory traffic\n\nMB/step: data a band step streams at least (the nonzero diagonals of K and M, the factor "
               "twice, 12 vectors); floor: that over the measured streaming read bandwidth of one core.\n\n" +
               formatTraffic(cases, bandwidth) + "\n";
     }

@@ -42,6 +42,7 @@ struct CaseMeasurement {
     int dofs = 0;
     int bandwidth = 0;
     int massBandwidth = 0;
+    double productBytes = 0.0;       // B, K and M storage a product reads (the blocks' nonzero diagonals)
     int steps = 0;
     double timeStep = 0.0;           // s
     double simulated = 0.0;          // s

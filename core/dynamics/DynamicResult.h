@@ -74,6 +74,7 @@ struct DynamicResult {
     int dofs = 0;
     int bandwidth = 0;                // superdiagonals of K and of the effective matrix
     int massBandwidth = 0;            // superdiagonals of M (0: lumped)
+    double productBytes = 0.0;        // B, storage of K and M a right-hand-side product reads, at the start
     std::int64_t steps = 0;           // at most kMaxTimeSteps
     double timeStep = 0.0;            // s
     double simulated = 0.0;           // s

@@ -373,6 +373,7 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
     result.dofs = s.system.size();
     result.bandwidth = s.system.dofs().bandwidth;
     result.massBandwidth = s.system.mass().superDiagonals();
+    result.productBytes = static_cast<double>(s.system.stiffness().productBytes() + s.system.mass().productBytes());
     result.timeStep = s.dt();
     result.integrator = s.model.dynamics.integrator.name;
     result.coefficients = s.integrator.coefficients();

@@ -358,6 +358,15 @@ void BandMatrix::setZero() {
     m_zerosKnown = false;
 }
 
+std::size_t BandMatrix::productBytes() const {
+    refreshZeros();
+    std::size_t runs = 0;
+    for (std::size_t b = 0; b < m_zeroDiagonal.size(); ++b) {
+        runs += b % sz(m_kd + 1) == 0 || !m_zeroDiagonal[b] ? 1 : 0;
+    }
+    return runs * kBlockRows * sizeof(double);
+}
+
 void BandMatrix::refreshZeros() const {
     if (m_zerosKnown) {
         return;

@@ -55,6 +55,9 @@ public:
     // Rows per storage block (see m_d).
     static constexpr int kBlockRows = 512;
 
+    // Bytes of storage a product reads: the main diagonal and, per block, the diagonals that
+    // hold a nonzero there.
+    std::size_t productBytes() const;
     // Largest r with a nonzero entry on diagonal r (0 for a diagonal matrix).
     int occupiedBandwidth() const;
     // The same matrix stored with kd superdiagonals (kd >= occupiedBandwidth()).

@@ -51,6 +51,42 @@ TEST(BandMatrix, StoresSymmetricEntriesAndMultipliesLikeDense) {
     EXPECT_LT((z - (Eigen::VectorXd::Ones(40) - 2.0 * dense * x)).norm(), 1e-12 * z.norm());
 }
 
+// A product skips the diagonals a storage block holds only zeros on, and reads nothing there;
+// the products stay those of the full band, also where a diagonal is zero in one block and not
+// in the next (the first rows of a block take their lower terms from the previous block), and
+// after an entry is added to a skipped diagonal.
+TEST(BandMatrix, ProductsSkipZeroDiagonalsAndStayExact) {
+    constexpr int B = BandMatrix::kBlockRows;
+    const int n = 3 * B + 77, kd = 6;
+    BandMatrix a(n, kd);
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+    auto put = [&](int i, int j, double v) {
+        a.add(i, j, v);
+        dense(i, j) += v;
+        if (i != j) {
+            dense(j, i) += v;
+        }
+    };
+    for (int i = 0; i < n; ++i) {
+        put(i, i, 4.0 + 0.001 * i);
+        if (i + 4 < n) {
+            put(i, i + 4, -0.5 - 1e-4 * i); // diagonal 4 everywhere
+        }
+    }
+    put(B - 2, B - 2 + 6, 0.25); // diagonal 6 only at the end of block 0: rows B + 4 of block 1 need it
+    put(2 * B + 10, 2 * B + 12, 0.125); // diagonal 2 in block 2 only
+    // diagonals 0, 4 in every block, 6 in block 0 and 2 in block 2
+    EXPECT_EQ(a.productBytes(), static_cast<std::size_t>(4 * 2 + 2) * B * sizeof(double));
+    Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+    Eigen::VectorXd y(n);
+    a.multiply(x.data(), y.data());
+    EXPECT_LT((y - dense * x).norm(), 1e-13 * (dense * x).norm());
+    put(3 * B + 5, 3 * B + 5 + 5, 0.375); // a new diagonal after the first product
+    a.multiply(x.data(), y.data());
+    EXPECT_LT((y - dense * x).norm(), 1e-13 * (dense * x).norm());
+    EXPECT_EQ(a.productBytes(), static_cast<std::size_t>(4 * 2 + 3) * B * sizeof(double));
+}
+
 TEST(BandMatrix, CholeskySolvesToMachinePrecision) {
     // Every unrolled kd (2..16), the diagonal and the run-time fallback (kd 17, 20); n below,
     // at and above kd, where the solves' head and tail rows meet.
