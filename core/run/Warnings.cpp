@@ -192,11 +192,20 @@ std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
     speedWarnings(model, out);
     pathWarnings(model, out);
     if (model.discretization.accuracy && model.train.pantographs.size() > 1) {
+        // The errors of the waves between the pantographs grow over their travel (docs/validation.md,
+        // "Two pantographs: the trailing one"); a dissipative scheme's damping grows most.
+        const double gamma = coefficientsOf(model.dynamics.integrator).gamma;
+        const std::string measured =
+            gamma > 0.5 + 1e-9
+                ? "This integrator damps the waves between the pantographs (gamma " + number(gamma, "%.3g") +
+                      " > 1/2): a trailing pantograph was 5-10 % off for a 2 % tolerance, against 2.2-3 % with the "
+                      "trapezoidal rule and the consistent mass"
+                : "A trailing pantograph was 2.2-3 % off for a 2 % tolerance with the consistent mass, 8.5 % with "
+                  "the averaged mass";
         out.push_back({"/discretization/accuracy",
-                       "the accuracy rule bounds the error of a leading pantograph, not of a trailing one (up to "
-                       "8 % of Fm on its extremes for a 2 % tolerance with the averaged mass or the first-order "
-                       "Newmark scheme, docs/validation.md): check the trailing pantographs with "
-                       "catenary-cli converge or run --error-estimate"});
+                       "the accuracy rule bounds the error of a leading pantograph, not of a trailing one. " + measured +
+                           " (docs/validation.md). Check the trailing pantographs with catenary-cli converge or "
+                           "run --error-estimate"});
     }
     if (model.discretization.accuracy && model.dynamics.timeStep) {
         out.push_back({"/dynamics/time_step_s", "not used: discretization.accuracy chooses the time step (" +
