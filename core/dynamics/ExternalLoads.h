@@ -18,6 +18,9 @@ public:
 
     // External force vector F(t) (N, equation order) at time t (s).
     void force(double t, std::vector<double>& f) const;
+    // No load acts during the run: F(t) = 0 throughout (a pantograph run), so a caller that
+    // keeps F may skip rewriting its zeros every step.
+    bool none() const { return m_released.empty() && m_moving.empty() && m_impulses.empty(); }
     // Adds the forces held at t = 0 (the released loads) to f (N); false when there are none.
     bool addHeldForces(std::vector<double>& f) const;
     // Adds the impulses at t <= 0 (N s) to momentum.

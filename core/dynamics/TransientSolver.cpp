@@ -215,7 +215,9 @@ struct TransientSolver::Impl {
         std::swap(x.Aprev, x.A);
         {
             PhaseClock clock(times.rightHandSide);
-            loads.force(tNext, x.F);
+            if (!loads.none()) { // else F stays the zeros written at t = 0
+                loads.force(tNext, x.F);
+            }
             const PassVectors pv = passVectors(a);
             if (integrator.generalizedAlpha()) {
                 predictPass<true>(integrator, system.rayleighStiffness(), x.U.size(), pv);
