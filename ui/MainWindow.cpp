@@ -133,7 +133,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     createDocks();
     createActions();
 
-    // status bar: stage, progress with remaining time, cancel
+    createStatusBar();
+    connectDocument();
+    connectRunner();
+    startAutosave();
+
+    m_document->reset(newModelTemplate(), QString());
+    resize(1400, 900);
+    updateTitle();
+    updateActions();
+    updateRecentMenu();
+}
+
+MainWindow::~MainWindow() = default;
+
+// Status bar: stage, progress with the remaining time, cancel.
+void MainWindow::createStatusBar() {
     m_stage = new QLabel;
     m_progress = new QProgressBar;
     m_progress->setObjectName(QStringLiteral("runProgress"));
@@ -148,7 +163,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancelButton);
     connect(m_cancelButton, &QPushButton::clicked, this, &MainWindow::cancelRun);
+}
 
+void MainWindow::connectDocument() {
     connect(m_document, &ModelDocument::modelChanged, this, [this] {
         ++m_generation;
         updateActions();
@@ -157,7 +174,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_document, &ModelDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &ModelDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &ModelDocument::resultsChanged, this, &MainWindow::updateActions);
+}
 
+// A run's start, progress, live contact force, end and failure, shown in the status bar and the charts.
+void MainWindow::connectRunner() {
     connect(m_runner, &RunController::started, this, [this](bool withDynamics) {
         m_stage->setText(withDynamics ? tr("Dynamic run…") : tr("Static analysis…"));
         if (withDynamics && !m_document->model().train.pantographs.empty()) {
@@ -191,24 +211,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         }
         keepRun(result);
         m_document->setResults(std::move(result));
-        const JobResult& r = *m_document->results();
-        QString message = r.staticsReused ? tr("Statics reused from the previous run")
-                          : r.statics.converged ? tr("Statics converged in %1 iterations").arg(r.statics.iterations)
-                                                : tr("Statics did not converge: %1")
-                                                      .arg(QString::fromStdString(r.statics.message));
-        if (r.dynamics) {
-            message += tr("; dynamics: %1 steps of %2 s in %3 s")
-                           .arg(r.dynamics->steps).arg(r.dynamics->timeStep).arg(r.dynamics->wallSeconds, 0, 'f', 1);
-        }
-        if (r.errorEstimate) {
-            message += tr("; estimated error at most %1 % (%2)")
-                           .arg(100.0 * r.errorEstimate->largestRelative, 0, 'f', 1)
-                           .arg(QString::fromStdString(r.errorEstimate->largestQuantity));
-        }
-        if (!r.warnings.empty()) {
-            message += tr("; %n warning(s), see Problems", nullptr, static_cast<int>(r.warnings.size()));
-        }
-        statusBar()->showMessage(message, 15000);
+        statusBar()->showMessage(finishedMessage(*m_document->results()), 15000);
     });
     connect(m_runner, &RunController::failed, this,
             [this](const QString& message) { reportError(tr("Run failed"), message); });
@@ -224,20 +227,34 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_runner, &RunController::finished, this, [this] { Q_EMIT runFinished(true); });
     connect(m_runner, &RunController::failed, this, [this] { Q_EMIT runFinished(false); });
     connect(m_runner, &RunController::cancelled, this, [this] { Q_EMIT runFinished(false); });
+}
 
+QString MainWindow::finishedMessage(const JobResult& r) const {
+    QString message = r.staticsReused ? tr("Statics reused from the previous run")
+                      : r.statics.converged ? tr("Statics converged in %1 iterations").arg(r.statics.iterations)
+                                            : tr("Statics did not converge: %1")
+                                                  .arg(QString::fromStdString(r.statics.message));
+    if (r.dynamics) {
+        message += tr("; dynamics: %1 steps of %2 s in %3 s")
+                       .arg(r.dynamics->steps).arg(r.dynamics->timeStep).arg(r.dynamics->wallSeconds, 0, 'f', 1);
+    }
+    if (r.errorEstimate) {
+        message += tr("; estimated error at most %1 % (%2)")
+                       .arg(100.0 * r.errorEstimate->largestRelative, 0, 'f', 1)
+                       .arg(QString::fromStdString(r.errorEstimate->largestQuantity));
+    }
+    if (!r.warnings.empty()) {
+        message += tr("; %n warning(s), see Problems", nullptr, static_cast<int>(r.warnings.size()));
+    }
+    return message;
+}
+
+void MainWindow::startAutosave() {
     m_autosave = new QTimer(this);
     m_autosave->setInterval(kAutosaveMs);
     connect(m_autosave, &QTimer::timeout, this, &MainWindow::autosaveNow);
     m_autosave->start();
-
-    m_document->reset(newModelTemplate(), QString());
-    resize(1400, 900);
-    updateTitle();
-    updateActions();
-    updateRecentMenu();
 }
-
-MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks() {
     auto* left = new QWidget;

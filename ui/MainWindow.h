@@ -111,6 +111,11 @@ protected:
 private:
     void createActions();
     void createDocks();
+    void createStatusBar();
+    void connectDocument();
+    void connectRunner();
+    void startAutosave();
+    QString finishedMessage(const JobResult& r) const;
     void updateTitle();
     void updateActions();
     void updateProblems();

@@ -209,6 +209,106 @@ bool ModelTree::canRemove() const {
     }
 }
 
+namespace {
+
+// A copy of the last section after its end, its wire names suffixed with the new number.
+void appendSection(Model& m) {
+    SectionSpec section = m.sections.empty() ? SectionSpec{} : m.sections.back();
+    section.name = "section" + std::to_string(m.sections.size() + 1);
+    double end = 0.0;
+    if (!m.sections.empty()) {
+        end = m.sections.back().start;
+        for (double length : m.sections.back().spanLengths) {
+            end += length;
+        }
+    }
+    section.start = end;
+    for (WireSpec& wire : section.wires) {
+        wire.name += "_" + std::to_string(m.sections.size() + 1);
+    }
+    for (DropperSpec& dropper : section.droppers) {
+        dropper.upperWire += "_" + std::to_string(m.sections.size() + 1);
+        dropper.lowerWire += "_" + std::to_string(m.sections.size() + 1);
+    }
+    for (WireSupportSpec& support : section.supports) {
+        support.wire += "_" + std::to_string(m.sections.size() + 1);
+    }
+    if (section.spanLengths.empty()) {
+        section.spanLengths = {50.0};
+    }
+    m.sections.push_back(section);
+}
+
+// One dropper from the first messenger to the first contact wire of section s.
+void appendDropperPattern(Model& m, int s) {
+    DropperSpec dropper;
+    for (const WireSpec& wire : m.sections[s].wires) {
+        if (wire.role == WireRole::Messenger && dropper.upperWire.empty()) {
+            dropper.upperWire = wire.name;
+        } else if (wire.role == WireRole::Contact && dropper.lowerWire.empty()) {
+            dropper.lowerWire = wire.name;
+        }
+    }
+    dropper.positions = {5.0};
+    dropper.massPerLength = 0.117;
+    dropper.axialStiffness = 2.0e5;
+    m.sections[s].droppers.push_back(dropper);
+}
+
+void appendLoad(Model& m) {
+    LoadSpec load;
+    if (!m.sections.empty() && !m.sections[0].wires.empty()) {
+        load.wire = m.sections[0].wires.back().name;
+        load.x = m.sections[0].start;
+    }
+    m.loads.push_back(load);
+}
+
+void appendProbe(Model& m) {
+    ProbeSpec probe;
+    probe.name = "probe" + std::to_string(m.probes.size() + 1);
+    if (!m.sections.empty() && !m.sections[0].wires.empty()) {
+        probe.wire = m.sections[0].wires.back().name;
+        probe.x = m.sections[0].start;
+    }
+    m.probes.push_back(probe);
+}
+
+// A default pantograph model, or a copy of model `source` (when valid) under a new name.
+void appendPantographModel(Model& m, int source) {
+    const std::string name = "pantograph-model-" + std::to_string(m.pantographModels.size() + 1);
+    PantographModel added = defaultPantographModel(name);
+    if (source >= 0 && source < static_cast<int>(m.pantographModels.size())) {
+        added = m.pantographModels[source];
+        added.name = name;
+    }
+    m.pantographModels.push_back(added);
+}
+
+// The first pantograph starts the train on the line; later ones follow 200 m behind the last.
+void appendPantograph(Model& m) {
+    if (m.pantographModels.empty()) {
+        m.pantographModels.push_back(defaultPantographModel("pantograph-model-1"));
+    }
+    PantographSpec pantograph;
+    pantograph.name = "pantograph" + std::to_string(m.train.pantographs.size() + 1);
+    pantograph.model = m.pantographModels.front().name;
+    if (m.train.pantographs.empty()) {
+        if (m.train.speed <= 0.0) {
+            m.train.speed = metresPerSecondFromKmPerHour(250.0);
+        }
+        if (!m.sections.empty()) {
+            m.train.start = m.sections.front().start;
+        }
+    } else {
+        // behind the last one
+        pantograph.offset = m.train.pantographs.back().offset - 200.0;
+    }
+    m.train.pantographs.push_back(pantograph);
+}
+
+} // namespace
+
 void ModelTree::addItem() {
     const ItemRef ref = currentRef();
     const Model& model = m_document->model();
@@ -217,32 +317,7 @@ void ModelTree::addItem() {
     case ItemRef::Sections:
     case ItemRef::Section: {
         const int s = static_cast<int>(model.sections.size());
-        m_document->edit(tr("Add section"), [](Model& m) {
-            SectionSpec section = m.sections.empty() ? SectionSpec{} : m.sections.back();
-            section.name = "section" + std::to_string(m.sections.size() + 1);
-            double end = 0.0;
-            if (!m.sections.empty()) {
-                end = m.sections.back().start;
-                for (double length : m.sections.back().spanLengths) {
-                    end += length;
-                }
-            }
-            section.start = end;
-            for (WireSpec& wire : section.wires) {
-                wire.name += "_" + std::to_string(m.sections.size() + 1);
-            }
-            for (DropperSpec& dropper : section.droppers) {
-                dropper.upperWire += "_" + std::to_string(m.sections.size() + 1);
-                dropper.lowerWire += "_" + std::to_string(m.sections.size() + 1);
-            }
-            for (WireSupportSpec& support : section.supports) {
-                support.wire += "_" + std::to_string(m.sections.size() + 1);
-            }
-            if (section.spanLengths.empty()) {
-                section.spanLengths = {50.0};
-            }
-            m.sections.push_back(section);
-        });
+        m_document->edit(tr("Add section"), [](Model& m) { appendSection(m); });
         next = {ItemRef::Section, s};
         break;
     }
@@ -258,49 +333,21 @@ void ModelTree::addItem() {
     case ItemRef::Dropper: {
         const int s = ref.section;
         const int d = static_cast<int>(model.sections[s].droppers.size());
-        m_document->edit(tr("Add dropper pattern"), [s](Model& m) {
-            DropperSpec dropper;
-            for (const WireSpec& wire : m.sections[s].wires) {
-                if (wire.role == WireRole::Messenger && dropper.upperWire.empty()) {
-                    dropper.upperWire = wire.name;
-                } else if (wire.role == WireRole::Contact && dropper.lowerWire.empty()) {
-                    dropper.lowerWire = wire.name;
-                }
-            }
-            dropper.positions = {5.0};
-            dropper.massPerLength = 0.117;
-            dropper.axialStiffness = 2.0e5;
-            m.sections[s].droppers.push_back(dropper);
-        });
+        m_document->edit(tr("Add dropper pattern"), [s](Model& m) { appendDropperPattern(m, s); });
         next = {ItemRef::Dropper, s, d};
         break;
     }
     case ItemRef::Loads:
     case ItemRef::Load: {
         const int i = static_cast<int>(model.loads.size());
-        m_document->edit(tr("Add load"), [](Model& m) {
-            LoadSpec load;
-            if (!m.sections.empty() && !m.sections[0].wires.empty()) {
-                load.wire = m.sections[0].wires.back().name;
-                load.x = m.sections[0].start;
-            }
-            m.loads.push_back(load);
-        });
+        m_document->edit(tr("Add load"), [](Model& m) { appendLoad(m); });
         next = {ItemRef::Load, -1, i};
         break;
     }
     case ItemRef::Probes:
     case ItemRef::Probe: {
         const int i = static_cast<int>(model.probes.size());
-        m_document->edit(tr("Add probe"), [](Model& m) {
-            ProbeSpec probe;
-            probe.name = "probe" + std::to_string(m.probes.size() + 1);
-            if (!m.sections.empty() && !m.sections[0].wires.empty()) {
-                probe.wire = m.sections[0].wires.back().name;
-                probe.x = m.sections[0].start;
-            }
-            m.probes.push_back(probe);
-        });
+        m_document->edit(tr("Add probe"), [](Model& m) { appendProbe(m); });
         next = {ItemRef::Probe, -1, i};
         break;
     }
@@ -308,41 +355,14 @@ void ModelTree::addItem() {
     case ItemRef::PantographModel: {
         const int i = static_cast<int>(model.pantographModels.size());
         const int source = ref.kind == ItemRef::PantographModel ? ref.index : -1;
-        m_document->edit(tr("Add pantograph model"), [source](Model& m) {
-            const std::string name = "pantograph-model-" + std::to_string(m.pantographModels.size() + 1);
-            PantographModel added = defaultPantographModel(name);
-            if (source >= 0 && source < static_cast<int>(m.pantographModels.size())) {
-                added = m.pantographModels[source];
-                added.name = name;
-            }
-            m.pantographModels.push_back(added);
-        });
+        m_document->edit(tr("Add pantograph model"), [source](Model& m) { appendPantographModel(m, source); });
         next = {ItemRef::PantographModel, -1, i};
         break;
     }
     case ItemRef::Train:
     case ItemRef::Pantograph: {
         const int i = static_cast<int>(model.train.pantographs.size());
-        m_document->edit(tr("Add pantograph"), [](Model& m) {
-            if (m.pantographModels.empty()) {
-                m.pantographModels.push_back(defaultPantographModel("pantograph-model-1"));
-            }
-            PantographSpec pantograph;
-            pantograph.name = "pantograph" + std::to_string(m.train.pantographs.size() + 1);
-            pantograph.model = m.pantographModels.front().name;
-            if (m.train.pantographs.empty()) {
-                if (m.train.speed <= 0.0) {
-                    m.train.speed = metresPerSecondFromKmPerHour(250.0);
-                }
-                if (!m.sections.empty()) {
-                    m.train.start = m.sections.front().start;
-                }
-            } else {
-                // behind the last one
-                pantograph.offset = m.train.pantographs.back().offset - 200.0;
-            }
-            m.train.pantographs.push_back(pantograph);
-        });
+        m_document->edit(tr("Add pantograph"), [](Model& m) { appendPantograph(m); });
         next = {ItemRef::Pantograph, -1, i};
         break;
     }
