@@ -43,6 +43,15 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     setElevationLarge(false);
     layout->addWidget(m_splitter, 1);
 
+    createControls(layout);
+    connectControls();
+    m_view->setExaggeration(m_exaggeration->value());
+    m_view->setAxisScales(m_lateral->value(), m_vertical->value());
+    updateScene();
+}
+
+// The playback bar and two rows of view settings below the views.
+void ViewPanel::createControls(QVBoxLayout* layout) {
     auto* bar = new QHBoxLayout;
     m_play = new QPushButton(tr("Play"));
     m_play->setObjectName(QStringLiteral("playButton"));
@@ -103,6 +112,12 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     bar->addStretch();
     layout->addLayout(bar);
 
+    connect(reset, &QPushButton::clicked, m_view, &LineView3D::resetView);
+    connect(png, &QPushButton::clicked, this, &ViewPanel::exportPng);
+}
+
+// Playback, the view settings, a click in the elevation, and the document's changes.
+void ViewPanel::connectControls() {
     m_timer = new QTimer(this);
     m_timer->setInterval(kTickMs);
     connect(m_timer, &QTimer::timeout, this, &ViewPanel::advance);
@@ -128,17 +143,12 @@ ViewPanel::ViewPanel(ModelDocument* document, QWidget* parent) : QWidget(parent)
     connect(m_vertical, &QDoubleSpinBox::valueChanged, this, scales);
     connect(m_follow, &QCheckBox::toggled, m_view, &LineView3D::setFollowLeadingPantograph);
     connect(m_follow, &QCheckBox::toggled, m_elevation, [this](bool on) { m_elevation->setFollowPantograph(on); });
-    connect(reset, &QPushButton::clicked, m_view, &LineView3D::resetView);
-    connect(png, &QPushButton::clicked, this, &ViewPanel::exportPng);
     connect(m_document, &ModelDocument::resultsChanged, this, &ViewPanel::updateScene);
     connect(m_document, &ModelDocument::modelChanged, this, [this] {
         if (!m_document->results()) {
             updateScene();
         }
     });
-    m_view->setExaggeration(m_exaggeration->value());
-    m_view->setAxisScales(m_lateral->value(), m_vertical->value());
-    updateScene();
 }
 
 void ViewPanel::updateScene() {

@@ -12,6 +12,7 @@ class QPushButton;
 class QSlider;
 class QSplitter;
 class QTimer;
+class QVBoxLayout;
 
 namespace catenary::ui {
 
@@ -41,6 +42,8 @@ Q_SIGNALS:
     void frameShown(int frame, double time); // s; frame -1: the static state
 
 private:
+    void createControls(QVBoxLayout* layout);
+    void connectControls();
     void updateScene();
     void advance();
     void showFrame(int frame);
