@@ -10,6 +10,7 @@
 
 #include "io/ModelError.h"
 #include "io/RunBounds.h"
+#include "util/FlushDenormals.h"
 
 #include <algorithm>
 #include <chrono>
@@ -369,6 +370,7 @@ double TransientSolver::verticalVelocity(int wire, double x) const {
 }
 
 DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token stop) {
+    const FlushDenormals flush; // the quiet parts of the line underflow (util/FlushDenormals.h)
     Impl& s = *m_impl;
     const auto t0 = std::chrono::steady_clock::now();
     DynamicResult result;

@@ -46,7 +46,10 @@ public:
             j = t;
         }
         m_d[index(i, j - i)] += v;
-        m_zerosKnown = false;
+        if (m_zerosKnown) { // the block now holds an entry there (kept if it cancels to zero)
+            m_zeroDiagonal[static_cast<std::size_t>(i / kBlockRows) * static_cast<std::size_t>(m_kd + 1) +
+                           static_cast<std::size_t>(j - i)] = 0;
+        }
     }
     double at(int i, int j) const;
     // A(i, i + r), 0 <= r <= kd (0 past the end).
@@ -90,9 +93,10 @@ private:
     // For each block and diagonal r: 1 when the block holds only zeros there. A product skips
     // such diagonals and then does not read their storage (on a catenary half of K's and most of
     // M's diagonals are zero: the wires' DOF directions do not couple everywhere); the terms it
-    // leaves out are exact zeros, so the sums are bitwise those of the full band. Refreshed at
-    // the first product after a change (so a changed matrix must not be shared by concurrent
-    // products before its first one).
+    // leaves out are exact zeros, so the sums are bitwise those of the full band. add() clears a
+    // flag in O(1) (a dropper toggle must not cost a scan of the band); the other changes mark
+    // the flags unknown, and the first product after them scans again (so such a changed matrix
+    // must not be shared by concurrent products before its first one).
     mutable std::vector<unsigned char> m_zeroDiagonal;
     mutable bool m_zerosKnown = false;
     void refreshZeros() const;
