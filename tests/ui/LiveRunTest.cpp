@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 
 using namespace catenary;
 using namespace catenary::ui;
@@ -38,6 +39,9 @@ protected:
             m_finished = true;
             m_succeeded = ok;
         });
+        // what a failed run reported, for the message of a failing check
+        QObject::connect(m_window.get(), &MainWindow::errorReported,
+                         [this](const QString& message) { m_error = message.toStdString(); });
         // two pantographs; a short run
         ASSERT_TRUE(m_window->openFile(samplePath("dc-two-contact-wires.json")));
         m_window->document()->edit(QStringLiteral("short"), [](Model& m) {
@@ -56,14 +60,29 @@ protected:
         }
         m_window.reset();
     }
+    // True when the run started, ended within the time and succeeded; else m_why says which not.
     bool runAndWait(int timeoutMs) {
         m_finished = false;
-        return m_window->startRun(true) && waitFor([this] { return m_finished; }, timeoutMs) && m_succeeded;
+        m_error.clear();
+        if (!m_window->startRun(true)) {
+            m_why = "the run did not start (running: " + std::to_string(m_window->runner()->isRunning()) +
+                    ", problems: " + std::to_string(m_window->document()->problems().size()) + ")";
+            return false;
+        }
+        if (!waitFor([this] { return m_finished; }, timeoutMs)) {
+            m_why = "the run did not end within " + std::to_string(timeoutMs) + " ms";
+            return false;
+        }
+        m_why = m_succeeded ? std::string() : "the run failed or was cancelled: '" + m_error + "', status bar '" +
+                                                  m_window->statusBar()->currentMessage().toStdString() + "'";
+        return m_succeeded;
     }
 
     std::unique_ptr<MainWindow> m_window;
     bool m_finished = false;
     bool m_succeeded = false;
+    std::string m_error;
+    std::string m_why;
 };
 
 } // namespace
@@ -96,15 +115,15 @@ TEST_F(LiveRunTest, ContactChartGrowsDuringTheRunThenTheFinalChartReplacesIt) {
 }
 
 TEST_F(LiveRunTest, RerunAfterADynamicEditReusesTheStatics) {
-    ASSERT_TRUE(runAndWait(120000));
+    ASSERT_TRUE(runAndWait(120000)) << m_why;
     EXPECT_FALSE(m_window->document()->results()->staticsReused);
     m_window->document()->edit(QStringLiteral("shorter"), [](Model& m) { m.dynamics.duration = 1.0; });
-    ASSERT_TRUE(runAndWait(120000));
+    ASSERT_TRUE(runAndWait(120000)) << m_why;
     EXPECT_TRUE(m_window->document()->results()->staticsReused);
     EXPECT_TRUE(m_window->statusBar()->currentMessage().contains(QStringLiteral("reused from the previous run")));
     // a static edit: the statics are solved again
     m_window->document()->edit(QStringLiteral("tension"), [](Model& m) { m.sections[0].wires[0].tension *= 1.05; });
-    ASSERT_TRUE(runAndWait(120000));
+    ASSERT_TRUE(runAndWait(120000)) << m_why;
     EXPECT_FALSE(m_window->document()->results()->staticsReused);
 }
 
