@@ -470,8 +470,11 @@ void ElevationView::paintPantographs(QPainter& painter, const QSize& size, int f
         }
         painter.setBrush(Qt::NoBrush);
         painter.setPen(kHead);
-        painter.drawText(QRectF(head.x() - 60, head.y() + 6, 120, 14), Qt::AlignCenter,
-                         QString::fromStdString(m_scene->dynamics()->pantographs[static_cast<std::size_t>(i)].name));
+        // centred on the head, but kept inside the plot (a pantograph at the line's start or end)
+        const QString name = QString::fromStdString(m_scene->dynamics()->pantographs[static_cast<std::size_t>(i)].name);
+        const double w = painter.fontMetrics().horizontalAdvance(name) + 4.0;
+        const double left = std::clamp(head.x() - 0.5 * w, r.left(), std::max(r.left(), r.right() - w));
+        painter.drawText(QRectF(left, head.y() + 6, w, 14), Qt::AlignCenter, name);
     }
 }
 

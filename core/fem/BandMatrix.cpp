@@ -187,8 +187,8 @@ namespace {
 // The solves use A = L D L^T with L unit lower triangular (L^T = S^{-1} U, S = diag U, D = S^2),
 // stored like U: column j holds L^T(j - kd + i, j) = U(j - kd + i, j) / U(j - kd + i, j - kd + i)
 // at i = 0 .. kd - 1 and 1 / D(j, j) at i = kd. With a unit diagonal, each row's recurrence on
-// the unknown computed just before is one multiply and one subtraction (about 8 cycles) instead
-// of a further multiply by 1 / U(j, j) on top (about 12).
+// the unknown computed just before is one multiply-subtract (one FMA in the x86-64-v3 clone)
+// without a further multiply by 1 / U(j, j) on top.
 
 // Forward solve L z = b and scaling w = D^{-1} z in place. The terms with z_{j-kd} .. z_{j-2} are
 // summed in four independent partial sums; z_{j-1}, computed just before, enters last, so
