@@ -5,6 +5,7 @@
 #include "ReportCommand.h"
 #endif
 
+#include "util/ThreadChoice.h"
 #include "io/ModelError.h"
 
 #include <CLI/CLI.hpp>
@@ -39,6 +40,7 @@ struct Cli {
     CLI::App* reportCmd = nullptr;
     CLI::Option* sweepRanges = nullptr;
     CLI::Option* spansOpt = nullptr;
+    std::string stepThreads = "auto";
 };
 
 void addAllowLarge(CLI::App* cmd, bool& flag) {
@@ -230,6 +232,10 @@ void addReportCommand(CLI::App& app, Cli& c) {
 }
 
 int dispatch(Cli& c, int argc, char** argv) {
+    using catenary::StepThreads;
+    catenary::setStepThreads(c.stepThreads == "1"   ? StepThreads::One
+                             : c.stepThreads == "2" ? StepThreads::Two
+                                                    : StepThreads::Auto);
     if (c.runCmd->parsed()) {
         return catenary::cli::runCommand(c.run, true);
     }
@@ -279,6 +285,12 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
 
     Cli c;
+    app.add_option("--step-threads", c.stepThreads,
+                   "Threads of a large model's time step (the split solve and the band products): 1, 2, or auto "
+                   "(default: whichever the run's own timing finds faster; the results are the same bits "
+                   "either way)")
+        ->check(CLI::IsMember({"1", "2", "auto"}));
+    app.fallthrough(); // the option may follow the subcommand
     addRunCommands(app, c);
     addStudyCommands(app, c);
     addBenchCommand(app, c);

@@ -4,6 +4,7 @@
 #include "fem/Mesh.h"
 #include "io/ModelError.h"
 #include "statics/StaticSolver.h"
+#include "util/ThreadChoice.h"
 #include "util/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
@@ -46,7 +47,7 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
                           const std::string& label, CaseMeasurement& c) {
     RunMeasurement r;
     r.label = label;
-    r.threads = BandMatrix::parallelProducts() ? threadCount() : 1;
+    r.threads = threadCount();
     const auto t0 = Clock::now();
     TransientSolver solver(model, mesh, statics, kind);
     r.setupSeconds = secondsSince(t0);
@@ -57,6 +58,7 @@ RunMeasurement measureRun(const Model& model, const Mesh& mesh, const StaticResu
     r.phases = d.phases;
     r.peakMemoryKiB = peakMemoryKiB();
     r.factorizations = d.factorizations;
+    r.twoThreadSolves = d.solves > 0 ? static_cast<double>(d.parallelSolves) / static_cast<double>(d.solves) : 0.0;
     if (!d.pantographs.empty() && !d.pantographs.front().force.empty()) {
         const std::vector<double>& f = d.pantographs.front().force;
         double sum = 0.0;
@@ -191,14 +193,22 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
                          r.wallSeconds);
         }
     };
-    // Reference: the default configuration (serial products, one thread).
+    // Reference: the default configuration (serial products; the split solves on one or two
+    // threads as their own timing finds faster, unless --step-threads says otherwise), then the
+    // same on one thread.
     const int threads = threadCount();
     const bool parallel = BandMatrix::parallelProducts();
+    const StepThreads ownThreads = stepThreads();
     BandMatrix::setParallelProducts(false);
-    setThreadCount(1);
     c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band", c));
     c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, c.productBytes);
     note(c.runs.back());
+    setThreadCount(1);
+    if (threads > 1) {
+        c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band-1-thread", c));
+        note(c.runs.back());
+    }
+    setThreadCount(threads);
     if (options.lumped && model.discretization.mass != MassMatrix::Lumped) {
         // Same run with a diagonal mass matrix: less to stream per step, a slightly different model.
         Model lumped = model;
@@ -206,14 +216,15 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
         c.runs.push_back(measureRun(lumped, mesh, statics, LinearSolverKind::Band, "band-lumped", c));
         note(c.runs.back());
     }
-    setThreadCount(threads);
     if (options.serial && threads > 1) {
         BandMatrix::setParallelProducts(true);
+        setStepThreads(StepThreads::Two);
         c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band,
                                     "band-omp-" + std::to_string(threads), c));
         BandMatrix::setParallelProducts(parallel);
         note(c.runs.back());
     }
+    setStepThreads(ownThreads);
     setThreadCount(1);
     if (options.baseline) {
         c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::SparseLdlt, "sparse-ldlt", c));
@@ -224,15 +235,15 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
 }
 
 std::string formatTable(const std::vector<CaseMeasurement>& cases) {
-    std::string out = "| case | run | thr | DOFs | kd | steps | wall s | cpu s | steps/s | real time | peak MiB | rhs % | "
-                      "solve % | droppers % | contact % | output % | Fm N | std N | wall / band |\n"
-                      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+    std::string out = "| case | run | thr | 2-thread solves % | DOFs | kd | steps | wall s | cpu s | steps/s | real time | "
+                      "peak MiB | rhs % | solve % | droppers % | contact % | output % | Fm N | std N | wall / band |\n"
+                      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
     for (const CaseMeasurement& c : cases) {
         const double ref = c.runs.empty() ? 0.0 : c.runs.front().wallSeconds;
         for (const RunMeasurement& r : c.runs) {
             const double w = r.wallSeconds;
             out += "| " + c.name + " | " + r.label + " | " + std::to_string(r.threads) + " | " +
-                   std::to_string(c.dofs) + " | " + std::to_string(c.bandwidth) + " | " + std::to_string(c.steps) +
+                   format("%.0f", 100.0 * r.twoThreadSolves) + " | " + std::to_string(c.dofs) + " | " + std::to_string(c.bandwidth) + " | " + std::to_string(c.steps) +
                    " | " + format("%.2f", w) + " | " + format("%.2f", r.cpuSeconds) + " | " +
                    format("%.0f", w > 0 ? c.steps / w : 0.0) + " | " +
                    format("%.3fx", w > 0 ? c.simulated / w : 0.0) + " | " +
@@ -288,6 +299,7 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
         for (const RunMeasurement& r : c.runs) {
             runs.push_back({{"label", r.label},
                             {"threads", r.threads},
+                            {"two_thread_solves", r.twoThreadSolves},
                             {"wall_s", r.wallSeconds},
                             {"cpu_s", r.cpuSeconds},
                             {"setup_s", r.setupSeconds},

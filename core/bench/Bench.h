@@ -23,8 +23,11 @@ void setThreadCount(int threads);
 long peakMemoryKiB(); // getrusage ru_maxrss of the process
 
 struct RunMeasurement {
-    std::string label;               // "band", "band-lumped", "band-omp-N" (parallel products), "sparse-ldlt"
-    int threads = 1;
+    // "band" (the default: serial products, split solves on the threads their timing picks),
+    // "band-1-thread", "band-lumped", "band-omp-N" (parallel products and solves), "sparse-ldlt"
+    std::string label;
+    int threads = 1;                 // OpenMP threads the run could use
+    double twoThreadSolves = 0.0;    // share of the solves split over two threads
     double wallSeconds = 0.0;        // s, the time loop (TransientSolver::run)
     double cpuSeconds = 0.0;         // s, CPU time of the process during the time loop (all threads)
     double setupSeconds = 0.0;       // s, constructor: assembly and the first factorization
@@ -48,7 +51,7 @@ struct CaseMeasurement {
     double simulated = 0.0;          // s
     double staticSeconds = 0.0;      // s, mesh and statics (not part of the runs)
     double bytesPerStep = 0.0;       // B, data a band step must stream at least (see stepTraffic)
-    std::vector<RunMeasurement> runs; // runs[0] is the reference (band, all threads)
+    std::vector<RunMeasurement> runs; // runs[0] is the reference ("band", the default configuration)
 };
 
 struct BenchOptions {

@@ -82,6 +82,8 @@ struct DynamicResult {
     std::string integrator;
     IntegratorCoefficients coefficients;
     int factorizations = 0;           // of the effective matrix, including the first
+    std::int64_t solves = 0;          // with the effective matrix
+    std::int64_t parallelSolves = 0;  // of those, split over two threads (SplitBandSolver)
     int dropperStateChanges = 0;      // slack/taut transitions
     int unsettledSteps = 0;           // steps whose dropper states still changed at the iteration limit
     int heldSlack = 0;                // re-tautening refused within a step (DropperSlack::settle)

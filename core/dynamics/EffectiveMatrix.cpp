@@ -15,7 +15,7 @@ struct EffectiveMatrix::Sparse {
 };
 
 EffectiveMatrix::EffectiveMatrix(int size, int bandwidth, LinearSolverKind kind)
-    : m_n(size), m_S(size, bandwidth), m_kind(kind) {}
+    : m_n(size), m_S(size, bandwidth), m_kind(kind), m_splitSolve(SplitBandSolver::worthSplitting(size, bandwidth)) {}
 
 EffectiveMatrix::~EffectiveMatrix() = default;
 
@@ -39,6 +39,10 @@ void EffectiveMatrix::factorize(int firstColumn, int lastColumn) {
     bool ok = false;
     if (m_kind == LinearSolverKind::Band) {
         ok = (firstColumn > 0 ? m_band.refactorize(m_S, firstColumn, lastColumn) : m_band.factorize(m_S)) == 0;
+        if (ok && m_splitSolve) {
+            ok = (firstColumn > 0 ? m_split.refactorize(m_S, m_band, firstColumn, lastColumn)
+                                  : m_split.factorize(m_S, m_band)) == 0;
+        }
     } else {
         factorizeSparse();
         ok = m_sparse->ldlt.info() == Eigen::Success && (m_sparse->ldlt.vectorD().array() > 0.0).all();
@@ -77,8 +81,13 @@ void EffectiveMatrix::setKind(LinearSolverKind kind) {
 }
 
 void EffectiveMatrix::solveInPlace(double* b) const {
+    ++m_solves;
     if (m_kind == LinearSolverKind::Band) {
-        m_band.solveInPlace(b);
+        if (m_splitSolve) {
+            m_split.solveInPlace(m_band, b);
+        } else {
+            m_band.solveInPlace(b);
+        }
         return;
     }
     Eigen::Map<Eigen::VectorXd> x(b, m_n);

@@ -5,6 +5,7 @@
 // changes state, the band factor only from the first column the dropper touches.
 
 #include "fem/Assembly.h"
+#include "fem/SplitBandSolver.h"
 
 #include <cstdint>
 #include <memory>
@@ -49,6 +50,9 @@ public:
 
     const BandMatrix& matrix() const { return m_S; }
     int factorizations() const { return m_factorizations; } // of the run, including the first
+    // Solves of the run on two threads (split solve) and all solves.
+    std::int64_t parallelSolves() const { return m_split.parallelSolves(); }
+    std::int64_t solves() const { return m_solves; }
     // Changes with every factorization: solutions cached before are stale.
     std::uint64_t version() const { return m_version; }
 
@@ -59,10 +63,15 @@ private:
     BandMatrix m_S;
     LinearSolverKind m_kind = LinearSolverKind::Band;
     BandCholesky m_band;
+    // Large bands solve in two halves (on two threads where that is faster); the contact
+    // columns and the refactorizations keep using m_band.
+    bool m_splitSolve = false;
+    SplitBandSolver m_split;
     struct Sparse;
     std::unique_ptr<Sparse> m_sparse;
     std::vector<double> m_unit; // scratch of size n, all zeros between calls of unitColumn
     int m_factorizations = 0;
+    mutable std::int64_t m_solves = 0;
     std::uint64_t m_version = 0;
 };
 

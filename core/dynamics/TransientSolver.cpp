@@ -10,7 +10,9 @@
 
 #include "io/ModelError.h"
 #include "io/RunBounds.h"
+#include "fem/SplitBandSolver.h"
 #include "util/FlushDenormals.h"
+#include "util/ThreadChoice.h"
 
 #include <algorithm>
 #include <chrono>
@@ -147,6 +149,9 @@ struct TransientSolver::Impl {
     StepHistory history;
     StateCheck stateCheck;
     std::vector<double> pantographState; // contact force (N) and head displacement (m) per pantograph
+    // The right-hand side's band product on one thread or two (large models only, as the solve).
+    ThreadChoice productThreads;
+    bool productsMayUseTwo = false;
 
     Impl(const Model& mo, const Mesh& me, const StaticResult& st, LinearSolverKind kind,
          const std::vector<ElasticityCurve>* givenElasticity)
@@ -160,6 +165,7 @@ struct TransientSolver::Impl {
           slack(system.dofs(), system.droppers(), mo.dynamics.dropperSlack, mo.dynamics.maxSlackIterations),
           effective(system.size(), system.dofs().bandwidth, kind), x(static_cast<std::size_t>(system.size())),
           history(mo, me, system.dofs(), contact), stateCheck(mo, me, st, system.dofs(), dt()) {
+        productsMayUseTwo = system.size() >= SplitBandSolver::kMinRows;
         initialState();
         effective.assemble(system.mass(), integrator.massFactor(system.rayleighMass()), system.stiffness(),
                            integrator.stiffnessFactor(system.rayleighStiffness()), system.damping(),
@@ -246,11 +252,18 @@ struct TransientSolver::Impl {
             }
             const double af = 1 - integrator.coefficients().alphaF;
             const double alphaR = system.rayleighMass();
-            if (alphaR != 0.0) {
-                system.stiffness().multiplyAddPair(-af, x.work.data(), -af * alphaR, system.mass(), x.Vhat.data(),
-                                                   a.data());
+            auto product = [&](bool twoThreads) {
+                if (alphaR != 0.0) {
+                    system.stiffness().multiplyAddPair(-af, x.work.data(), -af * alphaR, system.mass(),
+                                                       x.Vhat.data(), a.data(), twoThreads);
+                } else {
+                    system.stiffness().multiplyAdd(-af, x.work.data(), a.data(), twoThreads);
+                }
+            };
+            if (productsMayUseTwo) {
+                productThreads.run(product);
             } else {
-                system.stiffness().multiplyAdd(-af, x.work.data(), a.data());
+                product(false);
             }
         }
         {
@@ -419,6 +432,8 @@ DynamicResult TransientSolver::run(ProgressObserver* observer, std::stop_token s
     result.steps = s.steps;
     result.simulated = static_cast<double>(s.steps) * s.dt();
     result.factorizations = s.effective.factorizations();
+    result.solves = s.effective.solves();
+    result.parallelSolves = s.effective.parallelSolves();
     result.dropperStateChanges = s.slack.stateChanges();
     result.unsettledSteps = s.slack.unsettledSteps();
     result.heldSlack = s.slack.heldSlack();

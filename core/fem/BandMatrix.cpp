@@ -1,5 +1,7 @@
 #include "fem/BandMatrix.h"
 
+#include "util/FlushDenormals.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -150,7 +152,7 @@ void blockCombine(double* __restrict y, int len, double a, const double* __restr
 // y += a A x (+ b B v), block by block; each block writes only its own rows of y, so blocks can
 // run on several threads without a reduction.
 void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatrix* Bm, double b, const double* v,
-                 double* y) {
+                 double* y, bool twoThreads) {
     constexpr int B = BandMatrix::kBlockRows;
     const int n = A.m_n;
     const int blocks = (n + B - 1) / B;
@@ -160,10 +162,7 @@ void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatri
     if (Bm != nullptr) {
         Bm->refreshZeros();
     }
-#ifdef CATENARY_HAVE_OPENMP
-#pragma omp parallel for schedule(static) if (n > kParallelRows && s_parallelProducts.load(std::memory_order_relaxed))
-#endif
-    for (int blk = 0; blk < blocks; ++blk) {
+    auto block = [&](int blk) {
         const int lo = blk * B;
         const int hi = std::min(n, lo + B);
         double t[B];
@@ -179,6 +178,25 @@ void bandProduct(const BandMatrix& A, double a, const double* x, const BandMatri
                          blk > 0 ? zeroB - sz(Bm->m_kd + 1) : nullptr);
         }
         blockCombine(y + sz(lo), hi - lo, a, t, b, Bm != nullptr ? s : nullptr);
+    };
+#ifdef CATENARY_HAVE_OPENMP
+    if (twoThreads && blocks > 1) {
+        // The workers compute under the caller's floating-point state (flushed subnormals), so
+        // that the rows are the same bits on either thread.
+        const unsigned int state = floatControlState();
+#pragma omp parallel num_threads(2)
+        {
+            const AdoptFloatState adopt(state);
+#pragma omp for schedule(static)
+            for (int blk = 0; blk < blocks; ++blk) {
+                block(blk);
+            }
+        }
+        return;
+    }
+#endif
+    for (int blk = 0; blk < blocks; ++blk) {
+        block(blk);
     }
 }
 
@@ -384,6 +402,16 @@ void BandMatrix::refreshZeros() const {
     m_zerosKnown = true;
 }
 
+void BandMatrix::set(int i, int j, double v) {
+    if (i > j) {
+        std::swap(i, j);
+    }
+    m_d[index(i, j - i)] = v;
+    if (m_zerosKnown && v != 0.0) {
+        m_zeroDiagonal[sz(i / kBlockRows) * sz(m_kd + 1) + sz(j - i)] = 0;
+    }
+}
+
 double BandMatrix::at(int i, int j) const {
     if (i > j) {
         std::swap(i, j);
@@ -426,16 +454,27 @@ void BandMatrix::multiply(const double* x, double* y) const {
 void BandMatrix::setParallelProducts(bool on) { s_parallelProducts = on; }
 bool BandMatrix::parallelProducts() { return s_parallelProducts; }
 
-void BandMatrix::multiplyAdd(double a, const double* x, double* y) const {
-    bandProduct(*this, a, x, nullptr, 0.0, nullptr, y);
+bool BandMatrix::defaultTwoThreads() const {
+    return m_n > kParallelRows && s_parallelProducts.load(std::memory_order_relaxed);
+}
+
+void BandMatrix::multiplyAdd(double a, const double* x, double* y) const { multiplyAdd(a, x, y, defaultTwoThreads()); }
+
+void BandMatrix::multiplyAdd(double a, const double* x, double* y, bool twoThreads) const {
+    bandProduct(*this, a, x, nullptr, 0.0, nullptr, y, twoThreads);
 }
 
 void BandMatrix::multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v,
                                  double* y) const {
+    multiplyAddPair(a, x, b, B, v, y, defaultTwoThreads());
+}
+
+void BandMatrix::multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y,
+                                 bool twoThreads) const {
     if (B.m_n != m_n || B.m_kd > m_kd) {
         throw std::invalid_argument("BandMatrix::multiplyAddPair: incompatible matrices");
     }
-    bandProduct(*this, a, x, &B, b, v, y);
+    bandProduct(*this, a, x, &B, b, v, y, twoThreads);
 }
 
 void BandMatrix::assignCombination(double a, const BandMatrix& A, double b, const BandMatrix& B) {
@@ -610,6 +649,20 @@ void BandCholesky::solveInPlace(double* b, int columns) const {
         forward(m_unit.data(), m_n, m_kd, x);
         backward(m_unit.data(), m_n, m_kd, x);
     }
+}
+
+void BandCholesky::forwardPrefix(double* x, int rows) const {
+    if (!m_valid || rows < 0 || rows > m_n) {
+        throw std::logic_error("BandCholesky::forwardPrefix without a valid factorization or out of range");
+    }
+    solversFor(m_kd, UnrolledKds{}).first(m_unit.data(), rows, m_kd, x);
+}
+
+void BandCholesky::backwardPrefix(double* x, int rows) const {
+    if (!m_valid || rows < 0 || rows > m_n) {
+        throw std::logic_error("BandCholesky::backwardPrefix without a valid factorization or out of range");
+    }
+    solversFor(m_kd, UnrolledKds{}).second(m_unit.data(), rows, m_kd, x);
 }
 
 void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last) const {

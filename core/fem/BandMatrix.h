@@ -51,6 +51,8 @@ public:
                            static_cast<std::size_t>(j - i)] = 0;
         }
     }
+    // Sets A(i, j) and A(j, i) to v; |i - j| must not exceed kd.
+    void set(int i, int j, double v);
     double at(int i, int j) const;
     // A(i, i + r), 0 <= r <= kd (0 past the end).
     double upper(int i, int r) const { return m_d[index(i, r)]; }
@@ -72,7 +74,13 @@ public:
     void multiplyAdd(double a, const double* x, double* y) const;
     // y += a A x + b B v in one pass over both bands (B: same size, kd not above A's). The
     // right-hand side of a time step needs K u + alpha M v; one pass halves the traffic of x/y.
-    void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y) const;
+    void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v,
+                         double* y) const;
+    // The same on two threads or one as asked (the same bits either way; each thread writes
+    // its own rows). The overloads above use two only as setParallelProducts() says.
+    void multiplyAdd(double a, const double* x, double* y, bool twoThreads) const;
+    void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y,
+                         bool twoThreads) const;
 
     // this = a A + b B (same size; B's band may be narrower)
     void assignCombination(double a, const BandMatrix& A, double b, const BandMatrix& B);
@@ -100,13 +108,15 @@ private:
     mutable std::vector<unsigned char> m_zeroDiagonal;
     mutable bool m_zerosKnown = false;
     void refreshZeros() const;
+    bool defaultTwoThreads() const;
     std::size_t index(int i, int r) const {
         const std::size_t block = static_cast<std::size_t>(i / kBlockRows);
         return (block * static_cast<std::size_t>(m_kd + 1) + static_cast<std::size_t>(r)) * kBlockRows +
                static_cast<std::size_t>(i % kBlockRows);
     }
     friend class BandCholesky;
-    friend void bandProduct(const BandMatrix&, double, const double*, const BandMatrix*, double, const double*, double*);
+    friend void bandProduct(const BandMatrix&, double, const double*, const BandMatrix*, double,
+                            const double*, double*, bool);
 };
 
 // Cholesky factor A = U^T U of a symmetric positive definite band matrix.
@@ -132,6 +142,21 @@ public:
     // band matrix decays exponentially away from d; far entries are below round-off of any use.
     void solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last) const;
     int size() const { return m_n; }
+    int superDiagonals() const { return m_kd; }
+
+    // The solves' two sweeps on the leading `rows` rows alone, whose factor is the factor of A's
+    // leading block: forwardPrefix gives D^-1 L^-1 b, backwardPrefix solves L^T x = y.
+    void forwardPrefix(double* x, int rows) const;
+    void backwardPrefix(double* x, int rows) const;
+    // L(j, i), j - kd <= i < j, of the unit factor, and D^-1(j) = 1 / U(j, j)^2.
+    double unitLower(int j, int i) const {
+        return m_unit[static_cast<std::size_t>(j) * static_cast<std::size_t>(m_kd + 1) +
+                      static_cast<std::size_t>(m_kd - (j - i))];
+    }
+    double inverseD(int j) const {
+        return m_unit[static_cast<std::size_t>(j) * static_cast<std::size_t>(m_kd + 1) +
+                      static_cast<std::size_t>(m_kd)];
+    }
 
 private:
     int factorFrom(const BandMatrix& A, int first);
@@ -148,7 +173,7 @@ private:
     std::vector<double> m_inverseDiagonal; // 1 / U(j, j)
     // L^T = diag(U)^{-1} U with 1 / U(j, j)^2 on its diagonal, same layout (see the solves).
     BandStorage m_unit;
-    std::vector<double> m_saved;           // the old factor's columns m_savedFrom.. during a refactorization
+    std::vector<double> m_saved; // the old factor's columns m_savedFrom.. during a refactorization
     int m_savedFrom = 0;
     int m_lastRefactorized = -1;
     bool m_valid = false;

@@ -350,6 +350,7 @@ json runJson(const Model& model, const DynamicResult& d) {
             {"plane", model.dynamics.plane == Plane::Vertical ? "vertical" : "3d"},
             {"formulation", model.dynamics.formulation == Formulation::Transverse ? "transverse" : "full"},
             {"factorizations", d.factorizations},
+            {"solves", {{"total", d.solves}, {"on_two_threads", d.parallelSolves}}},
             {"dropper_state_changes", d.dropperStateChanges},
             {"unsettled_steps", d.unsettledSteps},
             {"held_slack", d.heldSlack},

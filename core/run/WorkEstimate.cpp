@@ -1,6 +1,7 @@
 #include "run/WorkEstimate.h"
 
 #include "fem/MeshSize.h"
+#include "fem/SplitBandSolver.h"
 #include "io/ModelError.h"
 #include "io/RunBounds.h"
 
@@ -52,10 +53,12 @@ void addDynamics(const Model& model, const MeshSize& mesh, WorkEstimate& e) {
     e.steps = dynamicStepCount(model); // refuses beyond kMaxTimeSteps
     const double steps = static_cast<double>(e.steps);
     const double band = e.dofs * (e.bandwidth + 1.0) * kDouble;
-    // M, K, the effective matrix, its Cholesky factor and the unit factor the solves read
+    // M, K, the effective matrix, its Cholesky factor and the unit factor the solves read; for
+    // a split solve (fem/SplitBandSolver) also the second half's flipped matrix and its two factors
+    const double bands = SplitBandSolver::worthSplitting(static_cast<int>(e.dofs), static_cast<int>(e.bandwidth)) ? 6.5 : 5.0;
     e.parts.push_back({"/discretization/max_element_length_m",
                        grouped(e.dofs) + " DOFs in the dynamic matrices",
-                       5.0 * band + kVectorsPerDof * kDouble * e.dofs});
+                       bands * band + kVectorsPerDof * kDouble * e.dofs});
 
     const double probes = static_cast<double>(model.probes.size());
     e.probeSamples = samplesOver(d.duration, d.outputRate);

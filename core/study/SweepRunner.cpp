@@ -1,5 +1,7 @@
 #include "study/SweepRunner.h"
 
+#include "util/ThreadChoice.h"
+
 #include <algorithm>
 #include <atomic>
 #include <mutex>
@@ -33,6 +35,8 @@ std::vector<CaseResult> runCases(const PreparedStudy& study, const std::vector<s
     std::size_t finished = 0;
     // Threads take the next case as they become free: cases of unequal length balance themselves.
     auto worker = [&] {
+        // Cases on several threads keep the cores busy already: their solves stay on one thread.
+        const StepThreadsOfThisThread oneThread(threads > 1 ? StepThreads::One : stepThreads());
         for (std::size_t k = next++; k < indices.size() && !stop.stop_requested(); k = next++) {
             CaseResult r = runCase(study, study.cases.at(indices[k]), outDir, stop);
             const std::lock_guard lock(reportMutex);

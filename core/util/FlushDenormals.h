@@ -20,4 +20,20 @@ private:
     unsigned int m_saved = 0;
 };
 
+// The calling thread's floating-point control state (MXCSR on x86, else 0).
+unsigned int floatControlState();
+
+// While it lives, the calling thread computes under `state` (from floatControlState() of another
+// thread): a worker thread then rounds and flushes exactly as the thread that handed it work.
+class AdoptFloatState {
+public:
+    explicit AdoptFloatState(unsigned int state);
+    ~AdoptFloatState();
+    AdoptFloatState(const AdoptFloatState&) = delete;
+    AdoptFloatState& operator=(const AdoptFloatState&) = delete;
+
+private:
+    unsigned int m_saved = 0;
+};
+
 } // namespace catenary
