@@ -672,53 +672,49 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
     const int n = m_n;
     const int kd = m_kd;
     const std::size_t ld = sz(kd) + 1;
-    const double* ab = m_ab.data();
-    // U^T y = e_d: y is 0 before d; past d it decays, and the sweep stops once kd entries in a
-    // row are below the cutoff (what follows would be smaller still).
-    x[d] = m_inverseDiagonal[sz(d)];
-    const double yRef = std::abs(x[d]);
-    int end = n; // one past the last entry computed
-    int small = 0;
-    for (int j = d + 1; j < n; ++j) {
-        const double* col = ab + sz(j) * ld + sz(kd);
-        double s = 0.0;
-        for (int i = std::max(d, j - kd); i < j; ++i) {
-            s -= col[i - j] * x[i];
-        }
-        x[j] = s * m_inverseDiagonal[sz(j)];
-        small = std::abs(x[j]) < relativeCutoff * yRef ? small + 1 : 0;
-        if (small >= kd) {
-            end = j + 1;
-            break;
-        }
-    }
-    // U x = y from the end of y down; x decays on the other side of d as well.
-    double xMax = 0.0;
-    first = 0;
-    small = 0;
-    for (int j = end - 1; j >= 0; --j) {
-        const double* col = ab + sz(j) * ld + sz(kd);
-        const double xj = x[j] * m_inverseDiagonal[sz(j)];
-        x[j] = xj;
-        xMax = std::max(xMax, std::abs(xj));
-        for (int i = std::max(0, j - kd); i < j; ++i) {
-            x[i] -= col[i - j] * xj;
-        }
-        if (j < d) {
-            small = std::abs(xj) < relativeCutoff * xMax ? small + 1 : 0;
-            if (small >= kd) {
-                std::fill(x + std::max(0, j - kd), x + j, 0.0); // partial updates of the cut-off part
-                first = j;
-                break;
+    const auto [forward, backward] = solversFor(kd, UnrolledKds{});
+    // The column decays exponentially on both sides of d. It is solved with the ordinary sweeps
+    // over [d - reach, d + reach]: the forward sweep from d (zero before it), the backward one
+    // from the end of that window down to its start (the rows below do not feed the rows above).
+    // The reach is the previous column's with an eighth more (columns of one factor decay alike),
+    // grown by half until the kd entries at each cut end of the window are below the cutoff.
+    auto belowCutoff = [kd](const double* v, double bound) {
+        for (int i = 0; i < kd; ++i) {
+            if (!(std::abs(v[i]) < bound)) {
+                return false;
             }
         }
-    }
-    last = end - 1;
-    while (last > first && std::abs(x[last]) < relativeCutoff * xMax) {
-        x[last--] = 0.0;
-    }
-    while (first < last && std::abs(x[first]) < relativeCutoff * xMax) {
-        x[first++] = 0.0;
+        return true;
+    };
+    int reach = std::max(m_columnReach + m_columnReach / 8 + 2 * kd, 4 * kd + 64);
+    for (;;) {
+        const int lo = std::max(0, d - reach), hi = std::min(n, d + reach + 1);
+        x[d] = 1.0;
+        forward(m_unit.data() + sz(d) * ld, hi - d, kd, x + d);
+        bool complete = hi == n || belowCutoff(x + (hi - kd), relativeCutoff * std::abs(x[d]));
+        double xMax = 0.0;
+        if (complete) {
+            backward(m_unit.data() + sz(lo) * ld, hi - lo, kd, x + lo);
+            for (int i = lo; i < hi; ++i) {
+                xMax = std::max(xMax, std::abs(x[i]));
+            }
+            complete = lo == 0 || belowCutoff(x + lo, relativeCutoff * xMax);
+        }
+        if (!complete) {
+            std::fill(x + lo, x + hi, 0.0);
+            reach += reach / 2;
+            continue;
+        }
+        first = lo;
+        last = hi - 1;
+        while (last > first && std::abs(x[last]) < relativeCutoff * xMax) {
+            x[last--] = 0.0;
+        }
+        while (first < last && std::abs(x[first]) < relativeCutoff * xMax) {
+            x[first++] = 0.0;
+        }
+        m_columnReach = std::max(d - first, last - d);
+        return;
     }
 }
 

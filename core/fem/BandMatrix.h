@@ -177,6 +177,7 @@ private:
     int m_savedFrom = 0;
     int m_lastRefactorized = -1;
     bool m_valid = false;
+    mutable int m_columnReach = 0; // rows from d to the farther end of the latest unit column
 };
 
 } // namespace catenary

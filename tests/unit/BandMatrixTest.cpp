@@ -272,3 +272,41 @@ TEST(BandMatrix, PairProductMatchesDenseForEveryShapeOfBlockEdges) {
     }
 }
 
+
+// A unit column S^-1 e_d solved over its own window: equal to the full solve within round-off
+// there, the entries left out below the cutoff, for columns near either end and inside, and
+// whether the previous column's reach was longer or shorter (the window adapts).
+TEST(BandMatrix, UnitColumnsEqualTheFullSolveOverTheirRange) {
+    for (const int kd : {4, 14, 20}) {
+        const int n = 6000;
+        BandMatrix a = wireLikeSpd(n, kd, static_cast<unsigned>(kd));
+        for (int j = 0; j < n; ++j) {
+            a.add(j, j, 0.5); // a stronger mass shift: columns decay within a few hundred rows
+        }
+        BandCholesky f;
+        ASSERT_EQ(f.factorize(a), 0);
+        const double cutoff = 1e-20;
+        std::vector<double> x(static_cast<std::size_t>(n), 0.0);
+        for (const int d : {3000, 0, n - 1, 5, n - 40, 2999}) {
+            Eigen::VectorXd full = Eigen::VectorXd::Zero(n);
+            full[d] = 1.0;
+            f.solveInPlace(full.data());
+            int first = -1, last = -1;
+            f.solveUnitInPlace(d, x.data(), cutoff, first, last);
+            ASSERT_LE(first, d);
+            ASSERT_GE(last, d);
+            EXPECT_LT(last - first, n / 2) << "kd " << kd << ": the column did not stop where it decayed";
+            const double xMax = full.lpNorm<Eigen::Infinity>();
+            for (int i = 0; i < n; ++i) {
+                const double xi = x[static_cast<std::size_t>(i)];
+                if (i < first || i > last) {
+                    EXPECT_EQ(xi, 0.0);
+                    EXPECT_LT(std::abs(full[i]), 10 * cutoff * xMax) << "kd " << kd << ", d " << d << ", row " << i;
+                } else {
+                    EXPECT_NEAR(xi, full[i], 1e-14 * xMax) << "kd " << kd << ", d " << d << ", row " << i;
+                }
+            }
+            std::fill(x.begin(), x.end(), 0.0);
+        }
+    }
+}
