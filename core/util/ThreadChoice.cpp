@@ -14,9 +14,10 @@ namespace {
 std::atomic<StepThreads> s_threads{StepThreads::Auto};
 thread_local int t_threads = -1; // a StepThreadsOfThisThread's choice, -1: none
 
-// A probe times this many calls, alternating; then the faster choice holds for a while.
 constexpr int kProbeCalls = 16;
-constexpr int kCallsBetweenProbes = 2048;
+constexpr int kFirstInterval = 2048;
+constexpr int kLongestInterval = 32768;
+constexpr int kWindowCalls = 32;
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -50,18 +51,18 @@ bool secondThreadAvailable() {
 bool ThreadChoice::nextUsesTwo() {
     ++m_runs;
     bool two = false;
-    m_probing = false;
+    m_managed = false;
     const StepThreads mode = stepThreads();
     if (mode == StepThreads::Two) {
         two = secondThreadAvailable();
     } else if (mode == StepThreads::Auto && secondThreadAvailable()) {
-        if (m_probeLeft < 0 || (m_probeLeft == 0 && m_sinceProbe >= kCallsBetweenProbes)) {
+        m_managed = true;
+        if (m_probeLeft < 0 || (m_probeLeft == 0 && m_sinceProbe >= m_interval)) {
             m_probeLeft = kProbeCalls;
             m_one.clear();
             m_two.clear();
         }
         if (m_probeLeft > 0) {
-            m_probing = true;
             two = m_probeLeft % 2 == 0;
         } else {
             ++m_sinceProbe;
@@ -75,13 +76,43 @@ bool ThreadChoice::nextUsesTwo() {
 }
 
 void ThreadChoice::record(bool two, double seconds) {
-    (two ? m_two : m_one).push_back(seconds);
-    if (--m_probeLeft == 0) {
-        // Two threads only when clearly faster: the median is robust to a call the scheduler
-        // interrupted, and the 5 % margin covers what the timing does not see (waking a thread).
-        m_useTwo = median(m_two) < 0.95 * median(m_one);
-        m_sinceProbe = 0;
+    if (!m_managed) {
+        return;
     }
+    if (m_probeLeft > 0) {
+        (two ? m_two : m_one).push_back(seconds);
+        if (--m_probeLeft == 0) {
+            decide();
+        }
+        return;
+    }
+    if (!two) {
+        return;
+    }
+    m_windowSum += seconds;
+    if (++m_windowCalls == kWindowCalls) {
+        if (m_windowSum / kWindowCalls > m_baselineOne) {
+            m_useTwo = false; // the second core got busy: one thread until the next probe
+        }
+        m_windowSum = 0.0;
+        m_windowCalls = 0;
+    }
+}
+
+void ThreadChoice::decide() {
+    m_baselineOne = median(m_one);
+    double sumTwo = 0.0;
+    for (double t : m_two) {
+        sumTwo += t;
+    }
+    const double meanTwo = m_two.empty() ? 0.0 : sumTwo / static_cast<double>(m_two.size());
+    const bool two = meanTwo < 0.95 * m_baselineOne;
+    // Back off while one thread keeps winning: a probe on a busy core costs its stalls.
+    m_interval = two || m_interval == 0 ? kFirstInterval : std::min(2 * m_interval, kLongestInterval);
+    m_useTwo = two;
+    m_sinceProbe = 0;
+    m_windowSum = 0.0;
+    m_windowCalls = 0;
 }
 
 } // namespace catenary

@@ -32,31 +32,40 @@ private:
 // not already inside a parallel region).
 bool secondThreadAvailable();
 
+// The choice for one piece of work. Auto: a probe alternates one and two threads over 16 calls;
+// two are kept only when their mean time is 5 % below the median of one (stalls of a thread
+// waiting for a busy core are what two threads risk, so they count in full; one thread's
+// baseline must not be inflated by a single preemption). While two are in use, every 32 calls
+// are checked against that baseline, and a window slower than it returns to one at once. The
+// probe is repeated after 2048 calls, after twice as many each time it chose one again (at
+// most 32 768).
 class ThreadChoice {
 public:
-    // Runs work(twoThreads) with the threads stepThreads() asks for (Auto: probing and timing).
     template <class Work> void run(Work&& work) {
         const bool two = nextUsesTwo();
-        if (!m_probing) {
-            work(two);
-            return;
-        }
         const auto t0 = std::chrono::steady_clock::now();
         work(two);
         record(two, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
+    // The two halves of run(), for callers that time the work themselves (and the tests).
+    bool nextUsesTwo();
+    void record(bool two, double seconds);
+
     std::int64_t runs() const { return m_runs; }
     std::int64_t twoThreadRuns() const { return m_twoThreadRuns; }
 
 private:
-    bool nextUsesTwo();
-    void record(bool two, double seconds);
+    void decide();
 
-    bool m_probing = false; // the current call is timed
-    int m_probeLeft = -1;   // timed calls left in this probe (-1: none started yet)
+    bool m_managed = false; // the current call is Auto's to time
+    int m_probeLeft = -1;   // calls left in this probe (-1: none yet)
     int m_sinceProbe = 0;
+    int m_interval = 0;     // calls between probes
     bool m_useTwo = false;
     std::vector<double> m_one, m_two; // s, this probe's timings
+    double m_baselineOne = 0.0;       // s, median one-thread time of the latest probe
+    double m_windowSum = 0.0;         // s, two-thread calls since the last check
+    int m_windowCalls = 0;
     std::int64_t m_runs = 0, m_twoThreadRuns = 0;
 };
 
