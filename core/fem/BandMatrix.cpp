@@ -674,8 +674,9 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
     const std::size_t ld = sz(kd) + 1;
     const auto [forward, backward] = solversFor(kd, UnrolledKds{});
     // The column decays exponentially on both sides of d. It is solved with the ordinary sweeps
-    // over [d - reach, d + reach]: the forward sweep from d (zero before it), the backward one
-    // from the end of that window down to its start (the rows below do not feed the rows above).
+    // within [d - reach, d + reach]: the forward sweep from d (zero before it), the backward one
+    // from where the forward part decayed down to the window's start (the rows below do not feed
+    // the rows above).
     // The reach is the previous column's with an eighth more (columns of one factor decay alike),
     // grown by half until the kd entries at each cut end of the window are below the cutoff.
     auto belowCutoff = [kd](const double* v, double bound) {
@@ -691,11 +692,23 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
         const int lo = std::max(0, d - reach), hi = std::min(n, d + reach + 1);
         x[d] = 1.0;
         forward(m_unit.data() + sz(d) * ld, hi - d, kd, x + d);
-        bool complete = hi == n || belowCutoff(x + (hi - kd), relativeCutoff * std::abs(x[d]));
+        // The forward part ends after the first kd entries in a row below the cutoff, wherever
+        // the window ends: the column then does not depend on the reach it was solved with.
+        const double yBound = relativeCutoff * std::abs(x[d]);
+        int end = hi, small = 0;
+        for (int j = d + 1; j < hi; ++j) {
+            small = std::abs(x[j]) < yBound ? small + 1 : 0;
+            if (small >= kd && kd > 0) {
+                end = j + 1;
+                break;
+            }
+        }
+        bool complete = end < hi || hi == n;
         double xMax = 0.0;
         if (complete) {
-            backward(m_unit.data() + sz(lo) * ld, hi - lo, kd, x + lo);
-            for (int i = lo; i < hi; ++i) {
+            std::fill(x + end, x + hi, 0.0);
+            backward(m_unit.data() + sz(lo) * ld, end - lo, kd, x + lo);
+            for (int i = lo; i < end; ++i) {
                 xMax = std::max(xMax, std::abs(x[i]));
             }
             complete = lo == 0 || belowCutoff(x + lo, relativeCutoff * xMax);
@@ -706,7 +719,7 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
             continue;
         }
         first = lo;
-        last = hi - 1;
+        last = end - 1;
         while (last > first && std::abs(x[last]) < relativeCutoff * xMax) {
             x[last--] = 0.0;
         }
