@@ -67,6 +67,13 @@ struct PassVectors {
     double *uHat, *vHat, *w, *rhs;   // predictors, stiffness argument, right-hand side
 };
 
+// The same vectors from element k on (a part of a pass; a vector a scheme does not use stays null).
+PassVectors shifted(const PassVectors& v, std::size_t k) {
+    auto at = [k](auto* p) { return p != nullptr ? p + k : p; };
+    return {at(v.u), at(v.v), at(v.a), at(v.f), at(v.c), at(v.g), at(v.r), at(v.p),
+            at(v.uHat), at(v.vHat), at(v.w), at(v.rhs)};
+}
+
 // The step's first pass, each vector streamed once: the predictors U^, V^ from the previous
 // layer, the stiffness argument w = U^ + beta_R V^ and the load part of the right-hand side.
 // ivdep: the vectors do not overlap (twelve of them are beyond the compiler's alias checks).
@@ -149,9 +156,10 @@ struct TransientSolver::Impl {
     StepHistory history;
     StateCheck stateCheck;
     std::vector<double> pantographState; // contact force (N) and head displacement (m) per pantograph
-    // The right-hand side's band product on one thread or two (large models only, as the solve).
-    ThreadChoice productThreads;
-    bool productsMayUseTwo = false;
+    // The right-hand side's band product and the element-wise passes on one thread or two
+    // (large models only, as the solve).
+    ThreadChoice productThreads, predictThreads, correctThreads;
+    bool largeModel = false;
 
     Impl(const Model& mo, const Mesh& me, const StaticResult& st, LinearSolverKind kind,
          const std::vector<ElasticityCurve>* givenElasticity)
@@ -165,7 +173,7 @@ struct TransientSolver::Impl {
           slack(system.dofs(), system.droppers(), mo.dynamics.dropperSlack, mo.dynamics.maxSlackIterations),
           effective(system.size(), system.dofs().bandwidth, kind), x(static_cast<std::size_t>(system.size())),
           history(mo, me, system.dofs(), contact), stateCheck(mo, me, st, system.dofs(), dt()) {
-        productsMayUseTwo = system.size() >= SplitBandSolver::kMinRows;
+        largeModel = system.size() >= SplitBandSolver::kMinRows;
         initialState();
         effective.assemble(system.mass(), integrator.massFactor(system.rayleighMass()), system.stiffness(),
                            integrator.stiffnessFactor(system.rayleighStiffness()), system.damping(),
@@ -206,6 +214,15 @@ struct TransientSolver::Impl {
         system.mass().multiply(x.A.data(), x.P.data());
     }
 
+    // An element-wise pass over [0, n) on the threads `choice` picks (large models only).
+    template <class Pass> void onOneOrTwo(ThreadChoice& choice, std::size_t n, Pass&& pass) {
+        if (!largeModel) {
+            pass(std::size_t{0}, n);
+            return;
+        }
+        choice.run([&](bool two) { forHalves(two, n, pass); });
+    }
+
     // The raw views of the fused passes; a is the trial acceleration (solved in place).
     PassVectors passVectors(std::vector<double>& a) {
         return {x.Uprev.data(), x.Vprev.data(), x.Aprev.data(),      x.F.data(),
@@ -226,11 +243,14 @@ struct TransientSolver::Impl {
                 loads.force(tNext, x.F);
             }
             const PassVectors pv = passVectors(a);
-            if (integrator.generalizedAlpha()) {
-                predictPass<true>(integrator, system.rayleighStiffness(), x.U.size(), pv);
-            } else {
-                predictPass<false>(integrator, system.rayleighStiffness(), x.U.size(), pv);
-            }
+            const double betaR = system.rayleighStiffness();
+            onOneOrTwo(predictThreads, x.U.size(), [&](std::size_t begin, std::size_t end) {
+                if (integrator.generalizedAlpha()) {
+                    predictPass<true>(integrator, betaR, end - begin, shifted(pv, begin));
+                } else {
+                    predictPass<false>(integrator, betaR, end - begin, shifted(pv, begin));
+                }
+            });
         }
         PhaseClock clock(times.contact);
         contact.beginStep(tNext);
@@ -260,7 +280,7 @@ struct TransientSolver::Impl {
                     system.stiffness().multiplyAdd(-af, x.work.data(), a.data(), twoThreads);
                 }
             };
-            if (productsMayUseTwo) {
+            if (largeModel) {
                 productThreads.run(product);
             } else {
                 product(false);
@@ -310,8 +330,10 @@ struct TransientSolver::Impl {
             solveTrial(a, solve == 1);
             {
                 PhaseClock clock(times.rightHandSide);
-                correctPass(integrator, a.size(), x.Uhat.data(), x.Vhat.data(), a.data(), x.U.data(),
-                                       x.V.data());
+                onOneOrTwo(correctThreads, a.size(), [&](std::size_t begin, std::size_t end) {
+                    correctPass(integrator, end - begin, x.Uhat.data() + begin, x.Vhat.data() + begin,
+                                a.data() + begin, x.U.data() + begin, x.V.data() + begin);
+                });
             }
             if (!slack.enabled() || !resolveForDroppers(solve)) {
                 break;

@@ -4,9 +4,16 @@
 // work; a busy core (another job, a sweep's other case) makes them several times slower. So the
 // default is to time both now and then during the run and keep the faster one. The work must
 // give the same bits on one thread as on two, so that the choice never changes a result.
+#include "util/FlushDenormals.h"
+
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace catenary {
 
@@ -68,5 +75,29 @@ private:
     int m_windowCalls = 0;
     std::int64_t m_runs = 0, m_twoThreadRuns = 0;
 };
+
+// work(begin, end) over [0, n): on two threads, one half each under the caller's floating-point
+// state, or on this one. For element-wise passes, whose values do not depend on the split.
+template <class Work> void forHalves(bool twoThreads, std::size_t n, Work&& work) {
+#ifdef _OPENMP
+    if (twoThreads && n >= 16) {
+        const std::size_t mid = n / 2 / 8 * 8; // whole vector registers in the first half
+        const unsigned int state = floatControlState();
+#pragma omp parallel num_threads(2)
+        {
+            const AdoptFloatState adopt(state);
+            if (omp_get_num_threads() < 2) {
+                work(std::size_t{0}, n);
+            } else if (omp_get_thread_num() == 0) {
+                work(std::size_t{0}, mid);
+            } else {
+                work(mid, n);
+            }
+        }
+        return;
+    }
+#endif
+    work(std::size_t{0}, n);
+}
 
 } // namespace catenary
