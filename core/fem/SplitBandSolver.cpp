@@ -182,30 +182,26 @@ void SplitBandSolver::interfaceSolve(double* b) const {
     std::copy(x, x + k, b + m);
 }
 
-void SplitBandSolver::firstHalfBackward(const BandCholesky& top, double* b) const {
+// y -= Q x_I on a half's last kd rows.
+void SplitBandSolver::subtractInterface(const std::vector<double>& q, double* y) const {
     const int k = m_kd;
-    double* y = b + (m_m - k);
     for (int r = 0; r < k; ++r) {
         double s = 0.0;
         for (int c = 0; c < k; ++c) {
-            s += m_qTop[sz(r * k + c)] * m_interface[sz(c)];
+            s += q[sz(r * k + c)] * m_interface[sz(c)];
         }
         y[r] -= s;
     }
+}
+
+void SplitBandSolver::firstHalfBackward(const BandCholesky& top, double* b) const {
+    subtractInterface(m_qTop, b + (m_m - m_kd));
     top.backwardPrefix(b, m_m);
 }
 
 void SplitBandSolver::secondHalfBackward(double* b) const {
-    const int k = m_kd;
     double* t = m_scratch.data();
-    double* y = t + (m_nb - k);
-    for (int r = 0; r < k; ++r) {
-        double s = 0.0;
-        for (int c = 0; c < k; ++c) {
-            s += m_qBottom[sz(r * k + c)] * m_interface[sz(c)];
-        }
-        y[r] -= s;
-    }
+    subtractInterface(m_qBottom, t + (m_nb - m_kd));
     m_bottom.backwardPrefix(t, m_nb);
     for (int p = 0; p < m_nb; ++p) {
         b[m_n - 1 - p] = t[p];

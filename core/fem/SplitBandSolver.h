@@ -48,6 +48,7 @@ private:
     void firstHalfForward(const BandCholesky& top, double* b) const;
     void secondHalfForward(double* b) const;
     void interfaceSolve(double* b) const;
+    void subtractInterface(const std::vector<double>& q, double* y) const;
     void firstHalfBackward(const BandCholesky& top, double* b) const;
     void secondHalfBackward(double* b) const;
 
