@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace catenary {
@@ -92,6 +93,32 @@ void EffectiveMatrix::solveInPlace(double* b) const {
     }
     Eigen::Map<Eigen::VectorXd> x(b, m_n);
     x = m_sparse->ldlt.solve(x).eval();
+}
+
+std::vector<SparseColumn> EffectiveMatrix::unitColumns(const std::vector<int>& dofs, double relativeCutoff) {
+    std::vector<SparseColumn> out(dofs.size());
+    if (m_kind != LinearSolverKind::Band || !m_splitSolve || dofs.size() < 2) {
+        for (std::size_t i = 0; i < dofs.size(); ++i) {
+            out[i] = unitColumn(dofs[i], relativeCutoff);
+        }
+        return out;
+    }
+    for (std::vector<double>& x : m_columnScratch) {
+        x.resize(static_cast<std::size_t>(m_n), 0.0);
+    }
+    const bool two = m_columnThreads.nextUsesTwo();
+    const auto t0 = std::chrono::steady_clock::now();
+    forEachOnTwo(two, dofs.size(), [&](std::size_t i, int thread) {
+        std::vector<double>& x = m_columnScratch[thread];
+        SparseColumn& col = out[i];
+        m_band.solveUnitInPlace(dofs[i], x.data(), relativeCutoff, col.first, col.last, m_columnReach[thread]);
+        col.values.assign(x.begin() + col.first, x.begin() + col.last + 1);
+        std::fill(x.begin() + col.first, x.begin() + col.last + 1, 0.0);
+    });
+    // Per column: a batch's size varies with the step.
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m_columnThreads.record(two, seconds / static_cast<double>(dofs.size()));
+    return out;
 }
 
 SparseColumn EffectiveMatrix::unitColumn(int d, double relativeCutoff) {

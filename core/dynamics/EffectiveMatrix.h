@@ -6,6 +6,7 @@
 
 #include "fem/Assembly.h"
 #include "fem/SplitBandSolver.h"
+#include "util/ThreadChoice.h"
 
 #include <cstdint>
 #include <memory>
@@ -47,6 +48,9 @@ public:
     void solveInPlace(double* b) const;
     // S^-1 e_d without the entries below relativeCutoff times its largest one at either end.
     SparseColumn unitColumn(int d, double relativeCutoff);
+    // unitColumn for each of `dofs`: for a split band on one thread or two (util/ThreadChoice,
+    // timed per column); the same columns either way.
+    std::vector<SparseColumn> unitColumns(const std::vector<int>& dofs, double relativeCutoff);
 
     const BandMatrix& matrix() const { return m_S; }
     int factorizations() const { return m_factorizations; } // of the run, including the first
@@ -70,6 +74,10 @@ private:
     struct Sparse;
     std::unique_ptr<Sparse> m_sparse;
     std::vector<double> m_unit; // scratch of size n, all zeros between calls of unitColumn
+    // unitColumns: per thread a scratch like m_unit and a reach estimate (BandCholesky)
+    std::vector<double> m_columnScratch[2];
+    int m_columnReach[2] = {0, 0};
+    ThreadChoice m_columnThreads;
     int m_factorizations = 0;
     mutable std::int64_t m_solves = 0;
     std::uint64_t m_version = 0;

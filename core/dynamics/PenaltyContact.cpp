@@ -249,6 +249,26 @@ const SparseColumn& PenaltyContact::column(int d, EffectiveMatrix& effective) {
     return m_columns.emplace(d, effective.unitColumn(d, kColumnCutoff)).first->second;
 }
 
+void PenaltyContact::prefetchColumns(const std::vector<Ref>& refs, EffectiveMatrix& effective) {
+    std::vector<int> missing;
+    for (const Ref& ref : refs) {
+        const WirePoint& pt = ref.cp->point;
+        for (const auto& [dof, weight] : {std::pair{pt.dof1, pt.w1}, std::pair{pt.dof2, pt.w2}}) {
+            if (dof >= 0 && weight != 0.0 && m_columns.find(dof) == m_columns.end() &&
+                std::find(missing.begin(), missing.end(), dof) == missing.end()) {
+                missing.push_back(dof);
+            }
+        }
+    }
+    if (missing.size() < 2) {
+        return; // column() solves a single one
+    }
+    std::vector<SparseColumn> columns = effective.unitColumns(missing, kColumnCutoff);
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+        m_columns.emplace(missing[i], std::move(columns[i]));
+    }
+}
+
 // Influence columns y_j = sum_d w_d S^-1 e_d of the step's contact points (over the union of
 // the columns' ranges; the rest is 0) and the contact-free wire displacements w0 (m).
 Eigen::VectorXd PenaltyContact::influence(const std::vector<Ref>& refs, const std::vector<double>& uHat,
@@ -370,6 +390,7 @@ void PenaltyContact::solve(const std::vector<double>& uHat, std::vector<double>&
         }
         return;
     }
+    prefetchColumns(refs, effective);
     const Eigen::VectorXd w0 = influence(refs, uHat, a, effective);
     const Eigen::VectorXd force = forcesWithFriction(refs, w0, flexibility(refs));
     // a = a0 + (1 - alpha_f) sum_j F_j y_j

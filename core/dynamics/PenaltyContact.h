@@ -76,6 +76,8 @@ private:
                          const std::vector<ElasticityCurve>& elasticity) const; // m
     void findContacts(PantographOnLine& p, double x) const;
     const SparseColumn& column(int d, EffectiveMatrix& effective);
+    // The step's missing columns at once (on two threads where faster), when there are several.
+    void prefetchColumns(const std::vector<Ref>& refs, EffectiveMatrix& effective);
     Eigen::VectorXd influence(const std::vector<Ref>& refs, const std::vector<double>& uHat,
                               const std::vector<double>& a0, EffectiveMatrix& effective);
     Eigen::MatrixXd flexibility(const std::vector<Ref>& refs) const;

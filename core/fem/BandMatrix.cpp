@@ -666,6 +666,11 @@ void BandCholesky::backwardPrefix(double* x, int rows) const {
 }
 
 void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last) const {
+    solveUnitInPlace(d, x, relativeCutoff, first, last, m_columnReach);
+}
+
+void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last,
+                                    int& columnReach) const {
     if (!m_valid) {
         throw std::logic_error("BandCholesky::solveUnitInPlace without a valid factorization");
     }
@@ -687,7 +692,7 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
         }
         return true;
     };
-    int reach = std::max(m_columnReach + m_columnReach / 8 + 2 * kd, 4 * kd + 64);
+    int reach = std::max(columnReach + columnReach / 8 + 2 * kd, 4 * kd + 64);
     for (;;) {
         const int lo = std::max(0, d - reach), hi = std::min(n, d + reach + 1);
         x[d] = 1.0;
@@ -726,7 +731,7 @@ void BandCholesky::solveUnitInPlace(int d, double* x, double relativeCutoff, int
         while (first < last && std::abs(x[first]) < relativeCutoff * xMax) {
             x[first++] = 0.0;
         }
-        m_columnReach = std::max(d - first, last - d);
+        columnReach = std::max(d - first, last - d);
         return;
     }
 }

@@ -141,6 +141,9 @@ public:
     // [first, last] on return, so that only the column's own range costs time. The inverse of a
     // band matrix decays exponentially away from d; far entries are below round-off of any use.
     void solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last) const;
+    // The same with the caller's reach estimate (rows from d to the farther end of the previous
+    // column; updated), for columns solved concurrently. The result does not depend on it.
+    void solveUnitInPlace(int d, double* x, double relativeCutoff, int& first, int& last, int& reach) const;
     int size() const { return m_n; }
     int superDiagonals() const { return m_kd; }
 

@@ -100,4 +100,27 @@ template <class Work> void forHalves(bool twoThreads, std::size_t n, Work&& work
     work(std::size_t{0}, n);
 }
 
+// work(i, thread) for i in [0, count): on two threads taking every other index (thread 0 the
+// even ones), under the caller's floating-point state, or all on this one (thread 0).
+template <class Work> void forEachOnTwo(bool twoThreads, std::size_t count, Work&& work) {
+#ifdef _OPENMP
+    if (twoThreads && count >= 2) {
+        const unsigned int state = floatControlState();
+#pragma omp parallel num_threads(2)
+        {
+            const AdoptFloatState adopt(state);
+            const int threads = omp_get_num_threads();
+            const int thread = omp_get_thread_num();
+            for (std::size_t i = static_cast<std::size_t>(thread); i < count; i += static_cast<std::size_t>(threads)) {
+                work(i, thread);
+            }
+        }
+        return;
+    }
+#endif
+    for (std::size_t i = 0; i < count; ++i) {
+        work(i, 0);
+    }
+}
+
 } // namespace catenary

@@ -3,6 +3,7 @@
 #include "dynamics/EffectiveMatrix.h"
 
 #include "io/ModelError.h"
+#include "util/ThreadChoice.h"
 
 #include <gtest/gtest.h>
 
@@ -116,4 +117,26 @@ TEST(EffectiveMatrix, RefusesAMatrixThatIsNotPositiveDefinite) {
     Chain c(5);
     EffectiveMatrix s(5, 1, LinearSolverKind::Band);
     EXPECT_THROW(s.assemble(c.M, -1.0, c.K, 0.0, c.C, 0.0), Error);
+}
+
+// A batch of unit columns (on two threads where the choice picks them, here forced) is the same
+// bits as the columns solved one by one, for a band long enough to be split.
+TEST(EffectiveMatrix, BatchOfUnitColumnsEqualsSingleOnes) {
+    const int n = 8000;
+    const Chain c(n);
+    for (const StepThreads threads : {StepThreads::One, StepThreads::Two}) {
+        const StepThreadsOfThisThread fixed(threads);
+        EffectiveMatrix s(n, 1, LinearSolverKind::Band);
+        s.assemble(c.M, 1.0, c.K, 1e-3, c.C, 0.0);
+        const std::vector<int> dofs = {3, 4000, 4001, n - 2, 17};
+        const std::vector<SparseColumn> batch = s.unitColumns(dofs, 1e-20);
+        ASSERT_EQ(batch.size(), dofs.size());
+        for (std::size_t i = 0; i < dofs.size(); ++i) {
+            const SparseColumn single = s.unitColumn(dofs[i], 1e-20);
+            EXPECT_EQ(batch[i].first, single.first);
+            EXPECT_EQ(batch[i].last, single.last);
+            EXPECT_EQ(batch[i].values, single.values) << "column of DOF " << dofs[i];
+            EXPECT_LT(single.last - single.first, n / 4) << "the column did not decay";
+        }
+    }
 }
