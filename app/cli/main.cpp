@@ -155,7 +155,7 @@ void addBenchCommand(CLI::App& app, Cli& c) {
                                                                      "(default 0.25)")
         ->check(CLI::PositiveNumber);
     benchCmd->add_flag("--no-baseline", bench.noBaseline, "Skip the sparse LDL^T run");
-    benchCmd->add_flag("--no-serial", bench.noSerial, "Skip the run with OpenMP-parallel band products");
+    benchCmd->add_flag("--no-serial", bench.noSerial, "Skip the run with the time step forced onto two threads");
     benchCmd->add_flag("--no-lumped", bench.noLumped, "Skip the run with the lumped (diagonal) mass matrix");
     benchCmd->add_flag("--answer", bench.answer, "Time to answer: the discretization ladder of the whole etalon run "
                                                  "(its own setting the finest level), full and transverse "

@@ -193,13 +193,10 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
                          r.wallSeconds);
         }
     };
-    // Reference: the default configuration (serial products; the split solves on one or two
-    // threads as their own timing finds faster, unless --step-threads says otherwise), then the
-    // same on one thread.
+    // Reference: the default configuration (the step on one or two threads as its own timing
+    // finds faster, unless --step-threads says otherwise), then the same on one thread.
     const int threads = threadCount();
-    const bool parallel = BandMatrix::parallelProducts();
     const StepThreads ownThreads = stepThreads();
-    BandMatrix::setParallelProducts(false);
     c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band, "band", c));
     c.bytesPerStep = stepTraffic(c.dofs, c.bandwidth, c.productBytes);
     note(c.runs.back());
@@ -217,11 +214,9 @@ CaseMeasurement measureCase(const Model& model, int spans, const BenchOptions& o
         note(c.runs.back());
     }
     if (options.serial && threads > 1) {
-        BandMatrix::setParallelProducts(true);
         setStepThreads(StepThreads::Two);
         c.runs.push_back(measureRun(model, mesh, statics, LinearSolverKind::Band,
                                     "band-omp-" + std::to_string(threads), c));
-        BandMatrix::setParallelProducts(parallel);
         note(c.runs.back());
     }
     setStepThreads(ownThreads);
@@ -336,7 +331,8 @@ void writeReports(const std::vector<CaseMeasurement>& cases, const std::vector<C
     std::string md = "# catenary-cli bench\n\n`" + command + "`\n\n";
     if (!cases.empty()) {
         md += "Wall time of the time loop; phases in % of it; Fm and std: contact force of the leading "
-              "pantograph over the whole run; wall / band: against the first run of the case (band solver, serial).\n\n" +
+              "pantograph over the whole run; wall / band: against the first run of the case (the default "
+              "configuration); 2-thread solves: share of the solves split over two threads.\n\n" +
               formatTable(cases) + "\n";
     }
     if (!cases.empty() && bandwidth > 0.0) {

@@ -3,7 +3,6 @@
 #include "util/FlushDenormals.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -50,8 +49,6 @@ namespace {
 
 std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
-std::atomic<bool> s_parallelProducts{false};
-constexpr int kParallelRows = 20000; // below this a parallel region costs more than the product
 
 // (A x)_{lo + k} of one row k of a storage block, the terms in the order of the chunked loop
 // below (diagonal, then for each r the upper and the lower term), so both round alike. `seg` is
@@ -451,14 +448,7 @@ void BandMatrix::multiply(const double* x, double* y) const {
     multiplyAdd(1.0, x, y);
 }
 
-void BandMatrix::setParallelProducts(bool on) { s_parallelProducts = on; }
-bool BandMatrix::parallelProducts() { return s_parallelProducts; }
-
-bool BandMatrix::defaultTwoThreads() const {
-    return m_n > kParallelRows && s_parallelProducts.load(std::memory_order_relaxed);
-}
-
-void BandMatrix::multiplyAdd(double a, const double* x, double* y) const { multiplyAdd(a, x, y, defaultTwoThreads()); }
+void BandMatrix::multiplyAdd(double a, const double* x, double* y) const { multiplyAdd(a, x, y, false); }
 
 void BandMatrix::multiplyAdd(double a, const double* x, double* y, bool twoThreads) const {
     bandProduct(*this, a, x, nullptr, 0.0, nullptr, y, twoThreads);
@@ -466,7 +456,7 @@ void BandMatrix::multiplyAdd(double a, const double* x, double* y, bool twoThrea
 
 void BandMatrix::multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v,
                                  double* y) const {
-    multiplyAddPair(a, x, b, B, v, y, defaultTwoThreads());
+    multiplyAddPair(a, x, b, B, v, y, false);
 }
 
 void BandMatrix::multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y,

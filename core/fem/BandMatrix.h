@@ -77,7 +77,7 @@ public:
     void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v,
                          double* y) const;
     // The same on two threads or one as asked (the same bits either way; each thread writes
-    // its own rows). The overloads above use two only as setParallelProducts() says.
+    // its own rows; the time step's choice is util/ThreadChoice's). The overloads above use one.
     void multiplyAdd(double a, const double* x, double* y, bool twoThreads) const;
     void multiplyAddPair(double a, const double* x, double b, const BandMatrix& B, const double* v, double* y,
                          bool twoThreads) const;
@@ -85,10 +85,6 @@ public:
     // this = a A + b B (same size; B's band may be narrower)
     void assignCombination(double a, const BandMatrix& A, double b, const BandMatrix& B);
     void addScaled(double a, const BandMatrix& B);
-
-    // Products of large matrices over OpenMP threads (off by default, see docs/performance.md).
-    static void setParallelProducts(bool on);
-    static bool parallelProducts();
 
 private:
     int m_n = 0;
@@ -108,7 +104,6 @@ private:
     mutable std::vector<unsigned char> m_zeroDiagonal;
     mutable bool m_zerosKnown = false;
     void refreshZeros() const;
-    bool defaultTwoThreads() const;
     std::size_t index(int i, int r) const {
         const std::size_t block = static_cast<std::size_t>(i / kBlockRows);
         return (block * static_cast<std::size_t>(m_kd + 1) + static_cast<std::size_t>(r)) * kBlockRows +
