@@ -39,10 +39,14 @@ void EffectiveMatrix::factorize(int firstColumn, int lastColumn) {
     ++m_version;
     bool ok = false;
     if (m_kind == LinearSolverKind::Band) {
-        ok = (firstColumn > 0 ? m_band.refactorize(m_S, firstColumn, lastColumn) : m_band.factorize(m_S)) == 0;
-        if (ok && m_splitSolve) {
-            ok = (firstColumn > 0 ? m_split.refactorize(m_S, m_band, firstColumn, lastColumn)
-                                  : m_split.factorize(m_S, m_band)) == 0;
+        if (firstColumn > 0 && m_splitSolve && m_split.valid() && m_split.changesSecondHalf(lastColumn)) {
+            ok = refactorizeBothFactors(firstColumn, lastColumn);
+        } else {
+            ok = (firstColumn > 0 ? m_band.refactorize(m_S, firstColumn, lastColumn) : m_band.factorize(m_S)) == 0;
+            if (ok && m_splitSolve) {
+                ok = (firstColumn > 0 ? m_split.refactorize(m_S, m_band, firstColumn, lastColumn)
+                                      : m_split.factorize(m_S, m_band)) == 0;
+            }
         }
     } else {
         factorizeSparse();
@@ -52,6 +56,26 @@ void EffectiveMatrix::factorize(int firstColumn, int lastColumn) {
         throw Error("the effective matrix of the time integration is not positive definite");
     }
     ++m_factorizations;
+}
+
+// A change that reaches the second half: the ordinary factor and the flipped one are
+// independent and are refactorized side by side where the timing per row finds two threads
+// faster (the same factors either way), then the interface.
+bool EffectiveMatrix::refactorizeBothFactors(int firstColumn, int lastColumn) {
+    int infoTop = 0, infoBottom = 0, rowsBottom = 0;
+    const bool two = m_refactorThreads.nextUsesTwo();
+    const auto t0 = std::chrono::steady_clock::now();
+    forEachOnTwo(two, 2, [&](std::size_t part, int) {
+        if (part == 0) {
+            infoTop = m_band.refactorize(m_S, firstColumn, lastColumn);
+        } else {
+            infoBottom = m_split.refactorizeSecondHalf(m_S, firstColumn, lastColumn, rowsBottom);
+        }
+    });
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const int rowsTop = m_band.lastRefactorizedColumn() - firstColumn + 1;
+    m_refactorThreads.record(two, seconds / static_cast<double>(std::max(1, rowsTop + rowsBottom)));
+    return infoTop == 0 && infoBottom == 0 && m_split.refactorizeInterface(m_S, m_band) == 0;
 }
 
 // Baseline: the same matrix as a general sparse one (upper triangle), AMD ordering.

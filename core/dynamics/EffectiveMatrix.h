@@ -62,6 +62,7 @@ public:
 
 private:
     void factorizeSparse();
+    bool refactorizeBothFactors(int firstColumn, int lastColumn);
 
     int m_n = 0;
     BandMatrix m_S;
@@ -78,6 +79,7 @@ private:
     std::vector<double> m_columnScratch[2];
     int m_columnReach[2] = {0, 0};
     ThreadChoice m_columnThreads;
+    ThreadChoice m_refactorThreads; // timed per refactorized row
     int m_factorizations = 0;
     mutable std::int64_t m_solves = 0;
     std::uint64_t m_version = 0;

@@ -65,6 +65,23 @@ int SplitBandSolver::refactorize(const BandMatrix& A, const BandCholesky& top, i
     if (!m_valid || A.size() != m_n || A.superDiagonals() != m_kd) {
         return factorize(A, top);
     }
+    int rows = 0;
+    if (refactorizeSecondHalf(A, firstColumn, lastColumn, rows) != 0) {
+        return 1;
+    }
+    return refactorizeInterface(A, top);
+}
+
+bool SplitBandSolver::changesSecondHalf(int lastColumn) const {
+    const int last = lastColumn < 0 || lastColumn > m_n - 1 ? m_n - 1 : lastColumn;
+    // F(p, p + r) = S(n - 1 - p - r, n - 1 - p) changed only where p + r >= n - 1 - last.
+    return m_n - 1 - last <= m_nb - 1;
+}
+
+int SplitBandSolver::refactorizeSecondHalf(const BandMatrix& A, int firstColumn, int lastColumn, int& rows) {
+    if (!m_valid || A.size() != m_n || A.superDiagonals() != m_kd) {
+        throw std::logic_error("SplitBandSolver::refactorizeSecondHalf: no valid factorization of this shape");
+    }
     m_valid = false;
     const int first = std::max(0, firstColumn);
     const int last = lastColumn < 0 || lastColumn > m_n - 1 ? m_n - 1 : lastColumn;
@@ -72,9 +89,16 @@ int SplitBandSolver::refactorize(const BandMatrix& A, const BandCholesky& top, i
     // [first, last], so F's rows from the columns [first, last + kd] are copied again.
     copyFlipped(A, m_n - 1 - (last + m_kd), m_n - 1 - first);
     const int fFirst = std::max(0, m_n - 1 - last), fLast = std::min(m_nb - 1, m_n - 1 - first);
-    if (fFirst <= fLast && m_bottom.refactorize(m_flipped, fFirst, fLast) != 0) {
-        return 1;
+    if (fFirst <= fLast) {
+        if (m_bottom.refactorize(m_flipped, fFirst, fLast) != 0) {
+            return 1;
+        }
+        rows += m_bottom.lastRefactorizedColumn() - fFirst + 1;
     }
+    return 0;
+}
+
+int SplitBandSolver::refactorizeInterface(const BandMatrix& A, const BandCholesky& top) {
     return computeInterface(A, top);
 }
 

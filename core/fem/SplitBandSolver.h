@@ -30,6 +30,14 @@ public:
     // After top.refactorize(A, firstColumn, lastColumn) (A changed only in those rows and
     // columns; lastColumn < 0: to the end): the same for the second half and the interface.
     int refactorize(const BandMatrix& A, const BandCholesky& top, int firstColumn, int lastColumn);
+    // The two parts of refactorize, for a caller that runs top.refactorize beside the first:
+    // the second half's factor alone (it does not read `top`; its rows computed are added to
+    // `rows`), then the interface once both factors are done.
+    int refactorizeSecondHalf(const BandMatrix& A, int firstColumn, int lastColumn, int& rows);
+    int refactorizeInterface(const BandMatrix& A, const BandCholesky& top);
+    // True when a change of S in rows and columns up to lastColumn (< 0: to the end) reaches
+    // the second half's factor.
+    bool changesSecondHalf(int lastColumn) const;
     bool valid() const { return m_valid; }
 
     // b <- S^-1 b on the threads stepThreads() asks for (util/ThreadChoice.h). `top` must be the

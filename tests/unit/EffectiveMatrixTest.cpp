@@ -140,3 +140,35 @@ TEST(EffectiveMatrix, BatchOfUnitColumnsEqualsSingleOnes) {
         }
     }
 }
+
+// A split band (n >= 4096): a link toggled in the first half, at the interface and in the second
+// half is refactorized (both factors side by side on two threads, or one after the other) to a
+// factor that solves like a fresh one, with the same bits on one thread and on two.
+TEST(EffectiveMatrix, SplitRefactorizationEqualsAFreshOneOnOneOrTwoThreads) {
+    const int n = 9000;
+    const Chain c(n);
+    const std::vector<double> b(static_cast<std::size_t>(n), 1.0);
+    std::vector<double> byThreads[2];
+    for (const StepThreads threads : {StepThreads::One, StepThreads::Two}) {
+        const StepThreadsOfThisThread fixed(threads);
+        EffectiveMatrix partial(n, 1, LinearSolverKind::Band), fresh(n, 1, LinearSolverKind::Band);
+        partial.assemble(c.M, 1.0, c.K, 1e-3, c.C, 0.0);
+        fresh.assemble(c.M, 1.0, c.K, 1e-3, c.C, 0.0);
+        std::vector<double> x;
+        for (const int node : {1200, n / 2 - 1, n / 2, 7000, n - 2}) {
+            partial.addLinkBlock(c.dofs, node, node + 1, verticalBlock(500.0), 1e-3);
+            fresh.addLinkBlock(c.dofs, node, node + 1, verticalBlock(500.0), 1e-3);
+            partial.factorize(node, node + 1);
+            fresh.factorize();
+            x = solve(partial, b);
+            const std::vector<double> y = solve(fresh, b);
+            double worst = 0.0;
+            for (std::size_t i = 0; i < b.size(); ++i) {
+                worst = std::max(worst, std::abs(x[i] - y[i]));
+            }
+            EXPECT_LT(worst, 1e-14) << "link at node " << node;
+        }
+        byThreads[threads == StepThreads::Two ? 1 : 0] = x;
+    }
+    EXPECT_EQ(byThreads[0], byThreads[1]);
+}
