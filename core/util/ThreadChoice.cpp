@@ -15,7 +15,12 @@ std::atomic<StepThreads> s_threads{StepThreads::Auto};
 thread_local int t_threads = -1; // a StepThreadsOfThisThread's choice, -1: none
 
 constexpr int kProbeCalls = 16;
+// Calls that open a probe untimed, one on each side: the first two-thread call of a run starts
+// the thread pool, and one after a long serial stretch wakes a sleeping thread (measured: 3-5
+// times the later calls).
+constexpr int kWarmupCalls = 2;
 constexpr int kFirstInterval = 2048;
+constexpr int kRetryInterval = 128; // after a slow two-thread window
 constexpr int kLongestInterval = 32768;
 constexpr int kWindowCalls = 32;
 
@@ -58,7 +63,7 @@ bool ThreadChoice::nextUsesTwo() {
     } else if (mode == StepThreads::Auto && secondThreadAvailable()) {
         m_managed = true;
         if (m_probeLeft < 0 || (m_probeLeft == 0 && m_sinceProbe >= m_interval)) {
-            m_probeLeft = kProbeCalls;
+            m_probeLeft = kProbeCalls + kWarmupCalls;
             m_one.clear();
             m_two.clear();
         }
@@ -80,7 +85,9 @@ void ThreadChoice::record(bool two, double seconds) {
         return;
     }
     if (m_probeLeft > 0) {
-        (two ? m_two : m_one).push_back(seconds);
+        if (m_probeLeft <= kProbeCalls) {
+            (two ? m_two : m_one).push_back(seconds);
+        }
         if (--m_probeLeft == 0) {
             decide();
         }
@@ -92,7 +99,11 @@ void ThreadChoice::record(bool two, double seconds) {
     m_windowSum += seconds;
     if (++m_windowCalls == kWindowCalls) {
         if (m_windowSum / kWindowCalls > m_baselineOne) {
-            m_useTwo = false; // the second core got busy: one thread until the next probe
+            // The second core got busy (or a disturbance passed): one thread, and a new probe
+            // soon rather than after the whole interval, which may be the rest of a short run.
+            m_useTwo = false;
+            m_sinceProbe = 0;
+            m_interval = kRetryInterval;
         }
         m_windowSum = 0.0;
         m_windowCalls = 0;

@@ -39,13 +39,14 @@ private:
 // not already inside a parallel region).
 bool secondThreadAvailable();
 
-// The choice for one piece of work. Auto: a probe alternates one and two threads over 16 calls;
-// two are kept only when their mean time is 5 % below the median of one (stalls of a thread
-// waiting for a busy core are what two threads risk, so they count in full; one thread's
-// baseline must not be inflated by a single preemption). While two are in use, every 32 calls
-// are checked against that baseline, and a window slower than it returns to one at once. The
-// probe is repeated after 2048 calls, after twice as many each time it chose one again (at
-// most 32 768).
+// The choice for one piece of work. Auto: a probe alternates one and two threads over 16 timed
+// calls, after one untimed call of each (thread start-up and wake-up); two are kept only when
+// their mean time is 5 % below the median of one (stalls of a thread waiting for a busy core
+// are what two threads risk, so they count in full; one thread's baseline must not be inflated
+// by a single preemption). While two are in use, every 32 calls are checked against that
+// baseline, and a window slower than it returns to one at once and probes again after 128
+// calls. The probe is repeated after 2048 calls, after twice as many each time it chose one
+// again (at most 32 768).
 class ThreadChoice {
 public:
     template <class Work> void run(Work&& work) {

@@ -9,6 +9,9 @@ using catenary::ThreadChoice;
 namespace {
 
 // Feeds `calls` calls whose times come from `seconds(two, call)`; returns how many used two.
+// A probe: one untimed call on each side, then 16 timed ones (8 on two threads).
+constexpr int kProbe = 18;
+
 template <class Time> int feed(ThreadChoice& choice, int calls, Time seconds) {
     int two = 0;
     for (int i = 0; i < calls; ++i) {
@@ -30,31 +33,51 @@ TEST(ThreadChoice, KeepsTwoThreadsOnlyWhileTheyAreFaster) {
     const StepThreadsOfThisThread automatic(StepThreads::Auto);
     {
         ThreadChoice faster;
-        feed(faster, 16, [](bool two, int) { return two ? 0.5e-3 : 1e-3; }); // the probe
+        feed(faster, kProbe, [](bool two, int) { return two ? 0.5e-3 : 1e-3; }); // the probe
         EXPECT_EQ(feed(faster, 100, [](bool two, int) { return two ? 0.5e-3 : 1e-3; }), 100);
     }
     {
         ThreadChoice slower;
-        feed(slower, 16, [](bool two, int) { return two ? 1.2e-3 : 1e-3; });
+        feed(slower, kProbe, [](bool two, int) { return two ? 1.2e-3 : 1e-3; });
         EXPECT_EQ(feed(slower, 100, [](bool, int) { return 1e-3; }), 0);
     }
     {
-        // Mostly fast, but one call in eight waits 10 ms for a busy core: the mean decides.
+        // Mostly fast, but one timed call in eight waits 10 ms for a busy core: the mean decides.
         ThreadChoice stalls;
-        feed(stalls, 16, [](bool two, int i) { return two ? (i == 0 ? 10e-3 : 0.4e-3) : 1e-3; });
+        feed(stalls, kProbe, [](bool two, int i) { return two ? (i == 6 ? 10e-3 : 0.4e-3) : 1e-3; });
         EXPECT_EQ(feed(stalls, 100, [](bool, int) { return 1e-3; }), 0);
     }
     {
         // A single preempted one-thread call does not make two threads look faster.
         ThreadChoice preempted;
-        feed(preempted, 16, [](bool two, int i) { return two ? 1.1e-3 : (i == 1 ? 10e-3 : 1e-3); });
+        feed(preempted, kProbe, [](bool two, int i) { return two ? 1.1e-3 : (i == 3 ? 10e-3 : 1e-3); });
         EXPECT_EQ(feed(preempted, 100, [](bool, int) { return 1e-3; }), 0);
     }
     {
-        // Two threads win the probe, then the other core gets busy: back to one within a window.
+        // Two threads win the probe, then the other core gets busy: back to one within a window
+        // (32 calls), a new probe after 128 calls (9 on two threads), which keeps one.
         ThreadChoice busy;
-        feed(busy, 16, [](bool two, int) { return two ? 0.5e-3 : 1e-3; });
-        EXPECT_EQ(feed(busy, 200, [](bool two, int) { return two ? 3e-3 : 1e-3; }), 32);
+        feed(busy, kProbe, [](bool two, int) { return two ? 0.5e-3 : 1e-3; });
+        EXPECT_EQ(feed(busy, 200, [](bool two, int) { return two ? 3e-3 : 1e-3; }), 32 + 9);
+        // The next probe comes 256 calls after that one (22 of them above).
+        EXPECT_EQ(feed(busy, 234, [](bool two, int) { return two ? 3e-3 : 1e-3; }), 0);
+        EXPECT_EQ(feed(busy, kProbe, [](bool two, int) { return two ? 3e-3 : 1e-3; }), 9);
+    }
+    {
+        // A disturbance slows one window of two threads: back to one, and two again after the
+        // next probe, 128 calls later, not after the whole interval.
+        ThreadChoice passing;
+        feed(passing, kProbe, [](bool two, int) { return two ? 0.5e-3 : 1e-3; });
+        EXPECT_EQ(feed(passing, 32, [](bool two, int) { return two ? 3e-3 : 1e-3; }), 32);
+        EXPECT_EQ(feed(passing, 128, [](bool two, int) { return two ? 0.5e-3 : 1e-3; }), 0);
+        EXPECT_EQ(feed(passing, kProbe + 100, [](bool two, int) { return two ? 0.5e-3 : 1e-3; }), 9 + 100);
+    }
+    {
+        // The probe's first call on two threads starts the thread pool (measured 3-5 times the
+        // later calls): untimed, it does not turn two threads down.
+        ThreadChoice startUp;
+        feed(startUp, kProbe, [](bool two, int i) { return two ? (i == 0 ? 5e-3 : 0.5e-3) : 1e-3; });
+        EXPECT_EQ(feed(startUp, 100, [](bool two, int) { return two ? 0.5e-3 : 1e-3; }), 100);
     }
 }
 
@@ -65,8 +88,8 @@ TEST(ThreadChoice, ProbesLessOftenWhileOneThreadKeepsWinning) {
     const StepThreadsOfThisThread automatic(StepThreads::Auto);
     ThreadChoice choice;
     auto slowTwo = [](bool two, int) { return two ? 2e-3 : 1e-3; };
-    // Probe (8 two-thread calls), 2048 calls, probe, 4096 calls, probe: 24 two-thread calls.
-    EXPECT_EQ(feed(choice, 16 + 2048 + 16 + 4096 + 16, slowTwo), 24);
+    // Probe (9 two-thread calls), 2048 calls, probe, 4096 calls, probe: 27 two-thread calls.
+    EXPECT_EQ(feed(choice, kProbe + 2048 + kProbe + 4096 + kProbe, slowTwo), 27);
     EXPECT_EQ(feed(choice, 8192, slowTwo), 0); // the next probe is after 8192 calls
 }
 
