@@ -2,6 +2,7 @@
 
 #include "io/ModelError.h"
 #include "pantograph/WorkingHeight.h"
+#include "util/ThreadChoice.h"
 
 #include <Eigen/Dense>
 
@@ -219,6 +220,7 @@ void PenaltyContact::addContactForces(std::vector<double>& f) const {
 }
 
 void PenaltyContact::beginStep(double tNext) {
+    m_tNext = tNext;
     for (PantographOnLine& p : m_pantographs) {
         p.dyn->beginStep();
         findContacts(p, position(p, tNext));
@@ -253,12 +255,30 @@ const SparseColumn& PenaltyContact::column(int d, EffectiveMatrix& effective) {
 
 void PenaltyContact::prefetchColumns(const std::vector<Ref>& refs, EffectiveMatrix& effective) {
     std::vector<int> missing;
-    for (const Ref& ref : refs) {
-        const WirePoint& pt = ref.cp->point;
+    const auto want = [&](const WirePoint& pt) {
         for (const auto& [dof, weight] : {std::pair{pt.dof1, pt.w1}, std::pair{pt.dof2, pt.w2}}) {
             if (dof >= 0 && weight != 0.0 && m_columns.find(dof) == m_columns.end() &&
                 std::find(missing.begin(), missing.end(), dof) == missing.end()) {
                 missing.push_back(dof);
+            }
+        }
+    };
+    for (const Ref& ref : refs) {
+        want(ref.cp->point);
+    }
+    if (missing.empty()) {
+        return;
+    }
+    // The train's positions are known ahead: a column the next step will need is solved now,
+    // beside this step's, when a second thread may take it (with one it would be lost whenever
+    // a dropper change refactorizes S in between; the columns are the same bits either way).
+    if (stepThreads() != StepThreads::One && secondThreadAvailable()) {
+        for (const PantographOnLine& p : m_pantographs) {
+            PantographOnLine ahead;
+            ahead.model = p.model;
+            findContacts(ahead, position(p, m_tNext + m_dt));
+            for (const ContactPoint& cp : ahead.points) {
+                want(cp.point);
             }
         }
     }

@@ -76,7 +76,8 @@ private:
                          const std::vector<ElasticityCurve>& elasticity) const; // m
     void findContacts(PantographOnLine& p, double x) const;
     const SparseColumn& column(int d, EffectiveMatrix& effective);
-    // The step's missing columns at once (on two threads where faster), when there are several.
+    // The step's missing columns at once (on two threads where faster), when there are several;
+    // with a second thread, together with those the next step's points will need.
     void prefetchColumns(const std::vector<Ref>& refs, EffectiveMatrix& effective);
     Eigen::VectorXd influence(const std::vector<Ref>& refs, const std::vector<double>& uHat,
                               const std::vector<double>& a0, EffectiveMatrix& effective);
@@ -89,7 +90,8 @@ private:
     const StaticResult& m_statics;
     const DofMap& m_dofs;
     IntegratorCoefficients m_c;
-    double m_dt = 0.0; // s
+    double m_dt = 0.0;    // s
+    double m_tNext = 0.0; // s, end of the current step
     std::vector<PantographOnLine> m_pantographs;
     std::vector<int> m_contactWires;
     // S^-1 e_d per DOF d, valid for one factorization of S (m_columnsVersion).

@@ -3,6 +3,7 @@
 // the numerics (a faster solver must give the same answer) and loose enough for round-off.
 #include "io/ModelIO.h"
 #include "run/Job.h"
+#include "util/ThreadChoice.h"
 
 #include <gtest/gtest.h>
 #include <string>
@@ -91,4 +92,38 @@ TEST(ReferenceCases, DcLineWithTwoContactWiresAndTwoPantographs) {
         f2 += p.wireForce[1][k];
     }
     EXPECT_NEAR(f1 / (f1 + f2), 0.5, 0.05);
+}
+
+// The time step's work on one thread or on two (split solve, products, passes, refactorizations,
+// contact columns solved ahead) gives the same bits: the thread choice never changes a result.
+// The DC line (27 324 DOFs, split solve, two pantographs, dropper changes), its first 2 s.
+TEST(ReferenceCases, OneThreadAndTwoGiveTheSameBits) {
+    if (!secondThreadAvailable()) {
+        GTEST_SKIP() << "needs a second thread (OpenMP with 2 or more threads)";
+    }
+    Model model = loadModel(std::string(CATENARY_SOURCE_DIR) + "/samples/dc-two-contact-wires.json");
+    model.dynamics.duration = 2.0;
+    model.analysis.from.reset(); // the whole run
+    model.analysis.to.reset();
+    std::vector<JobResult> results;
+    for (const StepThreads threads : {StepThreads::One, StepThreads::Two, StepThreads::Auto}) {
+        const StepThreadsOfThisThread fixed(threads);
+        results.push_back(runJob(model, true));
+    }
+    ASSERT_TRUE(results[0].contact && results[0].dynamics);
+    EXPECT_EQ(results[0].dynamics->parallelSolves, 0);
+    EXPECT_EQ(results[1].dynamics->parallelSolves, results[1].dynamics->solves);
+    EXPECT_GT(results[0].dynamics->factorizations, 1) << "no dropper change in the first 2 s";
+    for (std::size_t k = 1; k < results.size(); ++k) {
+        ASSERT_TRUE(results[k].contact);
+        const auto& a = results[0].contact->pantographs;
+        const auto& b = results[k].contact->pantographs;
+        ASSERT_EQ(a.size(), 2u);
+        ASSERT_EQ(b.size(), a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(a[i].rawForce, b[i].rawForce) << a[i].name << ", run " << k;
+            EXPECT_EQ(a[i].headHeight, b[i].headHeight) << a[i].name << ", run " << k;
+        }
+        EXPECT_EQ(results[0].contact->maxUpliftAtSupports, results[k].contact->maxUpliftAtSupports);
+    }
 }
