@@ -120,7 +120,11 @@ void StateCheck::check(double t, const std::vector<double>& u, const std::vector
     for (const double v : u) {
         bad |= !(std::abs(v) <= kDivergedDisplacement_m);
     }
-    if (bad) {
+    check(t, u, !bad, pantograph);
+}
+
+void StateCheck::check(double t, const std::vector<double>& u, bool uBounded, const std::vector<double>& pantograph) {
+    if (!uBounded) {
         diverged(t, u, 0);
     }
     for (std::size_t k = 0; k < pantograph.size(); ++k) {

@@ -105,16 +105,22 @@ CATENARY_PASS_CLONES void loadPass(const GeneralizedAlpha& integrator, std::size
     }
 }
 
-// U(n+1), V(n+1) from the predictors and A(n+1) = a.
-CATENARY_PASS_CLONES void correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
+// U(n+1), V(n+1) from the predictors and A(n+1) = a. Returns false when a displacement is not
+// finite or beyond kDivergedDisplacement_m (StateCheck; here, not in a pass of its own, because
+// the vectors are streamed anyway: `!(|u| <= bound)` is also true for NaN).
+CATENARY_PASS_CLONES bool correctPass(const GeneralizedAlpha& integrator, std::size_t n, const double* __restrict uHat,
                  const double* __restrict vHat, const double* __restrict a, double* __restrict u,
                  double* __restrict v) {
     const GeneralizedAlpha integ = integrator;
+    bool bad = false;
 #pragma GCC ivdep
     for (std::size_t i = 0; i < n; ++i) {
-        u[i] = integ.correctU(uHat[i], a[i]);
+        const double ui = integ.correctU(uHat[i], a[i]);
+        u[i] = ui;
         v[i] = integ.correctV(vHat[i], a[i]);
+        bad |= !(std::abs(ui) <= kDivergedDisplacement_m);
     }
+    return !bad;
 }
 
 // The static elasticity the pantographs' working heights need: the given curves, else computed
@@ -155,6 +161,7 @@ struct TransientSolver::Impl {
     Layers x;
     StepHistory history;
     StateCheck stateCheck;
+    bool displacementsBounded = true; // of the latest corrector pass (StateCheck)
     std::vector<double> pantographState; // contact force (N) and head displacement (m) per pantograph
     // The right-hand side's band product and the element-wise passes on one thread or two
     // (large models only, as the solve).
@@ -330,10 +337,13 @@ struct TransientSolver::Impl {
             solveTrial(a, solve == 1);
             {
                 PhaseClock clock(times.rightHandSide);
+                bool bounded[2] = {true, true}; // per half
                 onOneOrTwo(correctThreads, a.size(), [&](std::size_t begin, std::size_t end) {
-                    correctPass(integrator, end - begin, x.Uhat.data() + begin, x.Vhat.data() + begin,
-                                a.data() + begin, x.U.data() + begin, x.V.data() + begin);
+                    bounded[begin == 0 ? 0 : 1] =
+                        correctPass(integrator, end - begin, x.Uhat.data() + begin, x.Vhat.data() + begin,
+                                    a.data() + begin, x.U.data() + begin, x.V.data() + begin);
                 });
+                displacementsBounded = bounded[0] && bounded[1];
             }
             if (!slack.enabled() || !resolveForDroppers(solve)) {
                 break;
@@ -354,7 +364,7 @@ struct TransientSolver::Impl {
             PhaseClock clock(times.output);
             history.record(time(), x.U, contact);
             contact.state(pantographState);
-            stateCheck.check(time(), x.U, pantographState);
+            stateCheck.check(time(), x.U, displacementsBounded, pantographState);
         }
         slack.endStep();
     }
