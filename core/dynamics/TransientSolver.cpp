@@ -165,7 +165,7 @@ struct TransientSolver::Impl {
     std::vector<double> pantographState; // contact force (N) and head displacement (m) per pantograph
     // The right-hand side's band product and the element-wise passes on one thread or two
     // (large models only, as the solve).
-    ThreadChoice productThreads, predictThreads, correctThreads;
+    ThreadChoice productThreads, predictThreads, loadThreads, correctThreads;
     bool largeModel = false;
 
     Impl(const Model& mo, const Mesh& me, const StaticResult& st, LinearSolverKind kind,
@@ -271,11 +271,13 @@ struct TransientSolver::Impl {
             PhaseClock clock(times.rightHandSide);
             if (!loadReady) {
                 const PassVectors pv = passVectors(a);
-                if (integrator.generalizedAlpha()) {
-                    loadPass<true>(integrator, a.size(), pv);
-                } else {
-                    loadPass<false>(integrator, a.size(), pv);
-                }
+                onOneOrTwo(loadThreads, a.size(), [&](std::size_t begin, std::size_t end) {
+                    if (integrator.generalizedAlpha()) {
+                        loadPass<true>(integrator, end - begin, shifted(pv, begin));
+                    } else {
+                        loadPass<false>(integrator, end - begin, shifted(pv, begin));
+                    }
+                });
             }
             const double af = 1 - integrator.coefficients().alphaF;
             const double alphaR = system.rayleighMass();
