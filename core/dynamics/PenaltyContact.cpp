@@ -15,8 +15,7 @@ namespace {
 
 // Influence columns S^-1 e_d below this fraction of their largest entry are cut off: below the
 // round-off of that entry (2.2e-16), and what they add to an acceleration is below 1e-16 of the
-// largest the contact force adds. (1e-20 before: columns a fifth longer, the results the same
-// to 1.1e-10 N of contact force.)
+// largest the contact force adds.
 constexpr double kColumnCutoff = 1e-16;
 
 // Columns of earlier positions are dropped beyond this many (moving along the wire needs about

@@ -113,16 +113,6 @@ StateCheck::StateCheck(const Model& model, const Mesh& mesh, const StaticResult&
     }
 }
 
-void StateCheck::check(double t, const std::vector<double>& u, const std::vector<double>& pantograph) {
-    // One pass over the displacement without branches (vectorized): is any entry not finite or
-    // beyond the bound? `!(a <= bound)` is also true for NaN.
-    bool bad = false;
-    for (const double v : u) {
-        bad |= !(std::abs(v) <= kDivergedDisplacement_m);
-    }
-    check(t, u, !bad, pantograph);
-}
-
 void StateCheck::check(double t, const std::vector<double>& u, bool uBounded, const std::vector<double>& pantograph) {
     if (!uBounded) {
         diverged(t, u, 0);

@@ -48,11 +48,10 @@ public:
 
     // Checks the layer at time t (s): u is the displacement (equation order), pantograph the
     // contact force (N) and head displacement (m) of every pantograph. Throws Error when the
-    // state diverged; records the dropper clearance otherwise. uBounded: the caller has found
-    // every entry of u finite and within kDivergedDisplacement_m (the time step's corrector
-    // pass does, on the vectors it writes); the two-argument form looks itself.
+    // state diverged; records the dropper clearance otherwise. uBounded: every entry of u is
+    // finite and within kDivergedDisplacement_m, as the time step's corrector pass finds on the
+    // vectors it writes (a pass of its own would read u again).
     void check(double t, const std::vector<double>& u, bool uBounded, const std::vector<double>& pantograph);
-    void check(double t, const std::vector<double>& u, const std::vector<double>& pantograph);
 
     const DropperClearance& clearance() const { return m_clearance; }
 
