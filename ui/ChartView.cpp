@@ -400,6 +400,14 @@ void ChartView::resetZoom() {
     applyRange(m_showAll ? m_fullRange : m_preferredRange);
 }
 
+bool ChartView::shows(const QRectF& extent) const {
+    if (!m_axisX || !m_axisY) {
+        return false;
+    }
+    return m_axisX->min() <= extent.left() && extent.right() <= m_axisX->max() && m_axisY->min() <= extent.top() &&
+           extent.bottom() <= m_axisY->max();
+}
+
 void ChartView::applyRange(const QRectF& range) {
     m_axisX->setRange(range.left(), range.right());
     if (!m_preferredX || m_showAll || m_xNice) {

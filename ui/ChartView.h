@@ -64,6 +64,9 @@ public:
     void setNote(const QString& text);
     QString note() const;
     void finish(); // fits the axes to the data and remembers that range for reset
+    // True when the axes already show all of `extent` (x: left..right, y: top..bottom as
+    // min..max): a growing chart then needs no finish(), whose every axis change redraws each line.
+    bool shows(const QRectF& extent) const;
 
     int seriesCount() const;       // data and marks
     qsizetype pointCount() const; // of the data series (histogram bars: their outline), without marks

@@ -27,11 +27,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace catenary::ui {
 
 namespace {
-constexpr double kLiveBucket_m = 0.2; // stretch of track drawn as its smallest and largest force
+// The live chart draws each stretch of track as its smallest and largest force: at least 0.2 m,
+// and no more than 1000 stretches over a pantograph's travel (2000 points, about three per
+// pixel of a full-width chart; each update redraws the whole line on the GUI thread).
+constexpr double kLiveBucketMin_m = 0.2;
+constexpr double kLiveBuckets = 1000.0;
 }
 
 ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
@@ -157,6 +162,9 @@ void ResultsPanel::setContactOptions(bool rawForce, int pantograph) {
 void ResultsPanel::beginLiveContact(const Model& model) {
     m_live = true;
     m_liveCurves.clear();
+    m_liveX0 = m_liveY0 = std::numeric_limits<double>::max();
+    m_liveX1 = m_liveY1 = -std::numeric_limits<double>::max();
+    m_liveBucket_m = std::max(kLiveBucketMin_m, std::abs(model.train.speed) * model.dynamics.duration / kLiveBuckets);
     ChartView* chart = m_charts[ContactForce];
     chart->clearSeries(tr("Contact force along the track (running, unfiltered)"), tr("pantograph position x [m]"),
                        tr("contact force [N]"));
@@ -181,11 +189,11 @@ void ResultsPanel::appendLiveContact(const ProgressObserver::PartialContact& par
     for (std::size_t k = 0; k < partial.pantographs.size() && k < m_liveCurves.size(); ++k) {
         const ProgressObserver::PartialContact::Pantograph& p = partial.pantographs[k];
         LiveCurve& c = m_liveCurves[k];
-        QList<QPointF> points;
+        const qsizetype before = c.points.size();
         const std::size_t n = std::min(p.position.size(), p.force.size());
         for (std::size_t i = 0; i < n; ++i) {
             const double x = p.position[i], f = p.force[i];
-            if (c.open && std::abs(x - c.bucketStart) < kLiveBucket_m) {
+            if (c.open && std::abs(x - c.bucketStart) < m_liveBucket_m) {
                 if (f < c.lo) {
                     c.lo = f;
                     c.xLo = x;
@@ -198,17 +206,26 @@ void ResultsPanel::appendLiveContact(const ProgressObserver::PartialContact& par
             }
             if (c.open) {
                 // the extremes of the closed stretch, in the order they occurred
-                points.append(c.xLo <= c.xHi ? QPointF(c.xLo, c.lo) : QPointF(c.xHi, c.hi));
-                points.append(c.xLo <= c.xHi ? QPointF(c.xHi, c.hi) : QPointF(c.xLo, c.lo));
+                c.points.append(c.xLo <= c.xHi ? QPointF(c.xLo, c.lo) : QPointF(c.xHi, c.hi));
+                c.points.append(c.xLo <= c.xHi ? QPointF(c.xHi, c.hi) : QPointF(c.xLo, c.lo));
             }
-            c = {c.series, x, f, f, x, x, true};
+            c.bucketStart = c.xLo = c.xHi = x;
+            c.lo = c.hi = f;
+            c.open = true;
         }
-        if (!points.isEmpty()) {
-            c.series->append(points);
+        if (c.points.size() > before) {
+            c.series->replace(c.points);
             grew = true;
+            for (qsizetype i = before; i < c.points.size(); ++i) {
+                const QPointF& q = c.points[i];
+                m_liveX0 = std::min(m_liveX0, q.x());
+                m_liveX1 = std::max(m_liveX1, q.x());
+                m_liveY0 = std::min(m_liveY0, q.y());
+                m_liveY1 = std::max(m_liveY1, q.y());
+            }
         }
     }
-    if (grew) {
+    if (grew && !m_charts[ContactForce]->shows(QRectF(QPointF(m_liveX0, m_liveY0), QPointF(m_liveX1, m_liveY1)))) {
         m_charts[ContactForce]->finish();
     }
 }

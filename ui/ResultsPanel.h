@@ -82,14 +82,19 @@ private:
     QWidget* m_contactBar = nullptr;
     ChartOptions m_options;
 
-    // Live chart: per pantograph the series and the open bucket of positions (the force is drawn
-    // as the smallest and largest value of each short stretch, so that long runs stay light).
+    // Live chart: per pantograph the series, its points so far and the open bucket of positions
+    // (the force is drawn as the smallest and largest value of each short stretch, so that long
+    // runs stay light). The series is replaced whole on each update: appended points would each
+    // redo the line's geometry, quadratic in its length (25 s behind a 4 s run at 10 000 points).
     struct LiveCurve {
         QLineSeries* series = nullptr;
+        QList<QPointF> points;
         double bucketStart = 0.0, lo = 0.0, hi = 0.0, xLo = 0.0, xHi = 0.0;
         bool open = false;
     };
     bool m_live = false;
+    double m_liveBucket_m = 0.2; // stretch of track per bucket
+    double m_liveX0 = 0.0, m_liveX1 = 0.0, m_liveY0 = 0.0, m_liveY1 = 0.0; // extent of the live points (m, N)
     std::vector<LiveCurve> m_liveCurves;
 };
 
