@@ -1,0 +1,165 @@
+#include "post/ElasticityUniformity.h"
+
+#include "io/ModelError.h"
+#include "model/Model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+namespace catenary::post {
+
+namespace {
+
+constexpr double kOnSupport = 1e-6; // m: a sample this close to a support counts as on it
+
+// The span's extremes and mean over the samples from one support to the next.
+SpanUniformity spanOf(const ElasticityCurve& curve, double from, double to) {
+    SpanUniformity s;
+    s.from = from;
+    s.to = to;
+    s.eMax = -std::numeric_limits<double>::infinity();
+    s.eMin = std::numeric_limits<double>::infinity();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < curve.x.size(); ++i) {
+        if (curve.x[i] < from - kOnSupport || curve.x[i] > to + kOnSupport) {
+            continue;
+        }
+        const double e = curve.elasticity[i];
+        s.eMax = std::max(s.eMax, e);
+        s.eMin = std::min(s.eMin, e);
+        sum += e;
+        ++s.samples;
+    }
+    if (s.samples == 0) {
+        throw Error("elasticity uniformity: no sample of wire '" + curve.wire + "' between x = " +
+                    std::to_string(from) + " and " + std::to_string(to) + " m");
+    }
+    s.eMean = sum / s.samples;
+    s.u = (s.eMax - s.eMin) / (s.eMax + s.eMin);
+    s.ratio = s.eMin > 0.0 ? s.eMax / s.eMin : std::numeric_limits<double>::infinity();
+    return s;
+}
+
+// The distances (m) from the wire's start that must be samples: every support and mid-span.
+std::vector<double> requiredOffsets(const std::vector<double>& supportX) {
+    std::vector<double> offsets;
+    for (std::size_t k = 0; k < supportX.size(); ++k) {
+        offsets.push_back(supportX[k] - supportX.front());
+        if (k + 1 < supportX.size()) {
+            offsets.push_back(0.5 * (supportX[k] + supportX[k + 1]) - supportX.front());
+        }
+    }
+    return offsets;
+}
+
+// Whole millimetres of a distance, or -1 when it is not a whole number of millimetres.
+std::int64_t wholeMillimetres(double metres) {
+    const double mm = 1000.0 * metres;
+    const double rounded = std::round(mm);
+    return std::abs(mm - rounded) <= 1e-6 * std::max(1.0, std::abs(mm)) ? static_cast<std::int64_t>(rounded) : -1;
+}
+
+} // namespace
+
+ElasticityUniformity elasticityUniformity(const std::vector<ElasticityCurve>& curves,
+                                          const std::vector<CurveSupports>& supports, std::optional<double> from,
+                                          std::optional<double> to) {
+    if (curves.size() != supports.size()) {
+        throw Error("elasticity uniformity: " + std::to_string(curves.size()) + " curves but " +
+                    std::to_string(supports.size()) + " support lists");
+    }
+    ElasticityUniformity result;
+    double sumU = 0.0, sumRatio = 0.0;
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+        const std::vector<double>& xs = supports[c].supportX;
+        for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+            SpanUniformity s = spanOf(curves[c], xs[k], xs[k + 1]);
+            s.section = supports[c].section;
+            s.wire = curves[c].wire;
+            s.span = static_cast<int>(k) + 1;
+            const double mid = 0.5 * (s.from + s.to);
+            s.inAnalysis = (!from || mid >= *from) && (!to || mid <= *to);
+            if (s.inAnalysis) {
+                result.worstU = std::max(result.worstU, s.u);
+                result.worstRatio = std::max(result.worstRatio, s.ratio);
+                sumU += s.u;
+                sumRatio += s.ratio;
+                ++result.assessedSpans;
+            }
+            result.spans.push_back(std::move(s));
+        }
+    }
+    if (result.assessedSpans > 0) {
+        result.meanU = sumU / result.assessedSpans;
+        result.meanRatio = sumRatio / result.assessedSpans;
+    }
+    return result;
+}
+
+UniformitySampling uniformitySampling(const Mesh& mesh, double target, int maxPoints) {
+    // The greatest common divisor (whole mm) of every support and mid-span distance from the
+    // start of its wire; 0 when one of them is not a whole number of millimetres.
+    std::int64_t gcd = 0;
+    bool whole = true;
+    double longest = 0.0;
+    for (const MeshWire& w : mesh.wires) {
+        if (w.role != WireRole::Contact) {
+            continue;
+        }
+        longest = std::max(longest, w.xEnd - w.xStart);
+        for (const double d : requiredOffsets(mesh.sectionSupportX[static_cast<std::size_t>(w.section)])) {
+            const std::int64_t mm = wholeMillimetres(d);
+            whole = whole && mm >= 0;
+            gcd = mm > 0 ? std::gcd(gcd, mm) : gcd;
+        }
+    }
+    UniformitySampling s;
+    if (whole && gcd > 0) {
+        const double unit = 1e-3 * static_cast<double>(gcd);
+        const double spacing = unit / std::ceil(unit / target - 1e-9);
+        const double points = std::round(longest / spacing);
+        if (points <= maxPoints) {
+            // a hair above the spacing: staticElasticity's ceil(length / spacing) is then exactly
+            // the whole number of spacings, not one more from rounding
+            return {spacing * (1.0 + 1e-9), static_cast<int>(points), true};
+        }
+    }
+    s.maxPoints = maxPoints;
+    s.spacing = std::max(longest / maxPoints, 1e-3);
+    s.aligned = false;
+    return s;
+}
+
+ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, const StaticResult& statics) {
+    const UniformitySampling sampling = uniformitySampling(mesh);
+    Mesh copy = mesh;
+    const std::vector<ElasticityCurve> curves =
+        staticElasticity(model, copy, statics, sampling.spacing, sampling.maxPoints);
+    std::vector<CurveSupports> supports; // in the order of staticElasticity: the contact wires of the mesh
+    double maxOffset = 0.0;
+    for (const MeshWire& w : mesh.wires) {
+        if (w.role != WireRole::Contact) {
+            continue;
+        }
+        const std::vector<double>& xs = mesh.sectionSupportX[static_cast<std::size_t>(w.section)];
+        supports.push_back({model.sections[static_cast<std::size_t>(w.section)].name, xs});
+        const ElasticityCurve& curve = curves[supports.size() - 1];
+        for (const double d : requiredOffsets(xs)) {
+            const double x = xs.front() + d;
+            const auto nearest = std::min_element(curve.x.begin(), curve.x.end(), [x](double a, double b) {
+                return std::abs(a - x) < std::abs(b - x);
+            });
+            maxOffset = std::max(maxOffset, nearest == curve.x.end() ? 0.0 : std::abs(*nearest - x));
+        }
+    }
+    ElasticityUniformity result = elasticityUniformity(curves, supports, model.analysis.from, model.analysis.to);
+    result.sampleSpacing = sampling.aligned ? sampling.spacing / (1.0 + 1e-9) : sampling.spacing;
+    result.maxSampleOffset = maxOffset;
+    result.supportsSampled = maxOffset <= kOnSupport;
+    return result;
+}
+
+} // namespace catenary::post
