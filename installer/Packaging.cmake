@@ -8,8 +8,10 @@
 set(CATENARY_DATA_DIR share/catenary-studio)
 
 # ---- Data ----
-# The CLI and the GUI look for <exe>/../share/catenary-studio/{ranges,samples}: keep this layout.
+# The CLI and the GUI look for <exe>/../share/catenary-studio/{ranges,criteria,samples}: keep this layout.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ranges/ DESTINATION ${CATENARY_DATA_DIR}/ranges
+  FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/criteria/ DESTINATION ${CATENARY_DATA_DIR}/criteria
   FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/schema/ DESTINATION ${CATENARY_DATA_DIR}/schema
   FILES_MATCHING PATTERN "*.json")
@@ -74,12 +76,12 @@ that EN 50318 and EN 50367 ask for.\n\n")
 if(CATENARY_BUILD_GUI)
   string(APPEND CPACK_PACKAGE_DESCRIPTION
     "This package contains the desktop application (catenary-studio), the
-command-line tool (catenary-cli), sample models and the EN 50318 reference
-ranges.")
+command-line tool (catenary-cli), sample models, the EN 50318 reference
+ranges and the EN 50367 design criteria.")
 else()
   string(APPEND CPACK_PACKAGE_DESCRIPTION
-    "This package contains the command-line tool (catenary-cli), sample models
-and the EN 50318 reference ranges.")
+    "This package contains the command-line tool (catenary-cli), sample models,
+the EN 50318 reference ranges and the EN 50367 design criteria.")
 endif()
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_RESOURCE_FILE_README ${PROJECT_SOURCE_DIR}/README.md)

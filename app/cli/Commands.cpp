@@ -6,6 +6,7 @@
 #include "model/DiscretizationRule.h"
 #include "post/Assessment.h"
 #include "post/AssessmentCase.h"
+#include "post/DesignCriteria.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
 #include "run/Job.h"
@@ -312,6 +313,58 @@ int validateCommand(const ValidateOptions& options) {
                 post::toMarkdown(assessment).c_str());
     std::printf("result     %s\n", assessment.pass() ? "PASS: every quantity within its range" : "FAIL: see the table");
     return assessment.pass() ? 0 : 3;
+}
+
+std::filesystem::path criteriaFile(const std::string& nameOrFile) {
+    std::filesystem::path file = nameOrFile;
+    if (!std::filesystem::exists(file)) {
+        file = bundledData("criteria/" + nameOrFile + (nameOrFile.ends_with(".json") ? "" : ".json"));
+        if (file.empty()) {
+            throw IoError("cannot find the criteria file '" + nameOrFile + "'");
+        }
+    }
+    return file;
+}
+
+int assessCommand(const AssessOptions& options) {
+    const std::filesystem::path file = criteriaFile(options.criteria);
+    setPhase("reading the criteria");
+    const post::CriteriaSpec criteria = post::loadCriteria(file);
+    post::DesignChoice choice;
+    choice.supply = options.supply;
+    choice.variant = options.variant;
+    choice.upliftAllowance = options.upliftAllowance;
+    choice.upliftLimited = options.upliftLimited;
+    post::checkDesignChoice(criteria, choice); // a bad supply or variant is refused before the run
+    const Model model = loadJobModel(options.run.model);
+    if (model.train.pantographs.empty()) {
+        throw Error("the model has no pantographs to assess (train.pantographs)");
+    }
+    setPhase("preparing the output folder");
+    prepareOutputFolder(options.run.outDir);
+    checkResultFolder(options.run.outDir);
+    checkAndPrintEstimate(model, true, options.run);
+    ConsoleProgress progress(options.run.quiet);
+    const JobResult result = runWithWarnings(model, true, progress, options.run.allowLarge);
+    const post::DesignAssessment assessment =
+        post::assessDesign(criteria, post::designInputs(model, *result.contact), choice);
+    // the assessment is part of the result folder, replaced with it in one step (and in summary.json)
+    setPhase("writing the results");
+    writeResults(model, result, options.run.outDir,
+                 {{"design_assessment.json", post::toJson(assessment)},
+                  {"design_assessment.csv", post::toCsv(assessment)}});
+    printSummary(model, result, options.run);
+    std::printf("\ndesign assessment against %s\n%s\n", criteria.name.c_str(), post::toMarkdown(assessment).c_str());
+    const int notAssessed = assessment.count(post::Verdict::NotAssessed);
+    const std::string open = notAssessed > 0 ? "; " + std::to_string(notAssessed) + " not assessed (see the table)" : "";
+    if (assessment.passed()) {
+        std::printf("result     PASS: every assessed criterion met%s\n", open.c_str());
+    } else if (assessment.count(post::Verdict::Failed) > 0) {
+        std::printf("result     FAIL: see the table%s\n", open.c_str());
+    } else {
+        std::printf("result     FAIL: no criterion could be assessed (see the table)\n");
+    }
+    return assessment.passed() ? 0 : 3;
 }
 
 int modelProblemsCommand(const std::string& samplesDir, const std::string& outDir, bool quick) {

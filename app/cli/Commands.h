@@ -52,6 +52,23 @@ struct ValidateOptions {
 // range, 3 when some is not, 1 on error.
 int validateCommand(const ValidateOptions& options);
 
+// A design criteria file given by its path or as the name of a bundled one ("en50367-design");
+// IoError when neither exists.
+std::filesystem::path criteriaFile(const std::string& nameOrFile);
+
+struct AssessOptions {
+    RunOptions run;
+    std::string criteria;                  // criteria file, or the name of a bundled one ("en50367-design")
+    std::string supply = "ac";             // "ac", "dc-3kv" or "dc-1.5kv" (the model has no such key)
+    std::string variant;                   // for a supply whose limits conflict; empty = none chosen
+    std::optional<double> upliftAllowance; // m, the designer's steady-arm uplift space
+    bool upliftLimited = false;            // the uplift is limited mechanically
+};
+
+// Runs the model and assesses the design against the criteria. Exit code 0 when no criterion
+// fails (criteria not assessed are listed, they do not fail), 3 when some fails, 1 on error.
+int assessCommand(const AssessOptions& options);
+
 // Runs the seed paper's model problems 1-3 for the three schemes and both damping models and
 // the refinement study; writes model-problems.md, model-problems.csv and the curves per case.
 int modelProblemsCommand(const std::string& samplesDir, const std::string& outDir, bool quick);

@@ -22,6 +22,7 @@ struct Cli {
     catenary::cli::RunOptions run;
     catenary::cli::RunOptions stat;
     catenary::cli::ValidateOptions val;
+    catenary::cli::AssessOptions assess;
     std::string mpSamples, mpOut;
     bool mpQuick = false;
     catenary::cli::SweepOptions sweep;
@@ -33,6 +34,7 @@ struct Cli {
     CLI::App* runCmd = nullptr;
     CLI::App* staticCmd = nullptr;
     CLI::App* validateCmd = nullptr;
+    CLI::App* assessCmd = nullptr;
     CLI::App* mpCmd = nullptr;
     CLI::App* sweepCmd = nullptr;
     CLI::App* benchCmd = nullptr;
@@ -95,6 +97,40 @@ void addRunCommands(CLI::App& app, Cli& c) {
     addAllowLarge(validateCmd, val.run.allowLarge);
 
     c.validateCmd = validateCmd;
+}
+
+// assess: the design against acceptance criteria (EN 50367 / EN 50119 style).
+void addAssessCommand(CLI::App& app, Cli& c) {
+    auto& as = c.assess;
+    auto* assessCmd = app.add_subcommand(
+        "assess", "Runs the model and assesses the line design against acceptance criteria (mean contact force "
+                  "limits, sigma, statistical minimum, contact loss, steady-arm uplift space, wave speed), each "
+                  "with its source and confidence; prints the table and writes design_assessment.json and "
+                  "design_assessment.csv beside the results (and design_criteria in summary.json). "
+                  "Exit code 0: no criterion failed (those not assessed are listed), 3: some failed or none "
+                  "could be assessed.\n"
+                  "Example: catenary-cli assess samples/en50318-2002-250.json --criteria en50367-design "
+                  "--uplift-allowance-m 0.2 --out out/design");
+    assessCmd->add_option("model", as.run.model, "Model file (JSON) with a train")->required();
+    assessCmd->add_option("--criteria", as.criteria,
+                          "Criteria file (JSON), or a bundled one by name: en50367-design")
+        ->required();
+    assessCmd->add_option("--supply", as.supply, "Current system of the line: ac, dc-3kv or dc-1.5kv (default ac; "
+                                                 "the model does not say)")
+        ->check(CLI::IsMember({"ac", "dc-3kv", "dc-1.5kv"}));
+    assessCmd->add_option("--variant", as.variant,
+                          "Which of conflicting limits to use (DC in en50367-design: ocs or readme; dc-3kv also "
+                          "two-ranges); without it such a criterion is not assessed");
+    assessCmd->add_option("--uplift-allowance-m", as.upliftAllowance,
+                          "The steady-arm uplift space of the design (m); without it that criterion is not assessed")
+        ->check(CLI::PositiveNumber);
+    assessCmd->add_flag("--uplift-limited", as.upliftLimited,
+                        "The steady-arm uplift is limited mechanically (the allowance then needs 1.5 S0, not 2 S0)");
+    assessCmd->add_option("--out,-o", as.run.outDir, "Output folder (created if missing)")->required();
+    assessCmd->add_flag("--quiet,-q", as.run.quiet, "No progress output");
+    addAllowLarge(assessCmd, as.run.allowLarge);
+
+    c.assessCmd = assessCmd;
 }
 
 // The model problems and the parameter study: many runs.
@@ -263,6 +299,9 @@ int dispatch(Cli& c, int argc, char** argv) {
     if (c.validateCmd->parsed()) {
         return catenary::cli::validateCommand(c.val);
     }
+    if (c.assessCmd->parsed()) {
+        return catenary::cli::assessCommand(c.assess);
+    }
     if (c.reportCmd->parsed()) {
 #ifdef CATENARY_HAVE_REPORT
         return catenary::cli::reportCommand(c.report, argc, argv);
@@ -292,6 +331,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"1", "2", "auto"}));
     app.fallthrough(); // the option may follow the subcommand
     addRunCommands(app, c);
+    addAssessCommand(app, c);
     addStudyCommands(app, c);
     addBenchCommand(app, c);
     addConvergeCommand(app, c);

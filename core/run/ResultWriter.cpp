@@ -5,6 +5,7 @@
 #include "run/DeviationOutput.h"
 #include "io/ModelIO.h"
 #include "model/DiscretizationRule.h"
+#include "post/ElasticityUniformity.h"
 #include "run/ResultReader.h"
 #include "util/AtomicFile.h"
 #include "util/Csv.h"
@@ -323,6 +324,56 @@ std::string elasticityCsv(const JobResult& r) {
     return csv.take();
 }
 
+json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// The uniformity of the static elasticity per span (post/ElasticityUniformity), e in mm/N.
+json uniformityJson(const Model& model, const post::ElasticityUniformity& u) {
+    json spans = json::array();
+    for (const post::SpanUniformity& s : u.spans) {
+        spans.push_back({{"section", s.section},
+                         {"wire", s.wire},
+                         {"span", s.span},
+                         {"x_from_m", s.from},
+                         {"x_to_m", s.to},
+                         {"e_max_mm_per_N", 1000.0 * s.eMax},
+                         {"e_min_mm_per_N", 1000.0 * s.eMin},
+                         {"e_mean_mm_per_N", 1000.0 * s.eMean},
+                         {"u", s.u},
+                         {"ratio", finiteOrNull(s.ratio)},
+                         {"samples", s.samples},
+                         {"in_analysis", s.inAnalysis}});
+    }
+    return {{"definition", "u = (e_max - e_min) / (e_max + e_min), ratio = e_max / e_min, per span"},
+            {"confidence", "U"},
+            {"analysis_from_m", model.analysis.from ? json(*model.analysis.from) : json(nullptr)},
+            {"analysis_to_m", model.analysis.to ? json(*model.analysis.to) : json(nullptr)},
+            {"assessed_spans", u.assessedSpans},
+            {"worst_u", u.worstU},
+            {"mean_u", u.meanU},
+            {"worst_ratio", finiteOrNull(u.worstRatio)},
+            {"mean_ratio", finiteOrNull(u.meanRatio)},
+            {"sample_spacing_m", u.sampleSpacing},
+            {"supports_sampled", u.supportsSampled},
+            {"max_sample_offset_m", u.maxSampleOffset},
+            {"spans", spans}};
+}
+
+std::string uniformityCsv(const post::ElasticityUniformity& u) {
+    CsvWriter csv({"section", "wire", "span", "x_from_m", "x_to_m", "e_max_mm_per_N", "e_min_mm_per_N",
+                   "e_mean_mm_per_N", "u", "ratio", "in_analysis"});
+    for (const post::SpanUniformity& s : u.spans) {
+        csv.field(s.section).field(s.wire).field(s.span).field(s.from).field(s.to);
+        csv.field(1000.0 * s.eMax).field(1000.0 * s.eMin).field(1000.0 * s.eMean).field(s.u);
+        if (std::isfinite(s.ratio)) {
+            csv.field(s.ratio);
+        } else {
+            csv.emptyField(); // e_min = 0 (a fixed point in the span)
+        }
+        csv.field(s.inAnalysis ? 1 : 0).endRow();
+    }
+    return csv.take();
+}
+
 // The element length and time step of the run, and where they came from.
 json discretizationJson(const Model& model, const DynamicResult& d) {
     json j = {{"element_m", elementLength(model)}, {"time_step_s", d.timeStep}};
@@ -365,12 +416,13 @@ json runJson(const Model& model, const DynamicResult& d) {
 }
 
 // The output contract: every file a result folder may hold (docs/output-format.md).
-constexpr std::array<std::string_view, 16> kResultFiles = {
+constexpr std::array<std::string_view, 19> kResultFiles = {
     "summary.json",        "model.json",            "static_nodes.csv",    "static_droppers.csv",
     "static_spans.csv",
     "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
     "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
-    "assessment.md",       "uplift_envelope.csv",   "deviations.csv"};
+    "assessment.md",       "uplift_envelope.csv",   "deviations.csv",      "elasticity_uniformity.csv",
+    "design_assessment.json", "design_assessment.csv"};
 
 } // namespace
 
@@ -400,6 +452,9 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                                      {"static_spans.csv", spansCsv(model, result)},
                                      {"static_supports.csv", supportsCsv(model, result)},
                                      {"static_elasticity.csv", elasticityCsv(result)}};
+    const post::ElasticityUniformity uniformity = post::uniformityOfStatics(model, result.mesh, result.statics);
+    summary["elasticity_uniformity"] = uniformityJson(model, uniformity);
+    files.push_back({"elasticity_uniformity.csv", uniformityCsv(uniformity)});
     if (model.geometryDeviations) {
         summary["geometry_deviations"] = deviationsSummary(model, result);
         files.push_back({"deviations.csv", deviationsCsv(model, result)});
@@ -437,6 +492,9 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
     for (const FolderFile& f : extraFiles) {
         if (!isResultFile(f.name) || f.name == "summary.json") {
             throw IoError("not a file of the result folder: " + f.name);
+        }
+        if (f.name == "design_assessment.json") {
+            summary["design_criteria"] = json::parse(f.content); // the same block, in the summary too
         }
         files.push_back(f);
     }

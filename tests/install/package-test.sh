@@ -113,6 +113,9 @@ done
 for range in "$source_dir"/resources/ranges/*.json; do
     expect+=("/usr/share/catenary-studio/ranges/$(basename "$range")")
 done
+for criteria in "$source_dir"/resources/criteria/*.json; do
+    expect+=("/usr/share/catenary-studio/criteria/$(basename "$criteria")")
+done
 desktop_files=(
     /usr/bin/catenary-studio
     /usr/share/applications/catenary-studio.desktop
