@@ -85,6 +85,9 @@ def check_result_folder(folder, model, dynamic):
     check(column(h, d, "wire") == set(wires), "static_supports.csv wires")
     h, d = check_table(folder / "static_elasticity.csv", {"wire"})
     check(column(h, d, "wire") == set(contact), "static_elasticity.csv wires")
+    h, d = check_table(folder / "elasticity_uniformity.csv", {"section", "wire"}, allow_empty={"ratio"})
+    check(column(h, d, "section") == {section}, "elasticity_uniformity.csv section names")
+    check(column(h, d, "wire") == set(contact), "elasticity_uniformity.csv wires")
     if not dynamic:
         return
     h, d = check_table(folder / "probes.csv", set())
@@ -119,6 +122,14 @@ def main():
     subprocess.run([cli, "static", str(model_file), "--out", str(work / "static"), "-q"], check=True,
                    stdout=subprocess.DEVNULL)
     check_result_folder(work / "static", model, dynamic=False)
+
+    subprocess.run([cli, "assess", str(model_file), "--criteria", "en50367-design", "--out", str(work / "assess"),
+                    "-q"], stdout=subprocess.DEVNULL)
+    h, d = check_table(work / "assess" / "design_assessment.csv",
+                       {"criterion", "subject", "quantity", "unit", "relation", "verdict", "reason", "variant",
+                        "confidence", "source"}, allow_empty={"value", "limit"})
+    check(set(pantographs) <= column(h, d, "subject"), "design_assessment.csv pantograph names")
+    check(set(contact) <= column(h, d, "subject"), "design_assessment.csv contact wires")
 
     shutil.copy(model_file, work / "model.json")
     study = {"format": "catenary-studio-study", "version": 1, "model": "model.json", "mode": "grid",
