@@ -128,8 +128,10 @@ def main():
     h, d = check_table(work / "assess" / "design_assessment.csv",
                        {"criterion", "subject", "quantity", "unit", "relation", "verdict", "reason", "variant",
                         "confidence", "source"}, allow_empty={"value", "limit"})
-    check(set(pantographs) <= column(h, d, "subject"), "design_assessment.csv pantograph names")
-    check(set(contact) <= column(h, d, "subject"), "design_assessment.csv contact wires")
+    pantographs = {p["name"] for p in model["train"]["pantographs"]}
+    contact = {w["name"] for w in model["sections"][0]["wires"] if w["role"] == "contact"}
+    check(pantographs <= column(h, d, "subject"), "design_assessment.csv pantograph names")
+    check(contact <= column(h, d, "subject"), "design_assessment.csv contact wires")
 
     shutil.copy(model_file, work / "model.json")
     study = {"format": "catenary-studio-study", "version": 1, "model": "model.json", "mode": "grid",
