@@ -1,6 +1,7 @@
 #include "fem/Mesh.h"
 
 #include "model/DiscretizationRule.h"
+#include "model/Stitch.h"
 
 #include "fem/GeometryDeviations.h"
 #include "fem/MeshSize.h"
@@ -121,10 +122,17 @@ struct RawNode {
 };
 
 struct DropperPoint {
-    int upper, lower, span;
+    int upper, lower, span; // wires as mesh wire indices
     double x;
     const DropperSpec* spec;
     double previousGap, nextGap; // m, to the neighbouring dropper or support
+};
+
+// One stitch wire of a section: its support and its clamp points on the messenger.
+struct StitchPiece {
+    int support = -1;
+    double xFrom = 0.0, xTo = 0.0; // m, clamps
+    int meshWire = -1;
 };
 
 // Builds the mesh section by section on raw node indices, then numbers the nodes along the
@@ -149,22 +157,26 @@ public:
 private:
     void addSection(std::size_t s) {
         const SectionSpec& section = m_model.sections[s];
-        std::vector<double> supportX{section.start};
-        for (double l : section.spanLengths) {
-            supportX.push_back(supportX.back() + l);
-        }
+        const std::vector<double> supportX = supportPositions(section);
         m_mesh.sectionSupportX.push_back(supportX);
-        m_firstWire = static_cast<int>(m_mesh.wires.size());
-        // Break points per wire: supports and dropper attachment points.
+        mapSectionWires(s, supportX);
+        // Break points per wire of the section: supports, dropper points, stitch clamps.
         std::vector<std::vector<double>> breaks(section.wires.size(), supportX);
         const std::vector<DropperPoint> droppers = dropperPoints(s, supportX, breaks);
         for (std::size_t w = 0; w < section.wires.size(); ++w) {
-            addWire(s, w, supportX, breaks[w]);
+            if (section.wires[w].role != WireRole::Stitch) {
+                addWire(s, w, supportX, breaks[w]);
+            }
+        }
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            if (section.wires[w].role == WireRole::Stitch) {
+                addStitchWires(s, w, supportX, breaks[w]);
+            }
         }
         if (m_drawer) {
             for (std::size_t w = 0; w < section.wires.size(); ++w) {
                 if (section.wires[w].role == WireRole::Contact) {
-                    deviateContactWire(static_cast<int>(w), supportX, droppers);
+                    deviateContactWire(m_meshWireOf[w], supportX, droppers);
                 }
             }
         }
@@ -172,6 +184,31 @@ private:
             addDropper(s, dp);
         }
         addSupports(s, supportX);
+    }
+
+    // Mesh wire indices of the section's wires: the wires in their order, then one wire per
+    // stitched support of a stitch wire.
+    void mapSectionWires(std::size_t s, const std::vector<double>& supportX) {
+        const SectionSpec& section = m_model.sections[s];
+        int next = static_cast<int>(m_mesh.wires.size());
+        m_meshWireOf.assign(section.wires.size(), -1);
+        m_stitches.assign(section.wires.size(), {});
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            if (section.wires[w].role != WireRole::Stitch) {
+                m_meshWireOf[w] = next++;
+            }
+        }
+        for (std::size_t w = 0; w < section.wires.size(); ++w) {
+            const WireSpec& spec = section.wires[w];
+            if (spec.role != WireRole::Stitch) {
+                continue;
+            }
+            const double half = 0.5 * spec.stitchLength.value_or(0.0);
+            for (const int k : stitchedSupports(section, spec)) {
+                const double x = supportX[static_cast<std::size_t>(k)];
+                m_stitches[w].push_back({k, x - half, x + half, next++});
+            }
+        }
     }
 
     int wireIndexInSection(std::size_t s, const std::string& name) const {
@@ -184,11 +221,36 @@ private:
         throw ModelError("/sections/" + std::to_string(s), "unknown wire '" + name + "'");
     }
 
+    // The mesh wire a dropper at x (p m into `span`) hangs from: the wire itself, or for a stitch
+    // wire the stitch of the span's nearer support; -1 where that support has no stitch wire.
+    int upperMeshWire(std::size_t s, int up, int span, double p, double x, std::size_t pattern,
+                      std::size_t k) const {
+        const SectionSpec& section = m_model.sections[s];
+        const WireSpec& spec = section.wires[static_cast<std::size_t>(up)];
+        if (spec.role != WireRole::Stitch) {
+            return m_meshWireOf[static_cast<std::size_t>(up)];
+        }
+        const std::optional<int> support = stitchSupportOf(section, spec, span, p);
+        if (!support) {
+            return -1;
+        }
+        for (const StitchPiece& piece : m_stitches[static_cast<std::size_t>(up)]) {
+            if (piece.support == *support && x > piece.xFrom + kMergeTolerance && x < piece.xTo - kMergeTolerance) {
+                return piece.meshWire;
+            }
+        }
+        throw ModelError("/sections/" + std::to_string(s) + "/droppers/" + std::to_string(pattern) +
+                             "/positions_m/" + std::to_string(k),
+                         "the dropper lies outside the stitch wire '" + spec.name + "' of support " +
+                             std::to_string(*support));
+    }
+
     std::vector<DropperPoint> dropperPoints(std::size_t s, const std::vector<double>& supportX,
                                             std::vector<std::vector<double>>& breaks) const {
         const SectionSpec& section = m_model.sections[s];
         std::vector<DropperPoint> points;
-        for (const DropperSpec& d : section.droppers) {
+        for (std::size_t pattern = 0; pattern < section.droppers.size(); ++pattern) {
+            const DropperSpec& d = section.droppers[pattern];
             const int up = wireIndexInSection(s, d.upperWire);
             const int lo = wireIndexInSection(s, d.lowerWire);
             std::vector<int> spans = d.spans;
@@ -201,12 +263,26 @@ private:
                 for (std::size_t k = 0; k < d.positions.size(); ++k) {
                     const double p = d.positions[k];
                     const double x = supportX[static_cast<std::size_t>(span)] + p;
+                    const int upperWire = upperMeshWire(s, up, span, p, x, pattern, k);
+                    if (upperWire < 0) {
+                        continue; // a stitch dropper beside a support without a stitch wire
+                    }
                     breaks[static_cast<std::size_t>(up)].push_back(x);
                     breaks[static_cast<std::size_t>(lo)].push_back(x);
                     const double previous = k > 0 ? p - d.positions[k - 1] : p;
                     const double next = k + 1 < d.positions.size() ? d.positions[k + 1] - p : length - p;
-                    points.push_back({up, lo, span, x, &d, previous, next});
+                    points.push_back({upperWire, m_meshWireOf[static_cast<std::size_t>(lo)], span, x, &d,
+                                      previous, next});
                 }
+            }
+        }
+        // The stitch clamps are nodes of the messenger.
+        const WireSpec* messenger = sectionMessenger(section);
+        for (std::size_t w = 0; w < section.wires.size() && messenger; ++w) {
+            for (const StitchPiece& piece : m_stitches[w]) {
+                const auto mw = static_cast<std::size_t>(messenger - section.wires.data());
+                breaks[mw].push_back(piece.xFrom);
+                breaks[mw].push_back(piece.xTo);
             }
         }
         return points;
@@ -235,12 +311,6 @@ private:
     void addWire(std::size_t s, std::size_t w, const std::vector<double>& supportX, std::vector<double>& breaks) {
         const SectionSpec& section = m_model.sections[s];
         const WireSpec& spec = section.wires[w];
-        if (spec.role == WireRole::Stitch) {
-            // A stitch wire is a short wire around a support, hung from the messenger; its
-            // geometry is not yet part of the solver.
-            throw ModelError("/sections/" + std::to_string(s) + "/wires/" + std::to_string(w) + "/role",
-                             "stitch wires are not yet supported by the solver");
-        }
         MeshWire mw;
         mw.name = spec.name;
         mw.section = static_cast<int>(s);
@@ -267,11 +337,55 @@ private:
             }
             const double y = staggerAt(spec, supportX, x);
             nodesOfWire.emplace_back(x, static_cast<int>(m_raw.size()));
-            m_raw.push_back({Eigen::Vector3d(x, y, z), m_firstWire + static_cast<int>(w), 0.0});
+            m_raw.push_back({Eigen::Vector3d(x, y, z), m_meshWireOf[w], 0.0});
             m_rawDz.push_back(0.0);
         }
         m_wireNodes.push_back(std::move(nodesOfWire));
         m_mesh.wires.push_back(std::move(mw));
+    }
+
+    // One wire per stitched support of a stitch wire: from clamp to clamp, its ends the
+    // messenger's nodes there, its inner nodes straight between them to start with (the static
+    // analysis finds its shape; it is cut to its tension like a wire on balance weights).
+    void addStitchWires(std::size_t s, std::size_t w, const std::vector<double>& supportX, std::vector<double>& breaks) {
+        const SectionSpec& section = m_model.sections[s];
+        const WireSpec& spec = section.wires[w];
+        const WireSpec* messengerSpec = sectionMessenger(section);
+        const int messenger = m_meshWireOf[static_cast<std::size_t>(messengerSpec - section.wires.data())];
+        for (const StitchPiece& piece : m_stitches[w]) {
+            std::vector<double> own{piece.xFrom, supportX[static_cast<std::size_t>(piece.support)], piece.xTo};
+            for (double x : breaks) {
+                if (x > piece.xFrom && x < piece.xTo) {
+                    own.push_back(x);
+                }
+            }
+            const int first = nodeAt(messenger, piece.xFrom);
+            const int last = nodeAt(messenger, piece.xTo);
+            const Eigen::Vector3d a = m_raw[static_cast<std::size_t>(first)].position;
+            const Eigen::Vector3d b = m_raw[static_cast<std::size_t>(last)].position;
+            std::vector<std::pair<double, int>> nodesOfWire{{piece.xFrom, first}};
+            const std::vector<double> xs = nodePositions(own);
+            for (std::size_t i = 1; i + 1 < xs.size(); ++i) {
+                const double xi = (xs[i] - piece.xFrom) / (piece.xTo - piece.xFrom);
+                const Eigen::Vector3d p = a + xi * (b - a);
+                const double y = staggerAt(*messengerSpec, supportX, xs[i]);
+                nodesOfWire.emplace_back(xs[i], static_cast<int>(m_raw.size()));
+                m_raw.push_back({Eigen::Vector3d(xs[i], y, p.z()), piece.meshWire, 0.0});
+                m_rawDz.push_back(0.0);
+            }
+            nodesOfWire.emplace_back(piece.xTo, last);
+            MeshWire mw;
+            mw.name = spec.name;
+            mw.section = static_cast<int>(s);
+            mw.role = WireRole::Stitch;
+            mw.spec = &spec;
+            mw.xStart = piece.xFrom;
+            mw.xEnd = piece.xTo;
+            mw.heightAtSupports = wireHeightAtSupports(section, spec);
+            mw.stitchSupport = piece.support;
+            m_wireNodes.push_back(std::move(nodesOfWire));
+            m_mesh.wires.push_back(std::move(mw));
+        }
     }
 
     // Draws the height deviations of a contact wire at its supports and droppers (along the
@@ -292,11 +406,11 @@ private:
         for (const auto& [x, atSupport] : points) {
             const double dz = m_drawer->contactHeight(x, atSupport);
             const DeviationKind kind = atSupport ? DeviationKind::SupportHeight : DeviationKind::DropperHeight;
-            m_mesh.deviations.push_back({kind, m_firstWire + w, nodeAt(w, x), x, dz});
+            m_mesh.deviations.push_back({kind, w, nodeAt(w, x), x, dz});
             xs.push_back(x);
             dzs.push_back(dz);
         }
-        for (const auto& [x, raw] : m_wireNodes[static_cast<std::size_t>(m_firstWire + w)]) {
+        for (const auto& [x, raw] : m_wireNodes[static_cast<std::size_t>(w)]) {
             const auto after = std::upper_bound(xs.begin(), xs.end(), x + kMergeTolerance);
             const std::size_t b = std::clamp<std::size_t>(static_cast<std::size_t>(after - xs.begin()), 1, xs.size() - 1);
             const double xi = std::clamp((x - xs[b - 1]) / (xs[b] - xs[b - 1]), 0.0, 1.0);
@@ -306,15 +420,15 @@ private:
         }
     }
 
-    int nodeAt(int wireInSection, double x) const {
-        const auto& list = m_wireNodes[static_cast<std::size_t>(m_firstWire + wireInSection)];
+    // The raw node of a mesh wire at x.
+    int nodeAt(int meshWire, double x) const {
+        const auto& list = m_wireNodes[static_cast<std::size_t>(meshWire)];
         const auto it = std::lower_bound(list.begin(), list.end(), x - kMergeTolerance,
                                          [](const std::pair<double, int>& a, double v) { return a.first < v; });
         return it->second;
     }
 
     void addDropper(std::size_t s, const DropperPoint& dp) {
-        const SectionSpec& section = m_model.sections[s];
         const int up = nodeAt(dp.upper, dp.x);
         const int lo = nodeAt(dp.lower, dp.x);
         m_raw[static_cast<std::size_t>(up)].mass += dp.spec->clampMassUpper;
@@ -328,7 +442,7 @@ private:
         // iterations of the static analysis see the droppers' stiffness (form-finding then
         // sets the exact length).
         const double tributary = 0.5 * (dp.nextGap + dp.previousGap);                 // m
-        const double load = (section.wires[static_cast<std::size_t>(dp.lower)].massPerLength * tributary +
+        const double load = (m_mesh.wires[static_cast<std::size_t>(dp.lower)].spec->massPerLength * tributary +
                              dp.spec->clampMassLower) * m_model.gravity;               // N
         e.restLength = e.designLength * dp.spec->axialStiffness / (dp.spec->axialStiffness + load);
         e.axialStiffness = dp.spec->axialStiffness;
@@ -342,7 +456,7 @@ private:
         md.x = dp.x;
         md.upperNode = up;
         md.lowerNode = lo;
-        md.lowerWire = m_firstWire + dp.lower;
+        md.lowerWire = dp.lower;
         md.heightDeviation = m_rawDz[static_cast<std::size_t>(lo)];
         md.designLowerHeight = m_raw[static_cast<std::size_t>(lo)].position.z() - md.heightDeviation;
         if (m_drawer) {
@@ -358,6 +472,9 @@ private:
         for (std::size_t k = 0; k < supportX.size(); ++k) {
             const bool isEnd = k == 0 || k + 1 == supportX.size();
             for (std::size_t w = 0; w < section.wires.size(); ++w) {
+                if (section.wires[w].role == WireRole::Stitch) {
+                    continue; // free at the support, held by its clamps on the messenger
+                }
                 SupportSpec spec = section.ends;
                 if (!isEnd) {
                     spec = SupportSpec{};
@@ -368,7 +485,7 @@ private:
                     }
                 }
                 MeshSupport ms;
-                ms.node = nodeAt(static_cast<int>(w), supportX[k]);
+                ms.node = nodeAt(m_meshWireOf[w], supportX[k]);
                 ms.spec = spec;
                 ms.section = static_cast<int>(s);
                 ms.index = static_cast<int>(k);
@@ -480,7 +597,10 @@ private:
     // Per wire: sorted break points x -> raw node index.
     std::vector<std::vector<std::pair<double, int>>> m_wireNodes;
     std::vector<int> m_newIndex; // raw node index -> node number along the track
-    int m_firstWire = 0;         // of the section being added
+    // Of the section being added: the mesh wire of each of its wires (-1 for a stitch wire) and
+    // the stitch wires of each.
+    std::vector<int> m_meshWireOf;
+    std::vector<std::vector<StitchPiece>> m_stitches;
 };
 
 } // namespace

@@ -43,6 +43,9 @@ struct MeshWire {
     std::vector<int> elements;  // segment i joins nodes[i] and nodes[i + 1]
     double xStart = 0.0, xEnd = 0.0; // m
     double heightAtSupports = 0.0;   // m
+    // A stitch wire's support (0 = first end of the section), -1 for other wires. Its first and
+    // last nodes are the messenger's nodes at the clamps.
+    int stitchSupport = -1;
 };
 
 struct MeshDropper {

@@ -1,6 +1,7 @@
 #include "fem/MeshSize.h"
 
 #include "model/DiscretizationRule.h"
+#include "model/Stitch.h"
 
 #include "io/ModelError.h"
 
@@ -34,6 +35,71 @@ double wireNodes(std::vector<double> breaks, double h) {
     return nodes;
 }
 
+bool appliesTo(const DropperSpec& d, std::size_t span) {
+    return d.spans.empty() || std::find(d.spans.begin(), d.spans.end(), static_cast<int>(span)) != d.spans.end();
+}
+
+const WireSpec* wireNamed(const SectionSpec& section, const std::string& name) {
+    for (const WireSpec& w : section.wires) {
+        if (w.name == name) {
+            return &w;
+        }
+    }
+    return nullptr;
+}
+
+// The droppers a pattern hangs (on a stitch wire: only beside supports with a stitch wire).
+double droppersOf(const SectionSpec& section, const DropperSpec& d) {
+    const WireSpec* upper = wireNamed(section, d.upperWire);
+    double count = 0.0;
+    for (std::size_t span = 0; span < section.spanLengths.size(); ++span) {
+        for (std::size_t k = 0; appliesTo(d, span) && k < d.positions.size(); ++k) {
+            const bool hung = !upper || upper->role != WireRole::Stitch ||
+                              stitchSupportOf(section, *upper, static_cast<int>(span), d.positions[k]).has_value();
+            count += hung ? 1.0 : 0.0;
+        }
+    }
+    return count;
+}
+
+// The clamps of the section's stitch wires are nodes of the messenger.
+void addStitchClamps(const SectionSpec& section, std::vector<double>& breaks) {
+    const std::vector<double> supportX = supportPositions(section);
+    for (const WireSpec& w : section.wires) {
+        if (w.role != WireRole::Stitch) {
+            continue;
+        }
+        const double half = 0.5 * w.stitchLength.value_or(0.0);
+        for (const int k : stitchedSupports(section, w)) {
+            breaks.push_back(supportX[static_cast<std::size_t>(k)] - half);
+            breaks.push_back(supportX[static_cast<std::size_t>(k)] + half);
+        }
+    }
+}
+
+// One wire per stitched support: its inner nodes (its ends are the messenger's) and segments.
+void countStitchWires(const Model& model, const SectionSpec& section, const WireSpec& stitch,
+                      const std::vector<double>& supportX, MeshSize& size) {
+    const double half = 0.5 * stitch.stitchLength.value_or(0.0);
+    for (const int k : stitchedSupports(section, stitch)) {
+        const double xs = supportX[static_cast<std::size_t>(k)];
+        std::vector<double> breaks{xs - half, xs, xs + half};
+        for (const DropperSpec& d : section.droppers) {
+            for (std::size_t span = 0; d.upperWire == stitch.name && span < section.spanLengths.size(); ++span) {
+                for (std::size_t q = 0; appliesTo(d, span) && q < d.positions.size(); ++q) {
+                    const double x = supportX[span] + d.positions[q];
+                    if (stitchSupportOf(section, stitch, static_cast<int>(span), d.positions[q]) == k) {
+                        breaks.push_back(x);
+                    }
+                }
+            }
+        }
+        const double nodes = wireNodes(std::move(breaks), elementLength(model));
+        size.nodes += nodes - 2.0;
+        size.elements += nodes - 1.0;
+    }
+}
+
 double sectionEnd(const SectionSpec& section) {
     return std::accumulate(section.spanLengths.begin(), section.spanLengths.end(), section.start);
 }
@@ -46,7 +112,8 @@ void countSection(const Model& model, const SectionSpec& section, MeshSize& size
     const double spans = static_cast<double>(section.spanLengths.size());
     for (const WireSpec& wire : section.wires) {
         if (wire.role == WireRole::Stitch) {
-            continue; // refused by buildMesh
+            countStitchWires(model, section, wire, supportX, size);
+            continue;
         }
         std::vector<double> breaks = supportX;
         for (const DropperSpec& d : section.droppers) {
@@ -60,6 +127,9 @@ void countSection(const Model& model, const SectionSpec& section, MeshSize& size
                     breaks.push_back(supportX[span] + d.positions[k]);
                 }
             }
+        }
+        if (wire.role == WireRole::Messenger) {
+            addStitchClamps(section, breaks);
         }
         const double nodes = wireNodes(std::move(breaks), elementLength(model));
         size.nodes += nodes;
@@ -79,8 +149,7 @@ void countSection(const Model& model, const SectionSpec& section, MeshSize& size
                            (inner.kind == SupportKind::Fixed ? spans - 1.0 : 0.0);
     }
     for (const DropperSpec& d : section.droppers) {
-        const double patternSpans = d.spans.empty() ? spans : static_cast<double>(d.spans.size());
-        size.droppers += patternSpans * static_cast<double>(d.positions.size());
+        size.droppers += droppersOf(section, d);
     }
 }
 
@@ -98,9 +167,7 @@ MeshSize estimateMeshSize(const Model& model) {
         for (const SectionSpec& b : model.sections) {
             if (b.start <= sectionEnd(a) && a.start <= sectionEnd(b)) {
                 wires +=
-                    static_cast<int>(std::count_if(b.wires.begin(), b.wires.end(), [](const WireSpec& w) {
-                        return w.role != WireRole::Stitch;
-                    }));
+                    static_cast<int>(b.wires.size()); // a stitch wire lies beside the messenger at its support
             }
         }
         size.parallelWires = std::max(size.parallelWires, wires);

@@ -11,7 +11,7 @@ namespace catenary {
 inline constexpr double kMaxMeshNodes = 1e7;
 
 struct MeshSize {
-    double nodes = 0.0;    // as buildMesh creates them (stitch wires aside)
+    double nodes = 0.0;    // as buildMesh creates them
     double elements = 0.0; // wire segments, droppers and truss members
     double droppers = 0.0;
     double fixedNodes = 0.0; // nodes held by fixed supports (no DOFs)

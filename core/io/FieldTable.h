@@ -57,6 +57,7 @@ constexpr Bound kWireEA{1e3, 1e10, false, false};           // N
 constexpr Bound kLinkEA{1e2, 1e12, false, false};           // N, droppers and truss members
 constexpr Bound kBending{0.0, 1e6, false, false};           // N m^2
 constexpr Bound kPresag{0.0, 5.0, false, false};            // m
+constexpr Bound kStitchLength{0.5, 200.0, false, false};    // m, clamp to clamp
 constexpr Bound kDampingRate{0.0, 1e4, false, false};       // 1/s
 constexpr Bound kClampMass{0.0, 20.0, false, false};        // kg
 constexpr Bound kSupportStiffness{1.0, 1e10, false, false}; // N/m
@@ -292,6 +293,7 @@ inline const Field<WireSpec> kWireFields[] = {
     {"height_m", &WireSpec::heightAtSupports, kHeight},
     {"presag_m", &WireSpec::presag, kPresag},
     {"viscous_damping_per_s", &WireSpec::viscousDamping, kDampingRate},
+    {"stitch_length_m", &WireSpec::stitchLength, kStitchLength},
 };
 
 inline const Field<DropperSpec> kDropperFields[] = {

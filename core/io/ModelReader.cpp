@@ -21,7 +21,7 @@ using namespace modelformat;
 WireSpec readWire(const Node& node) {
     const ObjectReader r(node);
     r.checkKeys(keysOf(kWireFields, kAllKinds,
-                       {"name", "role", "tensioning", "stagger_m", "support_height_offsets_m"}));
+                       {"name", "role", "tensioning", "stagger_m", "support_height_offsets_m", "stitch_supports"}));
     WireSpec wire;
     wire.name = r.require("name").string();
     wire.role = r.require("role").choice(kWireRoles);
@@ -34,6 +34,11 @@ WireSpec readWire(const Node& node) {
     }
     if (const auto n = r.find("support_height_offsets_m")) {
         wire.supportHeightOffsets = n->numbers(kSupportHeightOffset);
+    }
+    if (const auto n = r.find("stitch_supports")) {
+        for (const Node& item : n->items()) {
+            wire.stitchSupports.push_back(item.integer(kAnyValue));
+        }
     }
     return wire;
 }
@@ -382,7 +387,7 @@ Model parseModel(const std::string& jsonText, const std::filesystem::path& baseD
     }
     r.checkKeys(
         keysOf(kModelFields, kAllKinds,
-               {"format", "version", "name", "description", "project", "sections", "loads", "damping", "discretization",
+               {"format", "version", "name", "description", "project", "data_sources", "sections", "loads", "damping", "discretization",
                 "statics", "dynamics", "probes", "snapshots", "pantograph_models", "train", "analysis", "geometry_deviations"}));
 
     model.name = r.require("name").string();
@@ -391,6 +396,9 @@ Model parseModel(const std::string& jsonText, const std::filesystem::path& baseD
     }
     if (const auto n = r.find("project")) {
         model.project = readProjectInfo(n->json(), n->path());
+    }
+    if (const auto n = r.find("data_sources")) {
+        model.dataSources = readDataSources(n->json(), n->path());
     }
     readFields(r, model, kModelFields);
     for (const Node& item : r.require("sections").items()) {

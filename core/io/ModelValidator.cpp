@@ -1,5 +1,6 @@
 #include "io/ModelIO.h"
 #include "model/DiscretizationRule.h"
+#include "model/Stitch.h"
 
 #include "io/DeviationsFormat.h"
 #include "io/ModelFormat.h"
@@ -188,6 +189,9 @@ private:
             fail(path + "/wires",
                  "section " + inQuotes(s.name) + " needs a contact wire (one or two per section)");
         }
+        for (std::size_t j = 0; j < s.wires.size(); ++j) {
+            checkStitch(s, s.wires[j], child(path + "/wires", j));
+        }
     }
 
     void checkIntermediateSupports(const SectionSpec& s, const std::string& path) const {
@@ -226,6 +230,86 @@ private:
         }
     }
 
+    // A stitch wire needs its length and a messenger to be clamped to, and fits between the
+    // neighbouring supports; other wires take no stitch keys.
+    void checkStitch(const SectionSpec& s, const WireSpec& wire, const std::string& path) const {
+        if (wire.role != WireRole::Stitch) {
+            if (wire.stitchLength) {
+                fail(path + "/stitch_length_m", "only for a wire of role 'stitch'");
+            }
+            if (!wire.stitchSupports.empty()) {
+                fail(path + "/stitch_supports", "only for a wire of role 'stitch'");
+            }
+            return;
+        }
+        if (!wire.stitchLength) {
+            fail(path, "missing key 'stitch_length_m' (a stitch wire's length, clamp to clamp)");
+        }
+        if (!sectionMessenger(s)) {
+            fail(path + "/role", "a stitch wire is clamped to the messenger, and section " + inQuotes(s.name) +
+                                     " has none");
+        }
+        const int supports = static_cast<int>(s.spanLengths.size()) + 1;
+        std::set<int> seen;
+        for (std::size_t q = 0; q < wire.stitchSupports.size(); ++q) {
+            const int k = wire.stitchSupports[q];
+            const std::string at = child(path + "/stitch_supports", q);
+            if (k <= 0 || k >= supports - 1) {
+                fail(at, "support " + std::to_string(k) + " is not an intermediate support of section " +
+                             inQuotes(s.name) + " (1 to " + std::to_string(supports - 2) +
+                             "; a stitch wire needs a span on both sides)");
+            }
+            if (!seen.insert(k).second) {
+                fail(at, "support " + std::to_string(k) + " is listed twice");
+            }
+        }
+        const double length = *wire.stitchLength;
+        for (const int k : stitchedSupports(s, wire)) {
+            for (const int span : {k - 1, k}) {
+                const double spanLength = s.spanLengths[static_cast<std::size_t>(span)];
+                if (length > spanLength + kPositionTolerance) {
+                    fail(path + "/stitch_length_m",
+                         "a stitch wire of " + formatNumber(length) + " m is longer than span " +
+                             std::to_string(span) + " (" + formatNumber(spanLength) + " m) beside support " +
+                             std::to_string(k) + ": its clamps would pass those of the next support");
+                }
+            }
+        }
+    }
+
+    // Droppers on a stitch wire lie inside the stitch wire of their support and carry a contact
+    // wire; no dropper carries a stitch wire (it hangs from the messenger by its clamps).
+    void checkStitchDroppers(const SectionSpec& s, const DropperSpec& d, const WireSpec& upper,
+                             const WireSpec& lower, const std::string& path) const {
+        if (lower.role == WireRole::Stitch) {
+            fail(path + "/lower_wire", "a stitch wire hangs from the messenger by its clamps; no dropper carries it");
+        }
+        if (upper.role != WireRole::Stitch || !upper.stitchLength) {
+            return;
+        }
+        if (lower.role != WireRole::Contact) {
+            fail(path + "/lower_wire", "droppers on the stitch wire " + inQuotes(upper.name) + " carry a contact wire");
+        }
+        const double half = 0.5 * *upper.stitchLength;
+        for (std::size_t span = 0; span < s.spanLengths.size(); ++span) {
+            if (!appliesTo(d, span)) {
+                continue;
+            }
+            for (std::size_t q = 0; q < d.positions.size(); ++q) {
+                const int sp = static_cast<int>(span);
+                const std::optional<int> support = stitchSupportOf(s, upper, sp, d.positions[q]);
+                const double distance = distanceFromSupport(s, sp, d.positions[q]);
+                if (support && !(distance < half - kPositionTolerance)) {
+                    fail(child(path + "/positions_m", q),
+                         "dropper at " + formatNumber(d.positions[q]) + " m in span " + std::to_string(span) +
+                             " is " + formatNumber(distance) + " m from support " + std::to_string(*support) +
+                             ", outside the stitch wire " + inQuotes(upper.name) + " (it reaches " +
+                             formatNumber(half) + " m either side of the support)");
+                }
+            }
+        }
+    }
+
     void checkDropper(const SectionSpec& s, const DropperSpec& d, const std::string& path) {
         const WireSpec* upper = findWire(s, d.upperWire);
         if (!upper) {
@@ -243,6 +327,7 @@ private:
         checkFields(d, path, kDropperFields);
         checkDropperSpans(s, d, path);
         checkDropperPositions(s, d, path);
+        checkStitchDroppers(s, d, *upper, *lower, path);
         checkDropperHeights(s, *upper, *lower, path);
     }
 

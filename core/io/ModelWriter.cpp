@@ -49,6 +49,9 @@ Json writeWire(const WireSpec& wire) {
     j["tensioning"] = nameJson(wire.tensioning, kTensionings);
     j["stagger_m"] = wire.stagger;
     j["support_height_offsets_m"] = wire.supportHeightOffsets;
+    if (wire.role == WireRole::Stitch) {
+        j["stitch_supports"] = wire.stitchSupports;
+    }
     return j;
 }
 
@@ -170,6 +173,9 @@ Json writeModel(const Model& model) {
     root["description"] = model.description;
     if (!model.project.empty()) {
         root["project"] = writeProjectInfo(model.project);
+    }
+    if (!model.dataSources.empty()) {
+        root["data_sources"] = writeDataSources(model.dataSources);
     }
     writeFields(root, model, kModelFields);
     Json sections = Json::array();

@@ -83,4 +83,30 @@ nlohmann::ordered_json writeProjectInfo(const ProjectInfo& project) {
     return object;
 }
 
+std::vector<DataSource> readDataSources(const nlohmann::ordered_json& value, const std::string& path) {
+    if (!value.is_object()) {
+        throw ModelError(path, "expected an object of JSON pointer -> note (got " + typeName(value) + ")");
+    }
+    std::vector<DataSource> sources;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+        const std::string keyPath = path + "/" + pointerToken(it.key());
+        if (it.key().empty() || it.key().front() != '/') {
+            throw ModelError(keyPath, "expected a JSON pointer to a value of the model, e.g. \"/sections/0/wires/0/tension_N\"");
+        }
+        if (!it.value().is_string()) {
+            throw ModelError(keyPath, "expected a string (got " + typeName(it.value()) + ")");
+        }
+        sources.push_back({it.key(), it.value().get<std::string>()});
+    }
+    return sources;
+}
+
+nlohmann::ordered_json writeDataSources(const std::vector<DataSource>& sources) {
+    nlohmann::ordered_json object = nlohmann::ordered_json::object();
+    for (const DataSource& source : sources) {
+        object[source.pointer] = source.note;
+    }
+    return object;
+}
+
 } // namespace catenary

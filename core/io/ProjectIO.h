@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace catenary {
 
@@ -15,5 +16,10 @@ ProjectInfo readProjectInfo(const nlohmann::ordered_json& value, const std::stri
 
 // The object with the non-empty fields only, in a fixed order.
 nlohmann::ordered_json writeProjectInfo(const ProjectInfo& project);
+
+// The optional "data_sources" object: JSON pointer -> note (strings). Throws ModelError naming
+// the offending key (a value that is not a string, a key that is not a JSON pointer).
+std::vector<DataSource> readDataSources(const nlohmann::ordered_json& value, const std::string& path);
+nlohmann::ordered_json writeDataSources(const std::vector<DataSource>& sources);
 
 } // namespace catenary

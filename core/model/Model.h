@@ -37,6 +37,12 @@ struct WireSpec {
     std::vector<double> supportHeightOffsets;
     std::vector<double> stagger;   // m, lateral offset at supports, repeated cyclically; empty = 0
     double viscousDamping = 0.0;   // 2D/m, 1/s: viscous damping rate of the wire (0 = none)
+    // Stitch wires only (role Stitch): one short wire around each stitched support, clamped to
+    // the section's messenger at stitchLength / 2 on either side and free at the support itself.
+    std::optional<double> stitchLength; // m, clamp to clamp
+    // Supports carrying a stitch wire (0 = first end of the section); empty = every intermediate
+    // support (the section ends are anchors or overlaps, where a line has no stitch wire).
+    std::vector<int> stitchSupports;
 };
 
 // A dropper pattern: positions measured from the left support of each span.
@@ -275,11 +281,19 @@ struct ProjectInfo {
     bool empty() const { return name.empty() && line.empty() && revision.empty() && author.empty() && date.empty(); }
 };
 
+// Where one value of the model comes from (key "data_sources"): the value's JSON pointer, e.g.
+// "/sections/0/wires/1/tension_N", and a note with the source and its confidence.
+struct DataSource {
+    std::string pointer;
+    std::string note;
+};
+
 struct Model {
     int version = 1;
     std::string name;
     std::string description;
     ProjectInfo project;
+    std::vector<DataSource> dataSources; // in the file's order; kept as given
     double gravity = 9.81; // m/s^2
     std::vector<SectionSpec> sections;
     std::vector<LoadSpec> loads;

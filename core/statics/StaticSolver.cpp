@@ -250,23 +250,56 @@ Vector3d positionOf(const Mesh& mesh, const std::vector<Vector3d>& u, int node) 
     return Vector3d(mesh.nodes[static_cast<std::size_t>(node)].design + u[static_cast<std::size_t>(node)]);
 }
 
+// True where a segment of a messenger lies between the clamps of a stitch wire: the stitch wire
+// pulls the clamps together, so the messenger carries less than its balance weight there.
+bool betweenStitchClamps(const Mesh& mesh, const MeshWire& w, const MeshElement& e) {
+    if (w.role != WireRole::Messenger) {
+        return false;
+    }
+    const double x = 0.5 * (mesh.nodes[static_cast<std::size_t>(e.node1)].design.x() +
+                            mesh.nodes[static_cast<std::size_t>(e.node2)].design.x());
+    return std::any_of(mesh.wires.begin(), mesh.wires.end(), [&](const MeshWire& s) {
+        return s.stitchSupport >= 0 && s.section == w.section && x > s.xStart && x < s.xEnd;
+    });
+}
+
+// N, the mean horizontal tension of a wire over its segments (on a messenger, outside the stitch
+// clamps); nullopt when no segment counts.
+std::optional<double> meanHorizontalTension(const Mesh& mesh, const MeshWire& w, const std::vector<Vector3d>& u,
+                                            const std::vector<double>& forces) {
+    double h = 0.0;
+    int counted = 0;
+    for (int ei : w.elements) {
+        const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
+        if (betweenStitchClamps(mesh, w, e)) {
+            continue;
+        }
+        const Vector3d d = positionOf(mesh, u, e.node2) - positionOf(mesh, u, e.node1);
+        h += forces[static_cast<std::size_t>(ei)] * std::abs(d.x()) / d.norm();
+        ++counted;
+    }
+    if (counted == 0) {
+        return std::nullopt;
+    }
+    return h / static_cast<double>(counted);
+}
+
 // Balance weights: the rest-length factor of each automatically tensioned wire whose mean
-// horizontal tension misses the design one.
+// horizontal tension misses the design one (a stitch wire is cut to its tension in the same
+// way, as it is tensioned when built).
 std::vector<std::pair<int, double>> balanceWeightFactors(const Mesh& mesh, const std::vector<Vector3d>& u,
                                                          const std::vector<double>& forces) {
     std::vector<std::pair<int, double>> factors; // wire, rest-length factor
     for (std::size_t wi = 0; wi < mesh.wires.size(); ++wi) {
         const MeshWire& w = mesh.wires[wi];
-        if (w.spec->tensioning != Tensioning::Automatic || w.elements.empty()) {
+        if (w.spec->tensioning != Tensioning::Automatic) {
             continue;
         }
-        double h = 0.0;
-        for (int ei : w.elements) {
-            const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
-            const Vector3d d = positionOf(mesh, u, e.node2) - positionOf(mesh, u, e.node1);
-            h += forces[static_cast<std::size_t>(ei)] * std::abs(d.x()) / d.norm();
+        const std::optional<double> mean = meanHorizontalTension(mesh, w, u, forces);
+        if (!mean) {
+            continue;
         }
-        h /= static_cast<double>(w.elements.size());
+        const double h = *mean;
         const double target = w.spec->tension;
         if (std::abs(h - target) > 1e-7 * target) { // 2 mN at 20 kN: above the round-off of H
             const double ea = w.spec->axialStiffness;
@@ -370,26 +403,37 @@ bool applyLengthDeviations(Mesh& mesh) {
     return changed;
 }
 
-// Tension summary of every wire and the count of slack droppers, from the final forces.
+// Tension summary of every wire and the count of slack droppers, from the final forces. The
+// stitch wires of one stitch wire's supports make one entry (mean H, extreme forces of all).
 void summarize(const Mesh& mesh, const std::vector<Vector3d>& u, StaticResult& result) {
+    std::vector<int> pieces; // per entry: wires summed into it
     for (const MeshWire& w : mesh.wires) {
-        WireTensionSummary ws;
-        ws.wire = w.name;
-        ws.designTension = w.spec->tension;
-        ws.minForce = 1e300;
-        ws.maxForce = -1e300;
+        const auto same = std::find_if(result.wires.begin(), result.wires.end(), [&](const WireTensionSummary& e) {
+            return w.stitchSupport >= 0 && e.wire == w.name;
+        });
+        std::size_t entry = static_cast<std::size_t>(same - result.wires.begin());
+        if (same == result.wires.end()) {
+            WireTensionSummary ws;
+            ws.wire = w.name;
+            ws.designTension = w.spec->tension;
+            ws.minForce = 1e300;
+            ws.maxForce = -1e300;
+            result.wires.push_back(ws);
+            pieces.push_back(0);
+        }
+        WireTensionSummary& ws = result.wires[entry];
         for (int ei : w.elements) {
-            const MeshElement& e = mesh.elements[static_cast<std::size_t>(ei)];
             const double f = result.elementForce[static_cast<std::size_t>(ei)];
-            const Vector3d d = positionOf(mesh, u, e.node2) - positionOf(mesh, u, e.node1);
-            ws.horizontalTension += f * std::abs(d.x()) / d.norm();
             ws.minForce = std::min(ws.minForce, f);
             ws.maxForce = std::max(ws.maxForce, f);
         }
-        if (!w.elements.empty()) {
-            ws.horizontalTension /= static_cast<double>(w.elements.size());
+        if (const std::optional<double> h = meanHorizontalTension(mesh, w, u, result.elementForce)) {
+            ws.horizontalTension += *h;
+            ++pieces[entry];
         }
-        result.wires.push_back(ws);
+    }
+    for (std::size_t i = 0; i < result.wires.size(); ++i) {
+        result.wires[i].horizontalTension /= std::max(1, pieces[i]);
     }
     for (const MeshDropper& d : mesh.droppers) {
         if (result.elementForce[static_cast<std::size_t>(d.element)] <= 0.0) {

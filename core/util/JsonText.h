@@ -6,7 +6,8 @@
 
 namespace catenary {
 
-// One JSON pointer reference token (RFC 6901): '~' -> "~0", '/' -> "~1".
+// One JSON pointer reference token (RFC 6901): '~' -> "~0", '/' -> "~1"; control characters,
+// which no key of the format has, as \u00XX so that an error message stays one line.
 inline std::string jsonPointerToken(std::string_view key) {
     std::string token;
     token.reserve(key.size());
@@ -15,6 +16,12 @@ inline std::string jsonPointerToken(std::string_view key) {
             token += "~0";
         } else if (c == '/') {
             token += "~1";
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            // a control character as \u00XX: a key with a line break still gives a one-line error
+            static constexpr char kHex[] = "0123456789abcdef";
+            token += "\\u00";
+            token += kHex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+            token += kHex[static_cast<unsigned char>(c) & 0xf];
         } else {
             token += c;
         }

@@ -50,7 +50,8 @@ constexpr const char* kFullModel = R"json({
       "wires": [
         {"name": "MW", "role": "messenger", "tension_N": 16000, "mass_kg_per_m": 1.07, "EA_N": 1.16e7,
          "tensioning": "fixed"},
-        {"name": "SW", "role": "stitch", "tension_N": 2800, "mass_kg_per_m": 0.31, "EA_N": 3.3e6},
+        {"name": "SW", "role": "stitch", "tension_N": 2800, "mass_kg_per_m": 0.31, "EA_N": 3.3e6,
+         "stitch_length_m": 16},
         {"name": "CW", "role": "contact", "tension_N": 20000, "mass_kg_per_m": 1.35, "EA_N": 1.5e7,
          "EI_Nm2": 150, "presag_m": 0.05, "stagger_m": [0.3, -0.3], "viscous_damping_per_s": 0.01},
         {"name": "AX", "role": "auxiliary", "tension_N": 5000, "mass_kg_per_m": 0.5, "EA_N": 4e6,
@@ -58,7 +59,7 @@ constexpr const char* kFullModel = R"json({
       ],
       "droppers": [
         {"upper_wire": "MW", "lower_wire": "CW", "positions_m": [10, 30, 50], "EA_N": 2e5, "spans": [0, 1]},
-        {"upper_wire": "SW", "lower_wire": "CW", "positions_m": [4, 20, 36], "EA_N": 2e5,
+        {"upper_wire": "SW", "lower_wire": "CW", "positions_m": [3, 6], "EA_N": 2e5,
          "mass_kg_per_m": 0.1, "clamp_mass_upper_kg": 0.2, "clamp_mass_lower_kg": 0.1, "spans": [2]}
       ],
       "supports": {

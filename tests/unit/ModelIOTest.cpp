@@ -1102,8 +1102,8 @@ TEST(ModelIOErrors, UnknownKeys) {
     EXPECT_TRUE(failsWith(with(minimal(), "/colour", "red"), "/colour", "unknown key"));
     EXPECT_EQ(errorOf(with(minimal(), "/sections/0/wires/0/colour", "red")),
               "/sections/0/wires/0/colour: unknown key (allowed here: name, role, tensioning, stagger_m, "
-              "support_height_offsets_m, tension_N, mass_kg_per_m, EA_N, EI_Nm2, height_m, presag_m, "
-              "viscous_damping_per_s)");
+              "support_height_offsets_m, stitch_supports, tension_N, mass_kg_per_m, EA_N, EI_Nm2, height_m, "
+              "presag_m, viscous_damping_per_s, stitch_length_m)");
     EXPECT_TRUE(failsWith(with(minimal(), "/statics/tolerance", 1), "/statics/tolerance", "unknown key"));
     EXPECT_TRUE(failsWith(with(minimal(), "/sections/0/spans/0/width_m", 1), "/sections/0/spans/0/width_m",
                           "unknown key"));
@@ -1482,6 +1482,7 @@ TEST(ModelIOCrossField, DropperGeometry) {
     Json sw = stitch["sections"][0]["wires"][0];
     sw["name"] = "SW";
     sw["role"] = "stitch";
+    sw["stitch_length_m"] = 55; // every dropper of the pattern lies on the stitch wire of its support
     stitch["sections"][0]["wires"].push_back(sw);
     stitch["sections"][0]["wires"][0]["height_m"] = 6.0;
     stitch["sections"][0]["droppers"][0]["upper_wire"] = "SW";
@@ -1489,6 +1490,65 @@ TEST(ModelIOCrossField, DropperGeometry) {
     EXPECT_NO_THROW(parseModel(stitch.dump()));
     stitch["sections"][0]["wires"][1]["presag_m"] = 0.71;
     EXPECT_TRUE(failsWith(stitch, "/sections/0/droppers/0", "below 'SW' at the supports (0.7 m)"));
+}
+
+// kCatenary (spans 60, 60, 60, 55 m) with an 18 m stitch wire and droppers on it 4 m from the
+// supports; the section ends carry no stitch wire, so the droppers beside them are not hung.
+Json stitchedDoc() {
+    Json doc = catenaryDoc();
+    doc["sections"][0]["wires"].push_back(
+        Json::parse(R"({"name": "SW", "role": "stitch", "tension_N": 2800, "mass_kg_per_m": 0.31,
+                        "EA_N": 3.5e6, "stitch_length_m": 18})"));
+    doc["sections"][0]["droppers"][0]["positions_m"] = {12, 20, 35, 45};
+    doc["sections"][0]["droppers"].push_back(
+        Json::parse(R"({"upper_wire": "SW", "lower_wire": "CW", "positions_m": [4], "EA_N": 2e5})"));
+    doc["sections"][0]["droppers"].push_back(
+        Json::parse(R"({"upper_wire": "SW", "lower_wire": "CW", "positions_m": [56], "EA_N": 2e5,
+                        "spans": [0, 1, 2]})"));
+    return doc;
+}
+
+TEST(ModelIOCrossField, StitchWires) {
+    const Json doc = stitchedDoc();
+    const Model model = parseModel(doc.dump());
+    EXPECT_EQ(model.sections[0].wires[2].stitchLength.value_or(0.0), 18.0);
+    // written back the same (and read again: the round trip keeps the stitch keys)
+    const Model again = parseModel(serializeModel(model));
+    EXPECT_EQ(again.sections[0].wires[2].stitchLength.value_or(0.0), 18.0);
+    EXPECT_TRUE(failsWith(without(doc, "/sections/0/wires/2/stitch_length_m"), "/sections/0/wires/2",
+                          "missing key 'stitch_length_m'"));
+    EXPECT_TRUE(failsWith(with(doc, "/sections/0/wires/2/stitch_length_m", 56), "/sections/0/wires/2/stitch_length_m",
+                          "is longer than span 3 (55 m) beside support 3"));
+    EXPECT_TRUE(failsWith(with(doc, "/sections/0/wires/1/stitch_length_m", 10), "/sections/0/wires/1/stitch_length_m",
+                          "only for a wire of role 'stitch'"));
+    EXPECT_TRUE(failsWith(with(doc, "/sections/0/wires/2/stitch_supports", {1, 4}), "/sections/0/wires/2/stitch_supports/1",
+                          "support 4 is not an intermediate support"));
+    EXPECT_TRUE(failsWith(with(doc, "/sections/0/wires/2/stitch_supports", {2, 2}), "/sections/0/wires/2/stitch_supports/1",
+                          "listed twice"));
+    // a dropper outside the stitch wire of its support
+    EXPECT_TRUE(failsWith(with(doc, "/sections/0/droppers/1/positions_m", {9.5}), "/sections/0/droppers/1/positions_m/0",
+                          "is 9.5 m from support 1, outside the stitch wire 'SW' (it reaches 9 m"));
+    // beside a support without a stitch wire the dropper is not hung, wherever it is
+    EXPECT_NO_THROW(parseModel(with(doc, "/sections/0/wires/2/stitch_supports", {2}).dump()));
+    Json carried = doc;
+    carried["sections"][0]["droppers"][1]["lower_wire"] = "SW";
+    carried["sections"][0]["droppers"][1]["upper_wire"] = "MW";
+    EXPECT_TRUE(failsWith(carried, "/sections/0/droppers/1/lower_wire", "no dropper carries it"));
+    Json noMessenger = doc;
+    noMessenger["sections"][0]["wires"][0]["role"] = "auxiliary";
+    noMessenger["sections"][0]["wires"][0]["height_m"] = 6.5;
+    EXPECT_TRUE(failsWith(noMessenger, "/sections/0/wires/2/role", "clamped to the messenger"));
+}
+
+TEST(ModelIOCrossField, DataSourcesAreKeptAndChecked) {
+    Json doc = catenaryDoc();
+    doc["data_sources"] = {{"/sections/0/wires/0/tension_N", "16 kN: design value, confidence H"}};
+    const Model model = parseModel(doc.dump());
+    ASSERT_EQ(model.dataSources.size(), 1u);
+    EXPECT_EQ(model.dataSources[0].note, "16 kN: design value, confidence H");
+    EXPECT_EQ(parseModel(serializeModel(model)).dataSources[0].pointer, "/sections/0/wires/0/tension_N");
+    EXPECT_TRUE(failsWith(with(doc, "/data_sources", {{"tension", "x"}}), "/data_sources/tension", "JSON pointer"));
+    EXPECT_TRUE(failsWith(with(doc, "/data_sources", {{"/name", 3}}), "/data_sources/~1name", "expected a string"));
 }
 
 TEST(ModelIOCrossField, IntermediateSupportsNameWiresOfTheSection) {
@@ -2005,14 +2065,15 @@ void schemaProperties(const Json& node, std::set<std::string>& names, std::vecto
     }
 }
 
-// Collects the keys used by a model document (the intermediate support map's keys are wire names).
+// Collects the keys used by a model document (the intermediate support map's keys are wire names,
+// the data sources' keys JSON pointers).
 void documentKeys(const Json& node, std::set<std::string>& keys, bool isWireMap = false) {
     if (node.is_object()) {
         for (auto it = node.begin(); it != node.end(); ++it) {
             if (!isWireMap) {
                 keys.insert(it.key());
             }
-            documentKeys(it.value(), keys, it.key() == "intermediate");
+            documentKeys(it.value(), keys, it.key() == "intermediate" || it.key() == "data_sources");
         }
     } else if (node.is_array()) {
         for (const Json& item : node) {
