@@ -94,6 +94,23 @@ TEST(ReferenceCases, DcLineWithTwoContactWiresAndTwoPantographs) {
     EXPECT_NEAR(f1 / (f1 + f2), 0.5, 0.05);
 }
 
+// Stitched and compound lines (samples with data sources; docs/validation.md, "Stitched and
+// compound catenaries"): statistics, uplift at the supports and the elasticity uniformity of the
+// analysis spans.
+TEST(ReferenceCases, StitchedLineAt250) {
+    const JobResult r = runSample("stitched-250");
+    check(r, {{"pantograph", 69.948, 19.388, 118.943, 29.255, 0.0}}, 47.217);
+    EXPECT_EQ(r.statics.slackDroppers, 0);
+}
+
+TEST(ReferenceCases, StitchedLineAt350) {
+    check(runSample("stitched-350"), {{"pantograph", 115.328, 26.614, 182.104, 54.122, 0.0}}, 59.909);
+}
+
+TEST(ReferenceCases, CompoundLineAt270) {
+    check(runSample("compound-270"), {{"pantograph", 114.504, 23.716, 159.779, 64.164, 0.0}}, 38.313);
+}
+
 // The time step's work on one thread or on two (split solve, products, passes, refactorizations,
 // contact columns solved ahead) gives the same bits: the thread choice never changes a result.
 // The DC line (27 324 DOFs, split solve, two pantographs, dropper changes), its first 2 s.
