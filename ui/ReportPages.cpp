@@ -1,14 +1,16 @@
 #include "ReportPages.h"
 
+#include "ReportLayout.h"
 #include "ReportWriter.h"
 #include "ResultCharts.h"
 #include "run/Job.h"
 
-#include <QAbstractTextDocumentLayout>
+#include <QAbstractAxis>
+#include <QAbstractSeries>
+#include <QChart>
 #include <QCoreApplication>
-#include <QPainter>
-#include <QPdfWriter>
-#include <QTextDocument>
+#include <QGraphicsSimpleTextItem>
+#include <QLegend>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,11 +23,10 @@ QString tr(const char* text) {
     return QCoreApplication::translate("ReportWriter", text);
 }
 
-constexpr double kMarginMm = 20.0;     // all four sides; the header and footer lie in the margins
-constexpr int kChartLayoutWidth = 820; // px at the writer's resolution (the screen's): the chart's fonts
-                                       // print at 0.8 of their size on a 170 mm wide figure
-constexpr double kChartAspect = 0.5;   // height / width of a chart figure
-constexpr int kFiguresPerPage = 2;
+constexpr double kFigureWidthMm = 170.0; // the width of the page's body (A4 less 20 mm margins)
+constexpr double kChartAspect = 0.5;      // height / width of a chart figure: two a page with captions
+
+QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
 QString chartCaption(ResultChart which, const Model& model) {
     switch (which) {
@@ -65,98 +66,71 @@ QString chartCaption(ResultChart which, const Model& model) {
     return QString();
 }
 
-struct PageGeometry {
-    QRectF body;         // device pixels
-    double margin = 0.0; // device pixels
-    QSizeF page;
-};
-
-PageGeometry geometryOf(QPdfWriter& writer) {
-    PageGeometry g;
-    g.page = QSizeF(writer.width(), writer.height());
-    g.margin = kMarginMm / 25.4 * writer.resolution();
-    g.body = QRectF(g.margin, g.margin, g.page.width() - 2 * g.margin, g.page.height() - 2 * g.margin);
-    return g;
+// The chart's fonts, in points, as printed (the chart is laid out at its size on the page).
+void setReportFonts(ChartView& chart) {
+    QFont title(QStringLiteral("sans-serif"));
+    title.setPointSizeF(9.5);
+    title.setBold(true);
+    QFont text(QStringLiteral("sans-serif"));
+    text.setPointSizeF(8.5);
+    chart.chart()->setMargins(QMargins(2, 2, 2, 2)); // the page has its margins
+    chart.chart()->setBackgroundRoundness(0.0);
+    chart.chart()->setTitleFont(title);
+    for (QAbstractAxis* axis : chart.chart()->axes()) {
+        axis->setLabelsFont(text);
+        axis->setTitleFont(text);
+    }
+    chart.chart()->legend()->setFont(text);
+    for (QGraphicsItem* item : chart.chart()->childItems()) {
+        if (auto* label = dynamic_cast<QGraphicsSimpleTextItem*>(item)) {
+            label->setFont(text); // the span numbers
+        }
+    }
 }
 
-class PagePainter {
-public:
-    PagePainter(QPdfWriter& writer, int pages, QString header)
-        : m_writer(writer), m_geometry(geometryOf(writer)), m_pages(pages), m_header(std::move(header)) {
-        m_painter.begin(&writer);
-    }
-
-    void newPage() {
-        if (m_page > 0) {
-            m_writer.newPage();
-        }
-        ++m_page;
-        QFont font(QStringLiteral("sans-serif"));
-        font.setPointSizeF(7.5);
-        m_painter.setFont(font);
-        m_painter.setPen(QColor(80, 80, 80));
-        const QRectF& b = m_geometry.body;
-        const double gap = 0.35 * m_geometry.margin;
-        m_painter.drawText(QRectF(b.left(), 0, b.width(), m_geometry.margin - gap),
-                           Qt::AlignLeft | Qt::AlignBottom, m_header);
-        m_painter.drawLine(QPointF(b.left(), m_geometry.margin - 0.7 * gap),
-                           QPointF(b.right(), m_geometry.margin - 0.7 * gap));
-        m_painter.drawText(QRectF(b.left(), b.bottom() + gap, b.width(), m_geometry.margin - gap),
-                           Qt::AlignRight | Qt::AlignTop, tr("Page %1 of %2").arg(m_page).arg(m_pages));
-        m_painter.setPen(Qt::black);
-    }
-
-    void drawDocument(QTextDocument& document) {
-        const QRectF& b = m_geometry.body;
-        const double h = document.pageSize().height();
-        for (int p = 0; p < document.pageCount(); ++p) {
-            newPage();
-            m_painter.save();
-            m_painter.translate(b.left(), b.top() - p * h);
-            document.drawContents(&m_painter, QRectF(0, p * h, b.width(), h));
-            m_painter.restore();
+// Legend entries with an explanation in parentheses lose it to the note: a legend as wide as the
+// page elides the longest ("v/L = 1.16 Hz (L = 60.0 ..."); the full names are listed instead.
+QString shortenLegend(ChartView& chart) {
+    QStringList full;
+    for (QAbstractSeries* series : chart.chart()->series()) {
+        const qsizetype cut = series->name().indexOf(QStringLiteral(" ("));
+        if (cut > 0) {
+            full << series->name().toHtmlEscaped();
+            series->setName(series->name().left(cut));
         }
     }
+    return full.isEmpty() ? QString() : tr("Marked: %1.").arg(full.join(QStringLiteral("; ")));
+}
 
-    void drawFigures(std::vector<report::Figure>& figures) {
-        const QRectF& b = m_geometry.body;
-        const double slot = b.height() / kFiguresPerPage;
-        QFont captionFont(QStringLiteral("sans-serif"));
-        captionFont.setPointSizeF(9);
-        for (std::size_t i = 0; i < figures.size(); ++i) {
-            if (i % kFiguresPerPage == 0) {
-                newPage();
-            }
-            report::Figure& figure = figures[i];
-            const double top = b.top() + static_cast<double>(i % kFiguresPerPage) * slot;
-            QRectF target(b.left(), top, b.width(), b.width() * kChartAspect);
-            if (figure.chart) {
-                const QSize layout(kChartLayoutWidth, static_cast<int>(kChartLayoutWidth * kChartAspect));
-                figure.chart->renderInto(m_painter, target, layout);
-            } else if (!figure.image.isNull()) {
-                const QSizeF size =
-                    QSizeF(figure.image.size()).scaled(b.width(), slot * 0.85, Qt::KeepAspectRatio);
-                target =
-                    QRectF(b.left() + 0.5 * (b.width() - size.width()), top, size.width(), size.height());
-                m_painter.drawImage(target, figure.image);
-            }
-            m_painter.setFont(captionFont);
-            m_painter.drawText(QRectF(b.left(), target.bottom() + 0.01 * b.height(), b.width(), 0.1 * slot),
-                               Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
-                               tr("Figure %1: %2").arg(i + 1).arg(figure.caption));
-        }
+// The contact-force statistics of every pantograph in one line each.
+QString statisticsNote(const JobResult& result) {
+    QStringList lines;
+    for (const post::PantographAnalysis& p : result.contact->pantographs) {
+        const post::ForceStatistics& s = p.statistics;
+        lines << tr("%1, %2–%3 m: Fm %4 N, σ %5 N, Fm + 3σ %6 N, Fm − 3σ %7 N, max %8 N, min %9 N, "
+                    "loss of contact %10 %.")
+                     .arg(QString::fromStdString(p.name).toHtmlEscaped(), num(p.from, 0), num(p.to, 0),
+                          num(s.mean, 1), num(s.std, 1), num(s.statMax, 1), num(s.statMin, 1), num(s.max, 1),
+                          num(s.min, 1))
+                     .arg(num(p.contactLossPercent, 2));
     }
+    return lines.join(QStringLiteral("<br>"));
+}
 
-    void end() { m_painter.end(); }
-
-private:
-    QPdfWriter& m_writer;
-    PageGeometry m_geometry;
-    QPainter m_painter;
-    int m_page = 0;
-    int m_pages = 0;
-    QString m_header;
-};
+// The chart's note (statistics written in the plot, over the data) moved under the caption.
+QString chartNote(ResultChart which, const JobResult& result) {
+    if (!result.contact) {
+        return QString();
+    }
+    if (which == ResultChart::ForceHistogram) {
+        return statisticsNote(result);
+    }
+    if (which == ResultChart::SupportUplift) {
+        return tr("Largest uplift at a support in the analysis section: %1 mm.")
+            .arg(num(1000.0 * result.contact->maxUpliftAtSupports, 1));
+    }
+    return QString();
+}
 
 } // namespace
 
@@ -203,12 +177,20 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
             continue;
         }
         auto chart = std::make_unique<ChartView>();
-        chart->resize(QSize(kChartLayoutWidth, static_cast<int>(kChartLayoutWidth * kChartAspect)));
+        // as wide in the chart's pixels as the figure on paper: its fonts print at their point size
+        const int width = qRound(kFigureWidthMm / 25.4 * chart->logicalDpiX());
+        const QSize layout(width, qRound(width * kChartAspect));
+        chart->resize(layout);
         fillChart(chart.get(), which, model, &result);
         if (chart->pointCount() == 0) {
             continue;
         }
-        figures.push_back({std::move(chart), QImage(), chartCaption(which, model)});
+        chart->setNote(QString());
+        setReportFonts(*chart);
+        QStringList notes{chartNote(which, result), shortenLegend(*chart)};
+        notes.removeAll(QString());
+        figures.push_back({std::move(chart), QImage(), chartCaption(which, model), notes.join(QStringLiteral("<br>")),
+                           layout});
     }
     if (!options.view3D.isNull()) {
         const UpliftFrame frame = maxUpliftFrame(result);
@@ -220,31 +202,32 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
                       "%1 mm at x = %2 m, t = %3 s (animation frame %4).")
                        .arg(QString::number(1000.0 * frame.uplift, 'f', 1), QString::number(frame.x, 'f', 1),
                             QString::number(frame.time, 'f', 3))
-                       .arg(frame.frame + 1)});
+                       .arg(frame.frame + 1),
+             QString(), QSize()});
     }
     // The elevation view (its picture made by the caller, as for the 3D view) follows the 3D view.
     if (!options.elevation.isNull()) {
-        figures.push_back({nullptr, options.elevation, options.elevationCaption});
+        figures.push_back({nullptr, options.elevation, options.elevationCaption, QString(), QSize()});
     }
     return figures;
 }
 
-void paintReport(QPdfWriter& writer, QTextDocument& body, std::vector<Figure>& figures, QTextDocument& tail,
-                 const QString& header) {
-    const PageGeometry geometry = geometryOf(writer);
-    for (QTextDocument* document : {&body, &tail}) {
-        document->documentLayout()->setPaintDevice(&writer);
-        document->setPageSize(geometry.body.size());
+QString figuresHtml(const std::vector<Figure>& figures, bool withSlots) {
+    QString html;
+    for (std::size_t i = 0; i < figures.size(); ++i) {
+        if (withSlots) {
+            html += QStringLiteral("<p>%1</p>").arg(figureSlot(i));
+        }
+        html += QStringLiteral("<p style=\"margin-top: 3px; margin-bottom: 14px;\"><b>%1</b> %2%3</p>")
+                    .arg(tr("Figure %1:").arg(i + 1), figures[i].caption.toHtmlEscaped(),
+                         figures[i].note.isEmpty() ? QString() : QStringLiteral("<br>") + figures[i].note);
     }
-    const int figurePages = static_cast<int>((figures.size() + kFiguresPerPage - 1) / kFiguresPerPage);
-    const int tailPages = tail.isEmpty() ? 0 : tail.pageCount();
-    PagePainter painter(writer, body.pageCount() + figurePages + tailPages, header);
-    painter.drawDocument(body);
-    painter.drawFigures(figures);
-    if (tailPages > 0) {
-        painter.drawDocument(tail);
-    }
-    painter.end();
+    return html;
+}
+
+void paintReport(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures, const QString& header) {
+    FigureObjects objects(figures);
+    paintDocument(writer, document, figures, objects, header);
 }
 
 } // namespace report

@@ -7,6 +7,7 @@
 #include <QCoreApplication>
 
 #include <exception>
+#include <utility>
 #include <optional>
 
 namespace catenary::ui::report {
@@ -70,34 +71,44 @@ QString tableRow(const QStringList& cells, bool header) {
         html += header ? QStringLiteral("<th align=\"left\" bgcolor=\"#e8e8e8\">%1</th>").arg(c)
                        : QStringLiteral("<td>%1</td>").arg(c);
     }
-    return html + QStringLiteral("</tr>");
+    html += QStringLiteral("</tr>");
+    // header rows repeat at the top of the next page when the table is broken
+    return header ? QStringLiteral("<thead>%1</thead>").arg(html) : html;
 }
 
 QString tableStart() {
     return QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" width=\"100%\" "
-                          "style=\"border-collapse: collapse; border-color: #888;\">");
+                          "style=\"border-collapse: collapse; border-color: #888; font-size: 8.5pt;\">");
 }
 
 QString tableCaption(int& number, const QString& caption) {
-    return QStringLiteral("<p style=\"margin-top: 8px; margin-bottom: 2px;\"><b>%1</b> %2</p>")
+    // a heading (level 3) to the page layout: kept on the page of its table
+    return QStringLiteral("<h3><b>%1</b> %2</h3>")
         .arg(tr("Table %1:").arg(++number), caption.toHtmlEscaped());
 }
 
-QString titleBlock(const Model& model, const QString& modelFile, const QString& written) {
+QString titleBlock(const Model& model) {
     const ProjectInfo& p = model.project;
+    if (p.empty()) {
+        return QString();
+    }
+    QStringList cells; // key and value pairs of the entries given, two pairs a row
+    for (const auto& [key, value] : {std::pair{tr("Project"), p.name}, std::pair{tr("Line"), p.line},
+                                     std::pair{tr("Revision"), p.revision}, std::pair{tr("Author"), p.author},
+                                     std::pair{tr("Date"), p.date}}) {
+        if (!value.empty()) {
+            cells << QStringLiteral("<td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%1</b></td><td width=\"35%\">%2</td>")
+                         .arg(key, cell(value));
+        }
+    }
+    if (cells.size() % 2 == 1) {
+        cells << QStringLiteral("<td width=\"15%\"></td><td width=\"35%\"></td>");
+    }
     QString html = QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\" width=\"100%\" "
                                   "style=\"border-collapse: collapse; border-color: #000;\">");
-    const auto pair = [](const QString& k1, const QString& v1, const QString& k2, const QString& v2) {
-        return QStringLiteral(
-                   "<tr><td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%1</b></td><td width=\"35%\">%2</td>"
-                   "<td width=\"15%\" bgcolor=\"#e8e8e8\"><b>%3</b></td><td width=\"35%\">%4</td></tr>")
-            .arg(k1, v1, k2, v2);
-    };
-    html += pair(tr("Project"), cell(p.name), tr("Revision"), cell(p.revision));
-    html += pair(tr("Line"), cell(p.line), tr("Date"), cell(p.date));
-    html += pair(tr("Model"), cell(model.name), tr("Author"), cell(p.author));
-    html += pair(tr("Model file"), modelFile.isEmpty() ? tr("(not saved)") : modelFile.toHtmlEscaped(),
-                 tr("Written"), written.toHtmlEscaped());
+    for (qsizetype i = 0; i < cells.size(); i += 2) {
+        html += QStringLiteral("<tr>%1%2</tr>").arg(cells[i], cells[i + 1]);
+    }
     return html + QStringLiteral("</table>");
 }
 
@@ -243,7 +254,7 @@ QString settingsTable(const Model& model, int& tableNumber) {
                       tr("%1 Hz / %2 Hz").arg(g(dyn.outputRate), g(dyn.frameRate))});
     html +=
         tableRow({tr("Motion"), dyn.plane == Plane::Vertical ? tr("vertical plane (x-z) only") : tr("3D")});
-        tableRow({tr("Formulation"), dyn.formulation == Formulation::Transverse
+    html += tableRow({tr("Formulation"), dyn.formulation == Formulation::Transverse
                                          ? tr("transverse only (no DOFs along the track)")
                                          : tr("full (x, y and z)")});
     html += tableRow(

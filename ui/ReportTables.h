@@ -15,11 +15,12 @@ namespace catenary::ui::report {
 QString cell(const std::string& text); // escaped, "–" when empty
 QString tableRow(const QStringList& cells, bool header = false);
 QString tableStart();
-// "Table N: caption" above a table; `number` is incremented.
+// Header rows are given with tableRow(cells, true), in <thead>: repeated after a page break.
+// "Table N: caption" above a table, kept on its page; `number` is incremented.
 QString tableCaption(int& number, const QString& caption);
 
-// The title block of page 1: project, line, revision, author, date, model, model file, written.
-QString titleBlock(const Model& model, const QString& modelFile, const QString& written);
+// The title block of page 1: the entries of the model's "project" that are given; empty without them.
+QString titleBlock(const Model& model);
 
 QString dropperTable(const Model& model, int& tableNumber);
 QString supportTable(const Model& model, int& tableNumber);

@@ -4,6 +4,7 @@
 #include "ChartView.h"
 #include "LineView3D.h"
 #include "ReportPages.h"
+#include "ReportSummary.h"
 #include "ReportTables.h"
 #include "ResultCharts.h"
 #include "StatisticsTable.h"
@@ -22,7 +23,6 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
-#include <QScreen>
 #include <QTextDocument>
 #include <QTimer>
 #include <QUrl>
@@ -50,29 +50,18 @@ using report::tableStart;
 QString modelSummary(const Model& model, const JobResult& result, int& tables) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Model"));
     html += report::tableCaption(tables, tr("Tension sections"));
-    double lineStart = std::numeric_limits<double>::max(), lineEnd = -lineStart;
-    int spans = 0;
     html += tableStart() + row({tr("Section"), tr("Start [m]"), tr("Spans"), tr("Span lengths [m]"),
                                 tr("Contact height [m]"), tr("Encumbrance [m]")}, true);
     for (const SectionSpec& section : model.sections) {
-        double end = section.start;
         QStringList lengths;
         for (double length : section.spanLengths) {
-            end += length;
             lengths << QString::number(length, 'g', 6);
         }
         lengths.removeDuplicates();
-        spans += static_cast<int>(section.spanLengths.size());
-        lineStart = std::min(lineStart, section.start);
-        lineEnd = std::max(lineEnd, end);
         html += row({qs(section.name), num(section.start, 1), QString::number(section.spanLengths.size()),
                      lengths.join(QStringLiteral(", ")), num(section.contactHeight, 3), num(section.encumbrance, 3)});
     }
-    html += QStringLiteral("</table><p>%1</p>")
-                .arg(tr("%1, %2, %3 m of line (x = %4 to %5 m).")
-                         .arg(counted(model.sections.size(), "section", "sections"),
-                              counted(static_cast<std::size_t>(spans), "span", "spans"), num(lineEnd - lineStart, 1),
-                              num(lineStart, 1), num(lineEnd, 1)));
+    html += QStringLiteral("</table><p>%1.</p>").arg(report::lineExtent(model));
     html += report::tableCaption(tables, tr("Wires"));
     html += tableStart() + row({tr("Section"), tr("Wire"), tr("Role"), tr("Design tension [N]"),
                                 tr("Static horizontal tension [N]"), tr("Mass [kg/m]"), tr("EA [N]"),
@@ -166,59 +155,30 @@ QString dynamicSummary(const Model& model, const JobResult& result, int& tables)
     html += row({tr("Steps"), QString::number(d.steps)});
     html += row({tr("Simulated time"), tr("%1 s").arg(num(d.simulated, 3))});
     html += row({tr("Wall time"), tr("%1 s").arg(num(d.wallSeconds, 1))});
-    html += row({tr("Dropper slack/taut changes"), QString::number(d.dropperStateChanges)});
+    html += row({tr("Changes of dropper state (slack or taut)"), QString::number(d.dropperStateChanges)});
     html += QStringLiteral("</table>");
     if (result.contact && !result.contact->pantographs.empty()) {
         const post::PantographAnalysis& first = result.contact->pantographs.front();
         html += report::tableCaption(tables, tr("Statistics of the contact force in the analysis section %1–%2 m: "
                                                 "every filter band, and every span on the first band")
                                                  .arg(num(first.from, 0), num(first.to, 0)));
-        html += tableStart() + row(statisticsHeader(), true);
+        // the symbols as in the rest of the report; "Fm + 3σ" and "27.9 ± 0.1" kept on one line
+        const QString nb = QStringLiteral("\u00a0");
+        html += tableStart() + row({tr("Pantograph"), tr("Band or span"), tr("Fm [N]"), tr("σ [N]"),
+                                    tr("Fm + 3σ [N]").replace(QStringLiteral(" + "), nb + QStringLiteral("+") + nb),
+                                    tr("Fm − 3σ [N]").replace(QStringLiteral(" − "), nb + QStringLiteral("−") + nb),
+                                    tr("Max [N]"), tr("Min [N]"), tr("Samples"), tr("Loss of contact [%]")},
+                                   true);
         for (const StatisticsRow& r : statisticsRows(result)) {
             QStringList cells = statisticsCells(r);
             for (QString& cell : cells) {
-                cell = cell.toHtmlEscaped();
+                cell = cell.toHtmlEscaped().replace(QStringLiteral(" ± "), nb + QStringLiteral("±") + nb);
             }
             html += row(cells);
         }
         html += QStringLiteral("</table><p>%1</p>")
                     .arg(tr("Largest uplift at a contact-wire support in the section: %1 mm.")
                              .arg(num(1000.0 * result.contact->maxUpliftAtSupports, 1)));
-    }
-    return html;
-}
-
-QString assessmentSection(const Model& model, const JobResult& result, const ReportOptions& options, int& tables) {
-    if (!result.contact || result.contact->pantographs.empty()) {
-        return QString();
-    }
-    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Assessment"));
-    try {
-        const post::RangeSpec ranges = loadRangesFile(options.rangesFile);
-        QString why;
-        const auto assessment = assessRun(ranges, model, result, options.caseName.toStdString(), &why);
-        if (!assessment) {
-            return html + QStringLiteral("<p>%1</p>").arg(why.toHtmlEscaped());
-        }
-        html += QStringLiteral("<p>%1</p>")
-                    .arg(tr("Ranges: %1 (%2), case <b>%3</b>. Signal: %4.")
-                             .arg(qs(ranges.name),
-                                  options.rangesFile.isEmpty() ? tr("bundled") : options.rangesFile.toHtmlEscaped(),
-                                  qs(assessment->caseName), qs(ranges.signal)));
-        html += report::tableCaption(tables, tr("Assessment of the contact force against the accepted ranges"));
-        html += tableStart() + row({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"), tr("Result")}, true);
-        for (const post::AssessmentRow& r : assessment->rows) {
-            html += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
-                                   "<td align=\"center\" bgcolor=\"%5\"><b>%6</b></td></tr>")
-                        .arg(qs(r.pantograph), qs(post::quantityLabel(r.quantity)), formatAssessedValue(r),
-                             formatRange(r), r.pass ? QStringLiteral("#c8f0c8") : QStringLiteral("#ffc8c8"),
-                             r.pass ? tr("pass") : tr("FAIL"));
-        }
-        html += QStringLiteral("</table><p><b>%1</b></p>")
-                    .arg(assessment->pass() ? tr("Every quantity is within its accepted range.")
-                                            : tr("Some quantities are out of their accepted ranges."));
-    } catch (const std::exception& e) {
-        html += QStringLiteral("<p>%1</p>").arg(tr("Cannot read the ranges: %1").arg(QString::fromUtf8(e.what()).toHtmlEscaped()));
     }
     return html;
 }
@@ -238,17 +198,37 @@ QString warningsSection(const JobResult& result, int& tables) {
     return html + QStringLiteral("</table>");
 }
 
-// Page 1 to the warnings; the figures follow on their own pages, then the description.
-QString bodyHtml(const Model& model, const JobResult& result, const ReportOptions& options,
-                 const std::vector<report::Figure>& figures) {
+QString descriptionHtml(const Model& model) {
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Description of the model"));
+    // white space as in running text: "pre-wrap" would make every space unbreakable
+    return html + (model.description.empty() ? QStringLiteral("<p>%1</p>").arg(tr("The model has no description."))
+                                             : Qt::convertFromPlainText(QString::fromStdString(model.description),
+                                                                       Qt::WhiteSpaceNormal));
+}
+
+// Page 1 (the title, the summary with the verdict), the description, the model, the results, the
+// assessment, the warnings, then the figures (their slots replaced by the figures when painted).
+QString reportHtml(const Model& model, const JobResult& result, const ReportOptions& options,
+                   const std::vector<report::Figure>& figures, bool withSlots) {
     int tables = 0;
-    QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
-    html += QStringLiteral("<h1>%1</h1>").arg(model.project.name.empty() ? tr("Catenary Studio report")
-                                                                          : qs(model.project.name));
-    const QString written = tr("%1 by Catenary Studio %2")
-                                .arg(QDateTime::currentDateTime().toString(Qt::ISODate), QStringLiteral(CATENARY_VERSION));
-    html += report::titleBlock(model, options.modelFile, written);
-    html += QStringLiteral("<p>%1</p>").arg(tr("The model's description is given in full in the last section."));
+    QString html = QStringLiteral(
+        "<html><head><style>h1 { font-size: 16pt; margin-bottom: 4px; } "
+        "h2 { font-size: 12pt; margin-top: 16px; margin-bottom: 6px; } "
+        "h3 { font-size: 9pt; font-weight: normal; margin-top: 10px; margin-bottom: 3px; } "
+        "p { margin-top: 3px; margin-bottom: 5px; }</style></head>"
+        "<body style=\"font-family: sans-serif; font-size: 9pt;\">");
+    const std::string& title = !model.project.name.empty() ? model.project.name : model.name;
+    html += QStringLiteral("<h1>%1</h1>")
+                .arg(title.empty() ? tr("Simulation report") : qs(title));
+    html += QStringLiteral("<p>%1</p>").arg(tr("Dynamic simulation of the overhead contact line and pantographs. "
+                                               "Written %1 by Catenary Studio %2.")
+                                                .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                                                     QStringLiteral(CATENARY_VERSION)));
+    html += report::titleBlock(model);
+    const report::AssessmentOutcome outcome = report::assessForReport(model, result, options);
+    // the model file's name only: its folder is the author's, not the client's
+    html += report::summaryHtml(model, result, outcome, QFileInfo(options.modelFile).fileName());
+    html += descriptionHtml(model);
     html += modelSummary(model, result, tables);
     html += report::dropperTable(model, tables);
     html += report::supportTable(model, tables);
@@ -257,24 +237,14 @@ QString bodyHtml(const Model& model, const JobResult& result, const ReportOption
     html += report::settingsTable(model, tables);
     html += staticSummary(result, tables);
     html += dynamicSummary(model, result, tables);
-    html += assessmentSection(model, result, options, tables);
+    if (result.contact && !result.contact->pantographs.empty()) {
+        html += report::assessmentHtml(outcome, tables);
+    }
     html += warningsSection(result, tables);
-    html += QStringLiteral("<h2>%1</h2><p>%2</p>").arg(tr("Figures"), tr("On the following pages:"));
-    for (std::size_t i = 0; i < figures.size(); ++i) {
-        html += QStringLiteral("<p>%1</p>").arg(tr("Figure %1: %2").arg(i + 1).arg(figures[i].caption.toHtmlEscaped()));
+    if (!figures.empty()) {
+        html += QStringLiteral("<h2>%1</h2>").arg(tr("Figures"));
+        html += report::figuresHtml(figures, withSlots);
     }
-    if (options.view3D.isNull()) {
-        html += QStringLiteral("<p>%1</p>").arg(options.view3DNote.isEmpty() ? tr("No picture of the 3D view is available.")
-                                                                             : options.view3DNote.toHtmlEscaped());
-    }
-    return html + QStringLiteral("</body></html>");
-}
-
-QString descriptionHtml(const Model& model) {
-    QString html = QStringLiteral("<html><body style=\"font-family: sans-serif; font-size: 9pt;\">");
-    html += QStringLiteral("<h2>%1</h2>").arg(tr("Description of the model"));
-    html += model.description.empty() ? QStringLiteral("<p>%1</p>").arg(tr("The model has no description."))
-                                      : Qt::convertFromPlainText(QString::fromStdString(model.description));
     return html + QStringLiteral("</body></html>");
 }
 
@@ -282,12 +252,7 @@ QString descriptionHtml(const Model& model) {
 
 void buildReportDocument(QTextDocument& document, const Model& model, const JobResult& result,
                          const ReportOptions& options) {
-    const std::vector<report::Figure> figures = report::reportFigures(model, result, options);
-    QString html = bodyHtml(model, result, options, figures);
-    html.chop(static_cast<int>(QStringLiteral("</body></html>").size()));
-    QString tail = descriptionHtml(model);
-    tail.remove(0, tail.indexOf(QStringLiteral("<h2>")));
-    document.setHtml(html + tail);
+    document.setHtml(reportHtml(model, result, options, report::reportFigures(model, result, options), false));
 }
 
 bool writeReport(const QString& pdfFile, const Model& model, const JobResult& result, const ReportOptions& options,
@@ -298,20 +263,13 @@ bool writeReport(const QString& pdfFile, const Model& model, const JobResult& re
     out.open(QIODevice::WriteOnly);
     {
         std::vector<report::Figure> figures = report::reportFigures(model, result, options);
-        QTextDocument body;
-        QTextDocument tail;
-        for (QTextDocument* document : {&body, &tail}) {
-            document->setDefaultFont(QFont(QStringLiteral("sans-serif"), 9));
-        }
-        body.setHtml(bodyHtml(model, result, options, figures));
-        tail.setHtml(descriptionHtml(model));
+        QTextDocument document;
+        document.setDefaultFont(QFont(QStringLiteral("sans-serif"), 9));
+        document.setHtml(reportHtml(model, result, options, figures, true));
         QPdfWriter writer(&out);
         writer.setPageSize(QPageSize(QPageSize::A4));
-        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter); // paintReport draws the margins
-        // the resolution of the screen the charts are laid out for, so that their fonts keep their
-        // size relative to the chart; the PDF is vectors either way
-        const QScreen* screen = QGuiApplication::primaryScreen();
-        writer.setResolution(screen ? std::max(72, qRound(screen->logicalDotsPerInchY())) : 96);
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter); // drawn by the page layout
+        writer.setResolution(1200); // text is laid out for this device (ReportLayout): its metrics are the PDF's
         writer.setTitle(QString::fromStdString(model.name));
         writer.setCreator(QStringLiteral("Catenary Studio " CATENARY_VERSION));
         QStringList header;
@@ -323,7 +281,7 @@ bool writeReport(const QString& pdfFile, const Model& model, const JobResult& re
         if (!model.project.revision.empty()) {
             header << tr("revision %1").arg(QString::fromStdString(model.project.revision));
         }
-        report::paintReport(writer, body, figures, tail, header.join(QStringLiteral(" · ")));
+        report::paintReport(writer, document, figures, header.join(QStringLiteral(" · ")));
     } // the writer finishes the file here
     out.close();
     if (pdf.isEmpty()) {

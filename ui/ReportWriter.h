@@ -1,12 +1,14 @@
 #pragma once
-// The PDF report of a run (A4): a title block (the model's "project"), the model's tables (sections,
+// The PDF report of a run (A4), a document for a client: on page 1 the title, the title block (the
+// model's "project", when it has one) and the summary of what was assessed with the verdict (or
+// what was not assessed and why); the model's description in full; the model's tables (sections,
 // wires, dropper patterns, supports, pantograph models and stages, train, settings), the static
 // results, the run summary and contact-force statistics, the assessment against accepted ranges
-// when there is a train, the warnings; then the figures, one or two a page with "Figure N:
+// when there is a train, the warnings; then the figures in the text flow with "Figure N:
 // caption": the result charts drawn as vectors into the PDF, the 3D view at the largest uplift of
-// the contact wire when a picture is available; last the model's description in full. Tables are
-// numbered "Table N:". Needs a QApplication (widgets are used to render the charts) but no window:
-// the command line's `report` uses it too.
+// the contact wire when a picture is available. Tables are numbered "Table N:". No local folder is
+// printed (file names only). Needs a QApplication (widgets are used to render the charts) but no
+// window: the command line's `report` uses it too.
 
 #include <QImage>
 #include <QString>
@@ -23,11 +25,12 @@ struct Model;
 namespace catenary::ui {
 
 struct ReportOptions {
-    QString modelFile;  // shown in the report (may be empty)
+    QString modelFile;  // its name (without the folder) is shown in the report; may be empty
     QString rangesFile; // empty: the bundled EN 50318:2002 ranges
     QString caseName;   // empty: the case from the train speed
-    QImage view3D;      // picture of the 3D view at maxUpliftFrame(); null: left out with `view3DNote`
-    QString view3DNote;
+    QImage view3D;      // picture of the 3D view at maxUpliftFrame(); null: no such figure
+    QString view3DNote; // why there is no picture, for the caller's messages (not printed: the client
+                        // has no use for it)
     QImage elevation;         // picture of the elevation view; null: no such figure
     QString elevationCaption; // its caption (without "Figure N:")
 };
@@ -46,7 +49,7 @@ UpliftFrame maxUpliftFrame(const JobResult& result);
 bool writeReport(const QString& pdfFile, const Model& model, const JobResult& result, const ReportOptions& options,
                  QString* error = nullptr);
 
-// The text of the report (for tests): the body, the list of figures, the description.
+// The text of the report (for tests): everything but the figures themselves (their captions are there).
 void buildReportDocument(QTextDocument& document, const Model& model, const JobResult& result,
                          const ReportOptions& options);
 

@@ -368,8 +368,8 @@ QString contactStatisticsText(const JobResult& result) {
         };
         using S = post::ForceStatistics;
         lines << tr("%1 (%2-%3 m):").arg(qs(p.name)).arg(p.from, 0, 'f', 0).arg(p.to, 0, 'f', 0);
-        lines << tr("  Fm %1 N   sigma %2 N").arg(v(s.mean, &S::mean), v(s.std, &S::std));
-        lines << tr("  Fm+3s %1 N   Fm-3s %2 N").arg(v(s.statMax, &S::statMax), v(s.statMin, &S::statMin));
+        lines << tr("  Fm %1 N   σ %2 N").arg(v(s.mean, &S::mean), v(s.std, &S::std));
+        lines << tr("  Fm + 3σ %1 N   Fm − 3σ %2 N").arg(v(s.statMax, &S::statMax), v(s.statMin, &S::statMin));
         lines << tr("  max %1 N   min %2 N").arg(v(s.max, &S::max), v(s.min, &S::min));
         lines << tr("  contact loss %1 %").arg(v(p.contactLossPercent, &S::contactLossPercent, 2));
     }

@@ -93,10 +93,6 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     if (ui::canRender3D()) {
         report.view3D = ui::render3DPicture(model, result, QSize(1200, 700));
     }
-    if (report.view3D.isNull()) {
-        report.view3DNote = QStringLiteral("The picture of the 3D view is omitted: no display for OpenGL rendering "
-                                           "(run with a display, or under xvfb-run, to include it).");
-    }
     QString error;
     if (!ui::writeReport(QString::fromStdString(options.out), model, *result, report, &error)) {
         std::fprintf(stderr, "catenary-cli: error: %s\n", qPrintable(error));

@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSet>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTextDocument>
@@ -70,6 +71,57 @@ QString pdfText(const QString& pdf) {
         .normalized(QString::NormalizationForm_KC);
 }
 
+// The words of a text split at white space and after hyphens (where a line may break).
+QSet<QString> words(const QString& text) {
+    QSet<QString> set;
+    QString spaced = text;
+    spaced.replace(QLatin1Char('-'), QStringLiteral("- "));
+    for (const QString& word : spaced.split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts)) {
+        set.insert(word);
+    }
+    return set;
+}
+
+// Per page: how many lines of text it has in its body (without the header and the page number),
+// how far down the body they reach (0..1), and whether it has a figure caption.
+struct PageFill {
+    int lines = 0;
+    double bottom = 0.0;
+    bool figure = false;
+};
+std::vector<PageFill> pageFills(const QString& pdf) {
+    const QString html = tool(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), pdf, QStringLiteral("-")});
+    const QRegularExpression pageTag(QStringLiteral("<page width=\"([\\d.]+)\" height=\"([\\d.]+)\">"));
+    const QRegularExpression wordTag(
+        QStringLiteral("<word xMin=\"[\\d.]+\" yMin=\"([\\d.]+)\" xMax=\"[\\d.]+\" yMax=\"([\\d.]+)\">([^<]*)</word>"));
+    std::vector<PageFill> pages;
+    const QStringList parts = html.split(QStringLiteral("</page>"));
+    for (const QString& part : parts) {
+        const QRegularExpressionMatch page = pageTag.match(part);
+        if (!page.hasMatch()) {
+            continue;
+        }
+        const double mm = page.captured(2).toDouble() / 297.0; // points per mm
+        PageFill fill;
+        QSet<int> lines;
+        QString previous;
+        for (auto it = wordTag.globalMatch(part); it.hasNext();) {
+            const QRegularExpressionMatch word = it.next();
+            const double top = word.captured(1).toDouble() / mm, bottom = word.captured(2).toDouble() / mm;
+            if (top < 20.0 || top > 277.0) {
+                continue; // the header and the page number in the margins
+            }
+            lines.insert(qRound(bottom));
+            fill.bottom = std::max(fill.bottom, (bottom - 20.0) / 257.0);
+            fill.figure = fill.figure || (previous == QStringLiteral("Figure") && word.captured(3).endsWith(':'));
+            previous = word.captured(3);
+        }
+        fill.lines = static_cast<int>(lines.size());
+        pages.push_back(fill);
+    }
+    return pages;
+}
+
 } // namespace
 
 TEST(ReportTest, VectorChartsTablesTitleBlockAndDescription) {
@@ -118,9 +170,9 @@ TEST(ReportTest, VectorChartsTablesTitleBlockAndDescription) {
                               "2026-12-16", "project.json"}) {
         EXPECT_TRUE(page1.contains(QString::fromUtf8(entry))) << entry;
     }
-    // the description in full, after the figures
+    // the description in full, before the model's tables and the figures
     EXPECT_TRUE(text.contains(QStringLiteral("SECOND PARAGRAPH: the end of the description.")));
-    EXPECT_GT(text.indexOf(QStringLiteral("Description of the model")), text.lastIndexOf(figure));
+    EXPECT_LT(text.indexOf(QStringLiteral("Description of the model")), text.indexOf(QStringLiteral("Table 1:")));
     EXPECT_TRUE(text.contains(QStringLiteral("Page 1 of")));
 }
 
@@ -162,6 +214,78 @@ TEST(ReportTest, PictureOfTheViewIsTheOnlyBitmap) {
             .arg(QString::number(1000.0 * peak.uplift, 'f', 1))))
         << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("t = %1 s").arg(QString::number(peak.time, 'f', 3))));
+}
+
+// What a client reads: words whole, the verdict on page 1, one way of writing σ, no local folder,
+// no page left nearly empty but for figures.
+TEST(ReportTest, ClientReadyText) {
+    ASSERT_TRUE(havePoppler());
+    const Model model = projectModel();
+    const auto result = runOnce();
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    ReportOptions options;
+    options.modelFile = samplePath("en50318-2002-250.json"); // a path with its folder
+    options.rangesFile = QStringLiteral(CATENARY_SOURCE_DIR "/resources/ranges/en50318-2002.json");
+    ASSERT_TRUE(writeReport(pdf, model, *result, options));
+    const QString text = pdfText(pdf);
+    ASSERT_FALSE(text.isEmpty());
+
+    // every word of the description whole: not broken in the middle nor after a "/"
+    const QSet<QString> printed = words(text);
+    for (const QString& word :
+         words(QString::fromStdString(model.description).normalized(QString::NormalizationForm_KC))) {
+        EXPECT_TRUE(printed.contains(word)) << word.toStdString();
+    }
+    for (const char* label : {"[kg/m]", "[N/m]", "pantograph", "Tensioning", "Encumbrance"}) {
+        EXPECT_TRUE(printed.contains(QString::fromUtf8(label))) << label;
+    }
+    // page 1: what was assessed and the verdict
+    const QString page1 = text.left(text.indexOf(QLatin1Char('\f')));
+    for (const char* entry : {"Summary", "Verdict", "250.0 km/h", "Analysis section", "x = 15.0 to 60.0 m"}) {
+        EXPECT_TRUE(page1.contains(QString::fromUtf8(entry))) << entry;
+    }
+    EXPECT_TRUE(page1.contains(QRegularExpression(QStringLiteral("(Pass|Fail): .* assessed values"))))
+        << page1.toStdString();
+    // σ throughout, no "sigma"; file names without their folder
+    EXPECT_FALSE(text.contains(QStringLiteral("sigma"), Qt::CaseInsensitive));
+    EXPECT_TRUE(text.contains(QStringLiteral("Fm + 3σ")));
+    EXPECT_FALSE(text.contains(QStringLiteral(CATENARY_SOURCE_DIR)));
+    EXPECT_FALSE(text.contains(QStringLiteral("/samples/")));
+    EXPECT_FALSE(text.contains(QStringLiteral("/resources/")));
+    EXPECT_TRUE(page1.contains(QStringLiteral("en50318-2002-250.json")));
+    // no page nearly empty: a few lines at least, and all but the last filled to 40 %, unless
+    // it holds a figure
+    const std::vector<PageFill> pages = pageFills(pdf);
+    ASSERT_GE(pages.size(), 4u);
+    for (std::size_t p = 0; p < pages.size(); ++p) {
+        if (pages[p].figure) {
+            continue;
+        }
+        EXPECT_GE(pages[p].lines, 6) << "page " << p + 1;
+        if (p + 1 < pages.size()) {
+            EXPECT_GT(pages[p].bottom, 0.4) << "page " << p + 1;
+        }
+    }
+}
+
+// Without a "project" no title block (no row of dashes); a speed the ranges have no case for
+// is said so, not asked of the reader.
+TEST(ReportTest, NoTitleBlockAndNotAssessedInWords) {
+    Model model = projectModel();
+    model.project = {};
+    model.train.speed = 320.0 / 3.6;
+    QTextDocument document;
+    buildReportDocument(document, model, *runOnce(), ReportOptions{});
+    const QString text = document.toPlainText();
+    EXPECT_FALSE(text.contains(QStringLiteral("Revision")));
+    EXPECT_FALSE(text.contains(QStringLiteral("(not saved)")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Not assessed against the EN 50318:2002 reference results (accepted "
+                                             "ranges): they are given for 250 km/h and 300 km/h; this run is at "
+                                             "320.0 km/h.")))
+        << text.left(3000).toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("choose")));
+    EXPECT_FALSE(text.contains(QStringLiteral("Assessment of the contact force against the accepted ranges")));
 }
 
 TEST(DxfExportTest, MetresAndTitleBlock) {
