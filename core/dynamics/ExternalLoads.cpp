@@ -11,7 +11,7 @@ ExternalLoads::ExternalLoads(const Model& model, const Mesh& mesh, const DofMap&
     : m_mesh(mesh), m_dofs(dofs), m_dt(timeStep) {
     for (std::size_t i = 0; i < model.loads.size(); ++i) {
         const LoadSpec& l = model.loads[i];
-        const int w = mesh.findWire(l.wire);
+        const int w = mesh.findWire(l.wire, l.x);
         if (w < 0) {
             throw ModelError("/loads/" + std::to_string(i) + "/wire", "unknown wire '" + l.wire + "'");
         }

@@ -136,7 +136,7 @@ Recorder::Recorder(const Model& model, const Mesh& mesh, const StaticResult& sta
     : m_model(model), m_mesh(mesh), m_statics(statics), m_dofs(dofs), m_dt(timeStep),
       m_envelope(mesh, dofs, staticX(statics)) {
     for (const ProbeSpec& p : model.probes) {
-        const int w = mesh.findWire(p.wire);
+        const int w = mesh.findWire(p.wire, p.x);
         if (w < 0) {
             throw ModelError("/probes", "unknown wire '" + p.wire + "'");
         }

@@ -85,6 +85,15 @@ int Mesh::findWire(const std::string& name) const {
     return -1;
 }
 
+int Mesh::findWire(const std::string& name, double x) const {
+    for (std::size_t i = 0; i < wires.size(); ++i) {
+        if (wires[i].name == name && x >= wires[i].xStart - kMergeTolerance && x <= wires[i].xEnd + kMergeTolerance) {
+            return static_cast<int>(i);
+        }
+    }
+    return findWire(name);
+}
+
 bool Mesh::locate(int wire, double x, int& segment, double& weight2) const {
     const MeshWire& w = wires[static_cast<std::size_t>(wire)];
     if (w.nodes.size() < 2 || x < w.xStart - kMergeTolerance || x > w.xEnd + kMergeTolerance) {

@@ -97,6 +97,9 @@ struct Mesh {
     std::vector<MeshDeviation> deviations;
 
     int findWire(const std::string& name) const; // -1 if none
+    // The wire of that name whose extent holds x (a stitch wire has one per stitched support),
+    // else the first of that name; -1 if none.
+    int findWire(const std::string& name, double x) const;
     // Locates x on a wire: the segment and the weight of its second node (0..1); false if off the wire.
     bool locate(int wire, double x, int& segment, double& weight2) const;
 };

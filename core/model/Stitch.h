@@ -33,3 +33,28 @@ std::optional<int> stitchSupportOf(const SectionSpec& section, const WireSpec& s
 double distanceFromSupport(const SectionSpec& section, int span, double position);
 
 } // namespace catenary
+
+namespace catenary {
+
+// A stitch wire to add to a section: BzII 35 at 2.8 kN (Bane NOR System 25, source H; mass
+// derived from the section, L; EA assumed, U), 18 m long where every span is at least 55 m and
+// 14 m otherwise (the Re 250 / Re 330 rule, L), never longer than the shortest span.
+struct StitchDesign {
+    double length = 18.0;       // m
+    double tension = 2800.0;    // N
+    double massPerLength = 0.31; // kg/m
+    double axialStiffness = 3.5e6; // N
+};
+StitchDesign defaultStitchDesign(const SectionSpec& section);
+
+// Adds a stitch wire (at every intermediate support) to a section with a messenger and none, and
+// hangs from it the messenger's droppers that lie on it; the dropper patterns are split by span
+// where needed, so every dropper stays where it was. Returns the new wire's name. Throws
+// std::invalid_argument when the section has no messenger or already a stitch wire.
+std::string addStitchWire(SectionSpec& section, const StitchDesign& design);
+
+// Removes the section's stitch wire and hangs the droppers that were on it from the messenger
+// (the droppers beside supports without a stitch wire, which were not hung, go). No-op without one.
+void removeStitchWire(SectionSpec& section);
+
+} // namespace catenary

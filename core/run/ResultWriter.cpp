@@ -130,7 +130,8 @@ std::string droppersCsv(const Model& model, const JobResult& r) {
 std::string spansCsv(const Model& model, const JobResult& r) {
     CsvWriter csv({"section", "span", "x_start_m", "length_m", "wire", "min_height_m", "max_height_m",
                    "mid_span_height_m"});
-    for (const MeshWire& w : r.mesh.wires) {
+    for (std::size_t wi = 0; wi < r.mesh.wires.size(); ++wi) {
+        const MeshWire& w = r.mesh.wires[wi];
         const auto& xs = r.mesh.sectionSupportX[static_cast<std::size_t>(w.section)];
         for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
             double zmin = 1e300, zmax = -1e300;
@@ -141,18 +142,23 @@ std::string spansCsv(const Model& model, const JobResult& r) {
                     zmax = std::max(zmax, p.z());
                 }
             }
+            if (zmin > zmax) {
+                continue; // a stitch wire reaches only the spans beside its support
+            }
             int seg = 0;
             double w2 = 0.0;
             const double xm = 0.5 * (xs[k] + xs[k + 1]);
-            double zmid = 0.0;
-            if (r.mesh.locate(r.mesh.findWire(w.name), xm, seg, w2)) {
-                const auto& a = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg)])];
-                const auto& b = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg) + 1])];
-                zmid = (1 - w2) * a.z() + w2 * b.z();
-            }
             csv.field(model.sections[static_cast<std::size_t>(w.section)].name).field(k + 1);
             csv.field(xs[k]).field(xs[k + 1] - xs[k]).field(w.name);
-            csv.field(zmin).field(zmax).field(zmid).endRow();
+            csv.field(zmin).field(zmax);
+            if (r.mesh.locate(static_cast<int>(wi), xm, seg, w2)) {
+                const auto& a = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg)])];
+                const auto& b = r.statics.positions[static_cast<std::size_t>(w.nodes[static_cast<std::size_t>(seg) + 1])];
+                csv.field((1 - w2) * a.z() + w2 * b.z());
+            } else {
+                csv.emptyField(); // a stitch wire does not reach mid-span
+            }
+            csv.endRow();
         }
     }
     return csv.take();

@@ -48,7 +48,7 @@ std::vector<Vector3d> externalForces(const Model& model, const Mesh& mesh, Phase
         if (load.kind != LoadKind::StaticPoint || phase == Phase::Design) {
             continue;
         }
-        const int w = mesh.findWire(load.wire);
+        const int w = mesh.findWire(load.wire, load.x);
         int seg = 0;
         double w2 = 0.0;
         if (w < 0 || !mesh.locate(w, load.x, seg, w2)) {

@@ -5,11 +5,14 @@
 #include "TestModels.h"
 #include "fem/Mesh.h"
 #include "fem/MeshSize.h"
+#include "io/ModelIO.h"
+#include "model/Stitch.h"
 #include "statics/StaticSolver.h"
 
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <stdexcept>
 
 using namespace catenary;
 
@@ -19,8 +22,9 @@ constexpr double kSpan = 60.0;         // m
 constexpr double kStitchLength = 18.0; // m
 
 // Five spans of 60 m, messenger and contact wire at 15 kN, a stitch wire of 18 m at 2.8 kN
-// at every intermediate support with droppers 5 m from the support, five droppers from the
-// messenger in between (the layout of samples/stitched-250.json, shorter).
+// at every intermediate support with droppers 5 m from the support (from the messenger beside
+// the section ends), five droppers from the messenger in between (the layout of
+// samples/stitched-250.json, shorter).
 Model stitchedLine(bool withStitch) {
     Model m = test::simpleCatenary(5, kSpan, 0.0, {});
     SectionSpec& s = m.sections[0];
@@ -48,6 +52,14 @@ Model stitchedLine(bool withStitch) {
         onStitch.upperWire = "SW";
         onStitch.positions = {5.0, 55.0};
         s.droppers.push_back(onStitch);
+        // beside the section ends (no stitch wire) the first droppers hang from the messenger
+        DropperSpec first = normal, last = normal;
+        first.positions = {5.0};
+        first.spans = {0};
+        last.positions = {55.0};
+        last.spans = {4};
+        s.droppers.push_back(first);
+        s.droppers.push_back(last);
     } else {
         normal.positions.insert(normal.positions.begin(), 5.0);
         normal.positions.push_back(55.0);
@@ -248,4 +260,48 @@ TEST(Compound, FormFindingReachesTheDesignHeightsOfAuxiliaryAndContactWire) {
     for (const WireTensionSummary& w : solved.statics.wires) {
         EXPECT_NEAR(w.horizontalTension, w.designTension, 1e-7 * w.designTension) << w.wire; // the balance tolerance
     }
+}
+
+// The editor's one-click stitch wire: the messenger's droppers on the stitch wire move to it
+// (split by span beside the section ends, where no stitch wire hangs), every dropper stays where
+// it was, and removing it again gives the unstitched line back.
+TEST(Stitch, AddingAndRemovingAStitchWireKeepsEveryDropper) {
+    Model plain = stitchedLine(false);
+    Model stitched = plain;
+    SectionSpec& s = stitched.sections[0];
+    StitchDesign design = defaultStitchDesign(s);
+    EXPECT_EQ(design.length, 18.0); // spans of 60 m
+    EXPECT_EQ(addStitchWire(s, design), "SW");
+    EXPECT_THROW(addStitchWire(s, design), std::invalid_argument);
+    ASSERT_NO_THROW(validateModel(stitched));
+    const Mesh before = buildMesh(plain);
+    const Mesh after = buildMesh(stitched);
+    ASSERT_EQ(after.droppers.size(), before.droppers.size());
+    const auto xs = [](const Mesh& mesh) {
+        std::vector<double> x;
+        for (const MeshDropper& d : mesh.droppers) {
+            x.push_back(d.x);
+        }
+        std::sort(x.begin(), x.end());
+        return x;
+    };
+    EXPECT_EQ(xs(after), xs(before));
+    int onStitch = 0;
+    for (std::size_t k = 0; k < after.droppers.size(); ++k) {
+        const int upper = after.nodes[static_cast<std::size_t>(after.droppers[k].upperNode)].wire;
+        onStitch += after.wires[static_cast<std::size_t>(upper)].role == WireRole::Stitch ? 1 : 0;
+    }
+    EXPECT_EQ(onStitch, 8); // 5 m either side of supports 1 to 4
+    // the same line as written by hand
+    const Solved byHand = solve(stitchedLine(true));
+    const Solved added = solve(stitched);
+    ASSERT_EQ(added.statics.positions.size(), byHand.statics.positions.size());
+    for (std::size_t n = 0; n < added.statics.positions.size(); ++n) {
+        EXPECT_NEAR(added.statics.positions[n].z(), byHand.statics.positions[n].z(), 1e-9);
+    }
+    removeStitchWire(s);
+    ASSERT_NO_THROW(validateModel(stitched));
+    const Mesh back = buildMesh(stitched);
+    EXPECT_EQ(xs(back), xs(before));
+    EXPECT_EQ(back.nodes.size(), before.nodes.size());
 }
