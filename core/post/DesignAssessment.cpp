@@ -1,9 +1,8 @@
 // Assessment of a run against design criteria (post/DesignCriteria.h) and its tables.
-#include "post/DesignCriteria.h"
-
 #include "io/ModelError.h"
 #include "model/Model.h"
 #include "post/ContactAnalysis.h"
+#include "post/DesignCriteria.h"
 #include "util/Csv.h"
 #include "util/Markdown.h"
 #include "util/NumberText.h"
@@ -52,7 +51,8 @@ Selection select(const CriterionSpec& c, const DesignChoice& choice) {
         s.variant = variants.begin()->first;
         return s;
     }
-    if (const auto chosen = variants.find(choice.variant); chosen != variants.end() && !choice.variant.empty()) {
+    if (const auto chosen = variants.find(choice.variant);
+        chosen != variants.end() && !choice.variant.empty()) {
         s.branches = &chosen->second;
         s.variant = chosen->first;
         return s;
@@ -66,7 +66,8 @@ Selection select(const CriterionSpec& c, const DesignChoice& choice) {
 }
 
 // The branch for the speed, or null with the reason.
-const CriterionBranch* branchFor(const std::vector<CriterionBranch>& branches, double speedKmh, std::string& reason) {
+const CriterionBranch* branchFor(const std::vector<CriterionBranch>& branches, double speedKmh,
+                                 std::string& reason) {
     for (const CriterionBranch& b : branches) {
         const bool inside = b.upToKmh ? speedKmh <= *b.upToKmh : (b.belowKmh ? speedKmh < *b.belowKmh : true);
         if (!inside) {
@@ -99,7 +100,8 @@ bool holds(double value, const std::string& relation, double limit) {
 // A row of a criterion: `limitOf` gives the limit from the branch's parameters.
 template <class LimitOf>
 CriterionResult row(const CriterionSpec& c, const Selection& s, double speedKmh, std::string subject,
-                    std::string quantity, std::string unit, std::string relation, double value, LimitOf limitOf) {
+                    std::string quantity, std::string unit, std::string relation, double value,
+                    LimitOf limitOf) {
     CriterionResult r;
     r.criterion = c.id;
     r.label = c.label;
@@ -150,15 +152,15 @@ void pantographRows(const CriterionSpec& c, const Selection& s, const DesignInpu
 CriterionResult upliftRow(const CriterionSpec& c, const Selection& s, const DesignInputs& in,
                           const DesignChoice& choice) {
     const double value = choice.upliftAllowance.value_or(kNaN);
-    CriterionResult r = row(c, s, in.speedKmh, "line", "uplift allowance", "m", ">=", value,
-                            [&](const CriterionBranch& b) {
-                                return b.parameters.at(choice.upliftLimited ? "limited_factor" : "factor") *
-                                       in.supportUplift;
-                            });
+    CriterionResult r =
+        row(c, s, in.speedKmh, "line", "uplift allowance", "m", ">=", value, [&](const CriterionBranch& b) {
+            return b.parameters.at(choice.upliftLimited ? "limited_factor" : "factor") * in.supportUplift;
+        });
     if (!choice.upliftAllowance && r.reason.empty()) {
         r.verdict = Verdict::NotAssessed;
-        r.reason = "give the steady-arm uplift allowance (S0 = " + formatNumber(1000.0 * in.supportUplift, 1) +
-                   " mm)";
+        r.reason =
+            "give the steady-arm uplift allowance (S0 = " + formatNumber(1000.0 * in.supportUplift, 1) +
+            " mm)";
     }
     return r;
 }
@@ -170,7 +172,8 @@ std::string_view verdictName(Verdict v) {
 }
 
 int DesignAssessment::count(Verdict v) const {
-    return static_cast<int>(std::count_if(rows.begin(), rows.end(), [v](const CriterionResult& r) { return r.verdict == v; }));
+    return static_cast<int>(
+        std::count_if(rows.begin(), rows.end(), [v](const CriterionResult& r) { return r.verdict == v; }));
 }
 
 bool DesignAssessment::passed() const {
@@ -201,9 +204,11 @@ void checkDesignChoice(const CriteriaSpec& spec, const DesignChoice& choice) {
         throw Error("unknown supply '" + choice.supply + "' (known: ac, dc-3kv, dc-1.5kv)");
     }
     const std::vector<std::string> variants = variantsOf(spec, choice.supply);
-    if (!choice.variant.empty() && std::find(variants.begin(), variants.end(), choice.variant) == variants.end()) {
-        throw Error("the criteria file has no variant '" + choice.variant + "' for " + choice.supply +
-                    (variants.empty() ? std::string(" (it has none)") : " (variants: " + joined(variants) + ")"));
+    if (!choice.variant.empty() &&
+        std::find(variants.begin(), variants.end(), choice.variant) == variants.end()) {
+        throw Error(
+            "the criteria file has no variant '" + choice.variant + "' for " + choice.supply +
+            (variants.empty() ? std::string(" (it has none)") : " (variants: " + joined(variants) + ")"));
     }
 }
 
@@ -246,7 +251,7 @@ std::string shown(double v, const std::string& unit) {
 
 std::string verdictText(const CriterionResult& r) {
     return r.reason.empty() || r.verdict != Verdict::NotAssessed ? std::string(verdictName(r.verdict))
-                                                                : "not assessed: " + r.reason;
+                                                                 : "not assessed: " + r.reason;
 }
 
 } // namespace
@@ -254,8 +259,8 @@ std::string verdictText(const CriterionResult& r) {
 std::string toMarkdown(const DesignAssessment& a) {
     std::ostringstream md;
     md << "Criteria: " << markdownCell(a.criteriaName) << "; supply " << a.supply
-       << (a.variant.empty() ? "" : ", variant " + a.variant) << "; " << formatNumber(a.speedKmh, 1) << " km/h - "
-       << (a.passed() ? "PASS" : "FAIL") << " (" << a.count(Verdict::Passed) << " passed, "
+       << (a.variant.empty() ? "" : ", variant " + a.variant) << "; " << formatNumber(a.speedKmh, 1)
+       << " km/h - " << (a.passed() ? "PASS" : "FAIL") << " (" << a.count(Verdict::Passed) << " passed, "
        << a.count(Verdict::Failed) << " failed, " << a.count(Verdict::NotAssessed) << " not assessed)\n\n";
     md << "| Criterion | Subject | Value | Limit | Result | Confidence | Source |\n";
     md << "|---|---|---:|---|---|---|---|\n";
@@ -274,10 +279,18 @@ std::string toJson(const DesignAssessment& a) {
     const auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
     Json rows = Json::array();
     for (const CriterionResult& r : a.rows) {
-        rows.push_back({{"criterion", r.criterion},   {"label", r.label},       {"subject", r.subject},
-                        {"quantity", r.quantity},     {"unit", r.unit},         {"relation", r.relation},
-                        {"value", number(r.value)},   {"limit", number(r.limit)}, {"verdict", verdictName(r.verdict)},
-                        {"reason", r.reason},         {"variant", r.variant},   {"confidence", r.confidence},
+        rows.push_back({{"criterion", r.criterion},
+                        {"label", r.label},
+                        {"subject", r.subject},
+                        {"quantity", r.quantity},
+                        {"unit", r.unit},
+                        {"relation", r.relation},
+                        {"value", number(r.value)},
+                        {"limit", number(r.limit)},
+                        {"verdict", verdictName(r.verdict)},
+                        {"reason", r.reason},
+                        {"variant", r.variant},
+                        {"confidence", r.confidence},
                         {"source", r.source}});
     }
     const Json out = {{"criteria", a.criteriaName},
@@ -285,16 +298,17 @@ std::string toJson(const DesignAssessment& a) {
                       {"variant", a.variant},
                       {"speed_km_h", a.speedKmh},
                       {"passed", a.passed()},
-                      {"counts", {{"passed", a.count(Verdict::Passed)},
-                                  {"failed", a.count(Verdict::Failed)},
-                                  {"not_assessed", a.count(Verdict::NotAssessed)}}},
+                      {"counts",
+                       {{"passed", a.count(Verdict::Passed)},
+                        {"failed", a.count(Verdict::Failed)},
+                        {"not_assessed", a.count(Verdict::NotAssessed)}}},
                       {"rows", rows}};
     return out.dump(2) + "\n";
 }
 
 std::string toCsv(const DesignAssessment& a) {
-    CsvWriter csv({"criterion", "subject", "quantity", "unit", "value", "relation", "limit", "verdict", "reason",
-                   "variant", "confidence", "source"});
+    CsvWriter csv({"criterion", "subject", "quantity", "unit", "value", "relation", "limit", "verdict",
+                   "reason", "variant", "confidence", "source"});
     for (const CriterionResult& r : a.rows) {
         csv.field(r.criterion).field(r.subject).field(r.quantity).field(r.unit);
         std::isfinite(r.value) ? csv.field(r.value) : csv.emptyField();

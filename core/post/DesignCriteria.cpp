@@ -76,7 +76,8 @@ CriterionBranch readBranch(const Node& node, std::string_view criterion) {
     node.expect(node.json().is_object(), "an object");
     const ObjectReader r(node);
     const std::vector<Parameter> parameters = parametersOf(criterion);
-    std::vector<std::string_view> allowed{"up_to_km_h", "below_km_h", "source", "confidence", "note", "missing"};
+    std::vector<std::string_view> allowed{"up_to_km_h", "below_km_h", "source",
+                                          "confidence", "note",       "missing"};
     for (const Parameter& p : parameters) {
         allowed.push_back(p.key);
     }
@@ -152,7 +153,8 @@ SupplyLimits readSupply(const Node& node, std::string_view criterion) {
         limits.variants[""] = readBranches(*branches, criterion);
         return limits;
     }
-    variants->expect(variants->json().is_object() && !variants->json().empty(), "a non-empty object of variants");
+    variants->expect(variants->json().is_object() && !variants->json().empty(),
+                     "a non-empty object of variants");
     for (const auto& [name, variant] : ObjectReader(*variants).entries()) {
         variant.expect(variant.json().is_object(), "an object");
         const ObjectReader v(variant);
@@ -183,7 +185,8 @@ CriterionSpec readCriterion(const std::string& id, const Node& node) {
         c.supplies["*"].variants[""] = readBranches(*branches, id);
         return c;
     }
-    supplies->expect(supplies->json().is_object() && !supplies->json().empty(), "a non-empty object of supplies");
+    supplies->expect(supplies->json().is_object() && !supplies->json().empty(),
+                     "a non-empty object of supplies");
     for (const auto& [supply, limits] : ObjectReader(*supplies).entries()) {
         if (std::find(kSupplies.begin(), kSupplies.end(), supply) == kSupplies.end()) {
             limits.fail("unknown supply (known: " + knownList(kSupplies) + ")");
@@ -220,7 +223,8 @@ CriteriaSpec parseCriteria(const std::string& text) {
     if (!criteria) {
         throw ModelError("/criteria", "missing: a criteria file needs a \"criteria\" object");
     }
-    criteria->expect(criteria->json().is_object() && !criteria->json().empty(), "a non-empty object of criteria");
+    criteria->expect(criteria->json().is_object() && !criteria->json().empty(),
+                     "a non-empty object of criteria");
     std::map<std::string, CriterionSpec> byId;
     for (const auto& [id, node] : ObjectReader(*criteria).entries()) {
         if (std::find(kCriteria.begin(), kCriteria.end(), id) == kCriteria.end()) {

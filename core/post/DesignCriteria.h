@@ -31,20 +31,20 @@ namespace catenary::post {
 struct ContactAnalysis;
 
 // Criterion ids of a criteria file, in the order of the assessment's rows.
-inline constexpr std::array<std::string_view, 7> kCriteria{"mean_force_upper", "mean_force_lower",   "std_max",
-                                                           "statistical_minimum", "contact_loss", "steady_arm_uplift",
-                                                           "wave_speed"};
+inline constexpr std::array<std::string_view, 7> kCriteria{
+    "mean_force_upper", "mean_force_lower",  "std_max",   "statistical_minimum",
+    "contact_loss",     "steady_arm_uplift", "wave_speed"};
 
 // Current systems: "ac", "dc-3kv", "dc-1.5kv".
 inline constexpr std::array<std::string_view, 3> kSupplies{"ac", "dc-3kv", "dc-1.5kv"};
 
 struct CriterionBranch {
-    std::optional<double> upToKmh;  // v <= bound
-    std::optional<double> belowKmh; // v < bound
+    std::optional<double> upToKmh;            // v <= bound
+    std::optional<double> belowKmh;           // v < bound
     std::map<std::string, double> parameters; // the criterion's parameters ("a", "b_N", ...)
-    std::string missing;            // not empty: no limit for these speeds, and why
+    std::string missing;                      // not empty: no limit for these speeds, and why
     std::string source;
-    std::string confidence;         // "H", "M", "L" or "U"
+    std::string confidence; // "H", "M", "L" or "U"
     std::string note;
 };
 
@@ -85,8 +85,8 @@ struct PantographForces {
     std::string name;
     double meanN = 0.0;
     double stdN = 0.0;
-    double statMinN = 0.0;             // Fm - 3 sigma
-    double contactLossPercent = 0.0;   // % of time steps without contact in the analysis section
+    double statMinN = 0.0;           // Fm - 3 sigma
+    double contactLossPercent = 0.0; // % of time steps without contact in the analysis section
 };
 
 struct ContactWireWave {
@@ -98,7 +98,7 @@ struct ContactWireWave {
 struct DesignInputs {
     double speedKmh = 0.0;
     std::vector<PantographForces> pantographs;
-    double supportUplift = 0.0;          // m, S0: largest uplift at a contact-wire support
+    double supportUplift = 0.0; // m, S0: largest uplift at a contact-wire support
     std::vector<ContactWireWave> contactWires;
 };
 
@@ -119,15 +119,15 @@ std::string_view verdictName(Verdict v); // "passed", "failed", "not assessed"
 struct CriterionResult {
     std::string criterion; // a name of kCriteria
     std::string label;
-    std::string subject;   // pantograph, contact wire, or "line"
-    std::string quantity;  // what `value` is ("Fm", "sigma", ...)
-    std::string unit;      // of value and limit
-    std::string relation;  // value <relation> limit passes: "<=", ">=", "<", ">"
-    double value = 0.0;    // NaN when not available
-    double limit = 0.0;    // NaN when there is none
+    std::string subject;  // pantograph, contact wire, or "line"
+    std::string quantity; // what `value` is ("Fm", "sigma", ...)
+    std::string unit;     // of value and limit
+    std::string relation; // value <relation> limit passes: "<=", ">=", "<", ">"
+    double value = 0.0;   // NaN when not available
+    double limit = 0.0;   // NaN when there is none
     Verdict verdict = Verdict::NotAssessed;
-    std::string reason;    // why not assessed; empty otherwise
-    std::string variant;   // the variant used, for supplies with several
+    std::string reason;  // why not assessed; empty otherwise
+    std::string variant; // the variant used, for supplies with several
     std::string source;
     std::string confidence;
 };
@@ -148,7 +148,8 @@ struct DesignAssessment {
 void checkDesignChoice(const CriteriaSpec& spec, const DesignChoice& choice);
 // checkDesignChoice, then one row per criterion of the file and per pantograph (Fm, sigma,
 // Fm - 3 sigma, contact loss), per contact wire (wave speed) or for the line (uplift space).
-DesignAssessment assessDesign(const CriteriaSpec& spec, const DesignInputs& inputs, const DesignChoice& choice);
+DesignAssessment assessDesign(const CriteriaSpec& spec, const DesignInputs& inputs,
+                              const DesignChoice& choice);
 
 // A Markdown table: criterion, subject, value, limit, verdict, confidence, source.
 std::string toMarkdown(const DesignAssessment& assessment);

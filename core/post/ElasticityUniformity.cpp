@@ -34,8 +34,8 @@ SpanUniformity spanOf(const ElasticityCurve& curve, double from, double to) {
         ++s.samples;
     }
     if (s.samples == 0) {
-        throw Error("elasticity uniformity: no sample of wire '" + curve.wire + "' between x = " +
-                    std::to_string(from) + " and " + std::to_string(to) + " m");
+        throw Error("elasticity uniformity: no sample of wire '" + curve.wire +
+                    "' between x = " + std::to_string(from) + " and " + std::to_string(to) + " m");
     }
     s.eMean = sum / s.samples;
     s.u = (s.eMax - s.eMin) / (s.eMax + s.eMin);
@@ -59,14 +59,15 @@ std::vector<double> requiredOffsets(const std::vector<double>& supportX) {
 std::int64_t wholeMillimetres(double metres) {
     const double mm = 1000.0 * metres;
     const double rounded = std::round(mm);
-    return std::abs(mm - rounded) <= 1e-6 * std::max(1.0, std::abs(mm)) ? static_cast<std::int64_t>(rounded) : -1;
+    return std::abs(mm - rounded) <= 1e-6 * std::max(1.0, std::abs(mm)) ? static_cast<std::int64_t>(rounded)
+                                                                        : -1;
 }
 
 } // namespace
 
 ElasticityUniformity elasticityUniformity(const std::vector<ElasticityCurve>& curves,
-                                          const std::vector<CurveSupports>& supports, std::optional<double> from,
-                                          std::optional<double> to) {
+                                          const std::vector<CurveSupports>& supports,
+                                          std::optional<double> from, std::optional<double> to) {
     if (curves.size() != supports.size()) {
         throw Error("elasticity uniformity: " + std::to_string(curves.size()) + " curves but " +
                     std::to_string(supports.size()) + " support lists");
@@ -155,7 +156,8 @@ ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, c
             maxOffset = std::max(maxOffset, nearest == curve.x.end() ? 0.0 : std::abs(*nearest - x));
         }
     }
-    ElasticityUniformity result = elasticityUniformity(curves, supports, model.analysis.from, model.analysis.to);
+    ElasticityUniformity result =
+        elasticityUniformity(curves, supports, model.analysis.from, model.analysis.to);
     result.sampleSpacing = sampling.aligned ? sampling.spacing / (1.0 + 1e-9) : sampling.spacing;
     result.maxSampleOffset = maxOffset;
     result.supportsSampled = maxOffset <= kOnSupport;

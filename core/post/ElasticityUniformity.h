@@ -19,16 +19,16 @@ namespace catenary::post {
 struct SpanUniformity {
     std::string section;
     std::string wire;
-    int span = 0;             // counted from 1 within the section
-    double from = 0.0;        // m, the span's first support
-    double to = 0.0;          // m, the span's last support
-    double eMax = 0.0;        // m/N
-    double eMin = 0.0;        // m/N
-    double eMean = 0.0;       // m/N, mean over the samples in the span (both supports included)
-    double u = 0.0;           // (e_max - e_min) / (e_max + e_min)
-    double ratio = 0.0;       // e_max / e_min (infinity when e_min is 0)
+    int span = 0;       // counted from 1 within the section
+    double from = 0.0;  // m, the span's first support
+    double to = 0.0;    // m, the span's last support
+    double eMax = 0.0;  // m/N
+    double eMin = 0.0;  // m/N
+    double eMean = 0.0; // m/N, mean over the samples in the span (both supports included)
+    double u = 0.0;     // (e_max - e_min) / (e_max + e_min)
+    double ratio = 0.0; // e_max / e_min (infinity when e_min is 0)
     int samples = 0;
-    bool inAnalysis = false;  // counted in the line's values
+    bool inAnalysis = false; // counted in the line's values
 };
 
 struct ElasticityUniformity {
@@ -41,9 +41,9 @@ struct ElasticityUniformity {
     int assessedSpans = 0;
     // How the curves were sampled (uniformityElasticity): spacing, and whether every support and
     // mid-span is a sample; when not, the largest distance of one from its nearest sample.
-    double sampleSpacing = 0.0;      // m
+    double sampleSpacing = 0.0; // m
     bool supportsSampled = true;
-    double maxSampleOffset = 0.0;    // m
+    double maxSampleOffset = 0.0; // m
 };
 
 // The supports of the section a contact-wire curve belongs to.

@@ -68,7 +68,8 @@ TEST(AssessCli, HelpListsTheCommand) {
     EXPECT_NE(h.out.find("assess"), std::string::npos) << h.out;
     const CliRun a = cli("assess --help");
     EXPECT_EQ(a.exitCode, 0);
-    for (const char* option : {"--criteria", "--supply", "--variant", "--uplift-allowance-m", "--uplift-limited"}) {
+    for (const char* option :
+         {"--criteria", "--supply", "--variant", "--uplift-allowance-m", "--uplift-limited"}) {
         EXPECT_NE(a.out.find(option), std::string::npos) << option;
     }
 }
@@ -103,13 +104,14 @@ TEST(AssessCli, FailedCriterionExitsThreeAndWritesTheAssessment) {
 // Conflicting DC limits: not assessed without a variant, the named variant's limit with one.
 TEST(AssessCli, DcLimitsNeedAVariant) {
     const fs::path dir = scratch("dc");
-    CliRun r = cli("assess " + kModel + " --criteria en50367-design --supply dc-3kv --out " + dir.string() + " --quiet");
+    CliRun r = cli("assess " + kModel + " --criteria en50367-design --supply dc-3kv --out " + dir.string() +
+                   " --quiet");
     ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 3) << r.out;
     nlohmann::json upper = rowOf(readJson(dir / "design_assessment.json"), "mean_force_upper");
     EXPECT_EQ(upper["verdict"], "not assessed");
     EXPECT_NE(upper["reason"].get<std::string>().find("choose a variant"), std::string::npos);
-    r = cli("assess " + kModel + " --criteria en50367-design --supply dc-3kv --variant ocs --out " + dir.string() +
-            " --quiet");
+    r = cli("assess " + kModel + " --criteria en50367-design --supply dc-3kv --variant ocs --out " +
+            dir.string() + " --quiet");
     ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 3) << r.out;
     upper = rowOf(readJson(dir / "design_assessment.json"), "mean_force_upper");
     EXPECT_NEAR(upper["limit"].get<double>(), 134.832, 1e-9); // 0.00097 x 160^2 + 110
@@ -131,7 +133,8 @@ TEST(AssessCli, MetCriteriaExitZero) {
 // Bad criteria, supply or variant: exit 1 with one line naming the problem, before any run.
 TEST(AssessCli, BadInputIsRefusedBeforeTheRun) {
     const fs::path dir = scratch("bad");
-    std::ofstream(dir / "bad.json") << R"({"criteria": {"std_max": {"label": "s", "branches": [{"fraction_of_mean": 0.3}]}}})";
+    std::ofstream(dir / "bad.json")
+        << R"({"criteria": {"std_max": {"label": "s", "branches": [{"fraction_of_mean": 0.3}]}}})";
     CliRun r = cli("assess " + kModel + " --criteria " + (dir / "bad.json").string() + " --out " +
                    (dir / "out").string() + " --quiet");
     EXPECT_EQ(r.exitCode, 1) << r.out;
@@ -143,7 +146,8 @@ TEST(AssessCli, BadInputIsRefusedBeforeTheRun) {
     r = cli("assess " + kModel + " --criteria no-such-criteria --out " + (dir / "out").string() + " --quiet");
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_NE(r.out.find("cannot find the criteria file 'no-such-criteria'"), std::string::npos) << r.out;
-    r = cli("assess " + kModel + " --criteria en50367-design --supply dc-25kv --out " + (dir / "out").string());
+    r = cli("assess " + kModel + " --criteria en50367-design --supply dc-25kv --out " +
+            (dir / "out").string());
     EXPECT_NE(r.exitCode, 0) << r.out;
     EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
 }

@@ -1,7 +1,8 @@
 // Design criteria (post/DesignCriteria): the bundled file, limits against hand-computed values,
 // verdicts, and the errors of bad criteria files.
-#include "io/ModelError.h"
 #include "post/DesignCriteria.h"
+
+#include "io/ModelError.h"
 
 #include <cmath>
 #include <filesystem>
@@ -96,8 +97,9 @@ TEST(DesignCriteria, AcUpperLimitOfTheMeanForce) {
     const DesignAssessment a = assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false});
     EXPECT_EQ(rowOf(a, "mean_force_upper").confidence, "M");
     EXPECT_EQ(rowOf(a, "mean_force_upper").verdict, Verdict::Passed); // 120 <= 130.6
-    EXPECT_EQ(rowOf(assessDesign(bundled(), inputs(160.0), {"ac", "", {}, false}), "mean_force_upper").verdict,
-              Verdict::Failed); // 120 > 102.0
+    EXPECT_EQ(
+        rowOf(assessDesign(bundled(), inputs(160.0), {"ac", "", {}, false}), "mean_force_upper").verdict,
+        Verdict::Failed); // 120 > 102.0
 }
 
 // DC 3 kV: [OCS] 0.00097 v^2 + 110, the README's 0.00228 v^2 + 90, or both as two speed ranges.
@@ -140,13 +142,18 @@ TEST(DesignCriteria, LowerLimitSpreadStatisticalMinimumAndContactLoss) {
     EXPECT_EQ(rowOf(a, "statistical_minimum").verdict, Verdict::Passed);
     EXPECT_EQ(rowOf(a, "contact_loss").limit, 0.1);
     // above 200 km/h no AC lower limit was found: not assessed
-    const CriterionResult lower = rowOf(assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false}), "mean_force_lower");
+    const CriterionResult lower =
+        rowOf(assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false}), "mean_force_lower");
     EXPECT_EQ(lower.verdict, Verdict::NotAssessed);
     EXPECT_NE(lower.reason.find("no lower limit"), std::string::npos) << lower.reason;
     // arcing limits: AC 0.1 % below 250 km/h, 0.2 % from 250; DC 0.2 % above 160
-    EXPECT_EQ(rowOf(assessDesign(bundled(), inputs(249.0), {"ac", "", {}, false}), "contact_loss").limit, 0.1);
-    EXPECT_EQ(rowOf(assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false}), "contact_loss").limit, 0.2);
-    EXPECT_EQ(rowOf(assessDesign(bundled(), inputs(200.0), {"dc-3kv", "ocs", {}, false}), "contact_loss").limit, 0.2);
+    EXPECT_EQ(rowOf(assessDesign(bundled(), inputs(249.0), {"ac", "", {}, false}), "contact_loss").limit,
+              0.1);
+    EXPECT_EQ(rowOf(assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false}), "contact_loss").limit,
+              0.2);
+    EXPECT_EQ(
+        rowOf(assessDesign(bundled(), inputs(200.0), {"dc-3kv", "ocs", {}, false}), "contact_loss").limit,
+        0.2);
     in.pantographs[0].stdN = 37.0;
     in.pantographs[0].statMinN = 0.0; // Fm - 3 sigma must be above 0
     in.pantographs[0].contactLossPercent = 0.15;
@@ -160,20 +167,24 @@ TEST(DesignCriteria, LowerLimitSpreadStatisticalMinimumAndContactLoss) {
 // Allowance >= 2 S0, or >= 1.5 S0 where the uplift is limited mechanically; S0 = 80 mm.
 TEST(DesignCriteria, SteadyArmUpliftSpace) {
     const DesignInputs in = inputs(250.0);
-    const CriterionResult none = rowOf(assessDesign(bundled(), in, {"ac", "", {}, false}), "steady_arm_uplift");
+    const CriterionResult none =
+        rowOf(assessDesign(bundled(), in, {"ac", "", {}, false}), "steady_arm_uplift");
     EXPECT_EQ(none.verdict, Verdict::NotAssessed);
     EXPECT_EQ(none.reason.rfind("give the steady-arm uplift allowance", 0), 0u) << none.reason;
-    const CriterionResult free = rowOf(assessDesign(bundled(), in, {"ac", "", 0.15, false}), "steady_arm_uplift");
+    const CriterionResult free =
+        rowOf(assessDesign(bundled(), in, {"ac", "", 0.15, false}), "steady_arm_uplift");
     EXPECT_NEAR(free.limit, 0.16, 1e-12);
     EXPECT_EQ(free.verdict, Verdict::Failed);
-    const CriterionResult limited = rowOf(assessDesign(bundled(), in, {"ac", "", 0.15, true}), "steady_arm_uplift");
+    const CriterionResult limited =
+        rowOf(assessDesign(bundled(), in, {"ac", "", 0.15, true}), "steady_arm_uplift");
     EXPECT_NEAR(limited.limit, 0.12, 1e-12);
     EXPECT_EQ(limited.verdict, Verdict::Passed);
 }
 
 // 0.7 c = 0.7 x sqrt(20000 / 1.35) m/s = 306.7 km/h.
 TEST(DesignCriteria, WaveSpeed) {
-    const CriterionResult at250 = rowOf(assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false}), "wave_speed");
+    const CriterionResult at250 =
+        rowOf(assessDesign(bundled(), inputs(250.0), {"ac", "", {}, false}), "wave_speed");
     EXPECT_NEAR(at250.limit, 0.7 * 3.6 * std::sqrt(20000.0 / 1.35), 1e-9);
     EXPECT_NEAR(at250.limit, 306.73, 0.01);
     EXPECT_EQ(at250.confidence, "H");
@@ -192,36 +203,42 @@ TEST(DesignCriteria, TablesCarryVerdictConfidenceAndReason) {
     EXPECT_EQ(j["counts"]["not_assessed"], a.count(Verdict::NotAssessed));
     const std::string md = toMarkdown(a);
     EXPECT_NE(md.find("not assessed: conflicting limits"), std::string::npos) << md;
-    EXPECT_NE(toCsv(a).find("criterion,subject,quantity,unit,value,relation,limit,verdict"), std::string::npos);
+    EXPECT_NE(toCsv(a).find("criterion,subject,quantity,unit,value,relation,limit,verdict"),
+              std::string::npos);
 }
 
 TEST(DesignCriteria, BadFilesNameTheKeyAndTheProblem) {
     const std::string branch = R"("source": "[X]", "confidence": "U")";
-    auto [path, message] = errorOf(withCriterion(R"("std_max": {"label": "s", "branches": [{"fraction_of_mean": 0.3, "source": "[X]"}]})"));
+    auto [path, message] = errorOf(withCriterion(
+        R"("std_max": {"label": "s", "branches": [{"fraction_of_mean": 0.3, "source": "[X]"}]})"));
     EXPECT_EQ(path, "/criteria/std_max/branches/0");
     EXPECT_NE(message.find("confidence"), std::string::npos) << message;
-    std::tie(path, message) = errorOf(withCriterion(R"("std_max": {"label": "s", "branches": [{"fraction_of_mean": 0.3, "source": "[X]", "confidence": "probable"}]})"));
+    std::tie(path, message) = errorOf(withCriterion(
+        R"("std_max": {"label": "s", "branches": [{"fraction_of_mean": 0.3, "source": "[X]", "confidence": "probable"}]})"));
     EXPECT_EQ(path, "/criteria/std_max/branches/0/confidence");
     EXPECT_NE(message.find("H, M, L or U"), std::string::npos) << message;
     std::tie(path, message) = errorOf(withCriterion(R"("sigma_max": {"label": "s", "branches": []})"));
     EXPECT_EQ(path, "/criteria/sigma_max");
     EXPECT_NE(message.find("unknown criterion"), std::string::npos) << message;
-    std::tie(path, message) = errorOf(withCriterion(R"("std_max": {"label": "s", "branches": [{"fraction_of_mean": -0.3, )" + branch + "}]}"));
+    std::tie(path, message) = errorOf(withCriterion(
+        R"("std_max": {"label": "s", "branches": [{"fraction_of_mean": -0.3, )" + branch + "}]}"));
     EXPECT_EQ(path, "/criteria/std_max/branches/0/fraction_of_mean");
-    std::tie(path, message) = errorOf(withCriterion(R"("std_max": {"label": "s", "branches": [{)" + branch + "}]}"));
+    std::tie(path, message) =
+        errorOf(withCriterion(R"("std_max": {"label": "s", "branches": [{)" + branch + "}]}"));
     EXPECT_EQ(path, "/criteria/std_max/branches/0");
     EXPECT_NE(message.find("fraction_of_mean"), std::string::npos) << message;
     std::tie(path, message) = errorOf(withCriterion(
-        R"("mean_force_lower": {"label": "l", "supplies": {"ac": {"branches": [{"up_to_km_h": 200, "value_N": 60, )" + branch +
-        R"(}, {"up_to_km_h": 150, "value_N": 60, )" + branch + "}]}}}"));
+        R"("mean_force_lower": {"label": "l", "supplies": {"ac": {"branches": [{"up_to_km_h": 200, "value_N": 60, )" +
+        branch + R"(}, {"up_to_km_h": 150, "value_N": 60, )" + branch + "}]}}}"));
     EXPECT_EQ(path, "/criteria/mean_force_lower/supplies/ac/branches/1");
     EXPECT_NE(message.find("increase"), std::string::npos) << message;
     std::tie(path, message) = errorOf(withCriterion(
-        R"("mean_force_lower": {"label": "l", "supplies": {"dc-3kv": {"variants": {"a": {"branches": [{"value_N": 60, )" + branch +
-        R"(}]}, "b": {"branches": [{"value_N": 70, )" + branch + "}]}}}}}"));
+        R"("mean_force_lower": {"label": "l", "supplies": {"dc-3kv": {"variants": {"a": {"branches": [{"value_N": 60, )" +
+        branch + R"(}]}, "b": {"branches": [{"value_N": 70, )" + branch + "}]}}}}}"));
     EXPECT_EQ(path, "/criteria/mean_force_lower/supplies/dc-3kv");
     EXPECT_NE(message.find("conflict"), std::string::npos) << message;
-    std::tie(path, message) = errorOf(withCriterion(R"("std_max": {"label": "s", "supplies": {"dc-25kv": {"branches": []}}})"));
+    std::tie(path, message) =
+        errorOf(withCriterion(R"("std_max": {"label": "s", "supplies": {"dc-25kv": {"branches": []}}})"));
     EXPECT_EQ(path, "/criteria/std_max/supplies/dc-25kv");
     EXPECT_NE(message.find("unknown supply"), std::string::npos) << message;
     std::tie(path, message) = errorOf(R"({"name": "no criteria"})");

@@ -1,9 +1,9 @@
 // Elasticity uniformity per span (post/ElasticityUniformity) against hand-computed values.
-#include "TestModels.h"
+#include "post/ElasticityUniformity.h"
 
+#include "TestModels.h"
 #include "fem/Mesh.h"
 #include "io/ModelError.h"
-#include "post/ElasticityUniformity.h"
 #include "statics/StaticSolver.h"
 
 #include <cmath>
@@ -125,7 +125,8 @@ TEST(ElasticityUniformity, TautStringOnFixedSupports) {
         EXPECT_EQ(s.samples, static_cast<int>(length) + 1);
         EXPECT_NEAR(s.eMax, length / (4.0 * tension), 1e-3 * length / (4.0 * tension)) << span;
         EXPECT_NEAR(s.eMin, 0.0, 1e-12) << span;
-        EXPECT_NEAR(s.eMean, (length - 1.0) / (6.0 * tension), 1e-3 * (length - 1.0) / (6.0 * tension)) << span;
+        EXPECT_NEAR(s.eMean, (length - 1.0) / (6.0 * tension), 1e-3 * (length - 1.0) / (6.0 * tension))
+            << span;
         EXPECT_NEAR(s.u, 1.0, 1e-9);
     }
 }
