@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QGraphicsSimpleTextItem>
 #include <QLegend>
+#include <QXYSeries>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,7 +25,7 @@ QString tr(const char* text) {
 }
 
 constexpr double kFigureWidthMm = 170.0; // the width of the page's body (A4 less 20 mm margins)
-constexpr double kChartAspect = 0.5;      // height / width of a chart figure: two a page with captions
+constexpr double kChartAspect = 0.58;     // height / width of a chart figure: two a page with captions
 
 QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
@@ -66,7 +67,8 @@ QString chartCaption(ResultChart which, const Model& model) {
     return QString();
 }
 
-// The chart's fonts, in points, as printed (the chart is laid out at its size on the page).
+// The chart's fonts, in points, as printed (the chart is laid out at its size on the page); no text
+// over the data.
 void setReportFonts(ChartView& chart) {
     QFont title(QStringLiteral("sans-serif"));
     title.setPointSizeF(9.5);
@@ -83,7 +85,7 @@ void setReportFonts(ChartView& chart) {
     chart.chart()->legend()->setFont(text);
     for (QGraphicsItem* item : chart.chart()->childItems()) {
         if (auto* label = dynamic_cast<QGraphicsSimpleTextItem*>(item)) {
-            label->setFont(text); // the span numbers
+            label->setText(QString()); // the span numbers: in the plot, over the curves of a full page
         }
     }
 }
@@ -100,6 +102,23 @@ QString shortenLegend(ChartView& chart) {
         }
     }
     return full.isEmpty() ? QString() : tr("Marked: %1.").arg(full.join(QStringLiteral("; ")));
+}
+
+// Series drawn exactly over one another (two contact wires at the same height, probes moving
+// alike): the one below is hidden, so the note says so.
+QString coincidentNote(const ChartView& chart) {
+    QStringList pairs;
+    const QList<QAbstractSeries*> all = chart.chart()->series();
+    for (qsizetype i = 0; i < all.size(); ++i) {
+        const auto* a = qobject_cast<const QXYSeries*>(all[i]);
+        for (qsizetype j = i + 1; a && !a->property("overlay").toBool() && j < all.size(); ++j) {
+            const auto* b = qobject_cast<const QXYSeries*>(all[j]);
+            if (b && a->count() > 1 && a->points() == b->points() && a->type() == b->type()) {
+                pairs << tr("%1 and %2").arg(a->name().toHtmlEscaped(), b->name().toHtmlEscaped());
+            }
+        }
+    }
+    return pairs.isEmpty() ? QString() : tr("The curves of %1 coincide.").arg(pairs.join(QStringLiteral(", ")));
 }
 
 // The contact-force statistics of every pantograph in one line each.
@@ -187,7 +206,7 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
         }
         chart->setNote(QString());
         setReportFonts(*chart);
-        QStringList notes{chartNote(which, result), shortenLegend(*chart)};
+        QStringList notes{chartNote(which, result), coincidentNote(*chart), shortenLegend(*chart)};
         notes.removeAll(QString());
         figures.push_back({std::move(chart), QImage(), chartCaption(which, model), notes.join(QStringLiteral("<br>")),
                            layout});

@@ -10,6 +10,7 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QStringList>
 
 #include <algorithm>
@@ -96,7 +97,9 @@ QString contactText(const JobResult& result) {
                           num(p.contactLossPercent, 2));
     }
     lines << tr("largest uplift at a contact-wire support: %1 mm").arg(num(1000.0 * result.contact->maxUpliftAtSupports, 1));
-    return lines.join(QStringLiteral("<br>"));
+    // a value and its unit, and a symbol and its value, on one line
+    static const QRegularExpression unit(QStringLiteral("(\\d) (N|%|mm)(?!\\w)|(Fm|σ|3σ) (?=[-\\d])"));
+    return lines.join(QStringLiteral("<br>")).replace(unit, QStringLiteral("\\1\\3\u00a0\\2"));
 }
 
 QString keyRow(const QString& key, const QString& value, const QString& colour = QString()) {

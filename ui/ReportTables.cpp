@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 
+#include <cmath>
 #include <exception>
 #include <utility>
 #include <optional>
@@ -18,7 +19,11 @@ QString tr(const char* text) {
     return QCoreApplication::translate("ReportWriter", text);
 }
 QString g(double value, int digits = 6) {
-    return QString::number(value, 'g', digits);
+    const QString text = QString::number(value, 'g', digits);
+    // "200000", not "2e+05": an exponent only for values a reader would not write out
+    return text.contains(QLatin1Char('e')) && std::abs(value) >= 1.0 && std::abs(value) < 1e7
+               ? QString::number(value, 'f', 0)
+               : text;
 }
 QString fixed(double value, int decimals) {
     return QString::number(value, 'f', decimals);

@@ -174,6 +174,7 @@ QString dynamicSummary(const Model& model, const JobResult& result, int& tables)
             for (QString& cell : cells) {
                 cell = cell.toHtmlEscaped().replace(QStringLiteral(" ± "), nb + QStringLiteral("±") + nb);
             }
+            cells[1].replace(QLatin1Char(' '), nb); // "span 330-385 m" on one line
             html += row(cells);
         }
         html += QStringLiteral("</table><p>%1</p>")
