@@ -7,10 +7,13 @@
 
 #include <QAbstractAxis>
 #include <QAbstractSeries>
+#include <QAreaSeries>
+#include <QLineSeries>
 #include <QChart>
 #include <QCoreApplication>
 #include <QGraphicsSimpleTextItem>
 #include <QLegend>
+#include <QValueAxis>
 #include <QXYSeries>
 #include <algorithm>
 #include <cmath>
@@ -121,6 +124,63 @@ QString coincidentNote(const ChartView& chart) {
     return pairs.isEmpty() ? QString() : tr("The curves of %1 coincide.").arg(pairs.join(QStringLiteral(", ")));
 }
 
+int decimalsFor(double step) { return std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9))); }
+
+// 1, 2 or 5 times a power of ten: at most `most` steps over `span`.
+double niceStep(double span, int most) {
+    const double raw = span / most;
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double m : {1.0, 2.0, 5.0}) {
+        if (m * power >= raw) {
+            return m * power;
+        }
+    }
+    return 10.0 * power;
+}
+
+// The x extent of the data series (not the bands and marks).
+std::pair<double, double> dataXRange(const ChartView& chart) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (QAbstractSeries* series : chart.chart()->series()) {
+        auto* xy = qobject_cast<QXYSeries*>(series);
+        if (auto* area = qobject_cast<QAreaSeries*>(series); area && !area->property("overlay").toBool()) {
+            xy = area->upperSeries();
+        }
+        if (!xy || series->property("overlay").toBool()) {
+            continue;
+        }
+        for (const QPointF& p : xy->points()) {
+            lo = std::min(lo, p.x());
+            hi = std::max(hi, p.x());
+        }
+    }
+    return {lo, hi};
+}
+
+// Axes to the data on paper: an x axis that shows a fifth more than the data is cut to it (with a
+// small margin, no point on the frame); tick labels without needless decimals.
+void fitAxes(ChartView& chart) {
+    auto* x = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Horizontal).value(0));
+    if (x) {
+        const auto [lo, hi] = dataXRange(chart);
+        if (lo < hi && x->max() - x->min() > 1.15 * (hi - lo)) {
+            const double margin = 0.02 * (hi - lo);
+            const double step = niceStep(hi - lo, 6);
+            x->setRange(std::max(x->min(), lo - margin), std::min(x->max(), hi + margin));
+            x->setTickType(QValueAxis::TicksDynamic);
+            x->setTickAnchor(0.0);
+            x->setTickInterval(step);
+            x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor(step)));
+        } else if (x->tickType() == QValueAxis::TicksFixed && x->tickCount() > 1) {
+            x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor((x->max() - x->min()) / (x->tickCount() - 1))));
+        }
+    }
+    auto* y = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Vertical).value(0));
+    if (y && y->tickType() == QValueAxis::TicksFixed && y->tickCount() > 1 && y->max() > y->min()) {
+        y->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor((y->max() - y->min()) / (y->tickCount() - 1))));
+    }
+}
+
 // The contact-force statistics of every pantograph in one line each.
 QString statisticsNote(const JobResult& result) {
     QStringList lines;
@@ -206,6 +266,7 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
         }
         chart->setNote(QString());
         setReportFonts(*chart);
+        fitAxes(*chart);
         QStringList notes{chartNote(which, result), coincidentNote(*chart), shortenLegend(*chart)};
         notes.removeAll(QString());
         figures.push_back({std::move(chart), QImage(), chartCaption(which, model), notes.join(QStringLiteral("<br>")),
