@@ -107,24 +107,52 @@ QString shortenLegend(ChartView& chart) {
     return full.isEmpty() ? QString() : tr("Marked: %1.").arg(full.join(QStringLiteral("; ")));
 }
 
-// Series drawn exactly over one another (two contact wires at the same height, probes moving
-// alike): the one below is hidden, so the note says so.
+// True when two curves would be drawn over one another: the same x, y within a line's width
+// (a thousandth of the y axis).
+bool sameCurve(const QXYSeries& a, const QXYSeries& b, double yTolerance) {
+    if (a.count() < 2 || a.count() != b.count() || a.type() != b.type()) {
+        return false;
+    }
+    const QList<QPointF> p = a.points(), q = b.points();
+    for (qsizetype k = 0; k < p.size(); ++k) {
+        if (std::abs(p[k].x() - q[k].x()) > 1e-9 * (1.0 + std::abs(p[k].x())) ||
+            std::abs(p[k].y() - q[k].y()) > yTolerance) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// Series drawn over one another (two contact wires at the same height, probes moving alike): the
+// one below is hidden, so the note says so.
 QString coincidentNote(const ChartView& chart) {
     QStringList pairs;
     const QList<QAbstractSeries*> all = chart.chart()->series();
+    const auto* y = qobject_cast<const QValueAxis*>(chart.chart()->axes(Qt::Vertical).value(0));
+    const double tolerance = y ? 1e-3 * (y->max() - y->min()) : 0.0;
     for (qsizetype i = 0; i < all.size(); ++i) {
         const auto* a = qobject_cast<const QXYSeries*>(all[i]);
         for (qsizetype j = i + 1; a && !a->property("overlay").toBool() && j < all.size(); ++j) {
             const auto* b = qobject_cast<const QXYSeries*>(all[j]);
-            if (b && a->count() > 1 && a->points() == b->points() && a->type() == b->type()) {
+            if (b && !b->property("overlay").toBool() && sameCurve(*a, *b, tolerance)) {
                 pairs << tr("%1 and %2").arg(a->name().toHtmlEscaped(), b->name().toHtmlEscaped());
             }
         }
     }
-    return pairs.isEmpty() ? QString() : tr("The curves of %1 coincide.").arg(pairs.join(QStringLiteral(", ")));
+    return pairs.isEmpty() ? QString()
+                           : tr("Drawn over one another (the same values): %1.").arg(pairs.join(QStringLiteral("; ")));
 }
 
-int decimalsFor(double step) { return std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9))); }
+// The fewest decimals that write every multiple of `step` exactly (7.5: one, 0.02: two).
+int decimalsFor(double step) {
+    for (int decimals = 0; decimals < 4; ++decimals) {
+        const double scaled = step * std::pow(10.0, decimals);
+        if (std::abs(scaled - std::round(scaled)) < 1e-6 * std::max(1.0, scaled)) {
+            return decimals;
+        }
+    }
+    return 4;
+}
 
 // 1, 2 or 5 times a power of ten: at most `most` steps over `span`.
 double niceStep(double span, int most) {
