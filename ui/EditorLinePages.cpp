@@ -120,6 +120,27 @@ void EditorPanel::buildWire(QFormLayout* form) {
     addDouble(form, tr("Viscous damping 2D/m"), QStringLiteral("wire.viscousDamping"), p + "/viscous_damping_per_s",
               6, [wire](const Model& m) { return wire(m).viscousDamping; },
               [wireRef](Model& m, double v) { wireRef(m).viscousDamping = v; });
+    if (wire(m_document->model()).role == WireRole::Stitch) {
+        form->addRow(heading(tr("Stitch wire")));
+        addDouble(form, tr("Length, clamp to clamp"), QStringLiteral("wire.stitchLength"), p + "/stitch_length_m", 3,
+                  [wire](const Model& m) { return wire(m).stitchLength.value_or(0.0); },
+                  [wireRef](Model& m, double v) { wireRef(m).stitchLength = v; });
+        addList(form, tr("Stitched supports (1 = first inner, empty = all inner)"), QStringLiteral("wire.stitchSupports"),
+                p + "/stitch_supports", QString(),
+                [wire](const Model& m) {
+                    std::vector<double> v;
+                    for (int k : wire(m).stitchSupports) {
+                        v.push_back(k);
+                    }
+                    return v;
+                },
+                [wireRef](Model& m, const std::vector<double>& v) {
+                    wireRef(m).stitchSupports.clear();
+                    for (double k : v) {
+                        wireRef(m).stitchSupports.push_back(static_cast<int>(std::lround(k)));
+                    }
+                });
+    }
 }
 
 void EditorPanel::buildDropper(QFormLayout* form) {

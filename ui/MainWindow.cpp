@@ -340,6 +340,16 @@ void MainWindow::createActions() {
     edit->addSeparator();
     m_addAction = edit->addAction(tr("&Add item"), m_tree, &ModelTree::addItem);
     m_removeAction = edit->addAction(tr("&Remove item"), m_tree, &ModelTree::removeItem);
+    edit->addSeparator();
+    QAction* stitch = edit->addAction(tr("Add or remove &stitch wire in section"), this, [this] {
+        QString reason;
+        if (!m_tree->toggleStitchWire(&reason)) {
+            QMessageBox::information(this, tr("Stitch wire"), reason);
+        }
+    });
+    stitch->setObjectName(QStringLiteral("toggleStitchAction"));
+    stitch->setToolTip(tr("A stitch wire at every intermediate support of the selected section (18 m at 2.8 kN where "
+                          "the spans are 55 m or more, else 14 m), carrying the messenger's droppers that lie on it"));
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
     m_staticAction = run->addAction(QIcon(QStringLiteral(":/icons/static.svg")), tr("&Static analysis"), this,

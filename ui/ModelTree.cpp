@@ -1,9 +1,13 @@
 #include "ModelTree.h"
 
 #include "ModelDocument.h"
+#include "model/Stitch.h"
 #include "util/Units.h"
 
 #include <QHeaderView>
+
+#include <algorithm>
+#include <stdexcept>
 
 namespace catenary::ui {
 
@@ -370,6 +374,40 @@ void ModelTree::addItem() {
         return;
     }
     select(next);
+}
+
+bool ModelTree::toggleStitchWire(QString* reason) {
+    const ItemRef ref = currentRef();
+    const Model& model = m_document->model();
+    const int s = ref.section;
+    if (s < 0 || s >= static_cast<int>(model.sections.size())) {
+        if (reason) {
+            *reason = tr("Select a section (or one of its wires or dropper patterns) first.");
+        }
+        return false;
+    }
+    const SectionSpec& section = model.sections[static_cast<std::size_t>(s)];
+    const bool has = std::any_of(section.wires.begin(), section.wires.end(),
+                                 [](const WireSpec& w) { return w.role == WireRole::Stitch; });
+    if (has) {
+        m_document->edit(tr("Remove stitch wire"), [s](Model& m) { removeStitchWire(m.sections[static_cast<std::size_t>(s)]); });
+        return true;
+    }
+    try {
+        SectionSpec trial = section;
+        addStitchWire(trial, defaultStitchDesign(trial)); // throws without a messenger
+    } catch (const std::invalid_argument& e) {
+        if (reason) {
+            *reason = QString::fromStdString(e.what());
+        }
+        return false;
+    }
+    m_document->edit(tr("Add stitch wire"), [s](Model& m) {
+        SectionSpec& target = m.sections[static_cast<std::size_t>(s)];
+        addStitchWire(target, defaultStitchDesign(target));
+    });
+    select({ItemRef::Wire, s, static_cast<int>(m_document->model().sections[static_cast<std::size_t>(s)].wires.size()) - 1});
+    return true;
 }
 
 void ModelTree::removeItem() {

@@ -39,6 +39,9 @@ public:
     void removeItem();
     bool canAdd() const;
     bool canRemove() const;
+    // Adds a stitch wire to the selected item's section (hanging from it the messenger's droppers
+    // that lie on it), or removes it again; false with the reason when the section cannot take it.
+    bool toggleStitchWire(QString* reason = nullptr);
 
 Q_SIGNALS:
     void currentRefChanged(const catenary::ui::ItemRef& ref);
