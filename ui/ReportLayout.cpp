@@ -28,6 +28,7 @@ constexpr int kFigureIndex = QTextFormat::UserProperty + 1;
 constexpr int kFigureWidth = QTextFormat::UserProperty + 2;  // device pixels of the writer
 constexpr int kFigureHeight = QTextFormat::UserProperty + 3;
 constexpr int kKeepWithNext = QTextFormat::UserProperty + 4; // a block format's: on the page of what follows
+constexpr double kSlack = 1.0;                               // device pixels (1/1200 in)
 constexpr double kImageHeightShare = 0.45;                   // of the body's height, at most, for a picture
 
 struct PageGeometry {
@@ -140,7 +141,8 @@ void breakBefore(const FlowItem& item) {
 // it; false when there is none left to add.
 bool keepOneWithNext(QTextDocument& document, double pageHeight) {
     const std::vector<FlowItem> items = flowItems(document);
-    const auto page = [pageHeight](double y) { return std::floor(y / pageHeight); };
+    // a line moved to the next page starts at its top, give or take rounding: a pixel of slack
+    const auto page = [pageHeight](double y) { return std::floor((y + kSlack) / pageHeight); };
     for (std::size_t i = 0; i + 1 < items.size(); ++i) {
         if (!items[i].keep) {
             continue;
@@ -176,7 +178,9 @@ public:
             newPage();
             m_painter.save();
             m_painter.translate(b.left(), b.top() - p * h);
-            document.drawContents(&m_painter, QRectF(0, p * h, b.width(), h));
+            // a pixel short: a line that starts at the page's end, give or take rounding, is the
+            // next page's (drawn, clipped, on both its text would be there twice)
+            document.drawContents(&m_painter, QRectF(0, p * h, b.width(), h - kSlack));
             m_painter.restore();
         }
         m_painter.end();
