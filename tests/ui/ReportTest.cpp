@@ -88,6 +88,7 @@ struct PageFill {
     int lines = 0;
     double bottom = 0.0;
     bool figure = false;
+    bool startsWithCaption = false; // a figure's caption away from its figure
 };
 std::vector<PageFill> pageFills(const QString& pdf) {
     const QString html = tool(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), pdf, QStringLiteral("-")});
@@ -113,7 +114,9 @@ std::vector<PageFill> pageFills(const QString& pdf) {
             }
             lines.insert(qRound(bottom));
             fill.bottom = std::max(fill.bottom, (bottom - 20.0) / 257.0);
-            fill.figure = fill.figure || (previous == QStringLiteral("Figure") && word.captured(3).endsWith(':'));
+            const bool caption = previous == QStringLiteral("Figure") && word.captured(3).endsWith(':');
+            fill.figure = fill.figure || caption;
+            fill.startsWithCaption = fill.startsWithCaption || (caption && lines.size() == 1);
             previous = word.captured(3);
         }
         fill.lines = static_cast<int>(lines.size());
@@ -259,6 +262,7 @@ TEST(ReportTest, ClientReadyText) {
     const std::vector<PageFill> pages = pageFills(pdf);
     ASSERT_GE(pages.size(), 4u);
     for (std::size_t p = 0; p < pages.size(); ++p) {
+        EXPECT_FALSE(pages[p].startsWithCaption) << "page " << p + 1;
         if (pages[p].figure) {
             continue;
         }
