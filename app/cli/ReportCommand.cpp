@@ -91,7 +91,8 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     report.rangesFile = QString::fromStdString(rangesFile);
     report.caseName = QString::fromStdString(options.caseName);
     if (ui::canRender3D()) {
-        report.view3D = ui::render3DPicture(model, result, QSize(1200, 700));
+        // printed 170 mm wide: at 840 pixels its labels print at about 7-8 pt and are not clipped
+        report.view3D = ui::render3DPicture(model, result, QSize(840, 490));
     }
     QString error;
     if (!ui::writeReport(QString::fromStdString(options.out), model, *result, report, &error)) {
