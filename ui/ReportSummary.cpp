@@ -102,6 +102,11 @@ QString contactText(const JobResult& result) {
     return lines.join(QStringLiteral("<br>")).replace(unit, QStringLiteral("\\1\\3\u00a0\\2"));
 }
 
+// " (file ranges.json)" for ranges given in a file; nothing for the program's own.
+QString fromFile(const AssessmentOutcome& outcome) {
+    return outcome.source.isEmpty() ? QString() : tr(" (file %1)").arg(outcome.source);
+}
+
 QString keyRow(const QString& key, const QString& value, const QString& colour = QString()) {
     return QStringLiteral("<tr><td width=\"22%\" bgcolor=\"#e8e8e8\"><b>%1</b></td><td%3>%2</td></tr>")
         .arg(key, value, colour.isEmpty() ? QString() : QStringLiteral(" bgcolor=\"%1\"").arg(colour));
@@ -149,7 +154,7 @@ QString lineExtent(const Model& model) {
 
 AssessmentOutcome assessForReport(const Model& model, const JobResult& result, const ReportOptions& options) {
     AssessmentOutcome outcome;
-    outcome.source = options.rangesFile.isEmpty() ? tr("bundled") : QFileInfo(options.rangesFile).fileName().toHtmlEscaped();
+    outcome.source = options.rangesFile.isEmpty() ? QString() : QFileInfo(options.rangesFile).fileName().toHtmlEscaped();
     if (!result.contact || result.contact->pantographs.empty()) {
         outcome.notAssessed = model.train.pantographs.empty() || !result.dynamics
                                   ? tr("Not assessed: the run is a static analysis without a train passing.")
@@ -197,9 +202,9 @@ QString summaryHtml(const Model& model, const JobResult& result, const Assessmen
         html += keyRow(tr("Contact force"), contactText(result));
     }
     if (outcome.assessment) {
-        html += keyRow(tr("Assessed against"), tr("%1 (%2), case %3; %4")
-                                                   .arg(outcome.ranges, outcome.source, qs(outcome.assessment->caseName),
-                                                        outcome.signal));
+        html += keyRow(tr("Assessed against"), tr("%1%2, case %3; %4")
+                                                   .arg(outcome.ranges, fromFile(outcome),
+                                                        qs(outcome.assessment->caseName), outcome.signal));
     }
     const QString colour = !outcome.assessment        ? QStringLiteral("#f0f0f0")
                            : outcome.assessment->pass() ? QStringLiteral("#c8f0c8")
@@ -214,8 +219,8 @@ QString assessmentHtml(const AssessmentOutcome& outcome, int& tables) {
         return html + QStringLiteral("<p>%1</p>").arg(outcome.notAssessed);
     }
     html += QStringLiteral("<p>%1</p>")
-                .arg(tr("Ranges: %1 (%2), case %3. Signal: %4.")
-                         .arg(outcome.ranges, outcome.source, qs(outcome.assessment->caseName), outcome.signal));
+                .arg(tr("Ranges: %1%2, case %3. Signal: %4.")
+                         .arg(outcome.ranges, fromFile(outcome), qs(outcome.assessment->caseName), outcome.signal));
     html += tableCaption(tables, tr("Assessment of the contact force against the accepted ranges"));
     html += tableStart() +
             tableRow({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"), tr("Result")}, true);

@@ -24,7 +24,7 @@ namespace catenary::ui::report {
 struct AssessmentOutcome {
     std::optional<post::Assessment> assessment;
     QString ranges;      // the ranges' name, e.g. "EN 50318:2002 reference results (accepted ranges)"
-    QString source;      // "bundled" or the ranges file's name (without its folder)
+    QString source;      // the ranges file's name (without its folder); empty for the bundled ranges
     QString signal;      // what the ranges apply to
     QString notAssessed; // what was not assessed and why; empty when assessed
 };
