@@ -23,6 +23,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
+#include <QRegularExpression>
 #include <QTextDocument>
 #include <QTimer>
 #include <QUrl>
@@ -174,7 +175,9 @@ QString dynamicSummary(const Model& model, const JobResult& result, int& tables)
             for (QString& cell : cells) {
                 cell = cell.toHtmlEscaped().replace(QStringLiteral(" ± "), nb + QStringLiteral("±") + nb);
             }
-            cells[1].replace(QLatin1Char(' '), nb); // "span 330-385 m" on one line
+            // "span 330–385 m" on one line, ranges with a dash as in the rest of the report
+            cells[1].replace(QLatin1Char(' '), nb).replace(QRegularExpression(QStringLiteral("(\\d)-(\\d)")),
+                                                           QStringLiteral("\\1–\u2060\\2")); // joined: no break after the dash
             html += row(cells);
         }
         html += QStringLiteral("</table><p>%1</p>")
