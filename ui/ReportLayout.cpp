@@ -13,19 +13,20 @@
 #include <QTextFrame>
 #include <QTextLayout>
 #include <QTextTable>
-
 #include <cmath>
 
 namespace catenary::ui::report {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("ReportWriter", text); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ReportWriter", text);
+}
 
 constexpr double kMarginMm = 20.0; // all four sides; the header and footer lie in the margins
 constexpr int kFigureType = QTextFormat::UserObject + 1;
 constexpr int kFigureIndex = QTextFormat::UserProperty + 1;
-constexpr int kFigureWidth = QTextFormat::UserProperty + 2;  // device pixels of the writer
+constexpr int kFigureWidth = QTextFormat::UserProperty + 2; // device pixels of the writer
 constexpr int kFigureHeight = QTextFormat::UserProperty + 3;
 constexpr int kKeepWithNext = QTextFormat::UserProperty + 4; // a block format's: on the page of what follows
 constexpr double kSlack = 1.0;                               // device pixels (1/1200 in)
@@ -49,7 +50,8 @@ QSizeF figureSize(const Figure& figure, const QSizeF& body) {
     if (figure.chart) {
         return QSizeF(body.width(), body.width() * figure.layoutSize.height() / figure.layoutSize.width());
     }
-    return QSizeF(figure.image.size()).scaled(body.width(), kImageHeightShare * body.height(), Qt::KeepAspectRatio);
+    return QSizeF(figure.image.size())
+        .scaled(body.width(), kImageHeightShare * body.height(), Qt::KeepAspectRatio);
 }
 
 // Replaces each figure slot paragraph by its figure, centred, kept with its caption.
@@ -92,12 +94,12 @@ void joinAtSlashes(QTextDocument& document) {
 
 // A block or a table of the top level of the document, where it starts on the pages.
 struct FlowItem {
-    QTextBlock block;          // invalid for a table
+    QTextBlock block; // invalid for a table
     QTextTable* table = nullptr;
-    double top = 0.0;          // its first line, or the table's top
-    double contentTop = 0.0;   // its first line, or the table's first row below its header rows
-    bool keep = false;         // to be on the page of the next item
-    bool empty = false;        // a block without text (Qt puts one after each table)
+    double top = 0.0;        // its first line, or the table's top
+    double contentTop = 0.0; // its first line, or the table's first row below its header rows
+    bool keep = false;       // to be on the page of the next item
+    bool empty = false;      // a block without text (Qt puts one after each table)
 };
 
 double blockLineTop(const QTextDocument& document, const QTextBlock& block) {
@@ -114,8 +116,9 @@ std::vector<FlowItem> flowItems(const QTextDocument& document) {
             item.table = table;
             item.top = document.documentLayout()->frameBoundingRect(table).top();
             const int row = std::min(table->format().headerRowCount(), table->rows() - 1);
-            item.contentTop = row >= 0 ? blockLineTop(document, table->cellAt(row, 0).firstCursorPosition().block())
-                                       : item.top;
+            item.contentTop =
+                row >= 0 ? blockLineTop(document, table->cellAt(row, 0).firstCursorPosition().block())
+                         : item.top;
         } else if (it.currentBlock().isValid()) {
             item.block = it.currentBlock();
             item.top = item.contentTop = blockLineTop(document, item.block);
@@ -198,8 +201,8 @@ private:
         m_painter.setPen(QColor(80, 80, 80));
         const QRectF& b = m_geometry.body;
         const double gap = 0.35 * m_geometry.margin;
-        m_painter.drawText(QRectF(b.left(), 0, b.width(), m_geometry.margin - gap), Qt::AlignLeft | Qt::AlignBottom,
-                           m_header);
+        m_painter.drawText(QRectF(b.left(), 0, b.width(), m_geometry.margin - gap),
+                           Qt::AlignLeft | Qt::AlignBottom, m_header);
         m_painter.drawLine(QPointF(b.left(), m_geometry.margin - 0.7 * gap),
                            QPointF(b.right(), m_geometry.margin - 0.7 * gap));
         m_painter.drawText(QRectF(b.left(), b.bottom() + gap, b.width(), m_geometry.margin - gap),
@@ -217,13 +220,16 @@ private:
 
 } // namespace
 
-QString figureSlot(std::size_t index) { return QStringLiteral("@@figure %1@@").arg(index); }
+QString figureSlot(std::size_t index) {
+    return QStringLiteral("@@figure %1@@").arg(index);
+}
 
 QSizeF FigureObjects::intrinsicSize(QTextDocument*, int, const QTextFormat& format) {
     return QSizeF(format.doubleProperty(kFigureWidth), format.doubleProperty(kFigureHeight));
 }
 
-void FigureObjects::drawObject(QPainter* painter, const QRectF& rect, QTextDocument*, int, const QTextFormat& format) {
+void FigureObjects::drawObject(QPainter* painter, const QRectF& rect, QTextDocument*, int,
+                               const QTextFormat& format) {
     const int index = format.intProperty(kFigureIndex);
     if (index < 0 || index >= static_cast<int>(m_figures.size())) {
         return;
@@ -238,8 +244,8 @@ void FigureObjects::drawObject(QPainter* painter, const QRectF& rect, QTextDocum
     painter->restore();
 }
 
-void paintDocument(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures, FigureObjects& objects,
-                   const QString& header) {
+void paintDocument(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures,
+                   FigureObjects& objects, const QString& header) {
     const PageGeometry geometry = geometryOf(writer);
     document.documentLayout()->setPaintDevice(&writer); // measured with the device it is painted on
     document.setUseDesignMetrics(true);

@@ -9,7 +9,6 @@
 #include <QObject>
 #include <QString>
 #include <QTextObjectInterface>
-
 #include <vector>
 
 class QPdfWriter;

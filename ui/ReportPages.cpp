@@ -8,11 +8,11 @@
 #include <QAbstractAxis>
 #include <QAbstractSeries>
 #include <QAreaSeries>
-#include <QLineSeries>
 #include <QChart>
 #include <QCoreApplication>
 #include <QGraphicsSimpleTextItem>
 #include <QLegend>
+#include <QLineSeries>
 #include <QValueAxis>
 #include <QXYSeries>
 #include <algorithm>
@@ -28,9 +28,11 @@ QString tr(const char* text) {
 }
 
 constexpr double kFigureWidthMm = 170.0; // the width of the page's body (A4 less 20 mm margins)
-constexpr double kChartAspect = 0.58;     // height / width of a chart figure: two a page with captions
+constexpr double kChartAspect = 0.58;    // height / width of a chart figure: two a page with captions
 
-QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
+QString num(double value, int decimals) {
+    return QString::number(value, 'f', decimals);
+}
 
 QString chartCaption(ResultChart which, const Model& model) {
     switch (which) {
@@ -139,8 +141,9 @@ QString coincidentNote(const ChartView& chart) {
             }
         }
     }
-    return pairs.isEmpty() ? QString()
-                           : tr("Drawn over one another (the same values): %1.").arg(pairs.join(QStringLiteral("; ")));
+    return pairs.isEmpty()
+               ? QString()
+               : tr("Drawn over one another (the same values): %1.").arg(pairs.join(QStringLiteral("; ")));
 }
 
 // The fewest decimals that write every multiple of `step` exactly (7.5: one, 0.02: two).
@@ -200,12 +203,14 @@ void fitAxes(ChartView& chart) {
             x->setTickInterval(step);
             x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor(step)));
         } else if (x->tickType() == QValueAxis::TicksFixed && x->tickCount() > 1) {
-            x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor((x->max() - x->min()) / (x->tickCount() - 1))));
+            x->setLabelFormat(
+                QStringLiteral("%.%1f").arg(decimalsFor((x->max() - x->min()) / (x->tickCount() - 1))));
         }
     }
     auto* y = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Vertical).value(0));
     if (y && y->tickType() == QValueAxis::TicksFixed && y->tickCount() > 1 && y->max() > y->min()) {
-        y->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsFor((y->max() - y->min()) / (y->tickCount() - 1))));
+        y->setLabelFormat(
+            QStringLiteral("%.%1f").arg(decimalsFor((y->max() - y->min()) / (y->tickCount() - 1))));
     }
 }
 
@@ -297,8 +302,8 @@ std::vector<Figure> reportFigures(const Model& model, const JobResult& result, c
         fitAxes(*chart);
         QStringList notes{chartNote(which, result), coincidentNote(*chart), shortenLegend(*chart)};
         notes.removeAll(QString());
-        figures.push_back({std::move(chart), QImage(), chartCaption(which, model), notes.join(QStringLiteral("<br>")),
-                           layout});
+        figures.push_back({std::move(chart), QImage(), chartCaption(which, model),
+                           notes.join(QStringLiteral("<br>")), layout});
     }
     if (!options.view3D.isNull()) {
         const UpliftFrame frame = maxUpliftFrame(result);
@@ -333,7 +338,8 @@ QString figuresHtml(const std::vector<Figure>& figures, bool withSlots) {
     return html;
 }
 
-void paintReport(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures, const QString& header) {
+void paintReport(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures,
+                 const QString& header) {
     FigureObjects objects(figures);
     paintDocument(writer, document, figures, objects, header);
 }

@@ -29,7 +29,7 @@ struct Figure {
     QImage image;                     // a picture (the 3D view)
     QString caption;                  // without "Figure N:"
     QString note;                     // printed under the caption, off the data (statistics)
-    QSize layoutSize;                 // of the chart, in pixels of its screen: its text prints at its point size
+    QSize layoutSize; // of the chart, in pixels of its screen: its text prints at its point size
 };
 
 // The figures of the report in order: the result charts with data, then the 3D view (when a
@@ -42,7 +42,8 @@ QString figuresHtml(const std::vector<Figure>& figures, bool withSlots);
 
 // Lays out `document` (the report's HTML with the figure slots) for the pages of `writer` (A4)
 // and paints every page with `header` at the top.
-void paintReport(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures, const QString& header);
+void paintReport(QPdfWriter& writer, QTextDocument& document, std::vector<Figure>& figures,
+                 const QString& header);
 
 } // namespace report
 } // namespace catenary::ui

@@ -3,7 +3,6 @@
 #include "AssessmentRun.h"
 #include "ReportTables.h"
 #include "ReportWriter.h"
-
 #include "post/AssessmentCase.h"
 #include "run/Job.h"
 #include "util/Units.h"
@@ -12,7 +11,6 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QStringList>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,9 +19,15 @@ namespace catenary::ui::report {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("ReportWriter", text); }
-QString qs(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
-QString num(double value, int decimals) { return QString::number(value, 'f', decimals); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ReportWriter", text);
+}
+QString qs(const std::string& text) {
+    return QString::fromStdString(text).toHtmlEscaped();
+}
+QString num(double value, int decimals) {
+    return QString::number(value, 'f', decimals);
+}
 
 // "a", "a and b", "a, b and c".
 QString listed(const QStringList& items) {
@@ -58,8 +62,9 @@ QString verdictText(const AssessmentOutcome& outcome) {
     QStringList failed;
     for (const post::AssessmentRow& r : a.rows) {
         if (!r.pass) {
-            failed << tr("%1 of %2: %3, accepted %4").arg(quantityName(r.quantity), qs(r.pantograph),
-                                                         formatAssessedValue(r), formatRange(r));
+            failed << tr("%1 of %2: %3, accepted %4")
+                          .arg(quantityName(r.quantity), qs(r.pantograph), formatAssessedValue(r),
+                               formatRange(r));
         }
     }
     if (a.pass()) {
@@ -80,7 +85,8 @@ QString trainText(const Model& model) {
     }
     QStringList pantographs;
     for (const PantographSpec& p : model.train.pantographs) {
-        pantographs << tr("%1 (model %2, offset %3 m)").arg(qs(p.name), qs(p.model), QString::number(p.offset, 'g', 6));
+        pantographs << tr("%1 (model %2, offset %3 m)")
+                           .arg(qs(p.name), qs(p.model), QString::number(p.offset, 'g', 6));
     }
     return tr("%1 km/h; %2: %3")
         .arg(num(kmPerHourFromMetresPerSecond(model.train.speed), 1),
@@ -96,7 +102,8 @@ QString contactText(const JobResult& result) {
                      .arg(qs(p.name), num(s.mean, 1), num(s.std, 1), num(s.statMax, 1), num(s.statMin, 1),
                           num(p.contactLossPercent, 2));
     }
-    lines << tr("largest uplift at a contact-wire support: %1 mm").arg(num(1000.0 * result.contact->maxUpliftAtSupports, 1));
+    lines << tr("largest uplift at a contact-wire support: %1 mm")
+                 .arg(num(1000.0 * result.contact->maxUpliftAtSupports, 1));
     // a value and its unit, and a symbol and its value, on one line
     static const QRegularExpression unit(QStringLiteral("(\\d) (N|%|mm)(?!\\w)|(Fm|σ|3σ) (?=[-\\d])"));
     return lines.join(QStringLiteral("<br>")).replace(unit, QStringLiteral("\\1\\3\u00a0\\2"));
@@ -154,7 +161,8 @@ QString lineExtent(const Model& model) {
 
 AssessmentOutcome assessForReport(const Model& model, const JobResult& result, const ReportOptions& options) {
     AssessmentOutcome outcome;
-    outcome.source = options.rangesFile.isEmpty() ? QString() : QFileInfo(options.rangesFile).fileName().toHtmlEscaped();
+    outcome.source =
+        options.rangesFile.isEmpty() ? QString() : QFileInfo(options.rangesFile).fileName().toHtmlEscaped();
     if (!result.contact || result.contact->pantographs.empty()) {
         outcome.notAssessed = model.train.pantographs.empty() || !result.dynamics
                                   ? tr("Not assessed: the run is a static analysis without a train passing.")
@@ -187,18 +195,20 @@ QString summaryHtml(const Model& model, const JobResult& result, const Assessmen
                     const QString& modelFile) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Summary"));
     html += tableStart();
-    html += keyRow(tr("Model"), qs(model.name) + (modelFile.isEmpty() ? QString()
-                                                                       : tr(" (file %1)").arg(modelFile.toHtmlEscaped())));
+    html += keyRow(tr("Model"),
+                   qs(model.name) +
+                       (modelFile.isEmpty() ? QString() : tr(" (file %1)").arg(modelFile.toHtmlEscaped())));
     html += keyRow(tr("Line"), lineExtent(model));
     html += keyRow(tr("Train"), trainText(model));
     if (result.contact && !result.contact->pantographs.empty()) {
         const post::PantographAnalysis& first = result.contact->pantographs.front();
-        const QString band = model.analysis.filters.empty()
-                                 ? tr("unfiltered")
-                                 : tr("filtered %1–%2 Hz")
-                                       .arg(model.analysis.filters.front().low)
-                                       .arg(model.analysis.filters.front().high);
-        html += keyRow(tr("Analysis section"), tr("x = %1 to %2 m; contact force %3").arg(num(first.from, 1), num(first.to, 1), band));
+        const QString band = model.analysis.filters.empty() ? tr("unfiltered")
+                                                            : tr("filtered %1–%2 Hz")
+                                                                  .arg(model.analysis.filters.front().low)
+                                                                  .arg(model.analysis.filters.front().high);
+        html +=
+            keyRow(tr("Analysis section"),
+                   tr("x = %1 to %2 m; contact force %3").arg(num(first.from, 1), num(first.to, 1), band));
         html += keyRow(tr("Contact force"), contactText(result));
     }
     if (outcome.assessment) {
@@ -206,7 +216,7 @@ QString summaryHtml(const Model& model, const JobResult& result, const Assessmen
                                                    .arg(outcome.ranges, fromFile(outcome),
                                                         qs(outcome.assessment->caseName), outcome.signal));
     }
-    const QString colour = !outcome.assessment        ? QStringLiteral("#f0f0f0")
+    const QString colour = !outcome.assessment          ? QStringLiteral("#f0f0f0")
                            : outcome.assessment->pass() ? QStringLiteral("#c8f0c8")
                                                         : QStringLiteral("#ffc8c8");
     html += keyRow(tr("Verdict"), QStringLiteral("<b>%1</b>").arg(verdictText(outcome)), colour);
@@ -220,16 +230,19 @@ QString assessmentHtml(const AssessmentOutcome& outcome, int& tables) {
     }
     html += QStringLiteral("<p>%1</p>")
                 .arg(tr("Ranges: %1%2, case %3. Signal: %4.")
-                         .arg(outcome.ranges, fromFile(outcome), qs(outcome.assessment->caseName), outcome.signal));
+                         .arg(outcome.ranges, fromFile(outcome), qs(outcome.assessment->caseName),
+                              outcome.signal));
     html += tableCaption(tables, tr("Assessment of the contact force against the accepted ranges"));
-    html += tableStart() +
-            tableRow({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"), tr("Result")}, true);
+    html +=
+        tableStart() +
+        tableRow({tr("Pantograph"), tr("Quantity"), tr("Value"), tr("Accepted range"), tr("Result")}, true);
     for (const post::AssessmentRow& r : outcome.assessment->rows) {
-        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
-                               "<td align=\"center\" bgcolor=\"%5\"><b>%6</b></td></tr>")
-                    .arg(qs(r.pantograph), quantityName(r.quantity), formatAssessedValue(r), formatRange(r),
-                         r.pass ? QStringLiteral("#c8f0c8") : QStringLiteral("#ffc8c8"),
-                         r.pass ? tr("pass") : tr("fail"));
+        html +=
+            QStringLiteral("<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+                           "<td align=\"center\" bgcolor=\"%5\"><b>%6</b></td></tr>")
+                .arg(qs(r.pantograph), quantityName(r.quantity), formatAssessedValue(r), formatRange(r),
+                     r.pass ? QStringLiteral("#c8f0c8") : QStringLiteral("#ffc8c8"),
+                     r.pass ? tr("pass") : tr("fail"));
     }
     return html + QStringLiteral("</table><p><b>%1</b></p>").arg(verdictText(outcome));
 }

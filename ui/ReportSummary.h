@@ -6,7 +6,6 @@
 #include "post/Assessment.h"
 
 #include <QString>
-
 #include <optional>
 #include <string>
 

@@ -91,10 +91,11 @@ struct PageFill {
     bool startsWithCaption = false; // a figure's caption away from its figure
 };
 std::vector<PageFill> pageFills(const QString& pdf) {
-    const QString html = tool(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), pdf, QStringLiteral("-")});
+    const QString html =
+        tool(QStringLiteral("pdftotext"), {QStringLiteral("-bbox"), pdf, QStringLiteral("-")});
     const QRegularExpression pageTag(QStringLiteral("<page width=\"([\\d.]+)\" height=\"([\\d.]+)\">"));
-    const QRegularExpression wordTag(
-        QStringLiteral("<word xMin=\"[\\d.]+\" yMin=\"([\\d.]+)\" xMax=\"[\\d.]+\" yMax=\"([\\d.]+)\">([^<]*)</word>"));
+    const QRegularExpression wordTag(QStringLiteral(
+        "<word xMin=\"[\\d.]+\" yMin=\"([\\d.]+)\" xMax=\"[\\d.]+\" yMax=\"([\\d.]+)\">([^<]*)</word>"));
     std::vector<PageFill> pages;
     const QStringList parts = html.split(QStringLiteral("</page>"));
     for (const QString& part : parts) {
@@ -175,7 +176,8 @@ TEST(ReportTest, VectorChartsTablesTitleBlockAndDescription) {
     }
     // the description in full, before the model's tables and the figures
     EXPECT_TRUE(text.contains(QStringLiteral("SECOND PARAGRAPH: the end of the description.")));
-    EXPECT_LT(text.indexOf(QStringLiteral("Description of the model")), text.indexOf(QStringLiteral("Table 1:")));
+    EXPECT_LT(text.indexOf(QStringLiteral("Description of the model")),
+              text.indexOf(QStringLiteral("Table 1:")));
     EXPECT_TRUE(text.contains(QStringLiteral("Page 1 of")));
 }
 
@@ -284,12 +286,14 @@ TEST(ReportTest, NoTitleBlockAndNotAssessedInWords) {
     const QString text = document.toPlainText();
     EXPECT_FALSE(text.contains(QStringLiteral("Revision")));
     EXPECT_FALSE(text.contains(QStringLiteral("(not saved)")));
-    EXPECT_TRUE(text.contains(QStringLiteral("Not assessed against the EN 50318:2002 reference results (accepted "
-                                             "ranges): they are given for 250 km/h and 300 km/h; this run is at "
-                                             "320.0 km/h.")))
+    EXPECT_TRUE(
+        text.contains(QStringLiteral("Not assessed against the EN 50318:2002 reference results (accepted "
+                                     "ranges): they are given for 250 km/h and 300 km/h; this run is at "
+                                     "320.0 km/h.")))
         << text.left(3000).toStdString();
     EXPECT_FALSE(text.contains(QStringLiteral("choose")));
-    EXPECT_FALSE(text.contains(QStringLiteral("Assessment of the contact force against the accepted ranges")));
+    EXPECT_FALSE(
+        text.contains(QStringLiteral("Assessment of the contact force against the accepted ranges")));
 }
 
 TEST(DxfExportTest, MetresAndTitleBlock) {
