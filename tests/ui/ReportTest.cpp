@@ -275,6 +275,36 @@ TEST(ReportTest, ClientReadyText) {
     }
 }
 
+// A table broken over pages repeats its header row at the top of the next page, and a row is
+// never split (each row on one page).
+TEST(ReportTest, TableHeaderRepeatsAfterAPageBreak) {
+    ASSERT_TRUE(havePoppler());
+    JobResult result = *runOnce();
+    for (int i = 0; i < 150; ++i) {
+        result.warnings.push_back({"/train/speed_km_h", "warning row " + std::to_string(i) + " of many"});
+    }
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    ASSERT_TRUE(writeReport(pdf, projectModel(), result, ReportOptions{}));
+    const QStringList pages = pdfText(pdf).split(QLatin1Char('\f'));
+    int broken = 0;
+    for (const QString& page : pages) {
+        const qsizetype row = page.indexOf(QStringLiteral("warning row "));
+        if (row < 0) {
+            continue;
+        }
+        const qsizetype header = page.indexOf(QRegularExpression(QStringLiteral("Field +Warning")));
+        EXPECT_GE(header, 0) << page.left(400).toStdString();
+        EXPECT_LT(header, row);
+        ++broken;
+    }
+    EXPECT_GE(broken, 2); // the table spans pages
+    const QString text = pages.join(QString());
+    for (int i = 0; i < 150; ++i) {
+        EXPECT_EQ(text.count(QStringLiteral("warning row %1 of many").arg(i)), 1) << i;
+    }
+}
+
 // Without a "project" no title block (no row of dashes); a speed the ranges have no case for
 // is said so, not asked of the reader.
 TEST(ReportTest, NoTitleBlockAndNotAssessedInWords) {
