@@ -119,13 +119,15 @@ UniformitySampling uniformitySampling(const Mesh& mesh, double target, int maxPo
     }
     UniformitySampling s;
     if (whole && gcd > 0) {
+        // `unit` divided in `parts`: as many as reach `target`, as few as `maxPoints` asks
         const double unit = 1e-3 * static_cast<double>(gcd);
-        const double spacing = unit / std::ceil(unit / target - 1e-9);
-        const double points = std::round(longest / spacing);
-        if (points <= maxPoints) {
+        const double units = std::round(longest / unit);
+        const double parts = std::min(std::ceil(unit / target - 1e-9), std::floor(maxPoints / units));
+        if (parts >= 1.0) {
+            const double spacing = unit / parts;
             // a hair above the spacing: staticElasticity's ceil(length / spacing) is then exactly
             // the whole number of spacings, not one more from rounding
-            return {spacing * (1.0 + 1e-9), static_cast<int>(points), true};
+            return {spacing * (1.0 + 1e-9), static_cast<int>(units * parts), true};
         }
     }
     s.maxPoints = maxPoints;
@@ -134,11 +136,20 @@ UniformitySampling uniformitySampling(const Mesh& mesh, double target, int maxPo
     return s;
 }
 
-ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, const StaticResult& statics) {
-    const UniformitySampling sampling = uniformitySampling(mesh);
-    Mesh copy = mesh;
-    const std::vector<ElasticityCurve> curves =
-        staticElasticity(model, copy, statics, sampling.spacing, sampling.maxPoints);
+ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, const StaticResult& statics,
+                                         const std::vector<ElasticityCurve>& runCurves) {
+    // Each sample is one solve with the whole band: samples x nodes stays below kWork (about
+    // 1 s on the 22-span etalon); a line too long for a sample on each support and mid-span
+    // within it keeps the run's own curves.
+    constexpr double kWork = 1e8;
+    const int maxPoints = static_cast<int>(
+        std::clamp(kWork / std::max(1.0, static_cast<double>(mesh.nodes.size())), 1.0, 5000.0));
+    const UniformitySampling sampling = uniformitySampling(mesh, 1.0, maxPoints);
+    std::vector<ElasticityCurve> curves = runCurves;
+    if (sampling.aligned) {
+        Mesh copy = mesh;
+        curves = staticElasticity(model, copy, statics, sampling.spacing, sampling.maxPoints);
+    }
     std::vector<CurveSupports> supports; // in the order of staticElasticity: the contact wires of the mesh
     double maxOffset = 0.0;
     for (const MeshWire& w : mesh.wires) {
@@ -158,7 +169,12 @@ ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, c
     }
     ElasticityUniformity result =
         elasticityUniformity(curves, supports, model.analysis.from, model.analysis.to);
-    result.sampleSpacing = sampling.aligned ? sampling.spacing / (1.0 + 1e-9) : sampling.spacing;
+    result.sampleSpacing = 0.0;
+    for (const ElasticityCurve& c : curves) {
+        for (std::size_t i = 1; i < c.x.size(); ++i) {
+            result.sampleSpacing = std::max(result.sampleSpacing, c.x[i] - c.x[i - 1]);
+        }
+    }
     result.maxSampleOffset = maxOffset;
     result.supportsSampled = maxOffset <= kOnSupport;
     return result;

@@ -62,9 +62,11 @@ ElasticityUniformity elasticityUniformity(const std::vector<ElasticityCurve>& cu
                                           std::optional<double> to = std::nullopt);
 
 // The sampling of staticElasticity that places a sample on every support and mid-span of every
-// contact wire: a spacing (m) dividing every such distance from the wire's start, at most
-// `target` (m), when such a spacing needs at most `maxPoints` samples per wire; otherwise the
-// spacing of `maxPoints` samples on the longest wire (aligned = false).
+// contact wire: a spacing (m) dividing every such distance from the wire's start (in whole
+// millimetres), at most `target` (m) or coarser where more than `maxPoints` samples per wire
+// would be needed; when even the supports and mid-spans alone need more, or a distance is not a
+// whole number of millimetres, the spacing of `maxPoints` samples on the longest wire
+// (aligned = false).
 struct UniformitySampling {
     double spacing = 0.0; // m
     int maxPoints = 0;
@@ -73,7 +75,11 @@ struct UniformitySampling {
 UniformitySampling uniformitySampling(const Mesh& mesh, double target = 1.0, int maxPoints = 5000);
 
 // The elasticity curves of `statics` on uniformitySampling(mesh) and their uniformity per span
-// (the analysis section of the model). `mesh` is copied: staticElasticity may touch it.
-ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, const StaticResult& statics);
+// (the analysis section of the model). The samples are bounded by the mesh size (samples x
+// nodes <= 1e8); when they cannot be aligned within that, `runCurves` (the run's own curves,
+// JobResult::elasticity) are used and maxSampleOffset says how far a support or mid-span is from
+// a sample. `mesh` is copied: staticElasticity may touch it.
+ElasticityUniformity uniformityOfStatics(const Model& model, const Mesh& mesh, const StaticResult& statics,
+                                         const std::vector<ElasticityCurve>& runCurves);
 
 } // namespace catenary::post

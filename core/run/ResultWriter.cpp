@@ -458,7 +458,8 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                                      {"static_spans.csv", spansCsv(model, result)},
                                      {"static_supports.csv", supportsCsv(model, result)},
                                      {"static_elasticity.csv", elasticityCsv(result)}};
-    const post::ElasticityUniformity uniformity = post::uniformityOfStatics(model, result.mesh, result.statics);
+    const post::ElasticityUniformity uniformity =
+        post::uniformityOfStatics(model, result.mesh, result.statics, result.elasticity);
     summary["elasticity_uniformity"] = uniformityJson(model, uniformity);
     files.push_back({"elasticity_uniformity.csv", uniformityCsv(uniformity)});
     if (model.geometryDeviations) {

@@ -98,6 +98,12 @@ TEST(ElasticityUniformity, SamplingPlacesASampleOnEverySupportAndMidSpan) {
     EXPECT_EQ(s.maxPoints, 112);
     EXPECT_NEAR(s.spacing, 27.5 / 28.0, 1e-9);
     EXPECT_EQ(static_cast<int>(std::ceil(110.0 / s.spacing)), 112); // as staticElasticity counts them
+    // at most 10 samples: each 27.5 m in two, still on every support and mid-span
+    const UniformitySampling few = uniformitySampling(mesh, 1.0, 10);
+    EXPECT_TRUE(few.aligned);
+    EXPECT_EQ(few.maxPoints, 8);
+    EXPECT_NEAR(few.spacing, 13.75, 1e-6);
+    EXPECT_FALSE(uniformitySampling(mesh, 1.0, 3).aligned); // fewer than the 4 supports and mid-spans
     // a support off the millimetre grid: the longest wire in maxPoints samples
     mesh.sectionSupportX = {{0.0, 55.0004, 110.0}};
     const UniformitySampling off = uniformitySampling(mesh, 1.0, 5000);
@@ -115,7 +121,7 @@ TEST(ElasticityUniformity, TautStringOnFixedSupports) {
     Mesh mesh = buildMesh(model);
     const StaticResult statics = solveStatics(model, mesh);
     ASSERT_TRUE(statics.converged) << statics.message;
-    const ElasticityUniformity u = uniformityOfStatics(model, mesh, statics);
+    const ElasticityUniformity u = uniformityOfStatics(model, mesh, statics, {});
     EXPECT_TRUE(u.supportsSampled);
     EXPECT_NEAR(u.sampleSpacing, 1.0, 1e-9);
     ASSERT_EQ(u.spans.size(), 2u);
@@ -129,4 +135,22 @@ TEST(ElasticityUniformity, TautStringOnFixedSupports) {
             << span;
         EXPECT_NEAR(s.u, 1.0, 1e-9);
     }
+}
+
+// Supports off the millimetre grid: the run's own curves are used, and the summary says how far
+// the supports and mid-spans are from their nearest samples.
+TEST(ElasticityUniformity, OffGridSupportsKeepTheRunsCurvesAndSayHowFarOff) {
+    Model model = test::singleWire();
+    model.sections[0].spanLengths = {30.0004, 20.0};
+    Mesh mesh = buildMesh(model);
+    const StaticResult statics = solveStatics(model, mesh);
+    ASSERT_TRUE(statics.converged) << statics.message;
+    const std::vector<ElasticityCurve> runCurves = staticElasticity(model, mesh, statics);
+    const ElasticityUniformity u = uniformityOfStatics(model, mesh, statics, runCurves);
+    EXPECT_FALSE(u.supportsSampled);
+    EXPECT_GT(u.maxSampleOffset, 0.0);
+    EXPECT_LE(u.maxSampleOffset, 0.5 * u.sampleSpacing + 1e-9);
+    EXPECT_NEAR(u.sampleSpacing, 50.0004 / 51, 1e-9); // staticElasticity: ceil(50.0004 / 1 m) steps
+    ASSERT_EQ(u.spans.size(), 2u);
+    EXPECT_EQ(u.spans[0].samples + u.spans[1].samples, 52); // the 52 samples, none on the middle support
 }
