@@ -10,6 +10,7 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QCoreApplication>
+#include <QGraphicsLayout>
 #include <QGraphicsSimpleTextItem>
 #include <QLegend>
 #include <QLineSeries>
@@ -82,6 +83,8 @@ void setReportFonts(ChartView& chart) {
     text.setPointSizeF(8.5);
     chart.chart()->setMargins(QMargins(2, 2, 2, 2)); // the page has its margins
     chart.chart()->setBackgroundRoundness(0.0);
+    chart.chart()->layout()->setContentsMargins(0, 0, 0, 0);
+    chart.chart()->legend()->setContentsMargins(0, 0, 0, 0);
     chart.chart()->setTitleFont(title);
     for (QAbstractAxis* axis : chart.chart()->axes()) {
         axis->setLabelsFont(text);
