@@ -29,6 +29,11 @@ QString num(double value, int decimals) {
     return QString::number(value, 'f', decimals);
 }
 
+// "250 km/h" on one line.
+QString caseText(const std::string& name) {
+    return qs(name).replace(QLatin1Char(' '), QChar(0x00a0));
+}
+
 // "a", "a and b", "a, b and c".
 QString listed(const QStringList& items) {
     if (items.size() < 2) {
@@ -70,13 +75,13 @@ QString verdictText(const AssessmentOutcome& outcome) {
     if (a.pass()) {
         return tr("Pass: all %1 assessed values are within their accepted ranges (case %2).")
             .arg(a.rows.size())
-            .arg(qs(a.caseName));
+            .arg(caseText(a.caseName));
     }
     return tr("Fail: %1 of the %2 assessed values %3 outside %4 accepted range (case %5): %6.")
         .arg(failed.size())
         .arg(a.rows.size())
         .arg(failed.size() == 1 ? tr("is") : tr("are"), failed.size() == 1 ? tr("its") : tr("their"),
-             qs(a.caseName), failed.join(QStringLiteral("; ")));
+             caseText(a.caseName), failed.join(QStringLiteral("; ")));
 }
 
 QString trainText(const Model& model) {
@@ -212,9 +217,10 @@ QString summaryHtml(const Model& model, const JobResult& result, const Assessmen
         html += keyRow(tr("Contact force"), contactText(result));
     }
     if (outcome.assessment) {
-        html += keyRow(tr("Assessed against"), tr("%1%2, case %3; %4")
-                                                   .arg(outcome.ranges, fromFile(outcome),
-                                                        qs(outcome.assessment->caseName), outcome.signal));
+        html +=
+            keyRow(tr("Assessed against"), tr("%1%2, case %3; %4")
+                                               .arg(outcome.ranges, fromFile(outcome),
+                                                    caseText(outcome.assessment->caseName), outcome.signal));
     }
     const QString colour = !outcome.assessment          ? QStringLiteral("#f0f0f0")
                            : outcome.assessment->pass() ? QStringLiteral("#c8f0c8")
@@ -230,7 +236,7 @@ QString assessmentHtml(const AssessmentOutcome& outcome, int& tables) {
     }
     html += QStringLiteral("<p>%1</p>")
                 .arg(tr("Ranges: %1%2, case %3. Signal: %4.")
-                         .arg(outcome.ranges, fromFile(outcome), qs(outcome.assessment->caseName),
+                         .arg(outcome.ranges, fromFile(outcome), caseText(outcome.assessment->caseName),
                               outcome.signal));
     html += tableCaption(tables, tr("Assessment of the contact force against the accepted ranges"));
     html +=
