@@ -410,8 +410,13 @@ private:
                 if (!appliesTo(d, span)) {
                     continue;
                 }
+                const WireSpec* upper = findWire(s, d.upperWire);
                 for (std::size_t q = 0; q < d.positions.size(); ++q) {
-                    entries.push_back({&d.lowerWire, d.positions[q], k, q});
+                    const bool hung = !upper || upper->role != WireRole::Stitch ||
+                                      stitchSupportOf(s, *upper, static_cast<int>(span), d.positions[q]);
+                    if (hung) { // a stitch dropper beside a support without a stitch wire is not hung
+                        entries.push_back({&d.lowerWire, d.positions[q], k, q});
+                    }
                 }
             }
             std::sort(entries.begin(), entries.end(), order);

@@ -1528,8 +1528,15 @@ TEST(ModelIOCrossField, StitchWires) {
     // a dropper outside the stitch wire of its support
     EXPECT_TRUE(failsWith(with(doc, "/sections/0/droppers/1/positions_m", {9.5}), "/sections/0/droppers/1/positions_m/0",
                           "is 9.5 m from support 1, outside the stitch wire 'SW' (it reaches 9 m"));
-    // beside a support without a stitch wire the dropper is not hung, wherever it is
+    // beside a support without a stitch wire the dropper is not hung, wherever it is, and the
+    // messenger may carry one there instead; beside a stitched support that is a duplicate
     EXPECT_NO_THROW(parseModel(with(doc, "/sections/0/wires/2/stitch_supports", {2}).dump()));
+    Json endDropper = doc;
+    endDropper["sections"][0]["droppers"].push_back(
+        Json::parse(R"({"upper_wire": "MW", "lower_wire": "CW", "positions_m": [4], "EA_N": 2e5, "spans": [0]})"));
+    EXPECT_NO_THROW(parseModel(endDropper.dump()));
+    endDropper["sections"][0]["droppers"][3]["spans"] = {1};
+    EXPECT_TRUE(failsWith(endDropper, "/sections/0/droppers/3/positions_m/0", "duplicate dropper at 4 m in span 1"));
     Json carried = doc;
     carried["sections"][0]["droppers"][1]["lower_wire"] = "SW";
     carried["sections"][0]["droppers"][1]["upper_wire"] = "MW";
