@@ -1,6 +1,7 @@
 #include "AssessmentPanel.h"
 
 #include "AssessmentRun.h"
+#include "DesignCriteriaPanel.h"
 #include "ModelDocument.h"
 
 #include "run/Job.h"
@@ -14,6 +15,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStackedWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -27,8 +29,27 @@ constexpr int kCaseFromSpeed = 0;
 
 AssessmentPanel::AssessmentPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
     setObjectName(QStringLiteral("assessmentPanel"));
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(4, 4, 4, 4);
+    // What the run is judged against: the simulator's validation ranges, or a design's criteria.
+    auto* modeBar = new QHBoxLayout;
+    m_mode = new QComboBox;
+    m_mode->setObjectName(QStringLiteral("assessmentMode"));
+    m_mode->addItem(tr("EN 50318 validation ranges (is the simulation valid?)"));
+    m_mode->addItem(tr("Design criteria, EN 50367 / EN 50119 (does the line meet them?)"));
+    modeBar->addWidget(new QLabel(tr("Judge against")));
+    modeBar->addWidget(m_mode);
+    modeBar->addStretch(1);
+    outer->addLayout(modeBar);
+    m_pages = new QStackedWidget;
+    outer->addWidget(m_pages, 1);
+    auto* rangesPage = new QWidget;
+    m_pages->addWidget(rangesPage);
+    m_design = new DesignCriteriaPanel(document);
+    m_pages->addWidget(m_design);
+    connect(m_mode, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+    auto* layout = new QVBoxLayout(rangesPage);
+    layout->setContentsMargins(0, 0, 0, 0);
     auto* bar = new QHBoxLayout;
     m_fileEdit = new QLineEdit;
     m_fileEdit->setObjectName(QStringLiteral("rangesFile"));
@@ -98,6 +119,10 @@ void AssessmentPanel::setCase(const QString& caseName) {
         m_case->setCurrentIndex(index);
     }
 }
+
+void AssessmentPanel::showDesignCriteria(bool design) { m_mode->setCurrentIndex(design ? 1 : 0); }
+
+bool AssessmentPanel::showsDesignCriteria() const { return m_mode->currentIndex() == 1; }
 
 QString AssessmentPanel::currentCase() const {
     return m_assessment ? qs(m_assessment->caseName) : QString();

@@ -1,5 +1,6 @@
 #pragma once
-// The assessment of a run with a train against accepted ranges (EN 50318 style): a ranges file
+// The assessment of a run with a train: against the design criteria of a line (the second page,
+// ui/DesignCriteriaPanel) or against accepted ranges (EN 50318 style): a ranges file
 // (the bundled EN 50318:2002 one by default, or one the user chooses), the case (from the train
 // speed or chosen), and a table of pantograph, quantity, value, accepted range and pass/fail.
 
@@ -11,11 +12,13 @@
 
 class QComboBox;
 class QLabel;
+class QStackedWidget;
 class QLineEdit;
 class QTableWidget;
 
 namespace catenary::ui {
 
+class DesignCriteriaPanel;
 class ModelDocument;
 
 class AssessmentPanel : public QWidget {
@@ -30,6 +33,11 @@ public:
     void setCase(const QString& caseName);
     QString currentCase() const; // the case used, empty when none
 
+    // The design-criteria page (post/DesignCriteria) instead of the ranges.
+    void showDesignCriteria(bool design);
+    bool showsDesignCriteria() const;
+    DesignCriteriaPanel* designCriteria() const { return m_design; }
+
     QTableWidget* table() const { return m_table; }
     const std::optional<post::Assessment>& assessment() const { return m_assessment; }
     const post::RangeSpec& ranges() const { return m_ranges; }
@@ -40,6 +48,9 @@ private:
     void updateTable();
 
     ModelDocument* m_document;
+    QComboBox* m_mode = nullptr;
+    QStackedWidget* m_pages = nullptr;
+    DesignCriteriaPanel* m_design = nullptr;
     post::RangeSpec m_ranges;
     QString m_rangesFile;
     QLineEdit* m_fileEdit = nullptr;

@@ -22,6 +22,18 @@ constexpr int kLeft = 58, kRight = 14, kTop = 30, kBottom = 34; // px, margins o
 const QColor kMessenger(30, 60, 140);
 const QColor kContact(150, 30, 30);
 const QColor kOther(90, 90, 90);
+const QColor kStitch(140, 50, 170);
+const QColor kAuxiliary(0, 130, 150);
+
+QColor wireColour(WireRole role) {
+    switch (role) {
+    case WireRole::Contact: return kContact;
+    case WireRole::Messenger: return kMessenger;
+    case WireRole::Stitch: return kStitch;
+    case WireRole::Auxiliary: return kAuxiliary;
+    }
+    return kOther;
+}
 const QColor kDropper(110, 110, 110);
 const QColor kSlack(240, 130, 0);
 const QColor kEnvelope(0, 150, 90);
@@ -434,10 +446,7 @@ void ElevationView::paintWires(QPainter& painter, const QSize& size, int frame) 
                          toPixel(low.x(), drawnZ(dropper.lowerNode, frame), size));
     }
     for (const MeshWire& wire : s.mesh->wires) {
-        const QColor colour = wire.role == WireRole::Contact     ? kContact
-                              : wire.role == WireRole::Messenger ? kMessenger
-                                                                 : kOther;
-        painter.setPen(QPen(colour, 1.8));
+        painter.setPen(QPen(wireColour(wire.role), 1.8));
         QPolygonF line;
         for (int node : wire.nodes) {
             line << toPixel(s.positions[static_cast<std::size_t>(node)].x(), drawnZ(node, frame), size);
@@ -499,6 +508,16 @@ void ElevationView::paintLegend(QPainter& painter, const QSize& size, int frame)
     std::vector<Key> keys = {{tr("messenger"), kMessenger, Qt::SolidLine},
                              {tr("contact wire"), kContact, Qt::SolidLine},
                              {tr("slack dropper"), kSlack, Qt::SolidLine}};
+    const auto has = [this](WireRole role) {
+        return m_scene->mesh && std::any_of(m_scene->mesh->wires.begin(), m_scene->mesh->wires.end(),
+                                            [role](const MeshWire& w) { return w.role == role; });
+    };
+    if (has(WireRole::Stitch)) {
+        keys.insert(keys.begin() + 1, {tr("stitch wire"), kStitch, Qt::SolidLine});
+    }
+    if (has(WireRole::Auxiliary)) {
+        keys.insert(keys.begin() + 1, {tr("auxiliary messenger"), kAuxiliary, Qt::SolidLine});
+    }
     if (m_scene->dynamics() && !m_scene->dynamics()->envelopes.empty()) {
         keys.push_back({tr("uplift envelope"), kEnvelope, Qt::DashLine});
     }

@@ -703,7 +703,7 @@ QStringList MainWindow::tabNames() {
             QStringLiteral("histogram"), QStringLiteral("spectrum"), QStringLiteral("uplift"),
             QStringLiteral("statistics"), QStringLiteral("compare"), QStringLiteral("compare-statistics"),
             QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope"),
-            QStringLiteral("elevation"), QStringLiteral("study")};
+            QStringLiteral("elevation"), QStringLiteral("study"), QStringLiteral("design")};
 }
 
 bool MainWindow::showTab(const QString& name) {
@@ -724,9 +724,10 @@ bool MainWindow::showTab(const QString& name) {
         m_tabs->setCurrentWidget(m_results);
         return true;
     }
-    if (key == QLatin1String("assessment")) {
+    if (key == QLatin1String("assessment") || key == QLatin1String("design")) {
         m_tabs->setCurrentWidget(m_results);
         m_results->showAssessment();
+        m_results->assessment()->showDesignCriteria(key == QLatin1String("design"));
         return true;
     }
     if (key == QLatin1String("study")) {
