@@ -276,22 +276,23 @@ std::string toMarkdown(const DesignAssessment& a) {
 
 std::string toJson(const DesignAssessment& a) {
     using Json = nlohmann::ordered_json;
-    const auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
     Json rows = Json::array();
     for (const CriterionResult& r : a.rows) {
-        rows.push_back({{"criterion", r.criterion},
-                        {"label", r.label},
-                        {"subject", r.subject},
-                        {"quantity", r.quantity},
-                        {"unit", r.unit},
-                        {"relation", r.relation},
-                        {"value", number(r.value)},
-                        {"limit", number(r.limit)},
-                        {"verdict", verdictName(r.verdict)},
-                        {"reason", r.reason},
-                        {"variant", r.variant},
-                        {"confidence", r.confidence},
-                        {"source", r.source}});
+        Json row = {{"criterion", r.criterion}, {"label", r.label}, {"subject", r.subject},
+                    {"quantity", r.quantity},   {"unit", r.unit},   {"relation", r.relation}};
+        // absent when there is none: the block goes into summary.json, which holds no null
+        if (std::isfinite(r.value)) {
+            row["value"] = r.value;
+        }
+        if (std::isfinite(r.limit)) {
+            row["limit"] = r.limit;
+        }
+        row["verdict"] = verdictName(r.verdict);
+        row["reason"] = r.reason;
+        row["variant"] = r.variant;
+        row["confidence"] = r.confidence;
+        row["source"] = r.source;
+        rows.push_back(std::move(row));
     }
     const Json out = {{"criteria", a.criteriaName},
                       {"supply", a.supply},

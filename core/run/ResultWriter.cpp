@@ -330,38 +330,49 @@ std::string elasticityCsv(const JobResult& r) {
     return csv.take();
 }
 
-json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+// Sets key to v when v is finite; summary.json holds no null or non-finite number.
+void setFinite(json& j, const char* key, double v) {
+    if (std::isfinite(v)) {
+        j[key] = v;
+    }
+}
 
 // The uniformity of the static elasticity per span (post/ElasticityUniformity), e in mm/N.
 json uniformityJson(const Model& model, const post::ElasticityUniformity& u) {
     json spans = json::array();
     for (const post::SpanUniformity& s : u.spans) {
-        spans.push_back({{"section", s.section},
-                         {"wire", s.wire},
-                         {"span", s.span},
-                         {"x_from_m", s.from},
-                         {"x_to_m", s.to},
-                         {"e_max_mm_per_N", 1000.0 * s.eMax},
-                         {"e_min_mm_per_N", 1000.0 * s.eMin},
-                         {"e_mean_mm_per_N", 1000.0 * s.eMean},
-                         {"u", s.u},
-                         {"ratio", finiteOrNull(s.ratio)},
-                         {"samples", s.samples},
-                         {"in_analysis", s.inAnalysis}});
+        json span = {{"section", s.section},
+                     {"wire", s.wire},
+                     {"span", s.span},
+                     {"x_from_m", s.from},
+                     {"x_to_m", s.to},
+                     {"e_max_mm_per_N", 1000.0 * s.eMax},
+                     {"e_min_mm_per_N", 1000.0 * s.eMin},
+                     {"e_mean_mm_per_N", 1000.0 * s.eMean},
+                     {"u", s.u},
+                     {"samples", s.samples},
+                     {"in_analysis", s.inAnalysis}};
+        setFinite(span, "ratio", s.ratio); // absent when e_min = 0
+        spans.push_back(std::move(span));
     }
-    return {{"definition", "u = (e_max - e_min) / (e_max + e_min), ratio = e_max / e_min, per span"},
-            {"confidence", "U"},
-            {"analysis_from_m", model.analysis.from ? json(*model.analysis.from) : json(nullptr)},
-            {"analysis_to_m", model.analysis.to ? json(*model.analysis.to) : json(nullptr)},
-            {"assessed_spans", u.assessedSpans},
-            {"worst_u", u.worstU},
-            {"mean_u", u.meanU},
-            {"worst_ratio", finiteOrNull(u.worstRatio)},
-            {"mean_ratio", finiteOrNull(u.meanRatio)},
-            {"sample_spacing_m", u.sampleSpacing},
-            {"supports_sampled", u.supportsSampled},
-            {"max_sample_offset_m", u.maxSampleOffset},
-            {"spans", spans}};
+    json j = {{"definition", "u = (e_max - e_min) / (e_max + e_min), ratio = e_max / e_min, per span"},
+              {"confidence", "U"},
+              {"assessed_spans", u.assessedSpans},
+              {"worst_u", u.worstU},
+              {"mean_u", u.meanU},
+              {"sample_spacing_m", u.sampleSpacing},
+              {"supports_sampled", u.supportsSampled},
+              {"max_sample_offset_m", u.maxSampleOffset},
+              {"spans", spans}};
+    if (model.analysis.from) {
+        j["analysis_from_m"] = *model.analysis.from;
+    }
+    if (model.analysis.to) {
+        j["analysis_to_m"] = *model.analysis.to;
+    }
+    setFinite(j, "worst_ratio", u.worstRatio);
+    setFinite(j, "mean_ratio", u.meanRatio);
+    return j;
 }
 
 std::string uniformityCsv(const post::ElasticityUniformity& u) {
@@ -459,7 +470,8 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                                      {"static_supports.csv", supportsCsv(model, result)},
                                      {"static_elasticity.csv", elasticityCsv(result)}};
     const post::ElasticityUniformity uniformity =
-        post::uniformityOfStatics(model, result.mesh, result.statics, result.elasticity);
+        result.uniformity ? *result.uniformity
+                          : post::uniformityOfStatics(model, result.mesh, result.statics, result.elasticity);
     summary["elasticity_uniformity"] = uniformityJson(model, uniformity);
     files.push_back({"elasticity_uniformity.csv", uniformityCsv(uniformity)});
     if (model.geometryDeviations) {

@@ -52,6 +52,21 @@ fs::path scratch(const std::string& name) {
 // Two pantographs at 160 km/h; both lose contact (0.67 % and 0.22 % of the time).
 const std::string kModel = std::string(CATENARY_SOURCE_DIR) + "/tests/csv/odd-names.json";
 
+// The JSON pointer of the first null in `node` (summary.json holds none), empty if none.
+std::string firstNull(const nlohmann::json& node, const std::string& path = "") {
+    if (node.is_null()) {
+        return path.empty() ? "/" : path;
+    }
+    for (auto it = node.begin(); node.is_structured() && it != node.end(); ++it) {
+        const std::string key = node.is_object() ? it.key() : std::to_string(std::distance(node.begin(), it));
+        const std::string bad = firstNull(*it, path + "/" + key);
+        if (!bad.empty()) {
+            return bad;
+        }
+    }
+    return "";
+}
+
 const nlohmann::json& rowOf(const nlohmann::json& assessment, const std::string& criterion) {
     for (const nlohmann::json& r : assessment["rows"]) {
         if (r["criterion"] == criterion) {
@@ -85,6 +100,7 @@ TEST(AssessCli, FailedCriterionExitsThreeAndWritesTheAssessment) {
     const nlohmann::json a = readJson(dir / "design_assessment.json");
     const nlohmann::json summary = readJson(dir / "summary.json");
     EXPECT_EQ(summary["design_criteria"], a);
+    EXPECT_EQ(firstNull(summary), ""); // also with a criterion not assessed (no limit, no value)
     EXPECT_EQ(a["supply"], "ac");
     EXPECT_DOUBLE_EQ(a["speed_km_h"].get<double>(), 160.0);
     EXPECT_FALSE(a["passed"].get<bool>());
@@ -109,6 +125,8 @@ TEST(AssessCli, DcLimitsNeedAVariant) {
     ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 3) << r.out;
     nlohmann::json upper = rowOf(readJson(dir / "design_assessment.json"), "mean_force_upper");
     EXPECT_EQ(upper["verdict"], "not assessed");
+    EXPECT_FALSE(upper.contains("limit"));
+    EXPECT_EQ(firstNull(readJson(dir / "summary.json")), "");
     EXPECT_NE(upper["reason"].get<std::string>().find("choose a variant"), std::string::npos);
     r = cli("assess " + kModel + " --criteria en50367-design --supply dc-3kv --variant ocs --out " +
             dir.string() + " --quiet");

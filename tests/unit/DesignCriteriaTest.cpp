@@ -199,7 +199,8 @@ TEST(DesignCriteria, TablesCarryVerdictConfidenceAndReason) {
     EXPECT_EQ(j["supply"], "dc-3kv");
     EXPECT_EQ(j["rows"][0]["criterion"], "mean_force_upper");
     EXPECT_EQ(j["rows"][0]["verdict"], "not assessed");
-    EXPECT_TRUE(j["rows"][0]["limit"].is_null());
+    EXPECT_FALSE(j["rows"][0].contains("limit")); // no null: the block also goes into summary.json
+    EXPECT_TRUE(j["rows"][0].contains("value"));
     EXPECT_EQ(j["counts"]["not_assessed"], a.count(Verdict::NotAssessed));
     const std::string md = toMarkdown(a);
     EXPECT_NE(md.find("not assessed: conflicting limits"), std::string::npos) << md;
