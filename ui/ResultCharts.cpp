@@ -74,6 +74,31 @@ void fillDroppers(ChartView* chart, const JobResult* result, bool forces) {
     }
 }
 
+void markLine(ChartView* chart, const Mesh& mesh);
+
+// The uniformity of the elasticity over the analysis spans, and the least uniform span.
+QString uniformityText(const post::ElasticityUniformity& u) {
+    const post::SpanUniformity* worst = nullptr;
+    for (const post::SpanUniformity& span : u.spans) {
+        if (span.inAnalysis && (!worst || span.u > worst->u)) {
+            worst = &span;
+        }
+    }
+    if (!worst) {
+        return QString();
+    }
+    QString text = tr("uniformity u = (e_max − e_min)/(e_max + e_min), %1 analysis span(s): mean %2\n"
+                      "least uniform: span %3 (%4), u %5, e_max %6 mm/N, e_min %7 mm/N")
+                       .arg(u.assessedSpans)
+                       .arg(u.meanU, 0, 'f', 3)
+                       .arg(worst->span)
+                       .arg(qs(worst->wire))
+                       .arg(worst->u, 0, 'f', 3)
+                       .arg(1000.0 * worst->eMax, 0, 'f', 3)
+                       .arg(1000.0 * worst->eMin, 0, 'f', 3);
+    return text;
+}
+
 void fillElasticity(ChartView* chart, const JobResult* result) {
     if (!result) {
         return;
@@ -84,6 +109,11 @@ void fillElasticity(ChartView* chart, const JobResult* result) {
             points.append(QPointF(c.x[i], 1000.0 * c.elasticity[i]));
         }
         chart->addSeries(qs(c.wire), points);
+    }
+    markLine(chart, result->mesh);
+    chart->setYFromZero(true);
+    if (result->uniformity) {
+        chart->setNote(uniformityText(*result->uniformity));
     }
 }
 

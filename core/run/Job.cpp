@@ -53,6 +53,11 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
         }
         result.elasticity = staticElasticity(model, result.mesh, result.statics);
     }
+    try { // after a reuse too: the analysis section, which selects the spans, may have changed
+        result.uniformity = post::uniformityOfStatics(model, result.mesh, result.statics, result.elasticity);
+    } catch (const Error&) {
+        result.uniformity.reset(); // a span without a sample: the writer says why
+    }
     if (withDynamics && model.dynamics.enabled) {
         TransientSolver solver(model, result.mesh, result.statics, LinearSolverKind::Band, &result.elasticity);
         result.dynamics = solver.run(observer, stop);

@@ -5,6 +5,7 @@
 #include "dynamics/DynamicResult.h"
 #include "fem/Mesh.h"
 #include "post/ContactAnalysis.h"
+#include "post/ElasticityUniformity.h"
 #include "run/ErrorEstimate.h"
 #include "run/Warnings.h"
 #include "statics/StaticSolver.h"
@@ -24,6 +25,9 @@ struct JobResult {
     std::optional<DynamicResult> dynamics;
     std::optional<post::ContactAnalysis> contact; // when the run has pantographs
     std::vector<ElasticityCurve> elasticity;      // static uplift per unit force of the contact wires
+    // Per span of the contact wires, over the model's analysis section (post/ElasticityUniformity);
+    // none when the curves could not be sampled in every span.
+    std::optional<post::ElasticityUniformity> uniformity;
     std::vector<RunWarning> warnings;             // modelWarnings, then resultWarnings (run/Warnings.h)
     std::optional<ErrorEstimate> errorEstimate;   // when asked for (estimateDiscretizationError)
     std::string staticKey;                        // staticKey(model) of the model it was run on
