@@ -37,6 +37,8 @@ AssessmentPanel::AssessmentPanel(ModelDocument* document, QWidget* parent) : QWi
     m_mode->setObjectName(QStringLiteral("assessmentMode"));
     m_mode->addItem(tr("EN 50318 validation ranges (is the simulation valid?)"));
     m_mode->addItem(tr("Design criteria, EN 50367 / EN 50119 (does the line meet them?)"));
+    m_mode->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_mode->setMinimumContentsLength(36);
     modeBar->addWidget(new QLabel(tr("Judge against")));
     modeBar->addWidget(m_mode);
     modeBar->addStretch(1);

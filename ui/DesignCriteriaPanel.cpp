@@ -104,11 +104,14 @@ DesignCriteriaPanel::DesignCriteriaPanel(ModelDocument* document, QWidget* paren
     inputs->addWidget(m_supply);
     inputs->addWidget(new QLabel(tr("Variant")));
     inputs->addWidget(m_variant);
-    inputs->addWidget(new QLabel(tr("Steady-arm uplift space")));
-    inputs->addWidget(m_allowance);
-    inputs->addWidget(m_limited);
     inputs->addStretch(1);
     layout->addLayout(inputs);
+    auto* uplift = new QHBoxLayout;
+    uplift->addWidget(new QLabel(tr("Steady-arm uplift space")));
+    uplift->addWidget(m_allowance);
+    uplift->addWidget(m_limited);
+    uplift->addStretch(1);
+    layout->addLayout(uplift);
 
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("designSummary"));
