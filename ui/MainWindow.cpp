@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AssessmentPanel.h"
+#include "DesignCriteriaPanel.h"
 #include "DxfExport.h"
 #include "EditorPanel.h"
 #include "LineView3D.h"
@@ -636,6 +637,9 @@ bool MainWindow::exportReport(const QString& pdfPath) {
     options.rangesFile = m_results->assessment()->rangesFile();
     const std::string caseName = m_results->assessment()->currentCase().toStdString();
     options.caseName = QString::fromStdString(caseName);
+    if (m_results->assessment()->showsDesignCriteria()) { // the design judged as the Assessment tab shows it
+        options.design = m_results->assessment()->designCriteria()->assessment();
+    }
     if (m_view->isVisible() && m_view->view()->hasScene()) { // the user's view, at the largest uplift
         LineView3D* view = m_view->view();
         const int shown = view->frame();

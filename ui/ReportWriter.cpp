@@ -48,6 +48,34 @@ QString num(double value, int decimals) { return QString::number(value, 'f', dec
 QString row(const QStringList& cells, bool header = false) { return report::tableRow(cells, header); }
 using report::tableStart;
 
+// One sentence per stitch wire: its length, the supports that carry it (counted from 1, as the
+// charts count them) and its tension.
+QString stitchText(const Model& model, const JobResult& result) {
+    QString html;
+    for (std::size_t s = 0; s < model.sections.size(); ++s) {
+        for (const WireSpec& wire : model.sections[s].wires) {
+            if (wire.role != WireRole::Stitch) {
+                continue;
+            }
+            QStringList supports;
+            for (const MeshWire& w : result.mesh.wires) {
+                if (w.section == static_cast<int>(s) && w.name == wire.name && w.stitchSupport >= 0) {
+                    supports << QString::number(w.stitchSupport + 1);
+                }
+            }
+            html += QStringLiteral("<p>%1</p>")
+                        .arg(tr("Stitch wire %1 in section %2: %3 m from clamp to clamp on the messenger, at %4 "
+                                "(supports counted from 1 at the section start), cut to carry %5 N in the design "
+                                "state.")
+                                 .arg(qs(wire.name), qs(model.sections[s].name), num(wire.stitchLength.value_or(0.0), 1),
+                                      supports.isEmpty() ? tr("no support")
+                                                         : tr("supports %1").arg(supports.join(QStringLiteral(", "))),
+                                      num(wire.tension, 0)));
+        }
+    }
+    return html;
+}
+
 QString modelSummary(const Model& model, const JobResult& result, int& tables) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Model"));
     html += report::tableCaption(tables, tr("Tension sections"));
@@ -82,6 +110,7 @@ QString modelSummary(const Model& model, const JobResult& result, int& tables) {
         }
     }
     html += QStringLiteral("</table>");
+    html += stitchText(model, result);
     int patterns = 0;
     for (const SectionSpec& section : model.sections) {
         patterns += static_cast<int>(section.droppers.size());
@@ -96,6 +125,32 @@ QString modelSummary(const Model& model, const JobResult& result, int& tables) {
                                   : tr("%1 at %2 km/h")
                                         .arg(counted(model.train.pantographs.size(), "pantograph", "pantographs"),
                                              num(kmPerHourFromMetresPerSecond(model.train.speed), 1))));
+    return html;
+}
+
+// The elasticity and its uniformity per span of the analysis section (e in mm/N).
+QString uniformityTable(const JobResult& result, int& tables) {
+    if (!result.uniformity || result.uniformity->assessedSpans == 0) {
+        return QString();
+    }
+    const post::ElasticityUniformity& u = *result.uniformity;
+    QString html = report::tableCaption(tables, tr("Static elasticity of the contact wires per span of the analysis section"));
+    html += tableStart() + row({tr("Span"), tr("Wire"), tr("From [m]"), tr("To [m]"), tr("e max [mm/N]"),
+                                tr("e min [mm/N]"), tr("Uniformity u"), tr("e max / e min")}, true);
+    for (const post::SpanUniformity& span : u.spans) {
+        if (!span.inAnalysis) {
+            continue;
+        }
+        html += row({QString::number(span.span), qs(span.wire), num(span.from, 1), num(span.to, 1),
+                     num(1000.0 * span.eMax, 3), num(1000.0 * span.eMin, 3), num(span.u, 3),
+                     std::isfinite(span.ratio) ? num(span.ratio, 2) : QStringLiteral("–")});
+    }
+    html += QStringLiteral("</table>");
+    html += QStringLiteral("<p>%1</p>")
+                .arg(tr("Uniformity u = (e max − e min) / (e max + e min): mean %1, largest %2 over %3 spans. "
+                        "The definition is the usual one, not confirmed against a standard.")
+                         .arg(num(u.meanU, 3), num(u.worstU, 3))
+                         .arg(u.assessedSpans));
     return html;
 }
 
@@ -139,6 +194,7 @@ QString staticSummary(const JobResult& result, int& tables) {
         }
         html += QStringLiteral("</table>");
     }
+    html += uniformityTable(result, tables);
     return html;
 }
 
@@ -202,6 +258,54 @@ QString warningsSection(const JobResult& result, int& tables) {
     return html + QStringLiteral("</table>");
 }
 
+// "<=" as "≤", ">=" as "≥", HTML-escaped.
+QString relationText(const std::string& relation) {
+    if (relation == "<=") {
+        return QStringLiteral("≤");
+    }
+    if (relation == ">=") {
+        return QStringLiteral("≥");
+    }
+    return qs(relation);
+}
+
+// The design verdict in one sentence (page 1 and the section).
+QString designVerdict(const post::DesignAssessment& a) {
+    const int passed = a.count(post::Verdict::Passed);
+    const int failed = a.count(post::Verdict::Failed);
+    const int open = a.count(post::Verdict::NotAssessed);
+    return a.passed() ? tr("every assessed design criterion met (%1 passed, %2 not assessed)").arg(passed).arg(open)
+                      : tr("%1 design criteria failed (%2 passed, %3 not assessed)").arg(failed).arg(passed).arg(open);
+}
+
+// The line against design criteria: one row per criterion and subject, each limit's confidence
+// and source beside its result.
+QString designHtml(const post::DesignAssessment& a, int& tables) {
+    QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Design criteria"));
+    html += QStringLiteral("<p>%1</p>")
+                .arg(tr("%1, supply %2, %3 km/h: %4. Limits of confidence L (one secondary source) or U (not "
+                        "found in a source) still need checking against the standard.")
+                         .arg(qs(a.criteriaName), qs(a.supply), num(a.speedKmh, 1), designVerdict(a)));
+    html += report::tableCaption(tables, tr("Design criteria"));
+    html += tableStart() + row({tr("Criterion"), tr("Subject"), tr("Value"), tr("Limit"), tr("Result"),
+                                tr("Confidence"), tr("Source")}, true);
+    for (const post::CriterionResult& r : a.rows) {
+        const int decimals = r.unit == "m" || r.unit == "%" ? 3 : 1;
+        const QString value = std::isfinite(r.value) ? QStringLiteral("%1 %2").arg(num(r.value, decimals), qs(r.unit))
+                                                     : QStringLiteral("–");
+        const QString limit = std::isfinite(r.limit)
+                                  ? QStringLiteral("%1 %2 %3").arg(relationText(r.relation),
+                                                                   num(r.limit, decimals), qs(r.unit))
+                                  : QStringLiteral("–");
+        const QString verdict = r.verdict == post::Verdict::NotAssessed
+                                    ? tr("not assessed: %1").arg(qs(r.reason))
+                                    : QString::fromUtf8(post::verdictName(r.verdict).data());
+        html += row({qs(r.label).replace(QStringLiteral("sigma"), QStringLiteral("σ")), qs(r.subject), value, limit,
+                     QString(verdict).replace(QStringLiteral("sigma"), QStringLiteral("σ")), qs(r.confidence), qs(r.source)});
+    }
+    return html + QStringLiteral("</table>");
+}
+
 QString descriptionHtml(const Model& model) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Description of the model"));
     // white space as in running text: "pre-wrap" would make every space unbreakable
@@ -232,6 +336,10 @@ QString reportHtml(const Model& model, const JobResult& result, const ReportOpti
     const report::AssessmentOutcome outcome = report::assessForReport(model, result, options);
     // the model file's name only: its folder is the author's, not the client's
     html += report::summaryHtml(model, result, outcome, QFileInfo(options.modelFile).fileName());
+    if (options.design) {
+        html += QStringLiteral("<p><b>%1</b> %2.</p>")
+                    .arg(tr("Design criteria (%1):").arg(qs(options.design->criteriaName)), designVerdict(*options.design));
+    }
     html += descriptionHtml(model);
     html += modelSummary(model, result, tables);
     html += report::dropperTable(model, tables);
@@ -243,6 +351,9 @@ QString reportHtml(const Model& model, const JobResult& result, const ReportOpti
     html += dynamicSummary(model, result, tables);
     if (result.contact && !result.contact->pantographs.empty()) {
         html += report::assessmentHtml(outcome, tables);
+    }
+    if (options.design) {
+        html += designHtml(*options.design, tables);
     }
     html += warningsSection(result, tables);
     if (!figures.empty()) {

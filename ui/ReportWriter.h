@@ -10,10 +10,13 @@
 // printed (file names only). Needs a QApplication (widgets are used to render the charts) but no
 // window: the command line's `report` uses it too.
 
+#include "post/DesignCriteria.h"
+
 #include <QImage>
 #include <QString>
 
 #include <memory>
+#include <optional>
 
 class QTextDocument;
 
@@ -33,6 +36,8 @@ struct ReportOptions {
                         // has no use for it)
     QImage elevation;         // picture of the elevation view; null: no such figure
     QString elevationCaption; // its caption (without "Figure N:")
+    // The line judged against design criteria (post/DesignCriteria); none: no such section.
+    std::optional<post::DesignAssessment> design;
 };
 
 // The animation frame where the contact wire is lifted most from its static state, within the

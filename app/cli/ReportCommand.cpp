@@ -79,6 +79,16 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
             throw Error("--case: the ranges file has no case '" + options.caseName + "'");
         }
     }
+    std::optional<post::CriteriaSpec> criteria;
+    post::DesignChoice choice;
+    if (!options.criteria.empty()) { // a bad file, supply or variant fails here, before the run
+        criteria = post::loadCriteria(criteriaFile(options.criteria));
+        choice.supply = options.supply;
+        choice.variant = options.variant;
+        choice.upliftAllowance = options.upliftAllowance;
+        choice.upliftLimited = options.upliftLimited;
+        post::checkDesignChoice(*criteria, choice);
+    }
     StageProgress progress(options.quiet);
     const auto result =
         std::make_shared<const JobResult>(runJob(model, !options.staticOnly && model.dynamics.enabled, &progress));
@@ -90,6 +100,9 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     report.modelFile = QString::fromStdString(options.model);
     report.rangesFile = QString::fromStdString(rangesFile);
     report.caseName = QString::fromStdString(options.caseName);
+    if (criteria && result->contact) {
+        report.design = post::assessDesign(*criteria, post::designInputs(model, *result->contact), choice);
+    }
     if (ui::canRender3D()) {
         // printed 170 mm wide: at 840 pixels its labels print at about 7-8 pt and are not clipped
         report.view3D = ui::render3DPicture(model, result, QSize(840, 490));

@@ -253,6 +253,16 @@ void addReportCommand(CLI::App& app, Cli& c) {
     reportCmd->add_option("--ranges,-r", report.ranges, "Ranges file (JSON) for the assessment (default: bundled "
                                                         "EN 50318:2002)");
     reportCmd->add_option("--case,-c", report.caseName, "Case of the ranges file (default: from the train speed)");
+    reportCmd->add_option("--criteria", report.criteria,
+                          "Add the design criteria section: a criteria file (JSON) or a bundled one by name "
+                          "(en50367-design), with --supply, --variant, --uplift-allowance-m, --uplift-limited as for assess");
+    reportCmd->add_option("--supply", report.supply, "With --criteria: ac, dc-3kv or dc-1.5kv (default ac)")
+        ->check(CLI::IsMember({"ac", "dc-3kv", "dc-1.5kv"}));
+    reportCmd->add_option("--variant", report.variant, "With --criteria: which of conflicting limits to use");
+    reportCmd->add_option("--uplift-allowance-m", report.upliftAllowance,
+                          "With --criteria: the steady-arm uplift space of the design (m)")
+        ->check(CLI::PositiveNumber);
+    reportCmd->add_flag("--uplift-limited", report.upliftLimited, "With --criteria: the uplift is limited mechanically");
     reportCmd->add_flag("--static", report.staticOnly, "Static analysis only");
     reportCmd->add_flag("--quiet,-q", report.quiet, "No progress output");
 #else

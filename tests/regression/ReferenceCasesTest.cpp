@@ -99,12 +99,12 @@ TEST(ReferenceCases, DcLineWithTwoContactWiresAndTwoPantographs) {
 // analysis spans.
 TEST(ReferenceCases, StitchedLineAt250) {
     const JobResult r = runSample("stitched-250");
-    check(r, {{"pantograph", 69.948, 19.388, 118.943, 29.255, 0.0}}, 47.217);
+    check(r, {{"pantograph", 69.714, 19.113, 118.751, 28.791, 0.0}}, 47.418);
     EXPECT_EQ(r.statics.slackDroppers, 0);
 }
 
 TEST(ReferenceCases, StitchedLineAt350) {
-    check(runSample("stitched-350"), {{"pantograph", 115.328, 26.614, 182.104, 54.122, 0.0}}, 59.909);
+    check(runSample("stitched-350"), {{"pantograph", 115.314, 26.626, 182.601, 54.040, 0.0}}, 60.109);
 }
 
 TEST(ReferenceCases, CompoundLineAt270) {

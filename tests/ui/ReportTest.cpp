@@ -2,6 +2,7 @@
 // numbered tables of the model, vector charts (no bitmap per chart) with numbered captions, the 3D
 // view at the largest uplift, the description in full; and the DXF drawing's units and title
 // block. Reads the PDF back with poppler-utils (pdfimages, pdftotext).
+#include "DesignCriteriaPanel.h"
 #include "DxfExport.h"
 #include "ReportWriter.h"
 #include "UiTestSupport.h"
@@ -324,6 +325,36 @@ TEST(ReportTest, NoTitleBlockAndNotAssessedInWords) {
     EXPECT_FALSE(text.contains(QStringLiteral("choose")));
     EXPECT_FALSE(
         text.contains(QStringLiteral("Assessment of the contact force against the accepted ranges")));
+}
+
+// A stitched line judged against the design criteria: the stitch wires named with their
+// supports, the elasticity per span, the criteria with their confidences, the verdict on page 1.
+TEST(ReportTest, StitchWiresUniformityAndDesignCriteria) {
+    Model model = loadModel(samplePath("stitched-250.json").toStdString());
+    model.dynamics.duration = 1.0;
+    model.dynamics.timeStep = 1e-3;
+    model.discretization.maxElementLength = 0.5;
+    model.analysis.from = 15.0;
+    model.analysis.to = 60.0;
+    const JobResult result = runJob(model, true, nullptr);
+    ASSERT_TRUE(result.contact);
+    ASSERT_TRUE(result.uniformity);
+    ReportOptions options;
+    post::DesignChoice choice;
+    choice.upliftAllowance = 0.2;
+    options.design = post::assessDesign(loadCriteriaFile(QString()), post::designInputs(model, *result.contact), choice);
+    QTextDocument document;
+    buildReportDocument(document, model, result, options);
+    const QString text = document.toPlainText();
+    EXPECT_TRUE(text.contains(QStringLiteral("Stitch wire SW in section open line: 18.0 m from clamp to clamp on the "
+                                             "messenger, at supports 2, 3, 4, 5, 6, 7, 8, 9, 10")))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("Static elasticity of the contact wires per span of the analysis section")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Design criteria (EN 50367")));
+    EXPECT_TRUE(text.contains(QStringLiteral("≤ 130.6 N"))); // the AC limit at 250 km/h
+    EXPECT_FALSE(text.contains(QStringLiteral("sigma")));
+    // page 1: the design verdict before the description
+    EXPECT_LT(text.indexOf(QStringLiteral("design criterion")), text.indexOf(QStringLiteral("Description of the model")));
 }
 
 TEST(DxfExportTest, MetresAndTitleBlock) {
