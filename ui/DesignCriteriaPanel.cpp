@@ -36,8 +36,19 @@ QString formatValue(double value, const std::string& unit) {
     if (!std::isfinite(value)) {
         return QStringLiteral("–");
     }
-    const int decimals = unit == "m" || unit == "%" ? 3 : 1;
+    if (unit == "m") { // uplifts and their allowance in mm, as everywhere else
+        return QStringLiteral("%1 mm").arg(1000.0 * value, 0, 'f', 1);
+    }
+    const int decimals = unit == "%" ? 3 : 1;
     return QStringLiteral("%1 %2").arg(value, 0, 'f', decimals).arg(qs(unit));
+}
+
+// The notation of the rest of the application: σ, ≤, ≥, Fm − 3σ.
+QString notation(QString text) {
+    return text.replace(QStringLiteral(" - 3 sigma"), QStringLiteral(" − 3σ"))
+        .replace(QStringLiteral("sigma"), QStringLiteral("σ"))
+        .replace(QStringLiteral("<="), QStringLiteral("≤"))
+        .replace(QStringLiteral(">="), QStringLiteral("≥"));
 }
 
 QColor verdictColour(post::Verdict v, bool foreground) {
@@ -221,8 +232,8 @@ void DesignCriteriaPanel::updateTable() {
         const QString verdict = row.verdict == post::Verdict::NotAssessed
                                     ? tr("not assessed: %1").arg(qs(row.reason))
                                     : qs(post::verdictName(row.verdict));
-        const QString cells[7] = {qs(row.label),        qs(row.subject), formatValue(row.value, row.unit), limit,
-                                  verdict,              qs(row.confidence), qs(row.source)};
+        const QString cells[7] = {notation(qs(row.label)), qs(row.subject), formatValue(row.value, row.unit),
+                                  notation(limit),         notation(verdict), qs(row.confidence), qs(row.source)};
         for (int c = 0; c < 7; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             item->setToolTip(cells[c]);
@@ -250,11 +261,14 @@ void DesignCriteriaPanel::updateTable() {
     const QString head = tr("%1, %2, %3 km/h")
                              .arg(qs(a.criteriaName).toHtmlEscaped(), m_supply->currentText())
                              .arg(a.speedKmh, 0, 'f', 0);
-    m_summary->setText(a.passed() ? tr("<b>%1: every assessed criterion met</b> (%2 passed, %3 not assessed). "
-                                       "Limits of confidence L or U still need checking against the standard.")
-                                        .arg(head).arg(passed).arg(open)
-                                  : tr("<b>%1: %2 criteria failed</b> (%3 passed, %4 not assessed).")
-                                        .arg(head).arg(failed).arg(passed).arg(open));
+    const int total = static_cast<int>(a.rows.size());
+    m_summary->setText(failed == 0 && passed > 0
+                           ? tr("<b>%1: %2 of %3 criteria met, none failed</b>%4. Limits of confidence L or U "
+                                "still need checking against the standard.")
+                                 .arg(head).arg(passed).arg(total)
+                                 .arg(open > 0 ? tr(", %1 not assessed").arg(open) : QString())
+                           : tr("<b>%1: %2 of %3 criteria failed</b> (%4 met, %5 not assessed).")
+                                 .arg(head).arg(failed).arg(total).arg(passed).arg(open));
 }
 
 } // namespace catenary::ui

@@ -197,7 +197,7 @@ AssessmentOutcome assessForReport(const Model& model, const JobResult& result, c
 }
 
 QString summaryHtml(const Model& model, const JobResult& result, const AssessmentOutcome& outcome,
-                    const QString& modelFile) {
+                    const QString& modelFile, const std::optional<DesignVerdict>& design) {
     QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Summary"));
     html += tableStart();
     html += keyRow(tr("Model"),
@@ -225,7 +225,14 @@ QString summaryHtml(const Model& model, const JobResult& result, const Assessmen
     const QString colour = !outcome.assessment          ? QStringLiteral("#f0f0f0")
                            : outcome.assessment->pass() ? QStringLiteral("#c8f0c8")
                                                         : QStringLiteral("#ffc8c8");
-    html += keyRow(tr("Verdict"), QStringLiteral("<b>%1</b>").arg(verdictText(outcome)), colour);
+    if (design) {
+        html += keyRow(tr("Design criteria"), tr("%1: <b>%2</b>").arg(design->criteria, design->text),
+                       design->failed ? QStringLiteral("#ffc8c8") : QStringLiteral("#c8f0c8"));
+        html += keyRow(tr("Simulation check (EN 50318 ranges, made for the reference model)"),
+                       verdictText(outcome), colour);
+    } else {
+        html += keyRow(tr("Verdict"), QStringLiteral("<b>%1</b>").arg(verdictText(outcome)), colour);
+    }
     return html + QStringLiteral("</table>");
 }
 

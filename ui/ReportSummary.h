@@ -35,9 +35,18 @@ QString quantityName(const std::string& quantity);
 // "1 section, 10 spans, 650.0 m of line (x = 0.0 to 650.0 m)".
 QString lineExtent(const Model& model);
 
-// The summary of page 1 (a heading and a table); `modelFile` without its folder.
+// The verdict of the line against design criteria, for page 1.
+struct DesignVerdict {
+    QString criteria; // the criteria's name
+    QString text;     // the verdict in words
+    bool failed = false;
+};
+
+// The summary of page 1 (a heading and a table); `modelFile` without its folder. With a design
+// verdict that comes first, and the accepted ranges are named for what they are: a check of the
+// simulation (EN 50318), not of the line.
 QString summaryHtml(const Model& model, const JobResult& result, const AssessmentOutcome& outcome,
-                    const QString& modelFile);
+                    const QString& modelFile, const std::optional<DesignVerdict>& design = std::nullopt);
 // The assessment section: the ranges, the table of every assessed quantity, the verdict.
 QString assessmentHtml(const AssessmentOutcome& outcome, int& tables);
 

@@ -119,7 +119,8 @@ QString titleBlock(const Model& model) {
 
 QString dropperTable(const Model& model, int& tableNumber) {
     QString html =
-        tableCaption(tableNumber, tr("Dropper patterns (positions from the left support of each span)"));
+        tableCaption(tableNumber, tr("Dropper patterns (positions from the left support of each span; spans counted "
+                                     "from 1, as in the charts)"));
     html +=
         tableStart() + tableRow({tr("Section"), tr("Upper → lower wire"), tr("Positions [m]"), tr("Spans"),
                                  tr("EA [N]"), tr("Mass [kg/m]"), tr("Clamps upper / lower [kg]")},
@@ -130,7 +131,7 @@ QString dropperTable(const Model& model, int& tableNumber) {
             any = true;
             QStringList spans;
             for (int s : d.spans) {
-                spans << QString::number(s);
+                spans << QString::number(s + 1); // the file counts from 0
             }
             html += tableRow(
                 {cell(section.name), cell(d.upperWire) + QStringLiteral(" → ") + cell(d.lowerWire),

@@ -258,6 +258,14 @@ QString warningsSection(const JobResult& result, int& tables) {
     return html + QStringLiteral("</table>");
 }
 
+// The report's notation in HTML-escaped text of the criteria file: σ, Fm − 3σ, ≤, ≥.
+QString notation(QString html) {
+    return html.replace(QStringLiteral(" - 3 sigma"), QStringLiteral(" − 3σ"))
+        .replace(QStringLiteral("sigma"), QStringLiteral("σ"))
+        .replace(QStringLiteral("&lt;="), QStringLiteral("≤"))
+        .replace(QStringLiteral("&gt;="), QStringLiteral("≥"));
+}
+
 // "<=" as "≤", ">=" as "≥", HTML-escaped.
 QString relationText(const std::string& relation) {
     if (relation == "<=") {
@@ -274,8 +282,11 @@ QString designVerdict(const post::DesignAssessment& a) {
     const int passed = a.count(post::Verdict::Passed);
     const int failed = a.count(post::Verdict::Failed);
     const int open = a.count(post::Verdict::NotAssessed);
-    return a.passed() ? tr("every assessed design criterion met (%1 passed, %2 not assessed)").arg(passed).arg(open)
-                      : tr("%1 design criteria failed (%2 passed, %3 not assessed)").arg(failed).arg(passed).arg(open);
+    const int total = static_cast<int>(a.rows.size());
+    return failed == 0 && passed > 0
+               ? tr("%1 of %2 design criteria met, none failed%3")
+                     .arg(passed).arg(total).arg(open > 0 ? tr(", %1 not assessed").arg(open) : QString())
+               : tr("%1 of %2 design criteria failed (%3 met, %4 not assessed)").arg(failed).arg(total).arg(passed).arg(open);
 }
 
 // The line against design criteria: one row per criterion and subject, each limit's confidence
@@ -290,18 +301,22 @@ QString designHtml(const post::DesignAssessment& a, int& tables) {
     html += tableStart() + row({tr("Criterion"), tr("Subject"), tr("Value"), tr("Limit"), tr("Result"),
                                 tr("Confidence"), tr("Source")}, true);
     for (const post::CriterionResult& r : a.rows) {
-        const int decimals = r.unit == "m" || r.unit == "%" ? 3 : 1;
-        const QString value = std::isfinite(r.value) ? QStringLiteral("%1 %2").arg(num(r.value, decimals), qs(r.unit))
+        // uplifts and their allowance in mm, as everywhere else in the report
+        const bool metres = r.unit == "m";
+        const double scale = metres ? 1000.0 : 1.0;
+        const QString unit = metres ? QStringLiteral("mm") : qs(r.unit);
+        const int decimals = r.unit == "%" ? 3 : 1;
+        const QString value = std::isfinite(r.value) ? QStringLiteral("%1 %2").arg(num(scale * r.value, decimals), unit)
                                                      : QStringLiteral("–");
         const QString limit = std::isfinite(r.limit)
                                   ? QStringLiteral("%1 %2 %3").arg(relationText(r.relation),
-                                                                   num(r.limit, decimals), qs(r.unit))
+                                                                   num(scale * r.limit, decimals), unit)
                                   : QStringLiteral("–");
         const QString verdict = r.verdict == post::Verdict::NotAssessed
                                     ? tr("not assessed: %1").arg(qs(r.reason))
                                     : QString::fromUtf8(post::verdictName(r.verdict).data());
-        html += row({qs(r.label).replace(QStringLiteral("sigma"), QStringLiteral("σ")), qs(r.subject), value, limit,
-                     QString(verdict).replace(QStringLiteral("sigma"), QStringLiteral("σ")), qs(r.confidence), qs(r.source)});
+        html += row({notation(qs(r.label)), qs(r.subject), value, limit, notation(verdict), qs(r.confidence),
+                     qs(r.source)});
     }
     return html + QStringLiteral("</table>");
 }
@@ -334,12 +349,13 @@ QString reportHtml(const Model& model, const JobResult& result, const ReportOpti
                                                      QStringLiteral(CATENARY_VERSION)));
     html += report::titleBlock(model);
     const report::AssessmentOutcome outcome = report::assessForReport(model, result, options);
-    // the model file's name only: its folder is the author's, not the client's
-    html += report::summaryHtml(model, result, outcome, QFileInfo(options.modelFile).fileName());
+    std::optional<report::DesignVerdict> design;
     if (options.design) {
-        html += QStringLiteral("<p><b>%1</b> %2.</p>")
-                    .arg(tr("Design criteria (%1):").arg(qs(options.design->criteriaName)), designVerdict(*options.design));
+        design = report::DesignVerdict{qs(options.design->criteriaName), designVerdict(*options.design),
+                                       options.design->count(post::Verdict::Failed) > 0};
     }
+    // the model file's name only: its folder is the author's, not the client's
+    html += report::summaryHtml(model, result, outcome, QFileInfo(options.modelFile).fileName(), design);
     html += descriptionHtml(model);
     html += modelSummary(model, result, tables);
     html += report::dropperTable(model, tables);

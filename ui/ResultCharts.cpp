@@ -6,6 +6,8 @@
 #include "run/Job.h"
 
 #include <QCoreApplication>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
 
@@ -42,6 +44,7 @@ void fillWireHeights(ChartView* chart, const JobResult* result) {
         return;
     }
     const std::vector<Eigen::Vector3d>& positions = result->statics.positions;
+    std::map<std::string, QLineSeries*> stitches; // the first wire of each stitch wire, by name
     for (const MeshWire& wire : result->mesh.wires) {
         QList<QPointF> points;
         for (int node : wire.nodes) {
@@ -49,7 +52,21 @@ void fillWireHeights(ChartView* chart, const JobResult* result) {
                 points.append(QPointF(positions[node].x(), positions[node].z()));
             }
         }
-        chart->addSeries(qs(wire.name), points);
+        if (wire.stitchSupport < 0) {
+            chart->addSeries(qs(wire.name), points);
+            continue;
+        }
+        // One legend entry and one colour for the stitch wires of all the supports.
+        const auto first = stitches.find(wire.name);
+        QLineSeries* series = chart->addSeries(tr("%1 (stitch wires)").arg(qs(wire.name)), points);
+        if (first == stitches.end()) {
+            stitches[wire.name] = series;
+            continue;
+        }
+        series->setPen(first->second->pen());
+        for (QLegendMarker* marker : chart->chart()->legend()->markers(series)) {
+            marker->setVisible(false);
+        }
     }
 }
 

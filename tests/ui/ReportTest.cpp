@@ -354,7 +354,7 @@ TEST(ReportTest, StitchWiresUniformityAndDesignCriteria) {
     EXPECT_TRUE(text.contains(QStringLiteral("≤ 130.6 N"))); // the AC limit at 250 km/h
     EXPECT_FALSE(text.contains(QStringLiteral("sigma")));
     // page 1: the design verdict before the description
-    EXPECT_LT(text.indexOf(QStringLiteral("design criterion")), text.indexOf(QStringLiteral("Description of the model")));
+    EXPECT_LT(text.indexOf(QStringLiteral("design criteria met")), text.indexOf(QStringLiteral("Description of the model")));
 }
 
 TEST(DxfExportTest, MetresAndTitleBlock) {
