@@ -1,5 +1,7 @@
 #include "Commands.h"
 
+#include "study/SpeedLadder.h"
+
 #include "analytic/ModelProblemStudy.h"
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
@@ -326,6 +328,40 @@ std::filesystem::path criteriaFile(const std::string& nameOrFile) {
     return file;
 }
 
+// assess --speeds: the line at increasing speeds up to the first that fails the criteria; the
+// table on the console, speed_ladder.csv and speed_ladder.json in the output folder.
+int speedLadderCommand(const Model& model, const post::CriteriaSpec& criteria, const post::DesignChoice& choice,
+                       const AssessOptions& options) {
+    setPhase("preparing the output folder");
+    prepareOutputFolder(options.run.outDir);
+    ConsoleProgress progress(options.run.quiet);
+    const study::SpeedLadder ladder = study::runSpeedLadder(model, options.speedsKmh, criteria, choice, &progress);
+    setPhase("writing the results");
+    writeFileAtomically(std::filesystem::path(options.run.outDir) / "speed_ladder.csv", study::speedLadderCsv(ladder));
+    writeFileAtomically(std::filesystem::path(options.run.outDir) / "speed_ladder.json", study::speedLadderJson(ladder));
+    std::printf("\nspeed ladder against %s\n\n| speed [km/h] | result | failed criteria |\n|---:|---|---|\n",
+                criteria.name.c_str());
+    for (const study::SpeedStep& s : ladder.steps) {
+        std::string failed;
+        for (const std::string& f : s.failed) {
+            failed += (failed.empty() ? "" : "; ") + f;
+        }
+        std::printf("| %.1f | %s | %s |\n", s.speedKmh, s.failed.empty() ? "met" : "failed",
+                    failed.empty() ? "-" : failed.c_str());
+    }
+    if (!ladder.firstFailureKmh) {
+        std::printf("\nresult     every speed up to %.1f km/h meets the assessed criteria\n", ladder.steps.back().speedKmh);
+        return 0;
+    }
+    if (ladder.fitUpToKmh) {
+        std::printf("\nresult     fit up to %.1f km/h; first failure at %.1f km/h\n", *ladder.fitUpToKmh,
+                    *ladder.firstFailureKmh);
+    } else {
+        std::printf("\nresult     already the lowest speed, %.1f km/h, fails\n", *ladder.firstFailureKmh);
+    }
+    return 3;
+}
+
 int assessCommand(const AssessOptions& options) {
     const std::filesystem::path file = criteriaFile(options.criteria);
     setPhase("reading the criteria");
@@ -339,6 +375,9 @@ int assessCommand(const AssessOptions& options) {
     const Model model = loadJobModel(options.run.model);
     if (model.train.pantographs.empty()) {
         throw Error("the model has no pantographs to assess (train.pantographs)");
+    }
+    if (!options.speedsKmh.empty()) {
+        return speedLadderCommand(model, criteria, choice, options);
     }
     setPhase("preparing the output folder");
     prepareOutputFolder(options.run.outDir);

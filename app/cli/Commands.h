@@ -63,6 +63,9 @@ struct AssessOptions {
     std::string variant;                   // for a supply whose limits conflict; empty = none chosen
     std::optional<double> upliftAllowance; // m, the designer's steady-arm uplift space
     bool upliftLimited = false;            // the uplift is limited mechanically
+    // km/h, increasing: the speed ladder (study/SpeedLadder) up to the first failing speed
+    // instead of one run at the model's speed.
+    std::vector<double> speedsKmh;
 };
 
 // Runs the model and assesses the design against the criteria. Exit code 0 when no criterion

@@ -126,6 +126,11 @@ void addAssessCommand(CLI::App& app, Cli& c) {
         ->check(CLI::PositiveNumber);
     assessCmd->add_flag("--uplift-limited", as.upliftLimited,
                         "The steady-arm uplift is limited mechanically (the allowance then needs 1.5 S0, not 2 S0)");
+    assessCmd->add_option("--speeds", as.speedsKmh,
+                          "Comma-separated increasing train speeds (km/h): run the line at each, the same stretch of "
+                          "line as the model's own run, and stop at the first speed that fails a criterion; writes "
+                          "speed_ladder.csv and speed_ladder.json (exit 0: every speed met, 3: one failed)")
+        ->delimiter(',');
     assessCmd->add_option("--out,-o", as.run.outDir, "Output folder (created if missing)")->required();
     assessCmd->add_flag("--quiet,-q", as.run.quiet, "No progress output");
     addAllowLarge(assessCmd, as.run.allowLarge);
