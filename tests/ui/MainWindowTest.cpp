@@ -12,6 +12,7 @@
 
 #include "io/FieldInfo.h"
 #include "io/ModelIO.h"
+#include "run/Job.h"
 
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -225,6 +226,40 @@ TEST_F(MainWindowTest, TreeAddRemoveUndo) {
     document->undoStack()->undo();
     document->undoStack()->undo();
     EXPECT_EQ(document->canonicalText(), m_original);
+}
+
+// Edit > Add or remove stitch wire: one click stitches the selected section (the messenger's
+// droppers on the stitch wires move to them), the model stays valid and solves; the next click
+// takes it away again; undo restores the line as it was.
+TEST_F(MainWindowTest, StitchWireInOneClick) {
+    ModelDocument* document = m_window->document();
+    ASSERT_TRUE(m_window->tree()->select({ItemRef::Section, 0}));
+    QString reason;
+    ASSERT_TRUE(m_window->tree()->toggleStitchWire(&reason)) << reason.toStdString();
+    const SectionSpec& section = document->model().sections[0];
+    ASSERT_EQ(section.wires.back().role, WireRole::Stitch);
+    EXPECT_EQ(section.wires.back().stitchLength.value_or(0.0), 14.0); // spans of 50 m
+    EXPECT_EQ(m_window->tree()->currentRef().kind, ItemRef::Wire);   // the new wire in the editor
+    EXPECT_NO_THROW(validateModel(document->model()));
+    EXPECT_TRUE(runAndWait(false, 60000));
+    ASSERT_TRUE(document->results());
+    int stitches = 0;
+    for (const MeshWire& w : document->results()->mesh.wires) {
+        stitches += w.stitchSupport >= 0 ? 1 : 0;
+    }
+    EXPECT_EQ(stitches, 3); // the intermediate supports of four spans
+    ASSERT_TRUE(m_window->tree()->toggleStitchWire(&reason));
+    for (const WireSpec& w : document->model().sections[0].wires) {
+        EXPECT_NE(w.role, WireRole::Stitch);
+    }
+    document->undoStack()->undo();
+    document->undoStack()->undo();
+    EXPECT_EQ(document->canonicalText(), m_original);
+    // a section without a messenger cannot take one, and says why
+    ASSERT_TRUE(m_window->openFile(samplePath("model-problem-1.json")));
+    ASSERT_TRUE(m_window->tree()->select({ItemRef::Section, 0}));
+    EXPECT_FALSE(m_window->tree()->toggleStitchWire(&reason));
+    EXPECT_TRUE(reason.contains(QStringLiteral("no messenger"))) << reason.toStdString();
 }
 
 TEST(ModelProblemPageTest, RunsProblemOneAgainstExact) {
