@@ -49,14 +49,18 @@ struct LineView3D::Impl {
 
     vtkNew<vtkPoints> points;
     vtkNew<vtkFloatArray> uz;
-    vtkNew<vtkPolyData> wires;
+    // one polyline set per wire role (messenger, contact, stitch, auxiliary: the WireRole order)
+    static constexpr int kRoles = 4;
+    vtkNew<vtkPolyData> wires[kRoles];
     vtkNew<vtkPolyData> droppers;
     vtkNew<vtkPolyData> supportPoints;
     vtkNew<vtkPoints> supportCoords;
-    vtkNew<vtkPolyDataMapper> wireMapper;
+    vtkNew<vtkPolyDataMapper> wireMapper[kRoles];
     vtkNew<vtkPolyDataMapper> dropperMapper;
     vtkNew<vtkPolyDataMapper> supportMapper;
-    vtkNew<vtkActor> wireActor;
+    vtkNew<vtkActor> wireActor[kRoles];
+    vtkNew<vtkTextActor> legend[kRoles + 1]; // the roles, then the droppers
+    bool rolePresent[kRoles] = {};
     vtkNew<vtkActor> dropperActor;
     vtkNew<vtkActor> supportActor;
     vtkNew<vtkCubeSource> cube;
@@ -75,6 +79,7 @@ struct LineView3D::Impl {
     vtkNew<vtkPolyData> frames;
     vtkNew<vtkPolyDataMapper> frameMapper;
     vtkNew<vtkActor> frameActor;
+    vtkNew<vtkBillboardTextActor3D> pantographLabel; // names the leading pantograph below its roof
     // contact points: a dot at the head centre of every pantograph in contact
     vtkNew<vtkPoints> contactCoords;
     vtkNew<vtkPolyData> contactPoints;
@@ -101,6 +106,8 @@ struct LineView3D::Impl {
     double verticalScale = 1.0;
     bool initialized = false;
     bool cameraPending = true;
+    bool wholeLine = false; // the camera frames the whole line instead of the default window
+    static constexpr double kWindow = 150.0; // m of track in the default view: two to three spans
 
     Impl() {
         window->SetMultiSamples(0);
@@ -112,23 +119,21 @@ struct LineView3D::Impl {
         interactor->SetInteractorStyle(style);
         interactor->EnableRenderOff();
 
-        wires->SetPoints(points);
         droppers->SetPoints(points);
-        wireMapper->SetInputData(wires);
         dropperMapper->SetInputData(droppers);
-        for (vtkPolyDataMapper* mapper : {wireMapper.Get(), dropperMapper.Get()}) {
-            mapper->SetLookupTable(lut);
-            mapper->SetScalarModeToUsePointData();
-            mapper->UseLookupTableScalarRangeOn();
+        dropperMapper->ScalarVisibilityOff(); // neutral, also when the wires are coloured by uz
+        for (int r = 0; r < kRoles; ++r) {
+            wires[r]->SetPoints(points);
+            wireMapper[r]->SetInputData(wires[r]);
+            wireMapper[r]->SetLookupTable(lut);
+            wireMapper[r]->SetScalarModeToUsePointData();
+            wireMapper[r]->UseLookupTableScalarRangeOn();
+            wireActor[r]->SetMapper(wireMapper[r]);
         }
         lut->SetHueRange(0.667, 0.0); // blue (down) to red (up)
         lut->Build();
-        wireActor->SetMapper(wireMapper);
-        wireActor->GetProperty()->SetLineWidth(2.5f);
-        wireActor->GetProperty()->SetColor(0.10, 0.20, 0.45);
+        setupWireStyles();
         dropperActor->SetMapper(dropperMapper);
-        dropperActor->GetProperty()->SetLineWidth(1.2f);
-        dropperActor->GetProperty()->SetColor(0.35, 0.35, 0.35);
 
         supportPoints->SetPoints(supportCoords);
         cube->SetXLength(1.0);
@@ -167,7 +172,7 @@ struct LineView3D::Impl {
         frameMapper->ScalarVisibilityOff();
         frameActor->SetMapper(frameMapper);
         frameActor->GetProperty()->SetColor(0.25, 0.25, 0.25);
-        frameActor->GetProperty()->SetLineWidth(3.0f);
+        frameActor->GetProperty()->SetLineWidth(4.0f);
         contactPoints->SetPoints(contactCoords);
         contactMapper->SetInputData(contactPoints);
         contactMapper->ScalarVisibilityOff();
@@ -182,11 +187,62 @@ struct LineView3D::Impl {
         renderer->AddViewProp(scaleText);
         renderer->AddActor(stripActor);
         renderer->AddActor(frameActor);
-        renderer->AddActor(wireActor);
+        pantographLabel->SetInput("pantograph");
+        pantographLabel->GetTextProperty()->SetFontSize(15);
+        pantographLabel->GetTextProperty()->SetBold(true);
+        pantographLabel->GetTextProperty()->SetColor(0.75, 0.08, 0.08);
+        pantographLabel->GetTextProperty()->SetJustificationToCentered();
+        pantographLabel->SetVisibility(false);
+        renderer->AddViewProp(pantographLabel);
+        for (int r = 0; r < kRoles; ++r) {
+            renderer->AddActor(wireActor[r]);
+        }
+        for (vtkTextActor* entry : legend) {
+            renderer->AddViewProp(entry);
+        }
         renderer->AddActor(dropperActor);
         renderer->AddActor(supportActor);
         renderer->AddViewProp(scalarBar);
     }
+
+    // Distinct colours and widths per role (none red: the pantograph's strip is red), a legend
+    // in the same colours at the top left.
+    void setupWireStyles() {
+        static const double colours[kRoles + 1][3] = {
+            {0.10, 0.25, 0.70}, {0.05, 0.05, 0.05}, {0.00, 0.60, 0.25}, {0.60, 0.15, 0.75}, {0.50, 0.50, 0.50}};
+        static const float widths[kRoles + 1] = {2.5f, 3.0f, 2.0f, 2.0f, 1.5f};
+        static const char* names[kRoles + 1] = {"messenger", "contact wire", "stitch wire", "auxiliary messenger",
+                                                "droppers"};
+        for (int r = 0; r <= kRoles; ++r) {
+            vtkProperty* property = r < kRoles ? wireActor[r]->GetProperty() : dropperActor->GetProperty();
+            property->SetColor(colours[r][0], colours[r][1], colours[r][2]);
+            property->SetLineWidth(widths[r]);
+            legend[r]->SetInput((std::string("\u2014 ") + names[r]).c_str());
+            legend[r]->GetTextProperty()->SetFontSize(14);
+            legend[r]->GetTextProperty()->SetBold(true);
+            legend[r]->GetTextProperty()->SetColor(colours[r][0], colours[r][1], colours[r][2]);
+        }
+    }
+
+    // The legend entries of the roles present (not while the wires show uz), one a line from the top.
+    void updateLegend() {
+        const bool showColour = showsColour();
+        int line = 0;
+        const int height = std::max(1, window->GetSize()[1]);
+        for (int r = 0; r <= kRoles; ++r) {
+            const bool shown = r < kRoles ? rolePresent[r] && !showColour : mesh && !mesh->droppers.empty();
+            legend[r]->SetVisibility(shown);
+            if (shown) {
+                legend[r]->SetDisplayPosition(10, height - 24 - 18 * line++);
+            }
+        }
+    }
+
+    // The displacements are drawn `exaggeration` times on the picture, whatever the heights' scale.
+    double displacementFactor() const { return exaggeration / std::max(1e-9, verticalScale); }
+
+    // Colour by uz while a frame is shown (the static state has no displacement).
+    bool showsColour() const { return colour && hasFrames() && frame >= 0; }
 
     Eigen::Vector3d scaled(const Eigen::Vector3d& p) const {
         return {p.x(), p.y() * lateralScale, p.z() * verticalScale};
@@ -207,17 +263,19 @@ struct LineView3D::Impl {
         for (size_t i = 0; i < positions.size(); ++i) {
             const double u = frameData ? static_cast<double>(frameData[i]) : 0.0;
             Eigen::Vector3d p = positions[i];
-            p.z() += exaggeration * u;
+            p.z() += displacementFactor() * u;
             const Eigen::Vector3d s = scaled(p);
             points->SetPoint(static_cast<vtkIdType>(i), s.x(), s.y(), s.z());
             uz->SetValue(static_cast<vtkIdType>(i), static_cast<float>(u));
         }
         points->Modified();
         uz->Modified();
-        const bool showColour = colour && hasFrames();
-        wireMapper->SetScalarVisibility(showColour);
-        dropperMapper->SetScalarVisibility(showColour);
+        const bool showColour = showsColour();
+        for (vtkPolyDataMapper* mapper : wireMapper) {
+            mapper->SetScalarVisibility(showColour);
+        }
         scalarBar->SetVisibility(showColour);
+        updateLegend();
         updatePantographs();
         updateScaleText();
     }
@@ -274,7 +332,7 @@ struct LineView3D::Impl {
                 const double x = (1.0 - w) * p.position[i0] + w * p.position[i1];
                 const double h = (1.0 - w) * p.headHeight[i0] + w * p.headHeight[i1];
                 const double zs = staticContactHeight(x, h);
-                const double z = frame >= 0 ? zs + exaggeration * (h - zs) : zs;
+                const double z = frame >= 0 ? zs + displacementFactor() * (h - zs) : zs;
                 headX.push_back(x);
                 headZ.push_back(z);
                 const Eigen::Vector3d head = scaled(Eigen::Vector3d(x, 0.0, z));
@@ -286,8 +344,13 @@ struct LineView3D::Impl {
                     contactCells->InsertNextCell(1, &c);
                 }
                 addPantographFrame(frameCells.Get(), x, z, zs);
+                if (static_cast<int>(headX.size()) - 1 == leading) {
+                    const Eigen::Vector3d below = scaled(Eigen::Vector3d(x, 0.0, zs - 1.6));
+                    pantographLabel->SetPosition(below.x(), below.y(), below.z() - 0.4 * verticalScale);
+                }
             }
         }
+        pantographLabel->SetVisibility(leading >= 0 && leading < static_cast<int>(headX.size()));
         frames->SetLines(frameCells);
         contactPoints->SetVerts(contactCells);
         contactCoords->Modified();
@@ -296,7 +359,7 @@ struct LineView3D::Impl {
         headPoints->Modified();
         frameCoords->Modified();
         frames->Modified();
-        if (follow && leading >= 0 && leading < static_cast<int>(headX.size())) {
+        if (follow && !wholeLine && !cameraPending && leading >= 0 && leading < static_cast<int>(headX.size())) {
             // move the camera along x with the leading pantograph
             vtkCamera* camera = renderer->GetActiveCamera();
             const double dx = headX[static_cast<size_t>(leading)] - followX;
@@ -330,12 +393,16 @@ struct LineView3D::Impl {
     }
 
     void updateScaleText() {
-        std::string text = "displacements x " + formatFactor(exaggeration) + " (vertical only)";
-        if (lateralScale != 1.0 || verticalScale != 1.0) {
-            text += ", axes: y x " + formatFactor(lateralScale) + ", z x " + formatFactor(verticalScale);
+        std::string text;
+        if (lateralScale == 1.0 && verticalScale == 1.0) {
+            text = "geometry to scale, ";
         } else {
-            text += ", geometry to scale";
+            text = "heights \u00d7 " + formatFactor(verticalScale) + ", ";
+            if (lateralScale != 1.0) {
+                text += "lateral \u00d7 " + formatFactor(lateralScale) + ", ";
+            }
         }
+        text += "vertical displacements \u00d7 " + formatFactor(exaggeration);
         scaleText->SetInput(text.c_str());
     }
 
@@ -363,27 +430,73 @@ struct LineView3D::Impl {
             leading = -1;
         }
         // the collector strip to scale: the model's head width, 0.3 m along the track, 0.1 m deep
-        strip->SetXLength(0.3);
+        strip->SetXLength(0.6); // two collector strips 0.3 m apart
         strip->SetYLength(2.0 * halfWidth * lateralScale);
         stripScale = lateralScale;
         strip->SetZLength(0.1 * verticalScale);
     }
 
-    // A closer view centred on the leading pantograph.
-    void followCamera() {
-        if (leading < 0 || leading >= static_cast<int>(headX.size())) {
-            return;
+    // The drawn static line with the pantographs' roof below and the span numbers above (not the
+    // props' bounds: those of the billboard labels change with the camera).
+    void lineBounds(double bounds[6]) const {
+        double lo[3] = {0.0, 0.0, 0.0}, hi[3] = {1.0, 1.0, 1.0};
+        for (size_t i = 0; i < positions.size(); ++i) {
+            const Eigen::Vector3d s = scaled(positions[i]);
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = i == 0 ? s[k] : std::min(lo[k], s[k]);
+                hi[k] = i == 0 ? s[k] : std::max(hi[k], s[k]);
+            }
         }
-        const double x = headX[static_cast<size_t>(leading)];
-        const Eigen::Vector3d centre = scaled(Eigen::Vector3d(x, 0.0, headZ[static_cast<size_t>(leading)]));
-        const double length = 40.0; // m: a few droppers on each side, the head to scale
-        vtkCamera* camera = renderer->GetActiveCamera();
-        camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
-        camera->SetPosition(centre.x() - 0.35 * length, centre.y() - 0.9 * length, centre.z() + 0.3 * length);
-        camera->SetViewUp(0.0, 0.0, 1.0);
-        renderer->ResetCameraClippingRange();
+        const double margin = verticalScale * (leading >= 0 ? 1.8 : 0.3);
+        bounds[0] = lo[0], bounds[1] = hi[0], bounds[2] = lo[1], bounds[3] = hi[1];
+        bounds[4] = lo[2] - margin, bounds[5] = hi[2] + verticalScale * 0.8;
+    }
+
+    // x the default view is centred on: the leading pantograph at the current frame (at the
+    // train's start in the static state), else mid-line.
+    double defaultCentreX() const {
+        if (leading >= 0 && leading < static_cast<int>(headX.size())) {
+            return headX[static_cast<size_t>(leading)];
+        }
+        if (positions.empty()) {
+            return 0.0;
+        }
+        auto [lo, hi] = std::minmax_element(positions.begin(), positions.end(),
+                                            [](const auto& a, const auto& b) { return a.x() < b.x(); });
+        return 0.5 * (lo->x() + hi->x());
+    }
+
+    // The default view: kWindow metres of track around the centre x, oblique from the side and
+    // above; the camera follows the leading pantograph from here.
+    void defaultCamera() {
+        double bounds[6];
+        lineBounds(bounds);
+        // the pantograph a third from the left, the wave ahead of it in the picture (the same
+        // framing while following); a margin beyond the line's end at the train's start
+        const double x = defaultCentreX();
+        const bool atPantograph = leading >= 0 && leading < static_cast<int>(headX.size());
+        bounds[0] = atPantograph ? x - kWindow / 3.0 : std::max(bounds[0], x - 0.5 * kWindow);
+        bounds[1] = atPantograph ? bounds[0] + kWindow : std::min(bounds[1], x + 0.5 * kWindow);
+        fitCamera(bounds, 0.5 * (bounds[0] + bounds[1]));
         followX = x;
-        cameraPending = false;
+    }
+
+    // The whole line, as it was the only view before.
+    void wholeLineCamera() {
+        double bounds[6];
+        lineBounds(bounds);
+        fitCamera(bounds, 0.5 * (bounds[0] + bounds[1]));
+        followX = defaultCentreX();
+    }
+
+    void applyPendingCamera() {
+        if (cameraPending) {
+            if (wholeLine) {
+                wholeLineCamera();
+            } else {
+                defaultCamera();
+            }
+        }
     }
 
     void updateSupportsAndLabels() {
@@ -422,7 +535,10 @@ struct LineView3D::Impl {
     }
 
     void buildScene() {
-        wires->SetLines(vtkNew<vtkCellArray>());
+        for (int r = 0; r < kRoles; ++r) {
+            wires[r]->SetLines(vtkNew<vtkCellArray>());
+            rolePresent[r] = false;
+        }
         droppers->SetLines(vtkNew<vtkCellArray>());
         if (!mesh) {
             positions.clear();
@@ -430,11 +546,13 @@ struct LineView3D::Impl {
             supportCoords->Reset();
             return;
         }
-        vtkNew<vtkCellArray> wireCells;
+        vtkNew<vtkCellArray> wireCells[kRoles];
         for (const MeshWire& wire : mesh->wires) {
-            wireCells->InsertNextCell(static_cast<int>(wire.nodes.size()));
+            const int r = std::clamp(static_cast<int>(wire.role), 0, kRoles - 1);
+            rolePresent[r] = true;
+            wireCells[r]->InsertNextCell(static_cast<int>(wire.nodes.size()));
             for (int node : wire.nodes) {
-                wireCells->InsertCellPoint(node);
+                wireCells[r]->InsertCellPoint(node);
             }
         }
         vtkNew<vtkCellArray> dropperCells;
@@ -442,10 +560,12 @@ struct LineView3D::Impl {
             const vtkIdType ids[2] = {dropper.upperNode, dropper.lowerNode};
             dropperCells->InsertNextCell(2, ids);
         }
-        wires->SetLines(wireCells);
+        for (int r = 0; r < kRoles; ++r) {
+            wires[r]->SetLines(wireCells[r]);
+            wires[r]->GetPointData()->SetScalars(uz);
+            wires[r]->Modified();
+        }
         droppers->SetLines(dropperCells);
-        wires->GetPointData()->SetScalars(uz);
-        droppers->GetPointData()->SetScalars(uz);
         // colour range: the largest displacement over all frames
         double maxAbs = 1e-6;
         if (hasFrames()) {
@@ -468,17 +588,12 @@ struct LineView3D::Impl {
         cube->SetZLength(size);
         updatePoints();
         updateSupportsAndLabels();
-        wires->Modified();
         droppers->Modified();
     }
 
-    void resetCamera() {
+    // Looks at `bounds` (drawn coordinates) centred on cx, obliquely from the side and above.
+    void fitCamera(const double bounds[6], double cx) {
         vtkCamera* camera = renderer->GetActiveCamera();
-        double bounds[6] = {0, 1, 0, 1, 0, 1};
-        if (!positions.empty()) {
-            renderer->ComputeVisiblePropBounds(bounds);
-        }
-        const double cx = 0.5 * (bounds[0] + bounds[1]);
         const double cy = 0.5 * (bounds[2] + bounds[3]);
         const double cz = 0.5 * (bounds[4] + bounds[5]);
         const double length = std::max(1.0, bounds[1] - bounds[0]);
@@ -486,7 +601,9 @@ struct LineView3D::Impl {
         // oblique view from the side and above, looking along the line at an angle
         camera->SetPosition(cx - 0.25 * length, cy - 0.9 * length, cz + 0.35 * length);
         camera->SetViewUp(0.0, 0.0, 1.0);
-        renderer->ResetCamera(bounds); // fits the bounding sphere: far too small for a long line
+        double box[6];
+        std::copy(bounds, bounds + 6, box);
+        renderer->ResetCamera(box); // fits the bounding sphere: far too small for a long line
         // Zoom until the bounding box's corners span 92 % of the view in the tighter direction
         // (two passes: with perspective the first one is approximate).
         for (int pass = 0; pass < 2; ++pass) {
@@ -574,12 +691,8 @@ bool LineView3D::pantographHead(int index, double& x, double& z) const {
 
 void LineView3D::setFollowLeadingPantograph(bool on) {
     m_impl->follow = on;
-    if (!on) {
-        m_impl->cameraPending = true;
-    } else {
-        m_impl->updatePantographs();
-        m_impl->followCamera();
-    }
+    m_impl->wholeLine = false;
+    m_impl->cameraPending = true; // the default view, centred on the pantograph when following
     update();
 }
 
@@ -635,8 +748,32 @@ void LineView3D::setAxisScales(double lateral, double vertical) {
 }
 
 void LineView3D::resetView() {
+    m_impl->wholeLine = false;
     m_impl->cameraPending = true;
     update();
+}
+
+void LineView3D::showWholeLine() {
+    m_impl->wholeLine = true;
+    m_impl->cameraPending = true;
+    update();
+}
+
+bool LineView3D::showsWholeLine() const { return m_impl->wholeLine; }
+
+QPointF LineView3D::projectToPixel(double x, double y, double z) {
+    Impl& d = *m_impl;
+    d.applyPendingCamera();
+    const Eigen::Vector3d s = d.scaled(Eigen::Vector3d(x, y, z));
+    double p[3] = {s.x(), s.y(), s.z()};
+    d.renderer->WorldToDisplay(p[0], p[1], p[2]);
+    const int height = d.window->GetSize()[1];
+    return QPointF(p[0], height - p[1]);
+}
+
+QSize LineView3D::pixelSize() const {
+    const int* size = m_impl->window->GetSize();
+    return QSize(size[0], size[1]);
 }
 
 
@@ -660,13 +797,8 @@ QImage LineView3D::renderFrame(int frame, const QSize& size) {
     d.updatePoints();
     d.window->SetSize(size.width(), size.height());
     d.renderer->ComputeAspect(); // the camera fit below needs the aspect of the export size
-    if (d.cameraPending) {
-        if (d.follow && d.leading >= 0) {
-            d.followCamera();
-        } else {
-            d.resetCamera();
-        }
-    }
+    d.applyPendingCamera();
+    d.updateLegend();
     d.renderer->ResetCameraClippingRange();
     target.bind();
     d.window->GetState()->ResetFramebufferBindings(); // VTK blits into the bound framebuffer
@@ -707,13 +839,8 @@ void LineView3D::resizeGL(int w, int h) {
 
 void LineView3D::paintGL() {
     Impl& d = *m_impl;
-    if (d.cameraPending) {
-        if (d.follow && d.leading >= 0) {
-            d.followCamera();
-        } else {
-            d.resetCamera();
-        }
-    }
+    d.applyPendingCamera();
+    d.updateLegend();
     d.renderer->ResetCameraClippingRange();
     d.window->SetIsCurrent(true);
     d.window->SetReadyForRendering(true);

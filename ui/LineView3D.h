@@ -1,11 +1,11 @@
 #pragma once
 // 3D view of the line: wires as polylines through the static positions, droppers as lines,
 // supports as small cubes, span numbers as labels. Plays the dynamic frames with a displacement
-// exaggeration (vertical displacements only, stated on the picture; the axis scales are 1 by
-// default: true proportions) and colours by vertical displacement. Runs with a train show the
+// exaggeration (vertical displacements only, drawn that many times whatever the axis scales; the
+// heights are drawn 8 times by default, both stated on the picture) and colours by vertical displacement. Runs with a train show the
 // pantographs to scale (a collector strip of the model's head width on a frame) at their head
 // height, the contact point marked, moving with the frames; the camera can follow the leading
-// pantograph. VTK is hidden behind the pimpl: this
+// pantograph (on by default when the run has one). VTK is hidden behind the pimpl: this
 // header does not include VTK.
 
 #include "AnimationSource.h"
@@ -44,11 +44,21 @@ public:
     void setColourByDisplacement(bool on);
     // Drawing scales of the lateral (y) and vertical (z) axes, to make stagger and sag visible.
     void setAxisScales(double lateral, double vertical);
+    // The default view: about 150 m of track (two to three spans) around the leading pantograph
+    // (at the train's start in the static state, mid-line without a train), obliquely from the
+    // side and above; it follows the pantograph when following is on.
     void resetView();
+    void showWholeLine(); // the whole line in the picture, until resetView
+    bool showsWholeLine() const;
+    // Where the model point (x, y, z) (m, at the current frame's scales) is drawn with the current
+    // camera: device pixels from the top left of pixelSize().
+    QPointF projectToPixel(double x, double y, double z);
+    QSize pixelSize() const;
     // Pantographs of the shown run (none without a contact analysis).
     int pantographCount() const;
     // The drawn head position of pantograph `index` at the current frame (x along the track, z the
-    // head height with the exaggerated displacement, m, before the axis scales); false if none.
+    // head height, m, before the axis scales: the static height plus the displacement times the
+    // exaggeration over the vertical scale, so that it is drawn exaggeration times); false if none.
     bool pantographHead(int index, double& x, double& z) const;
     // Keeps the leading pantograph (largest offset) in the centre of the picture while playing.
     void setFollowLeadingPantograph(bool on);

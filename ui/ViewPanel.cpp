@@ -80,14 +80,18 @@ void ViewPanel::createControls(QVBoxLayout* layout) {
     m_lateral->setToolTip(tr("Drawing scale of the lateral axis y (makes the stagger visible)"));
     m_vertical = new QDoubleSpinBox;
     m_vertical->setRange(0.1, 1000.0);
-    m_vertical->setValue(1.0);
-    m_vertical->setToolTip(tr("Drawing scale of the vertical axis z"));
+    m_vertical->setValue(8.0); // 150 m of track with a 1.2-1.8 m system height: wires apart by many pixels
+    m_vertical->setToolTip(tr("Drawing scale of the vertical axis z in the 3D view (heights and displacements)"));
     m_colour = new QCheckBox(tr("Colour by uz"));
     m_colour->setChecked(true);
     m_follow = new QCheckBox(tr("Follow pantograph"));
     m_follow->setObjectName(QStringLiteral("followPantograph"));
     m_follow->setToolTip(tr("Keep the leading pantograph in the centre of the view"));
     auto* reset = new QPushButton(tr("Reset view"));
+    reset->setToolTip(tr("About 150 m of track around the leading pantograph"));
+    auto* whole = new QPushButton(tr("Whole line"));
+    whole->setObjectName(QStringLiteral("wholeLine"));
+    whole->setToolTip(tr("The whole line in the 3D view (Reset view returns to the pantograph)"));
     auto* png = new QPushButton(tr("PNG…"));
     bar->addWidget(m_play);
     bar->addWidget(m_slider, 1);
@@ -108,11 +112,13 @@ void ViewPanel::createControls(QVBoxLayout* layout) {
     bar->addWidget(m_colour);
     bar->addWidget(m_follow);
     bar->addWidget(reset);
+    bar->addWidget(whole);
     bar->addWidget(png);
     bar->addStretch();
     layout->addLayout(bar);
 
     connect(reset, &QPushButton::clicked, m_view, &LineView3D::resetView);
+    connect(whole, &QPushButton::clicked, m_view, &LineView3D::showWholeLine);
     connect(png, &QPushButton::clicked, this, &ViewPanel::exportPng);
 }
 
@@ -142,7 +148,10 @@ void ViewPanel::connectControls() {
     connect(m_lateral, &QDoubleSpinBox::valueChanged, this, scales);
     connect(m_vertical, &QDoubleSpinBox::valueChanged, this, scales);
     connect(m_follow, &QCheckBox::toggled, m_view, &LineView3D::setFollowLeadingPantograph);
-    connect(m_follow, &QCheckBox::toggled, m_elevation, [this](bool on) { m_elevation->setFollowPantograph(on); });
+    connect(m_follow, &QCheckBox::toggled, m_elevation, [this](bool on) {
+        m_followElevation = on;
+        m_elevation->setFollowPantograph(on);
+    });
     connect(m_document, &ModelDocument::resultsChanged, this, &ViewPanel::updateScene);
     connect(m_document, &ModelDocument::modelChanged, this, [this] {
         if (!m_document->results()) {
@@ -155,7 +164,13 @@ void ViewPanel::updateScene() {
     play(false);
     m_view->setScene(m_document->model(), m_document->results());
     m_elevation->setScene(m_document->model(), m_document->results());
-    m_elevation->setFollowPantograph(m_follow->isChecked());
+    {
+        // follow the leading pantograph by default when the run has one
+        const QSignalBlocker blocker(m_follow);
+        m_follow->setChecked(m_view->pantographCount() > 0);
+    }
+    m_view->setFollowLeadingPantograph(m_follow->isChecked());
+    m_elevation->setFollowPantograph(m_followElevation); // the elevation's own default: the whole line
     m_exaggeration->setValue(m_elevation->exaggeration()); // the default of the run (both views)
     const int frames = m_view->frameCount();
     const QSignalBlocker blocker(m_slider);

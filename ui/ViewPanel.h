@@ -64,6 +64,7 @@ private:
     QTimer* m_timer = nullptr;
     double m_playTime = 0.0; // s, simulated time shown
     bool m_sceneDirty = true;
+    bool m_followElevation = false; // the elevation follows once the check box was toggled
 };
 
 } // namespace catenary::ui

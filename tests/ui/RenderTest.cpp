@@ -5,8 +5,11 @@
 #include "UiTestSupport.h"
 #include "ViewPanel.h"
 
+#include "fem/Mesh.h"
 #include "io/ModelIO.h"
+#include "run/Job.h"
 
+#include <QLineF>
 #include <QProcess>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -126,4 +129,76 @@ TEST(View3DTest, PantographMovesWithTheFrames) {
     }
     EXPECT_GT(red, 50);
     image.save(QStringLiteral("view3d-pantograph-test.png"));
+}
+
+namespace {
+
+// The static position of the first wire of `role` at x (linear between its nodes).
+bool wirePointAt(const catenary::JobResult& result, catenary::WireRole role, double x, Eigen::Vector3d& point) {
+    const catenary::Mesh& mesh = result.mesh;
+    for (int w = 0; w < static_cast<int>(mesh.wires.size()); ++w) {
+        int segment = 0;
+        double weight = 0.0;
+        if (mesh.wires[w].role == role && mesh.locate(w, x, segment, weight)) {
+            const std::vector<int>& nodes = mesh.wires[w].nodes;
+            point = (1.0 - weight) * result.statics.positions[nodes[segment]] +
+                    weight * result.statics.positions[nodes[segment + 1]];
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+TEST(View3DTest, DefaultCameraFramesThePantographWithTheWiresApart) {
+    MainWindow window;
+    window.setInteractive(false);
+    catenary::Model model = catenary::loadModel(samplePath("en50318-2002-250.json").toStdString());
+    model.dynamics.duration = 0.6;
+    model.dynamics.timeStep = 1e-3;
+    model.discretization.maxElementLength = 0.5;
+    model.analysis.from.reset();
+    model.analysis.to.reset();
+    window.document()->reset(model, QString());
+    window.resize(1280, 720);
+    window.show();
+    window.centralTabs()->setCurrentWidget(window.viewPanel());
+    bool finished = false;
+    QObject::connect(&window, &MainWindow::runFinished, [&](bool) { finished = true; });
+    ASSERT_TRUE(window.startRun(true));
+    ASSERT_TRUE(waitFor([&] { return finished; }, 60000));
+    LineView3D* view = window.viewPanel()->view();
+    EXPECT_TRUE(view->followsLeadingPantograph()); // the default with a train
+    window.viewPanel()->setFrame(view->frameCount() - 1);
+    settle(200);
+    double x = 0.0, z = 0.0;
+    ASSERT_TRUE(view->pantographHead(0, x, z));
+    const QSize size = view->pixelSize();
+    const QPointF head = view->projectToPixel(x, 0.0, z);
+    EXPECT_GT(head.x(), 0.1 * size.width());
+    EXPECT_LT(head.x(), 0.9 * size.width());
+    EXPECT_GT(head.y(), 0.0);
+    EXPECT_LT(head.y(), size.height());
+    // messenger and contact wire well apart on the picture at the pantograph
+    const auto result = window.document()->results();
+    ASSERT_TRUE(result);
+    Eigen::Vector3d messenger, contact;
+    ASSERT_TRUE(wirePointAt(*result, catenary::WireRole::Messenger, x, messenger));
+    ASSERT_TRUE(wirePointAt(*result, catenary::WireRole::Contact, x, contact));
+    const QPointF m = view->projectToPixel(messenger.x(), messenger.y(), messenger.z());
+    const QPointF c = view->projectToPixel(contact.x(), contact.y(), contact.z());
+    const double apart = QLineF(m, c).length();
+    EXPECT_GT(apart, 20.0);
+    // the whole line is there too, then Reset view comes back
+    view->showWholeLine();
+    settle(100);
+    EXPECT_LT(QLineF(view->projectToPixel(messenger.x(), messenger.y(), messenger.z()),
+                     view->projectToPixel(contact.x(), contact.y(), contact.z()))
+                  .length(),
+              apart);
+    view->resetView();
+    settle(100);
+    EXPECT_NEAR(view->projectToPixel(x, 0.0, z).x(), head.x(), 5.0);
+    view->renderImage().save(QStringLiteral("view3d-default-test.png"));
 }
