@@ -106,6 +106,7 @@ struct LineView3D::Impl {
     double verticalScale = 1.0;
     bool initialized = false;
     bool cameraPending = true;
+    bool cameraMoved = false; // by the mouse since the last fit
     bool wholeLine = false; // the camera frames the whole line instead of the default window
     static constexpr double kWindow = 150.0; // m of track in the default view: two to three spans
 
@@ -620,6 +621,7 @@ struct LineView3D::Impl {
         }
         renderer->ResetCameraClippingRange();
         cameraPending = false;
+        cameraMoved = false;
     }
 };
 
@@ -793,11 +795,19 @@ QImage LineView3D::renderFrame(int frame, const QSize& size) {
         return QImage();
     }
     const int shown = d.frame;
-    d.frame = std::clamp(frame, -1, frameCount() - 1);
-    d.updatePoints();
     d.window->SetSize(size.width(), size.height());
     d.renderer->ComputeAspect(); // the camera fit below needs the aspect of the export size
+    // The default camera fitted again to the export's aspect (the pantograph stays in the frame),
+    // at the shown frame, then moved with the pantograph; a camera the user moved is kept.
+    vtkNew<vtkCamera> viewCamera;
+    viewCamera->DeepCopy(d.renderer->GetActiveCamera());
+    const double viewFollowX = d.followX;
+    if (!d.cameraMoved) {
+        d.cameraPending = true;
+    }
     d.applyPendingCamera();
+    d.frame = std::clamp(frame, -1, frameCount() - 1);
+    d.updatePoints();
     d.updateLegend();
     d.renderer->ResetCameraClippingRange();
     target.bind();
@@ -810,6 +820,10 @@ QImage LineView3D::renderFrame(int frame, const QSize& size) {
     target.release();
     d.frame = shown;
     d.updatePoints();
+    if (!d.cameraMoved) {
+        d.renderer->GetActiveCamera()->DeepCopy(viewCamera);
+        d.followX = viewFollowX;
+    }
     const int ratio = static_cast<int>(std::lround(devicePixelRatioF()));
     d.window->SetSize(width() * ratio, height() * ratio);
     doneCurrent();
@@ -861,6 +875,7 @@ void setEventInfo(vtkGenericRenderWindowInteractor* interactor, const QWidget* w
 } // namespace
 
 void LineView3D::mousePressEvent(QMouseEvent* event) {
+    m_impl->cameraMoved = true;
     setEventInfo(m_impl->interactor, this, event->position(), event->modifiers());
     switch (event->button()) {
     case Qt::LeftButton: m_impl->interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
@@ -889,6 +904,7 @@ void LineView3D::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void LineView3D::wheelEvent(QWheelEvent* event) {
+    m_impl->cameraMoved = true;
     setEventInfo(m_impl->interactor, this, event->position(), event->modifiers());
     m_impl->interactor->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
                                                                 : vtkCommand::MouseWheelBackwardEvent);

@@ -200,5 +200,17 @@ TEST(View3DTest, DefaultCameraFramesThePantographWithTheWiresApart) {
     view->resetView();
     settle(100);
     EXPECT_NEAR(view->projectToPixel(x, 0.0, z).x(), head.x(), 5.0);
-    view->renderImage().save(QStringLiteral("view3d-default-test.png"));
+    // an export of another aspect is fitted again: the pantograph (red strip and name) in it
+    const QImage tall = view->renderFrame(view->frameCount() - 1, QSize(360, 640));
+    ASSERT_FALSE(tall.isNull());
+    int red = 0;
+    for (int py = 0; py < tall.height(); ++py) {
+        for (int px = 0; px < tall.width(); ++px) {
+            const QRgb p = tall.pixel(px, py);
+            red += (qRed(p) > 120 && qGreen(p) < 60 && qBlue(p) < 60) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(red, 30);
+    tall.save(QStringLiteral("view3d-export-test.png"));
+    EXPECT_NEAR(view->projectToPixel(x, 0.0, z).x(), head.x(), 5.0); // the view's camera is back
 }
