@@ -350,7 +350,8 @@ TEST(ReportTest, StitchWiresUniformityAndDesignCriteria) {
                                              "messenger, at supports 2, 3, 4, 5, 6, 7, 8, 9, 10")))
         << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("Static elasticity of the contact wires per span of the analysis section")));
-    EXPECT_TRUE(text.contains(QStringLiteral("Design criteria (EN 50367")));
+    EXPECT_TRUE(text.contains(QStringLiteral("design criteria met, none failed")));
+    EXPECT_TRUE(text.contains(QStringLiteral("Simulation check (EN 50318 ranges")));
     EXPECT_TRUE(text.contains(QStringLiteral("≤ 130.6 N"))); // the AC limit at 250 km/h
     EXPECT_FALSE(text.contains(QStringLiteral("sigma")));
     // page 1: the design verdict before the description
