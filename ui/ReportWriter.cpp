@@ -138,8 +138,8 @@ QString uniformityTable(const JobResult& result, int& tables) {
     html += tableStart() + row({tr("Span"), tr("Wire"), tr("From [m]"), tr("To [m]"), tr("e max [mm/N]"),
                                 tr("e min [mm/N]"), tr("Uniformity u"), tr("e max / e min")}, true);
     for (const post::SpanUniformity& span : u.spans) {
-        if (!span.inAnalysis) {
-            continue;
+        if (!span.inAnalysis || !std::isfinite(span.u)) {
+            continue; // a span held all along has no elasticity to judge
         }
         html += row({QString::number(span.span), qs(span.wire), num(span.from, 1), num(span.to, 1),
                      num(1000.0 * span.eMax, 3), num(1000.0 * span.eMin, 3), num(span.u, 3),

@@ -97,7 +97,7 @@ void markLine(ChartView* chart, const Mesh& mesh);
 QString uniformityText(const post::ElasticityUniformity& u) {
     const post::SpanUniformity* worst = nullptr;
     for (const post::SpanUniformity& span : u.spans) {
-        if (span.inAnalysis && (!worst || span.u > worst->u)) {
+        if (span.inAnalysis && std::isfinite(span.u) && (!worst || span.u > worst->u)) {
             worst = &span;
         }
     }

@@ -38,6 +38,11 @@ SpanUniformity spanOf(const ElasticityCurve& curve, double from, double to) {
                     "' between x = " + std::to_string(from) + " and " + std::to_string(to) + " m");
     }
     s.eMean = sum / s.samples;
+    if (!(s.eMax > 0.0)) { // held all along the span (no free node): no elasticity, no uniformity
+        s.u = std::numeric_limits<double>::quiet_NaN();
+        s.ratio = std::numeric_limits<double>::quiet_NaN();
+        return s;
+    }
     s.u = (s.eMax - s.eMin) / (s.eMax + s.eMin);
     s.ratio = s.eMin > 0.0 ? s.eMax / s.eMin : std::numeric_limits<double>::infinity();
     return s;
@@ -83,7 +88,7 @@ ElasticityUniformity elasticityUniformity(const std::vector<ElasticityCurve>& cu
             s.span = static_cast<int>(k) + 1;
             const double mid = 0.5 * (s.from + s.to);
             s.inAnalysis = (!from || mid >= *from) && (!to || mid <= *to);
-            if (s.inAnalysis) {
+            if (s.inAnalysis && std::isfinite(s.u)) {
                 result.worstU = std::max(result.worstU, s.u);
                 result.worstRatio = std::max(result.worstRatio, s.ratio);
                 sumU += s.u;

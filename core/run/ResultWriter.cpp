@@ -349,29 +349,33 @@ json uniformityJson(const Model& model, const post::ElasticityUniformity& u) {
                      {"e_max_mm_per_N", 1000.0 * s.eMax},
                      {"e_min_mm_per_N", 1000.0 * s.eMin},
                      {"e_mean_mm_per_N", 1000.0 * s.eMean},
-                     {"u", s.u},
                      {"samples", s.samples},
                      {"in_analysis", s.inAnalysis}};
+        setFinite(span, "u", s.u);         // absent for a span without elasticity (held all along)
         setFinite(span, "ratio", s.ratio); // absent when e_min = 0
         spans.push_back(std::move(span));
     }
     json j = {{"definition", "u = (e_max - e_min) / (e_max + e_min), ratio = e_max / e_min, per span"},
               {"confidence", "U"},
               {"assessed_spans", u.assessedSpans},
-              {"worst_u", u.worstU},
-              {"mean_u", u.meanU},
               {"sample_spacing_m", u.sampleSpacing},
               {"supports_sampled", u.supportsSampled},
               {"max_sample_offset_m", u.maxSampleOffset},
               {"spans", spans}};
+    if (u.assessedSpans > 0) { // no span with elasticity: nothing to say of its uniformity
+        j["worst_u"] = u.worstU;
+        j["mean_u"] = u.meanU;
+    }
     if (model.analysis.from) {
         j["analysis_from_m"] = *model.analysis.from;
     }
     if (model.analysis.to) {
         j["analysis_to_m"] = *model.analysis.to;
     }
-    setFinite(j, "worst_ratio", u.worstRatio);
-    setFinite(j, "mean_ratio", u.meanRatio);
+    if (u.assessedSpans > 0) {
+        setFinite(j, "worst_ratio", u.worstRatio);
+        setFinite(j, "mean_ratio", u.meanRatio);
+    }
     return j;
 }
 
@@ -380,7 +384,12 @@ std::string uniformityCsv(const post::ElasticityUniformity& u) {
                    "e_mean_mm_per_N", "u", "ratio", "in_analysis"});
     for (const post::SpanUniformity& s : u.spans) {
         csv.field(s.section).field(s.wire).field(s.span).field(s.from).field(s.to);
-        csv.field(1000.0 * s.eMax).field(1000.0 * s.eMin).field(1000.0 * s.eMean).field(s.u);
+        csv.field(1000.0 * s.eMax).field(1000.0 * s.eMin).field(1000.0 * s.eMean);
+        if (std::isfinite(s.u)) {
+            csv.field(s.u);
+        } else {
+            csv.emptyField(); // no elasticity in the span (held all along)
+        }
         if (std::isfinite(s.ratio)) {
             csv.field(s.ratio);
         } else {

@@ -81,6 +81,24 @@ TEST(ElasticityUniformity, AFixedPointGivesAnInfiniteRatioAndASpanWithoutSamples
     EXPECT_THROW(elasticityUniformity({c, c}, kSupports), Error);
 }
 
+// A span held all along (every sample 0: one element between fixed supports) has no uniformity:
+// no u, no ratio, and it is left out of the line's values.
+TEST(ElasticityUniformity, ASpanWithoutElasticityHasNoUniformity) {
+    ElasticityCurve c = madeUpCurve();
+    for (std::size_t i = 0; i <= 4; ++i) {
+        c.elasticity[i] = 0.0; // span 1
+    }
+    const ElasticityUniformity u = elasticityUniformity({c}, kSupports);
+    EXPECT_TRUE(std::isnan(u.spans[0].u));
+    EXPECT_TRUE(std::isnan(u.spans[0].ratio));
+    EXPECT_EQ(u.assessedSpans, 1); // span 2 only: its first sample is the shared support, now 0
+    EXPECT_DOUBLE_EQ(u.meanU, 1.0);
+    for (double& e : c.elasticity) {
+        e = 0.0;
+    }
+    EXPECT_EQ(elasticityUniformity({c}, kSupports).assessedSpans, 0);
+}
+
 // Supports at 0, 55 and 110 m: supports and mid-spans are 27.5 m apart, so the spacing is
 // 27.5 / 28 m and 112 samples land on every one of them.
 TEST(ElasticityUniformity, SamplingPlacesASampleOnEverySupportAndMidSpan) {
