@@ -50,6 +50,10 @@ Model shortTrainModel() {
     model.discretization.maxElementLength = 0.5;
     model.analysis.from = 15.0;
     model.analysis.to = 60.0;
+    // a description of several paragraphs, longer than 600 characters: the notes on the sources
+    for (const DataSource& source : model.dataSources) {
+        model.description += "\n" + source.pointer + ": " + source.note;
+    }
     return model;
 }
 

@@ -1981,6 +1981,7 @@ TEST(ModelSamples, EN50318Of2002) {
     const auto canonicalWithout = [](Model m, bool speed, bool droppers) {
         m.name.clear();
         m.description.clear();
+        m.dataSources.clear(); // their notes on the speed and on the dropper EA differ
         if (speed) {
             m.train.speed = 1.0;
             m.dynamics.duration = 1.0;
