@@ -6,6 +6,7 @@
 
 #include "io/ModelError.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -1895,7 +1896,11 @@ TEST(ModelSamples, ModelProblemsLoad) {
         EXPECT_EQ(m.probes[0].x, 25.0);
         ASSERT_EQ(m.loads.size(), 1u);
         EXPECT_EQ(m.loads[0].kind, kinds[i]);
-        EXPECT_NE(m.description.find("Irvine"), std::string::npos);
+        // why gravity is 0: in the note on the value's source
+        const auto gravity = std::find_if(m.dataSources.begin(), m.dataSources.end(),
+                                          [](const DataSource& d) { return d.pointer == "/gravity_m_per_s2"; });
+        ASSERT_NE(gravity, m.dataSources.end());
+        EXPECT_NE(gravity->note.find("Irvine"), std::string::npos);
         expectRoundTrip(readText(kSourceDir / "samples" / file));
     }
     const Model p1 = loadModel(kSourceDir / "samples" / "model-problem-1.json");
@@ -1938,7 +1943,8 @@ TEST(ModelSamples, EverySampleLoadsAndRoundTrips) {
         names.insert(entry.path().filename().string());
         Model m;
         ASSERT_NO_THROW(m = loadModel(entry.path()));
-        EXPECT_FALSE(m.description.empty()) << "a sample states its sources and assumptions";
+        EXPECT_FALSE(m.description.empty()) << "a sample says what line it is and what it is for";
+        EXPECT_FALSE(m.dataSources.empty()) << "a sample states its sources and assumptions";
         expectRoundTrip(readText(entry.path()));
     }
     for (const char* file :
