@@ -64,7 +64,7 @@ png="$out/$name.png"
 mkdir -p "$out"
 rm -f "$pdf" "$png"
 echo "quickstart: no display (\$DISPLAY and \$WAYLAND_DISPLAY are unset), so the application"
-echo "  cannot open a window; it runs $(basename "$model") unattended instead (about a minute)"
+echo "  cannot open a window; it runs $(basename "$model") unattended instead"
 if command -v xvfb-run >/dev/null 2>&1; then
     echo "quickstart: on a virtual display (xvfb-run): the PDF report and a screenshot"
     xvfb-run -a -s "-screen 0 1920x1200x24" "$studio" "$model" --run --tab contact --size 1280x720 \
