@@ -271,19 +271,19 @@ int runCommand(const RunOptions& options, bool withDynamics) {
     return 0;
 }
 
-std::filesystem::path rangesFile(const std::string& nameOrFile) {
+std::filesystem::path dataFile(const std::string& kind, const std::string& nameOrFile) {
     std::filesystem::path file = nameOrFile;
     if (!std::filesystem::exists(file)) {
-        file = bundledData("ranges/" + nameOrFile + (nameOrFile.ends_with(".json") ? "" : ".json"));
+        file = bundledData(kind + "/" + nameOrFile + (nameOrFile.ends_with(".json") ? "" : ".json"));
         if (file.empty()) {
-            throw IoError("cannot find the ranges file '" + nameOrFile + "'");
+            throw IoError("cannot find the " + kind + " file '" + nameOrFile + "'");
         }
     }
     return file;
 }
 
 int validateCommand(const ValidateOptions& options) {
-    const std::filesystem::path rangesFile = cli::rangesFile(options.ranges);
+    const std::filesystem::path rangesFile = dataFile("ranges", options.ranges);
     setPhase("reading the ranges");
     const post::RangeSpec ranges = post::loadRanges(rangesFile);
     const Model model = loadJobModel(options.run.model);
@@ -315,17 +315,6 @@ int validateCommand(const ValidateOptions& options) {
                 post::toMarkdown(assessment).c_str());
     std::printf("result     %s\n", assessment.pass() ? "PASS: every quantity within its range" : "FAIL: see the table");
     return assessment.pass() ? 0 : 3;
-}
-
-std::filesystem::path criteriaFile(const std::string& nameOrFile) {
-    std::filesystem::path file = nameOrFile;
-    if (!std::filesystem::exists(file)) {
-        file = bundledData("criteria/" + nameOrFile + (nameOrFile.ends_with(".json") ? "" : ".json"));
-        if (file.empty()) {
-            throw IoError("cannot find the criteria file '" + nameOrFile + "'");
-        }
-    }
-    return file;
 }
 
 // assess --speeds: the line at increasing speeds up to the first that fails the criteria; the
@@ -363,7 +352,7 @@ int speedLadderCommand(const Model& model, const post::CriteriaSpec& criteria, c
 }
 
 int assessCommand(const AssessOptions& options) {
-    const std::filesystem::path file = criteriaFile(options.criteria);
+    const std::filesystem::path file = dataFile("criteria", options.criteria);
     setPhase("reading the criteria");
     const post::CriteriaSpec criteria = post::loadCriteria(file);
     post::DesignChoice choice;

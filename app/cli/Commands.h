@@ -38,9 +38,10 @@ bool prepareOutputFolder(const std::filesystem::path& dir);
 // file must not be a folder.
 void checkOutputFile(const std::filesystem::path& file);
 
-// A ranges file given by its path or as the name of a bundled one ("en50318-2002"); IoError
-// when neither exists.
-std::filesystem::path rangesFile(const std::string& nameOrFile);
+// A data file given by its path or as the name of a bundled one of `kind` ("ranges":
+// "en50318-2002", "criteria": "en50367-design", looked up in <bundled data>/<kind>/); IoError
+// naming the kind when neither exists.
+std::filesystem::path dataFile(const std::string& kind, const std::string& nameOrFile);
 
 struct ValidateOptions {
     RunOptions run;
@@ -51,10 +52,6 @@ struct ValidateOptions {
 // Runs the model and assesses it against the ranges. Exit code 0 when every quantity is in
 // range, 3 when some is not, 1 on error.
 int validateCommand(const ValidateOptions& options);
-
-// A design criteria file given by its path or as the name of a bundled one ("en50367-design");
-// IoError when neither exists.
-std::filesystem::path criteriaFile(const std::string& nameOrFile);
 
 struct AssessOptions {
     RunOptions run;
@@ -85,6 +82,12 @@ struct SweepOptions {
     bool rangesGiven = false;            // a missing bundled file is then an error, not a silent skip
     std::string caseName;                // case of the ranges; empty = the case of each train speed
     bool resume = false;                 // take finished cases from their records in outDir
+    // Design criteria (file or bundled name) every case is judged against; empty: the study
+    // file's "criteria", if any. The choice overrides the study file's when given.
+    std::string criteria;
+    std::optional<std::string> supply, variant;
+    std::optional<double> upliftAllowance; // m
+    bool upliftLimited = false;
 };
 
 // Runs every case of a parameter study (threads, and processes under mpirun); writes sweep.csv,

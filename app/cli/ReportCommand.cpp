@@ -64,15 +64,8 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     checkOutputFile(options.out);
     // --ranges takes a file or a bundled name, as for validate; a bad file or --case fails here,
     // before the run, instead of leaving a note in the report.
-    std::string rangesFile = options.ranges;
-    if (!rangesFile.empty() && !std::filesystem::exists(rangesFile)) {
-        const std::filesystem::path bundled =
-            bundledData("ranges/" + rangesFile + (rangesFile.ends_with(".json") ? "" : ".json"));
-        if (bundled.empty()) {
-            throw IoError("cannot find the ranges file '" + rangesFile + "'");
-        }
-        rangesFile = bundled.string();
-    }
+    const std::string rangesFile =
+        options.ranges.empty() ? std::string() : dataFile("ranges", options.ranges).string();
     if (!rangesFile.empty() || !options.caseName.empty()) {
         const post::RangeSpec ranges = ui::loadRangesFile(QString::fromStdString(rangesFile));
         if (!options.caseName.empty() && !ranges.cases.contains(options.caseName)) {
@@ -82,7 +75,7 @@ int reportCommand(const ReportCommandOptions& options, int argc, char** argv) {
     std::optional<post::CriteriaSpec> criteria;
     post::DesignChoice choice;
     if (!options.criteria.empty()) { // a bad file, supply or variant fails here, before the run
-        criteria = post::loadCriteria(criteriaFile(options.criteria));
+        criteria = post::loadCriteria(dataFile("criteria", options.criteria));
         choice.supply = options.supply;
         choice.variant = options.variant;
         choice.upliftAllowance = options.upliftAllowance;

@@ -131,7 +131,7 @@ std::shared_ptr<post::RangeSpec> sweepRanges(const SweepOptions& options) {
     }
     std::filesystem::path file;
     try {
-        file = rangesFile(options.ranges);
+        file = dataFile("ranges", options.ranges);
     } catch (const IoError&) {
         if (options.rangesGiven) {
             throw;
@@ -150,15 +150,66 @@ struct SweepSetup {
     std::shared_ptr<post::RangeSpec> ranges;
 };
 
+// The design criteria of --criteria or the study file's "criteria" (the options' supply,
+// variant and uplift allowance over the file's); none: the cases are not judged.
+void setSweepCriteria(const SweepOptions& options, study::PreparedStudy& prepared) {
+    const std::optional<study::StudyCriteria>& fromStudy = prepared.spec.criteria;
+    if (options.criteria.empty() && !fromStudy) {
+        return;
+    }
+    post::DesignChoice choice = fromStudy ? fromStudy->choice : post::DesignChoice{};
+    choice.supply = options.supply.value_or(choice.supply);
+    choice.variant = options.variant.value_or(choice.variant);
+    if (options.upliftAllowance) {
+        choice.upliftAllowance = options.upliftAllowance;
+    }
+    choice.upliftLimited = choice.upliftLimited || options.upliftLimited;
+    const std::string given = options.criteria.empty() ? fromStudy->file : options.criteria;
+    try {
+        study::setStudyCriteria(prepared, post::loadCriteria(dataFile("criteria", given)), choice);
+    } catch (const std::exception& e) {
+        if (options.criteria.empty()) {
+            throw Error(std::string(e.what()) + " (the study file's \"criteria\")");
+        }
+        throw;
+    }
+}
+
+// A new study in the folder of another replaces it: the other's case folders that this study
+// does not rewrite are removed, after saying so (the folder then holds one study, as sweep.csv
+// says). The same study with fewer cases than an earlier run (a random study with fewer samples)
+// removes the earlier run's extra cases alike.
+void clearStrayCases(const SweepOptions& options, const study::PreparedStudy& prepared) {
+    const study::FolderSurvey survey = study::surveyStudyFolder(prepared, options.outDir);
+    if (survey.otherStudy) {
+        std::fprintf(stderr, "sweep: %s held another study (%s); this study replaces it\n", options.outDir.c_str(),
+                     survey.described.c_str());
+    }
+    if (survey.strayCases.empty()) {
+        return;
+    }
+    std::fprintf(stderr, "sweep: removing %zu case folder%s of %s from %s (%s%s), not cases of this study of %zu\n",
+                 survey.strayCases.size(), survey.strayCases.size() > 1 ? "s" : "",
+                 survey.otherStudy ? "the other study" : "an earlier run with more cases", options.outDir.c_str(),
+                 survey.strayCases.front().filename().c_str(),
+                 survey.strayCases.size() > 1 ? (" ... " + survey.strayCases.back().filename().string()).c_str() : "",
+                 prepared.cases.size());
+    study::removeStrayCases(survey); // IoError naming the folder that cannot be removed
+}
+
 // Every process prepares (and so validates) all cases: an invalid study fails everywhere before
 // any computing. Empty error text when all is well.
-std::string prepareSweep(const SweepOptions& options, SweepSetup& setup) {
+std::string prepareSweep(const SweepOptions& options, SweepSetup& setup, int rank) {
     try {
         setup.prepared = study::prepareStudy(study::loadStudy(options.study));
         setup.ranges = sweepRanges(options);
+        setSweepCriteria(options, setup.prepared); // a bad criteria file, supply or variant fails before any run
         prepareOutputFolder(options.outDir);
         if (options.resume) {
             study::checkResumable(setup.prepared, options.outDir); // another study's folder is refused
+        }
+        if (rank == 0) {
+            clearStrayCases(options, setup.prepared); // before any case is written
         }
     } catch (const std::exception& e) {
         return e.what();
@@ -202,6 +253,10 @@ std::vector<study::CaseResult> runMyCases(const SweepOptions& options, const stu
     if (options.resume && !options.quiet) {
         std::fprintf(stderr, "sweep%s: %zu of %zu cases taken from the records in %s, %zu to run\n", rankTag.c_str(),
                      split.taken.size(), mine.size(), options.outDir.c_str(), split.toRun.size());
+        for (std::size_t k = 0; k < split.toRun.size(); ++k) { // why each of those runs again
+            std::fprintf(stderr, "sweep%s: case %zu runs again: %s\n", rankTag.c_str(),
+                         prepared.cases[split.toRun[k]].number, split.reasons[k].c_str());
+        }
     }
     const auto onFinished = [&](const study::CaseResult& r, std::size_t finished, std::size_t count) {
         if (!options.quiet) {
@@ -229,8 +284,8 @@ int writeSweepSummary(const SweepOptions& options, const SweepSetup& setup, cons
         std::printf("%s\n%s\n", study::sweepMarkdown(prepared, all).c_str(), study::distributionMarkdown(table).c_str());
     }
     std::printf("results    %s (sweep.csv, sweep.json, sweep.md, sweep.svg, distribution.csv, distribution.json, "
-                "distribution.md, case-*/)\n",
-                options.outDir.c_str());
+                "distribution.md%s, case-*/)\n",
+                options.outDir.c_str(), prepared.criteria ? ", distribution_criteria.csv" : "");
     if (failed > 0) {
         std::fprintf(stderr, "sweep: %zu of %zu cases failed (see the status column)\n", failed, all.size());
         return 4;
@@ -243,7 +298,7 @@ int writeSweepSummary(const SweepOptions& options, const SweepSetup& setup, cons
 int sweepCommand(const SweepOptions& options) {
     World world;
     SweepSetup setup;
-    const std::string error = prepareSweep(options, setup);
+    const std::string error = prepareSweep(options, setup, world.rank());
     if (!world.allOk(error.empty())) {
         if (world.rank() == 0) {
             std::fprintf(stderr, "catenary-cli: error: %s\n",

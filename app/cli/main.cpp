@@ -158,7 +158,9 @@ void addStudyCommands(CLI::App& app, Cli& c) {
         "sweep", "Parameter study: runs the model of a study file for every combination of parameter values "
                  "or for random samples of their distributions (Monte Carlo), in parallel (threads; processes "
                  "under mpirun); writes sweep.csv, sweep.json, sweep.md, sweep.svg, distribution.csv, "
-                 "distribution.json, distribution.md and case-NNN/ per case. Exit code 4: some case failed.\n"
+                 "distribution.json, distribution.md and case-NNN/ per case. With --criteria (or the study "
+                 "file's \"criteria\") every case is judged against design criteria. Up to which speed a line "
+                 "meets the criteria: assess --speeds. Exit code 4: some case failed.\n"
                  "Example: catenary-cli sweep samples/studies/sweep-speeds.json --out out/speeds");
     sweepCmd->add_option("study", sweep.study, "Study file (JSON, docs/user-guide.md)")->required();
     sweepCmd->add_option("--out,-o", sweep.outDir, "Output folder (created if missing)")->required();
@@ -173,6 +175,19 @@ void addStudyCommands(CLI::App& app, Cli& c) {
     sweepCmd->add_flag("--resume", sweep.resume,
                        "Take the cases finished by an earlier run of the same study in --out from their "
                        "records and run only the others");
+    sweepCmd->add_option("--criteria", sweep.criteria,
+                         "Judge every case against design criteria: a file (JSON) or a bundled name "
+                         "(en50367-design); the shares of cases meeting each criterion go to distribution.* "
+                         "(default: the study file's \"criteria\", if any)");
+    sweepCmd->add_option("--supply", sweep.supply, "With criteria: ac, dc-3kv or dc-1.5kv (default: the study "
+                                                   "file's, else ac)")
+        ->check(CLI::IsMember({"ac", "dc-3kv", "dc-1.5kv"}));
+    sweepCmd->add_option("--variant", sweep.variant, "With criteria: which of conflicting limits to use");
+    sweepCmd->add_option("--uplift-allowance-m", sweep.upliftAllowance,
+                         "With criteria: the steady-arm uplift space of the design (m)")
+        ->check(CLI::PositiveNumber);
+    sweepCmd->add_flag("--uplift-limited", sweep.upliftLimited, "With criteria: the steady-arm uplift is limited "
+                                                               "mechanically");
 
     c.sweepCmd = sweepCmd;
     c.sweepRanges = sweepRanges;

@@ -20,6 +20,84 @@ using Json = nlohmann::ordered_json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kUplift = "max_uplift_at_supports_mm";
+// The line's elasticity uniformity, in the order of sweep.csv.
+constexpr std::array<const char*, 3> kUniformity = {"worst_uniformity_u", "worst_elasticity_ratio",
+                                                    "mean_uniformity_u"};
+
+std::string rowLabel(const std::string& quantity) {
+    if (quantity == kUniformity[0]) {
+        return "Worst elasticity uniformity u of a span";
+    }
+    if (quantity == kUniformity[1]) {
+        return "Worst e_max/e_min of a span";
+    }
+    if (quantity == kUniformity[2]) {
+        return "Mean elasticity uniformity u";
+    }
+    return post::quantityLabel(quantity);
+}
+
+bool isUniformity(const std::string& quantity) {
+    return std::find(kUniformity.begin(), kUniformity.end(), quantity) != kUniformity.end();
+}
+
+// Counts, per criterion and subject, the judged cases that pass, fail or could not be judged.
+void addCriteriaShares(DistributionTable& table, const PreparedStudy& study, const std::vector<const CaseResult*>& ok) {
+    std::vector<CaseResult> judged;
+    for (const CaseResult* r : ok) {
+        if (!r->criteria.empty()) {
+            judged.push_back(*r);
+        }
+    }
+    table.criteriaName = study.criteria->name;
+    table.caseWord = study.spec.mode == StudyMode::Random ? "samples" : "cases";
+    table.judged = judged.size();
+    for (const CaseResult& r : judged) {
+        table.met += caseVerdict(r) == "met" ? 1 : 0;
+    }
+    for (const CriterionColumn& column : criterionColumns(judged)) {
+        CriterionShare share;
+        share.criterion = column.criterion;
+        share.subject = column.subject;
+        share.label = column.label;
+        for (const CaseResult& r : judged) {
+            const CriterionOutcome* c = outcomeOf(r, column);
+            if (!c || c->verdict == post::Verdict::NotAssessed) {
+                ++share.notAssessed;
+                continue;
+            }
+            (c->verdict == post::Verdict::Passed ? share.passed : share.failed) += 1;
+            share.quantity = c->quantity;
+            share.relation = c->relation;
+            share.unit = c->unit;
+            if (std::isfinite(c->limit)) {
+                share.limitMin = std::isnan(share.limitMin) ? c->limit : std::min(share.limitMin, c->limit);
+                share.limitMax = std::isnan(share.limitMax) ? c->limit : std::max(share.limitMax, c->limit);
+            }
+        }
+        table.criteria.push_back(std::move(share));
+    }
+}
+
+double sharePercent(std::size_t part, std::size_t whole) {
+    return whole > 0 ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : kNaN;
+}
+
+// "Fm <= 200 N" or "sigma <= 27.1 to 31.4 N" (the limit of each case may differ).
+std::string limitText(const CriterionShare& s) {
+    if (std::isnan(s.limitMin)) {
+        return "-";
+    }
+    const std::string unit = s.unit.empty() ? "" : " " + s.unit;
+    const auto shown = [](double v) {
+        std::array<char, 32> buffer{};
+        std::snprintf(buffer.data(), buffer.size(), "%.4g", v);
+        return std::string(buffer.data());
+    };
+    const std::string range =
+        s.limitMin == s.limitMax ? shown(s.limitMin) : shown(s.limitMin) + " to " + shown(s.limitMax);
+    return s.quantity + " " + s.relation + " " + range + unit;
+}
 
 // The pantograph statistics in the order of sweep.csv.
 constexpr std::array<const char*, 7> kPantographQuantities = {"mean_N", "std_N", "stat_max_N", "stat_min_N",
@@ -170,6 +248,14 @@ DistributionTable distributionTable(const PreparedStudy& study, const std::vecto
             return r.maxUpliftAtSupports ? 1000.0 * *r.maxUpliftAtSupports : kNaN; // mm
         });
     }
+    addRow("", kUniformity[0], [](const CaseResult& r) { return r.uniformity ? r.uniformity->worstU : kNaN; });
+    addRow("", kUniformity[1], [](const CaseResult& r) {
+        return r.uniformity && std::isfinite(r.uniformity->worstRatio) ? r.uniformity->worstRatio : kNaN;
+    });
+    addRow("", kUniformity[2], [](const CaseResult& r) { return r.uniformity ? r.uniformity->meanU : kNaN; });
+    if (study.criteria) {
+        addCriteriaShares(table, study, ok);
+    }
     return table;
 }
 
@@ -222,6 +308,19 @@ std::string distributionJson(const DistributionTable& table) {
         rows.push_back(item);
     }
     root["rows"] = rows;
+    if (!table.criteriaName.empty()) {
+        Json criteria = Json::array();
+        for (const CriterionShare& s : table.criteria) {
+            criteria.push_back({{"criterion", s.criterion}, {"subject", s.subject}, {"label", s.label},
+                                {"quantity", s.quantity}, {"relation", s.relation}, {"unit", s.unit},
+                                {"limit_min", jsonCell(s.limitMin)}, {"limit_max", jsonCell(s.limitMax)},
+                                {"passed", s.passed}, {"failed", s.failed}, {"not_assessed", s.notAssessed},
+                                {"passed_percent", jsonCell(sharePercent(s.passed, s.assessed()))}});
+        }
+        root["design_criteria"] = {{"name", table.criteriaName}, {"judged", table.judged}, {"met", table.met},
+                                   {"met_percent", jsonCell(sharePercent(table.met, table.judged))},
+                                   {"criteria", criteria}};
+    }
     return root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
@@ -232,9 +331,10 @@ std::string distributionMarkdown(const DistributionTable& table) {
                      (withRanges ? " Range | In range |" : "") + "\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|" +
                      (withRanges ? "---|---:|" : "") + "\n";
     for (const DistributionRow& row : table.rows) {
-        const int decimals = row.quantity == "contact_loss_percent" ? 2 : 1;
-        md += "| " + (row.pantograph.empty() ? std::string("(supports)") : markdownCell(row.pantograph)) + " | " +
-              markdownCell(post::quantityLabel(row.quantity)) + " | " + std::to_string(row.summary.count) + " |";
+        const int decimals = isUniformity(row.quantity) ? 3 : row.quantity == "contact_loss_percent" ? 2 : 1;
+        const std::string subject = isUniformity(row.quantity) ? "(line)" : "(supports)";
+        md += "| " + (row.pantograph.empty() ? subject : markdownCell(row.pantograph)) + " | " +
+              markdownCell(rowLabel(row.quantity)) + " | " + std::to_string(row.summary.count) + " |";
         for (const double v : summaryValues(row.summary)) {
             md += " " + fixedCell(v, decimals) + " |";
         }
@@ -247,7 +347,39 @@ std::string distributionMarkdown(const DistributionTable& table) {
         }
         md += "\n";
     }
+    return md + criteriaMarkdown(table);
+}
+
+std::string criteriaMarkdown(const DistributionTable& table) {
+    if (table.criteriaName.empty()) {
+        return {};
+    }
+    const std::string& word = table.caseWord;
+    std::string md = "\nDesign criteria " + markdownCell(table.criteriaName) + ": every assessed criterion met in " +
+                     std::to_string(table.met) + " of " + std::to_string(table.judged) + " " + word + " (" +
+                     fixedCell(sharePercent(table.met, table.judged), 1) + " %)\n\n"
+                     "| Criterion | Subject | Limit | Met | Failed | Not assessed |\n|---|---|---|---|---:|---:|\n";
+    for (const CriterionShare& s : table.criteria) {
+        const std::string met = s.assessed() > 0 ? std::to_string(s.passed) + " of " + std::to_string(s.assessed()) +
+                                                       " " + word + " (" +
+                                                       fixedCell(sharePercent(s.passed, s.assessed()), 1) + " %)"
+                                                 : "-";
+        md += "| " + markdownCell(s.label) + " | " + markdownCell(s.subject) + " | " + markdownCell(limitText(s)) +
+              " | " + met + " | " + std::to_string(s.failed) + " | " + std::to_string(s.notAssessed) + " |\n";
+    }
     return md;
+}
+
+std::string criteriaCsv(const DistributionTable& table) {
+    CsvWriter csv({"criterion", "subject", "label", "quantity", "relation", "limit_min", "limit_max", "unit", "passed",
+                   "failed", "not_assessed", "passed_percent"});
+    for (const CriterionShare& s : table.criteria) {
+        csv.field(s.criterion).field(s.subject).field(s.label).field(s.quantity).field(s.relation);
+        csv.rawField(csvCell(s.limitMin)).rawField(csvCell(s.limitMax)).field(s.unit);
+        csv.field(s.passed).field(s.failed).field(s.notAssessed);
+        csv.rawField(csvCell(sharePercent(s.passed, s.assessed()))).endRow();
+    }
+    return csv.take();
 }
 
 void writeDistributionOutputs(const DistributionTable& table, const std::filesystem::path& outDir) {
@@ -255,6 +387,12 @@ void writeDistributionOutputs(const DistributionTable& table, const std::filesys
     writeFileAtomically(outDir / "distribution.csv", distributionCsv(table));
     writeFileAtomically(outDir / "distribution.json", distributionJson(table));
     writeFileAtomically(outDir / "distribution.md", distributionMarkdown(table));
+    if (!table.criteriaName.empty()) {
+        writeFileAtomically(outDir / "distribution_criteria.csv", criteriaCsv(table));
+    } else {
+        std::error_code ec; // an earlier judged study's shares would not describe this one
+        std::filesystem::remove(outDir / "distribution_criteria.csv", ec);
+    }
 }
 
 } // namespace catenary::study

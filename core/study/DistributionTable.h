@@ -45,12 +45,30 @@ struct DistributionRow {
     double hi = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The share of the judged cases that meet one design criterion for one subject.
+struct CriterionShare {
+    std::string criterion, subject, label;
+    std::string quantity, relation, unit; // of the limit
+    std::size_t passed = 0, failed = 0, notAssessed = 0;
+    double limitMin = std::numeric_limits<double>::quiet_NaN(); // the limits over the assessed cases
+    double limitMax = std::numeric_limits<double>::quiet_NaN();
+    std::size_t assessed() const { return passed + failed; }
+};
+
 struct DistributionTable {
     std::string title;       // "Distribution over 5 of 5 cases (mode random)"
     std::size_t cases = 0;   // in the study
     std::size_t succeeded = 0;
     std::string rangesName;  // empty: no ranges
-    std::vector<DistributionRow> rows; // per pantograph its 7 statistics, then the uplift
+    // per pantograph its 7 statistics, then the uplift and the elasticity uniformity (worst u,
+    // worst e_max/e_min, mean u; pantograph empty)
+    std::vector<DistributionRow> rows;
+    // With design criteria (PreparedStudy::criteria): per criterion and subject, then the cases
+    // meeting all of them.
+    std::string criteriaName; // empty: the study was not judged
+    std::string caseWord = "cases"; // "samples" for a random study
+    std::vector<CriterionShare> criteria;
+    std::size_t judged = 0, met = 0; // cases judged; of those, meeting every assessed criterion
 };
 
 struct RangesChoice {
@@ -64,7 +82,12 @@ DistributionTable distributionTable(const PreparedStudy& study, const std::vecto
 
 std::string distributionCsv(const DistributionTable& table);
 std::string distributionJson(const DistributionTable& table);
-std::string distributionMarkdown(const DistributionTable& table);
+std::string distributionMarkdown(const DistributionTable& table); // with criteriaMarkdown at its end
+// The criteria shares: "σ at most ... | P | sigma <= 27 to 31 N | 62 of 64 samples (96.9 %) | 2 | 0"
+// (empty without criteria); distribution_criteria.csv.
+std::string criteriaMarkdown(const DistributionTable& table);
+std::string criteriaCsv(const DistributionTable& table);
+// distribution.csv, .json, .md and, with criteria, distribution_criteria.csv.
 void writeDistributionOutputs(const DistributionTable& table, const std::filesystem::path& outDir);
 
 } // namespace catenary::study

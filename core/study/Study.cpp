@@ -13,6 +13,7 @@
 #include "util/NumberText.h"
 #include "util/Progress.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <chrono>
@@ -106,15 +107,6 @@ std::string describeCase(const PreparedStudy& study, const StudyCase& c) {
         text += (p > 0 ? ", " : "") + param.path + " = " + param.values[c.valueIndex[p]].json;
     }
     return text + ")";
-}
-
-Json optionalNumber(std::optional<double> value) {
-    return value && std::isfinite(*value) ? Json(*value) : Json(nullptr);
-}
-
-double numberOr(const Json& j, const char* key, double fallback) {
-    const auto it = j.find(key);
-    return it != j.end() && it->is_number() ? it->get<double>() : fallback;
 }
 
 StudyMode modeOf(const Node& node) {
@@ -261,7 +253,49 @@ void readSampling(const ObjectReader& r, StudySpec& spec) {
     spec.seed = countOf(require(r, "seed"), 0, std::numeric_limits<std::uint64_t>::max());
 }
 
+// "criteria": a criteria file or bundled name, or {"file", "supply", "variant",
+// "uplift_allowance_m", "uplift_limited"}.
+StudyCriteria readStudyCriteria(const Node& node) {
+    StudyCriteria c;
+    if (node.json().is_string()) {
+        c.file = node.string();
+    } else if (node.json().is_object()) {
+        const ObjectReader r(node);
+        r.checkKeys({"file", "supply", "variant", "uplift_allowance_m", "uplift_limited"});
+        c.file = require(r, "file").string();
+        if (const auto supply = r.find("supply")) {
+            c.choice.supply = supply->string();
+            if (std::find(post::kSupplies.begin(), post::kSupplies.end(), c.choice.supply) == post::kSupplies.end()) {
+                supply->fail("unknown supply \"" + c.choice.supply + "\" (expected \"ac\", \"dc-3kv\" or \"dc-1.5kv\")");
+            }
+        }
+        if (const auto variant = r.find("variant")) {
+            c.choice.variant = variant->string();
+        }
+        if (const auto allowance = r.find("uplift_allowance_m")) {
+            c.choice.upliftAllowance = positive(*allowance);
+        }
+        if (const auto limited = r.find("uplift_limited")) {
+            c.choice.upliftLimited = limited->boolean();
+        }
+    } else {
+        node.fail("expected a criteria file or bundled name, or an object {\"file\", \"supply\", ...} (got " +
+                  typeName(node.json()) + ")");
+    }
+    if (c.file.empty()) {
+        node.fail("expected the path of a criteria file or a bundled name such as \"en50367-design\"");
+    }
+    return c;
+}
+
 } // namespace
+
+std::uint64_t hashOfText(std::string_view text, std::uint64_t hash) {
+    for (const char c : text) {
+        hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+    }
+    return hash;
+}
 
 std::string modeName(StudyMode mode) {
     switch (mode) {
@@ -291,7 +325,8 @@ StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& b
         version.fail("unsupported study format version " + version.json().dump() + " (this program reads " +
                      std::to_string(kStudyFormatVersion) + ")");
     }
-    r.checkKeys({"format", "version", "name", "description", "model", "parameters", "mode", "samples", "seed"});
+    r.checkKeys({"format", "version", "name", "description", "model", "parameters", "mode", "samples", "seed",
+                 "criteria"});
 
     StudySpec spec;
     const Node model = require(r, "model");
@@ -306,6 +341,14 @@ StudySpec parseStudy(const std::string& jsonText, const std::filesystem::path& b
         spec.mode = modeOf(*mode);
     }
     readSampling(r, spec);
+    if (const auto criteria = r.find("criteria")) {
+        spec.criteria = readStudyCriteria(*criteria);
+        const std::filesystem::path file = baseDir / spec.criteria->file;
+        std::error_code ec;
+        if (std::filesystem::path(spec.criteria->file).is_relative() && std::filesystem::is_regular_file(file, ec)) {
+            spec.criteria->file = file.string(); // a file beside the study; otherwise a bundled name
+        }
+    }
     const Node parameters = require(r, "parameters");
     if (!parameters.json().is_array() || parameters.json().empty()) {
         parameters.fail("expected a non-empty array of parameters");
@@ -420,12 +463,8 @@ Json& fieldAt(Json& doc, const std::string& path, std::size_t index) {
     return target;
 }
 
-// FNV-1a, 64 bits: a fingerprint of the study and of each case for the result records.
 std::uint64_t fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
-    for (const char c : text) {
-        hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-    }
-    return hash;
+    return hashOfText(text, hash);
 }
 
 // Random mode: the values of every parameter, one per sample, drawn from its distribution; the
@@ -548,18 +587,27 @@ CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const
             }
             r.maxUpliftAtSupports = job.contact->maxUpliftAtSupports;
         }
+        if (job.uniformity && job.uniformity->assessedSpans > 0) {
+            const post::ElasticityUniformity& u = *job.uniformity;
+            r.uniformity = LineUniformity{u.worstU, u.worstRatio, u.meanU, u.assessedSpans};
+        }
         r.ok = true;
         r.status = "ok";
+        judgeCase(study, r);
     } catch (const Cancelled&) {
         r.ok = false;
         r.status = kCancelledStatus;
         r.pantographs.clear();
         r.maxUpliftAtSupports.reset();
+        r.uniformity.reset();
+        r.criteria.clear();
     } catch (const std::exception& e) {
         r.ok = false;
         r.status = e.what();
         r.pantographs.clear();
         r.maxUpliftAtSupports.reset();
+        r.uniformity.reset();
+        r.criteria.clear();
     }
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.ok && !outDir.empty()) {
@@ -568,44 +616,6 @@ CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const
         } catch (const std::exception&) {
             // No record only means that a resumed run computes this case again.
         }
-    }
-    return r;
-}
-
-std::string encodeResult(const CaseResult& result) {
-    Json j;
-    j["number"] = result.number;
-    j["ok"] = result.ok;
-    j["status"] = result.status;
-    j["wall_s"] = result.wallSeconds;
-    j["max_uplift_m"] = optionalNumber(result.maxUpliftAtSupports);
-    Json rows = Json::array();
-    for (const PantographRow& p : result.pantographs) {
-        rows.push_back({{"name", p.name}, {"mean", optionalNumber(p.mean)}, {"std", optionalNumber(p.std)},
-                        {"stat_max", optionalNumber(p.statMax)}, {"stat_min", optionalNumber(p.statMin)},
-                        {"max", optionalNumber(p.max)}, {"min", optionalNumber(p.min)},
-                        {"loss", optionalNumber(p.contactLossPercent)}});
-    }
-    j["pantographs"] = rows;
-    // Invalid UTF-8 in an error message must not stop the transfer.
-    return j.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-CaseResult decodeResult(const std::string& text) {
-    const Json j = Json::parse(text);
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    CaseResult r;
-    r.number = j.at("number").get<std::size_t>();
-    r.ok = j.at("ok").get<bool>();
-    r.status = j.at("status").get<std::string>();
-    r.wallSeconds = j.at("wall_s").get<double>();
-    if (j.at("max_uplift_m").is_number()) {
-        r.maxUpliftAtSupports = j.at("max_uplift_m").get<double>();
-    }
-    for (const Json& p : j.at("pantographs")) {
-        r.pantographs.push_back({p.at("name").get<std::string>(), numberOr(p, "mean", nan), numberOr(p, "std", nan),
-                                 numberOr(p, "stat_max", nan), numberOr(p, "stat_min", nan), numberOr(p, "max", nan),
-                                 numberOr(p, "min", nan), numberOr(p, "loss", nan)});
     }
     return r;
 }

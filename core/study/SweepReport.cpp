@@ -93,6 +93,38 @@ std::string tickLabel(double v) {
     return buffer.data();
 }
 
+// The line's elasticity uniformity: worst u, worst e_max/e_min, mean u (NaN: none).
+constexpr std::array<const char*, 3> kUniformityColumns = {"worst_uniformity_u", "worst_elasticity_ratio",
+                                                           "mean_uniformity_u"};
+
+std::array<double, 3> uniformityValues(const CaseResult& r) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    if (!r.uniformity) {
+        return {nan, nan, nan};
+    }
+    return {r.uniformity->worstU, r.uniformity->worstRatio, r.uniformity->meanU};
+}
+
+// "met", or "failed: <the failed criteria's labels with subject>".
+std::string designCell(const CaseResult& r) {
+    const std::string verdict = caseVerdict(r);
+    if (verdict != "failed") {
+        return verdict.empty() ? "-" : verdict;
+    }
+    std::string failed;
+    for (const CriterionOutcome& c : r.criteria) {
+        if (c.verdict == post::Verdict::Failed) {
+            failed += (failed.empty() ? "" : "; ") + markdownCell(c.label + " (" + c.subject + ")");
+        }
+    }
+    return "failed: " + failed;
+}
+
+std::string verdictCell(const CaseResult& r, const CriterionColumn& column) {
+    const CriterionOutcome* c = outcomeOf(r, column);
+    return c ? std::string(post::verdictName(c->verdict)) : std::string();
+}
+
 } // namespace
 
 std::string sweepCsv(const PreparedStudy& study, const std::vector<CaseResult>& results) {
@@ -106,7 +138,18 @@ std::string sweepCsv(const PreparedStudy& study, const std::vector<CaseResult>& 
             csv.field(name + ":" + column);
         }
     }
-    csv.field("max_uplift_at_supports_mm").field("wall_s").field("status").endRow();
+    csv.field("max_uplift_at_supports_mm");
+    for (const char* column : kUniformityColumns) {
+        csv.field(column);
+    }
+    const std::vector<CriterionColumn> criteria = criterionColumns(results);
+    if (study.criteria) {
+        csv.field("design_verdict");
+        for (const CriterionColumn& k : criteria) {
+            csv.field("criterion:" + k.criterion + ":" + k.subject);
+        }
+    }
+    csv.field("wall_s").field("status").endRow();
     for (const CaseResult* r : byNumber(results)) {
         const StudyCase& c = caseOf(study, *r);
         csv.field(r->number);
@@ -120,6 +163,15 @@ std::string sweepCsv(const PreparedStudy& study, const std::vector<CaseResult>& 
             }
         }
         csv.rawField(r->maxUpliftAtSupports ? csvCell(kMillimetresPerMetre * *r->maxUpliftAtSupports) : std::string());
+        for (const double v : uniformityValues(*r)) {
+            csv.rawField(csvCell(v));
+        }
+        if (study.criteria) {
+            csv.field(caseVerdict(*r));
+            for (const CriterionColumn& k : criteria) {
+                csv.field(verdictCell(*r, k));
+            }
+        }
         csv.rawField(fixedCell(r->wallSeconds, 3)).field(r->status).endRow();
     }
     return csv.take();
@@ -149,6 +201,10 @@ std::string sweepJson(const PreparedStudy& study, const std::vector<CaseResult>&
         params.push_back({{"path", p.path}, {"values", values}});
     }
     root["parameters"] = params;
+    if (study.criteria) {
+        root["criteria"] = {{"name", study.criteria->name}, {"supply", study.choice.supply},
+                            {"variant", study.choice.variant}};
+    }
     Json cases = Json::array();
     for (const CaseResult* r : byNumber(results)) {
         const StudyCase& c = caseOf(study, *r);
@@ -173,6 +229,20 @@ std::string sweepJson(const PreparedStudy& study, const std::vector<CaseResult>&
         item["pantographs"] = rows;
         item["max_uplift_at_supports_mm"] =
             r->maxUpliftAtSupports ? jsonCell(kMillimetresPerMetre * *r->maxUpliftAtSupports) : Json(nullptr);
+        const auto uniformity = uniformityValues(*r);
+        for (std::size_t k = 0; k < kUniformityColumns.size(); ++k) {
+            item[kUniformityColumns[k]] = jsonCell(uniformity[k]);
+        }
+        if (study.criteria) {
+            item["design_verdict"] = r->criteria.empty() ? Json(nullptr) : Json(caseVerdict(*r));
+            Json outcomes = Json::array();
+            for (const CriterionOutcome& o : r->criteria) {
+                outcomes.push_back({{"criterion", o.criterion}, {"subject", o.subject},
+                                    {"verdict", std::string(post::verdictName(o.verdict))},
+                                    {"value", jsonCell(o.value)}, {"limit", jsonCell(o.limit)}, {"unit", o.unit}});
+            }
+            item["criteria"] = outcomes;
+        }
         item["wall_s"] = r->wallSeconds;
         item["status"] = r->status;
         cases.push_back(item);
@@ -196,8 +266,14 @@ std::string sweepMarkdown(const PreparedStudy& study, const std::vector<CaseResu
             rule += "---:|";
         }
     }
-    header += " Uplift (mm) | Wall (s) | Status |\n";
-    rule += "---:|---:|---|\n";
+    header += " Uplift (mm) | Worst u | Worst e_max/e_min | Mean u |";
+    rule += "---:|---:|---:|---:|";
+    if (study.criteria) {
+        header += " Design |";
+        rule += "---|";
+    }
+    header += " Wall (s) | Status |\n";
+    rule += "---:|---|\n";
     std::string md = "Parameter study of " + markdownCell(study.base.name) + " (" + study.spec.model.filename().string() +
                      ", mode " + modeName(study.spec.mode) + ")\n\n" + header + rule;
     for (const CaseResult* r : byNumber(results)) {
@@ -212,8 +288,14 @@ std::string sweepMarkdown(const PreparedStudy& study, const std::vector<CaseResu
                 md += " " + (row ? fixedCell(statValues(*row)[k], k + 1 == kStatColumns.size() ? 2 : 1) : "-") + " |";
             }
         }
-        md += " " + (r->maxUpliftAtSupports ? fixedCell(kMillimetresPerMetre * *r->maxUpliftAtSupports, 1) : "-") + " | " +
-              fixedCell(r->wallSeconds, 2) + " | " + markdownCell(r->status) + " |\n";
+        md += " " + (r->maxUpliftAtSupports ? fixedCell(kMillimetresPerMetre * *r->maxUpliftAtSupports, 1) : "-") + " |";
+        const auto uniformity = uniformityValues(*r);
+        md += " " + fixedCell(uniformity[0], 3) + " | " + fixedCell(uniformity[1], 2) + " | " +
+              fixedCell(uniformity[2], 3) + " |";
+        if (study.criteria) {
+            md += " " + designCell(*r) + " |";
+        }
+        md += " " + fixedCell(r->wallSeconds, 2) + " | " + markdownCell(r->status) + " |\n";
     }
     return md;
 }

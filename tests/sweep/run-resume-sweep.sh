@@ -24,6 +24,8 @@ log=$("$cli" sweep "$study" --out "$out/part" --jobs 2 --resume 2>&1)
 echo "$log" | grep -q "2 of 5 cases taken from the records" || { echo "$log"; fail "expected 2 cases taken"; }
 ran=$(echo "$log" | grep -c '^case [0-9]*/5' || true)
 [ "$ran" -eq 3 ] || { echo "$log"; fail "expected 3 cases run, got $ran"; }
+echo "$log" | grep -q "case 2 runs again: no result record" || { echo "$log"; fail "no reason for case 2"; }
+echo "$log" | grep -q "case 3 runs again: its record is not valid JSON" || { echo "$log"; fail "no reason for case 3"; }
 same_tables "$out/whole" "$out/part"
 
 # Resuming a complete folder runs nothing.
@@ -54,4 +56,20 @@ wait "$pid" 2>/dev/null || true
 log=$("$cli" sweep "$out/thirty.json" --out "$out/thirty-killed" --jobs 1 --resume 2>&1)
 taken=$(echo "$log" | sed -n 's/.*: \([0-9]*\) of 30 cases taken.*/\1/p')
 same_tables "$out/thirty-whole" "$out/thirty-killed"
+# A record beside a model.json written by another run since is not taken.
+cp "$out/part/case-002/model.json" "$out/part/case-001/model.json"
+log=$("$cli" sweep "$study" --out "$out/part" --jobs 2 --resume 2>&1)
+echo "$log" | grep -q "case 1 runs again: its folder's model.json is not the case's model" || { echo "$log"; fail "a rewritten folder was taken"; }
+same_tables "$out/whole" "$out/part"
+
+# Without --resume, the 5 samples in the folder of the 30 (the same study, more samples) remove
+# the 25 case folders they do not rewrite, and say so; a different study replaces the folder's.
+log=$("$cli" sweep "$out/thirty.json" --out "$out/fewer" --jobs 2 --quiet 2>&1)
+log=$("$cli" sweep "$study" --out "$out/fewer" --jobs 2 2>&1)
+echo "$log" | grep -q "removing 25 case folders of an earlier run with more cases from .*fewer (case-006 ... case-030)" || { echo "$log"; fail "no word of the extra cases"; }
+[ ! -e "$out/fewer/case-006" ] && [ -e "$out/fewer/case-005/summary.json" ] || fail "the extra case folders are left"
+same_tables "$out/whole" "$out/fewer"
+log=$("$cli" sweep "$out/other.json" --out "$out/fewer" --jobs 2 2>&1)
+echo "$log" | grep -q "fewer held another study (.*tiny-deviations-model.json, mode random, 5 cases); this study replaces it" || { echo "$log"; fail "no word of the other study"; }
+
 echo "sweep.resume: simulated interruption resumed (2 taken, 3 run); killed run resumed with $taken of 30 taken; tables equal"

@@ -263,7 +263,8 @@ TEST(MonteCarlo, DistributionTableWithRangeShares) {
     // By train speed: only case 2 (200 km/h) has a range.
     DistributionTable table = distributionTable(study, results, {&ranges, ""});
     EXPECT_EQ(table.succeeded, 2u);
-    ASSERT_EQ(table.rows.size(), 8u); // 7 statistics of the pantograph, then the uplift
+    ASSERT_EQ(table.rows.size(), 11u); // 7 statistics of the pantograph, the uplift, the uniformity (3)
+    EXPECT_EQ(table.rows[8].summary.count, 0u); // these results have no uniformity
     const DistributionRow& mean = table.rows[0];
     EXPECT_EQ(mean.quantity, "mean_N");
     EXPECT_EQ(mean.summary.count, 2u);

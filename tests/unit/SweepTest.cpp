@@ -164,7 +164,8 @@ TEST(Sweep, ThreadedRunWritesRowsAndReportsFailedCases) {
     std::getline(lines, row2);
     EXPECT_FALSE(std::getline(lines, extra));
     EXPECT_EQ(header.rfind("case,/statics/max_iterations,pantograph:mean_N,pantograph:std_N,", 0), 0u) << header;
-    EXPECT_TRUE(header.ends_with(",max_uplift_at_supports_mm,wall_s,status")) << header;
+    EXPECT_TRUE(header.ends_with(",max_uplift_at_supports_mm,worst_uniformity_u,worst_elasticity_ratio,"
+                                 "mean_uniformity_u,wall_s,status")) << header;
     EXPECT_EQ(row1.rfind("1,200,", 0), 0u) << row1;
     EXPECT_TRUE(row1.ends_with(",ok")) << row1;
     EXPECT_EQ(row2.rfind("2,1,,,,,,,,,", 0), 0u) << row2;
