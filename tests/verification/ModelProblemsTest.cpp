@@ -8,6 +8,7 @@
 #include "io/ModelIO.h"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -50,12 +51,16 @@ const Bounds kBounds[] = {
     {3, "trapezoidal", DampingModel::Rayleigh, 0.0059, 0.15, 0.010},
 };
 
-analytic::StudySettings settings(int problem, const char* scheme, DampingModel damping) {
+analytic::StudySettings settings(int problem, const IntegratorSpec& integrator, DampingModel damping) {
     analytic::StudySettings s;
     s.problem = problem;
-    s.integrator = *namedIntegrator(scheme);
+    s.integrator = integrator;
     s.damping = damping;
     return s;
+}
+
+analytic::StudySettings settings(int problem, const char* scheme, DampingModel damping) {
+    return settings(problem, *namedIntegrator(scheme), damping);
 }
 
 } // namespace
@@ -125,11 +130,11 @@ TEST(ModelProblems, KeyNumbersOfTheSeedData) {
 namespace {
 
 // Observed order when h and dt are halved together at Courant number 0.5.
-double refinementOrder(int problem, const char* scheme, bool shape) {
+double refinementOrder(int problem, const IntegratorSpec& integrator, bool shape) {
     const Model base = sample(problem);
     double previous = 0.0, order = 0.0;
     for (double h : {0.25, 0.125, 0.0625}) {
-        analytic::StudySettings s = settings(problem, scheme, DampingModel::Rayleigh);
+        analytic::StudySettings s = settings(problem, integrator, DampingModel::Rayleigh);
         s.elementLength = h;
         s.timeStep = 0.5 * h / std::sqrt(20000.0);
         if (problem == 1) {
@@ -145,6 +150,10 @@ double refinementOrder(int problem, const char* scheme, bool shape) {
     return order;
 }
 
+double refinementOrder(int problem, const char* scheme, bool shape) {
+    return refinementOrder(problem, *namedIntegrator(scheme), shape);
+}
+
 } // namespace
 
 TEST(ModelProblems, SecondOrderSchemesConvergeWithSecondOrderUnderRefinement) {
@@ -157,4 +166,54 @@ TEST(ModelProblems, SecondOrderSchemesConvergeWithSecondOrderUnderRefinement) {
 TEST(ModelProblems, DissipativeNewmarkConvergesWithFirstOrderUnderRefinement) {
     EXPECT_NEAR(refinementOrder(1, "newmark-0.3025-0.6", false), 1.0, 0.15);
     EXPECT_NEAR(refinementOrder(3, "newmark-0.3025-0.6", true), 1.0, 0.15);
+}
+
+// The candidates for a second-order default (docs/validation.md, "Second-order default scheme"):
+// generalized-alpha with rho_inf 0.5, 0.8 and 0.9 keeps the second order under refinement.
+TEST(ModelProblems, GeneralizedAlphaCandidatesConvergeWithSecondOrderUnderRefinement) {
+    for (double rho : {0.5, 0.8, 0.9}) {
+        const double p1 = refinementOrder(1, generalizedAlphaIntegrator(rho), false);
+        const double p3 = refinementOrder(3, generalizedAlphaIntegrator(rho), true);
+        std::printf("rho_inf %.1f: order %.2f (problem 1), %.2f (problem 3)\n", rho, p1, p3);
+        EXPECT_NEAR(p1, 2.0, 0.2) << rho;
+        EXPECT_NEAR(p3, 2.0, 0.3) << rho;
+    }
+}
+
+// Spurious mid-span velocity of problem 2 (RMS away from the pulses, h = 0.25 m, dt = 1 ms)
+// along the generalized-alpha family, against the seed's Newmark 0.3025/0.6, without and with
+// the samples' Rayleigh damping (docs/verification.md, "Spurious velocity along the
+// generalized-alpha family"). Measured: seed 1.271 / 0.304 m/s; rho_inf 0.1: 1.327 / 0.280,
+// 0.5: 1.626 / 0.381, 0.8: 6.107 / 0.684, 0.9: 10.02 / 0.689, 1.0: 11.51 / 0.683.
+TEST(ModelProblems, SpuriousVelocityOfProblem2AlongTheGeneralizedAlphaFamily) {
+    const Model base = sample(2);
+    const auto rms = [&](const IntegratorSpec& integrator, DampingModel damping) {
+        return analytic::runModelProblem(base, settings(2, integrator, damping)).velocityRmsError;
+    };
+    const IntegratorSpec seed = *namedIntegrator("newmark-0.3025-0.6");
+    const double seedViscous = rms(seed, DampingModel::Viscous);
+    const double seedRayleigh = rms(seed, DampingModel::Rayleigh);
+    std::printf("scheme | viscous m/s | Rayleigh m/s\nnewmark-0.3025-0.6 | %.4f | %.4f\n", seedViscous, seedRayleigh);
+    const double rhos[] = {0.1, 0.5, 0.8, 0.9, 1.0};
+    double viscous[5], rayleigh[5];
+    for (int i = 0; i < 5; ++i) {
+        viscous[i] = rms(generalizedAlphaIntegrator(rhos[i]), DampingModel::Viscous);
+        rayleigh[i] = rms(generalizedAlphaIntegrator(rhos[i]), DampingModel::Rayleigh);
+        std::printf("generalized-alpha %.1f | %.4f | %.4f\n", rhos[i], viscous[i], rayleigh[i]);
+        if (i > 0) {
+            EXPECT_GT(viscous[i], viscous[i - 1]) << rhos[i]; // less dissipation, more left
+        }
+    }
+    // rho_inf 0.1 suppresses it as well as the seed's scheme (within 10 %), 0.5 within 30 %.
+    EXPECT_LT(viscous[0], 1.10 * seedViscous);
+    EXPECT_LT(rayleigh[0], 1.10 * seedRayleigh);
+    EXPECT_LT(viscous[1], 1.35 * seedViscous);
+    EXPECT_LT(rayleigh[1], 1.35 * seedRayleigh);
+    // rho_inf 0.8 and 0.9 leave 5-8 times the seed's without Rayleigh damping, and the samples'
+    // Rayleigh damping brings them only to the trapezoidal rule's level, twice the seed's.
+    EXPECT_GT(viscous[2], 4.0 * seedViscous);
+    EXPECT_GT(viscous[3], 7.0 * seedViscous);
+    EXPECT_GT(rayleigh[2], 2.0 * seedRayleigh);
+    EXPECT_GT(rayleigh[3], 2.0 * seedRayleigh);
+    EXPECT_NEAR(rayleigh[3], rayleigh[4], 0.05 * rayleigh[4]);
 }
