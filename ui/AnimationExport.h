@@ -16,6 +16,20 @@ class AnimationSource;
 
 enum class AnimationFormat { Gif, Video };
 
+// The view whose frames are saved: the 3D view or the elevation (File > Export animation…,
+// catenary-studio --animation-view). Each writes the time and the leading pantograph's position
+// and span on every frame (FrameCaption).
+enum class AnimationView { View3D, Elevation };
+inline QStringList animationViewNames() { return {QStringLiteral("3d"), QStringLiteral("elevation")}; }
+// "3d" or "elevation" (case-insensitive); false for any other name.
+inline bool animationViewFor(const QString& name, AnimationView& view) {
+    const qsizetype index = animationViewNames().indexOf(name.toLower());
+    if (index >= 0) {
+        view = index == 0 ? AnimationView::View3D : AnimationView::Elevation;
+    }
+    return index >= 0;
+}
+
 // The supported extensions, lower case without the dot: "gif", "mp4", "webm", "ogv".
 QStringList animationExtensions();
 // The format of `path` by its extension (case-insensitive); false for any other extension.

@@ -3,6 +3,7 @@
 #include "AnimationSource.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -30,6 +31,13 @@ AnimationSizeDialog::AnimationSizeDialog(const QSize& initial, int frames, doubl
     }
     m_width->setValue(initial.width());
     m_height->setValue(initial.height());
+    m_view = new QComboBox;
+    m_view->setObjectName(QStringLiteral("animationView"));
+    m_view->addItem(tr("3D view"));
+    m_view->addItem(tr("Elevation (uplift)"));
+    m_view->setToolTip(tr("The view drawn on the frames; both write the time and the leading pantograph's "
+                          "position and span on every frame"));
+    form->addRow(tr("View"), m_view);
     form->addRow(tr("Width"), m_width);
     form->addRow(tr("Height"), m_height);
     layout->addLayout(form);
@@ -44,8 +52,12 @@ AnimationSizeDialog::AnimationSizeDialog(const QSize& initial, int frames, doubl
 
 QSize AnimationSizeDialog::frameSize() const { return {m_width->value(), m_height->value()}; }
 
+AnimationView AnimationSizeDialog::view() const {
+    return m_view->currentIndex() == 1 ? AnimationView::Elevation : AnimationView::View3D;
+}
+
 bool askAnimationExport(QWidget* parent, AnimationSource& source, const QSize& viewSize, QString& path,
-                        QSize& size) {
+                        QSize& size, AnimationView& view) {
     const QString filters = QObject::tr("Animated GIF (*.gif);;MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;"
                                         "Ogg Theora video (*.ogv)");
     path = QFileDialog::getSaveFileName(parent, QObject::tr("Export animation"), QString(), filters);
@@ -60,6 +72,7 @@ bool askAnimationExport(QWidget* parent, AnimationSource& source, const QSize& v
         return false;
     }
     size = dialog.frameSize();
+    view = dialog.view();
     return true;
 }
 

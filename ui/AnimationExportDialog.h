@@ -6,6 +6,7 @@
 
 #include <QDialog>
 
+class QComboBox;
 class QLabel;
 class QSpinBox;
 
@@ -13,22 +14,25 @@ namespace catenary::ui {
 
 class AnimationSource;
 
-// Width and height of the frames, starting from the view's size, with a line on the frames.
+// The view (3D or elevation), width and height of the frames, starting from the view's size, with
+// a line on the frames.
 class AnimationSizeDialog : public QDialog {
     Q_OBJECT
 public:
     AnimationSizeDialog(const QSize& initial, int frames, double framesPerSecond, QWidget* parent = nullptr);
     QSize frameSize() const;
+    AnimationView view() const;
 
 private:
+    QComboBox* m_view = nullptr;
     QSpinBox* m_width = nullptr;
     QSpinBox* m_height = nullptr;
 };
 
-// Asks for the file (the extension chooses the format; none given: .gif) and the frame size;
-// false when the user cancelled either question.
+// Asks for the file (the extension chooses the format; none given: .gif), the view and the frame
+// size; false when the user cancelled either question.
 bool askAnimationExport(QWidget* parent, AnimationSource& source, const QSize& viewSize, QString& path,
-                        QSize& size);
+                        QSize& size, AnimationView& view);
 
 // Exports with a modal progress dialog; its Cancel button stops the export.
 AnimationExportResult exportAnimationWithProgress(QWidget* parent, AnimationSource& source, const QString& path,

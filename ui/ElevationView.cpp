@@ -1,5 +1,6 @@
 #include "ElevationView.h"
 
+#include "FrameCaption.h"
 #include "PantographTrack.h"
 
 #include "fem/Mesh.h"
@@ -12,7 +13,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <optional>
 
 namespace catenary::ui {
 
@@ -38,6 +41,19 @@ const QColor kDropper(110, 110, 110);
 const QColor kSlack(240, 130, 0);
 const QColor kEnvelope(0, 150, 90);
 const QColor kHead(200, 0, 0);
+const QColor kScale(20, 20, 20);
+
+// Contact wires after the first: colours and dashes that show through the first one when they
+// are drawn on top of it (two wires side by side have the same elevation).
+struct ContactStyle {
+    QColor colour;
+    Qt::PenStyle style;
+    double width; // px
+};
+const ContactStyle kContactStyles[] = {{kContact, Qt::SolidLine, 2.8},
+                                       {QColor(240, 140, 0), Qt::DashLine, 1.6},
+                                       {QColor(200, 0, 160), Qt::DotLine, 1.6},
+                                       {QColor(0, 120, 200), Qt::DashDotLine, 1.6}};
 
 QRectF plotRect(const QSize& size) {
     return QRectF(kLeft, kTop, std::max(10, size.width() - kLeft - kRight), std::max(10, size.height() - kTop - kBottom));
@@ -62,6 +78,9 @@ struct ElevationView::Scene {
     const Mesh* mesh = nullptr;
     std::vector<Eigen::Vector3d> positions; // m, static (or design) position of every node
     double xMin = 0.0, xMax = 1.0;          // m, extent of the line
+    std::optional<double> analysisFrom, analysisTo; // m, the model's analysis section
+    std::vector<int> contactIndex;          // per mesh wire: the contact wire's number by name, -1 other roles
+    std::vector<QString> contactNames;      // distinct contact wire names, in the order of the mesh
 
     const DynamicResult* dynamics() const {
         return result && result->dynamics ? &*result->dynamics : nullptr;
@@ -114,6 +133,22 @@ void ElevationView::setScene(const Model& model, std::shared_ptr<const JobResult
                                             [](const auto& a, const auto& b) { return a.x() < b.x(); });
         scene->xMin = lo->x();
         scene->xMax = std::max(lo->x() + 1.0, hi->x());
+    }
+    scene->analysisFrom = model.analysis.from;
+    scene->analysisTo = model.analysis.to;
+    if (scene->mesh) {
+        for (const MeshWire& wire : scene->mesh->wires) {
+            int index = -1;
+            if (wire.role == WireRole::Contact) {
+                const QString name = QString::fromStdString(wire.name);
+                auto it = std::find(scene->contactNames.begin(), scene->contactNames.end(), name);
+                index = static_cast<int>(it - scene->contactNames.begin());
+                if (it == scene->contactNames.end()) {
+                    scene->contactNames.push_back(name);
+                }
+            }
+            scene->contactIndex.push_back(index);
+        }
     }
     m_scene = scene->mesh ? std::move(scene) : nullptr;
     m_frame = -1;
@@ -180,6 +215,75 @@ double ElevationView::defaultExaggeration(const JobResult& result) {
     }
     return 1.0; // true scale: what is drawn is what the run computed
 }
+
+int ElevationView::largestUpliftFrame(double* upliftM) const {
+    int best = -1;
+    double largest = -std::numeric_limits<double>::infinity();
+    if (!m_scene || frameCount() == 0) {
+        return best;
+    }
+    const Scene& s = *m_scene;
+    const double from = s.analysisFrom.value_or(-std::numeric_limits<double>::infinity());
+    const double to = s.analysisTo.value_or(std::numeric_limits<double>::infinity());
+    std::vector<int> nodes; // contact-wire nodes in the analysis section
+    for (const MeshWire& wire : s.mesh->wires) {
+        if (wire.role == WireRole::Contact) {
+            for (int node : wire.nodes) {
+                const double x = s.positions[static_cast<std::size_t>(node)].x();
+                if (x >= from && x <= to) {
+                    nodes.push_back(node);
+                }
+            }
+        }
+    }
+    for (int f = 0; f < frameCount(); ++f) {
+        for (int node : nodes) {
+            const double uz = s.uz(node, f);
+            if (uz > largest) {
+                largest = uz;
+                best = f;
+            }
+        }
+    }
+    if (upliftM) {
+        *upliftM = best >= 0 ? largest : 0.0;
+    }
+    return best;
+}
+
+QPen ElevationView::wirePen(int wire) const {
+    if (!m_scene || wire < 0 || wire >= static_cast<int>(m_scene->contactIndex.size())) {
+        return QPen(kOther, 1.8);
+    }
+    const int contact = m_scene->contactIndex[static_cast<std::size_t>(wire)];
+    if (contact < 0) {
+        return QPen(wireColour(m_scene->mesh->wires[static_cast<std::size_t>(wire)].role), 1.8);
+    }
+    const ContactStyle& style = kContactStyles[static_cast<std::size_t>(contact) % std::size(kContactStyles)];
+    // one contact wire: the plain width of the other wires
+    return QPen(style.colour, m_scene->contactNames.size() > 1 ? style.width : 1.8, style.style);
+}
+
+double ElevationView::pixelsPerMm(const QSize& size) const {
+    return plotRect(size).height() / (m_zHigh - m_zLow) * m_exaggeration / 1000.0;
+}
+
+double ElevationView::scaleBarMm(const QSize& size) const {
+    const double perMm = pixelsPerMm(size);
+    if (!m_scene || !(perMm > 0.0)) {
+        return 0.0;
+    }
+    const double longest = 0.25 * plotRect(size).height();
+    double chosen = 0.0;
+    for (double mm : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 5000.0}) {
+        if (mm * perMm <= longest) {
+            chosen = mm;
+        }
+    }
+    return chosen;
+}
+
+QString ElevationView::heightAxisTitle() { return tr("static height z [m]"); }
 
 void ElevationView::setXRange(double x0, double x1) {
     if (!(x1 > x0)) {
@@ -324,7 +428,7 @@ bool ElevationView::pantographHead(int index, int frame, double& x, double& z) c
     return true;
 }
 
-QImage ElevationView::renderFrame(int frame, const QSize& size) const {
+QImage ElevationView::renderFrame(int frame, const QSize& size) {
     QImage image(size, QImage::Format_RGB32);
     image.fill(Qt::white);
     QPainter painter(&image);
@@ -364,6 +468,7 @@ void ElevationView::paint(QPainter& painter, const QSize& size, int frame) const
     paintPantographs(painter, size, frame);
     painter.restore();
     paintLegend(painter, size, frame);
+    paintScaleBar(painter, size);
 }
 
 // Axes with heights (m) and positions (m), supports as dashed lines with the span numbers.
@@ -392,7 +497,7 @@ void ElevationView::paintGrid(QPainter& painter, const QSize& size) const {
     painter.save();
     painter.translate(11, r.center().y());
     painter.rotate(-90);
-    painter.drawText(QRectF(-60, -8, 120, 16), Qt::AlignCenter, tr("height z [m]"));
+    painter.drawText(QRectF(-90, -8, 180, 16), Qt::AlignCenter, heightAxisTitle());
     painter.restore();
     // supports and span numbers
     painter.save();
@@ -445,10 +550,18 @@ void ElevationView::paintWires(QPainter& painter, const QSize& size, int frame) 
         painter.drawLine(toPixel(up.x(), drawnZ(dropper.upperNode, frame), size),
                          toPixel(low.x(), drawnZ(dropper.lowerNode, frame), size));
     }
-    for (const MeshWire& wire : s.mesh->wires) {
-        painter.setPen(QPen(wireColour(wire.role), 1.8));
+    // the first contact wire under the others, so that a wire beside it shows through its dashes
+    std::vector<int> order(s.mesh->wires.size());
+    for (std::size_t w = 0; w < order.size(); ++w) {
+        order[w] = static_cast<int>(w);
+    }
+    std::stable_sort(order.begin(), order.end(), [&s](int a, int b) {
+        return s.contactIndex[static_cast<std::size_t>(a)] < s.contactIndex[static_cast<std::size_t>(b)];
+    });
+    for (int w : order) {
+        painter.setPen(wirePen(w));
         QPolygonF line;
-        for (int node : wire.nodes) {
+        for (int node : s.mesh->wires[static_cast<std::size_t>(w)].nodes) {
             line << toPixel(s.positions[static_cast<std::size_t>(node)].x(), drawnZ(node, frame), size);
         }
         painter.drawPolyline(line);
@@ -487,40 +600,48 @@ void ElevationView::paintPantographs(QPainter& painter, const QSize& size, int f
     }
 }
 
-// The scale statement, the time and the key of the colours above the plot.
+std::vector<ElevationView::Key> ElevationView::legendKeys() const {
+    std::vector<Key> keys;
+    if (!m_scene) {
+        return keys;
+    }
+    const auto has = [this](WireRole role) {
+        return std::any_of(m_scene->mesh->wires.begin(), m_scene->mesh->wires.end(),
+                           [role](const MeshWire& w) { return w.role == role; });
+    };
+    keys.push_back({tr("messenger"), kMessenger, Qt::SolidLine});
+    if (has(WireRole::Auxiliary)) {
+        keys.push_back({tr("auxiliary messenger"), kAuxiliary, Qt::SolidLine});
+    }
+    if (has(WireRole::Stitch)) {
+        keys.push_back({tr("stitch wire"), kStitch, Qt::SolidLine});
+    }
+    const std::vector<QString>& names = m_scene->contactNames;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const ContactStyle& style = kContactStyles[i % std::size(kContactStyles)];
+        keys.push_back({names.size() > 1 ? tr("contact wire %1").arg(names[i]) : tr("contact wire"), style.colour,
+                        names.size() > 1 ? style.style : Qt::SolidLine});
+    }
+    keys.push_back({tr("slack dropper"), kSlack, Qt::SolidLine});
+    if (m_scene->dynamics() && !m_scene->dynamics()->envelopes.empty()) {
+        keys.push_back({tr("uplift envelope"), kEnvelope, Qt::DashLine});
+    }
+    return keys;
+}
+
+// The scale statement, the instant shown and the key of the colours above the plot.
 void ElevationView::paintLegend(QPainter& painter, const QSize& size, int frame) const {
     const QRectF r = plotRect(size);
-    QString text = tr("Elevation, vertical displacement × %1").arg(m_exaggeration, 0, 'g', 4);
+    QString text = tr("Elevation: heights to scale, vertical displacements × %1 (bar in mm)").arg(m_exaggeration, 0, 'g', 4);
     if (frame >= 0 && frame < frameCount()) {
-        text += tr("   t = %1 s").arg(frameTime(frame), 0, 'f', 3);
-        const std::size_t slack = slackDroppers(frame).size();
-        text += tr("   slack droppers: %1").arg(slack);
+        text += QStringLiteral("   ") + frameCaption(*m_scene->result, frame);
+        text += tr("   slack droppers: %1").arg(slackDroppers(frame).size());
     } else {
         text += tr("   static state");
     }
     painter.setPen(Qt::black);
     painter.drawText(QRectF(r.left(), 2, r.width(), 14), Qt::AlignLeft | Qt::AlignVCenter, text);
-    struct Key {
-        QString name;
-        QColor colour;
-        Qt::PenStyle style;
-    };
-    std::vector<Key> keys = {{tr("messenger"), kMessenger, Qt::SolidLine},
-                             {tr("contact wire"), kContact, Qt::SolidLine},
-                             {tr("slack dropper"), kSlack, Qt::SolidLine}};
-    const auto has = [this](WireRole role) {
-        return m_scene->mesh && std::any_of(m_scene->mesh->wires.begin(), m_scene->mesh->wires.end(),
-                                            [role](const MeshWire& w) { return w.role == role; });
-    };
-    if (has(WireRole::Stitch)) {
-        keys.insert(keys.begin() + 1, {tr("stitch wire"), kStitch, Qt::SolidLine});
-    }
-    if (has(WireRole::Auxiliary)) {
-        keys.insert(keys.begin() + 1, {tr("auxiliary messenger"), kAuxiliary, Qt::SolidLine});
-    }
-    if (m_scene->dynamics() && !m_scene->dynamics()->envelopes.empty()) {
-        keys.push_back({tr("uplift envelope"), kEnvelope, Qt::DashLine});
-    }
+    const std::vector<Key> keys = legendKeys();
     const QFontMetrics metrics(painter.font());
     double px = r.right();
     for (auto it = keys.rbegin(); it != keys.rend(); ++it) {
@@ -533,6 +654,35 @@ void ElevationView::paintLegend(QPainter& painter, const QSize& size, int frame)
         painter.drawLine(QPointF(px, 23), QPointF(px + 18, 23));
         px -= 12;
     }
+}
+
+// A vertical bar of scaleBarMm at the plot's bottom right, on white, "50 mm" and the factor.
+void ElevationView::paintScaleBar(QPainter& painter, const QSize& size) const {
+    const double mm = scaleBarMm(size);
+    if (mm <= 0.0) {
+        return;
+    }
+    const QRectF r = plotRect(size);
+    const double length = mm * pixelsPerMm(size);
+    const QString label = tr("%1 mm").arg(mm, 0, 'g', 4);
+    const QString factor = tr("displacement × %1").arg(m_exaggeration, 0, 'g', 4);
+    const QFontMetrics metrics(painter.font());
+    const double textW = std::max(metrics.horizontalAdvance(label), metrics.horizontalAdvance(factor)) + 6.0;
+    const double height = std::max(length, 30.0) + 10.0; // room for the two lines of text
+    const QRectF box(r.right() - textW - 22.0, r.bottom() - height - 4.0, textW + 18.0, height);
+    painter.save();
+    painter.setPen(QPen(QColor(180, 180, 180), 1.0));
+    painter.setBrush(QColor(255, 255, 255, 230));
+    painter.drawRect(box);
+    const double bx = box.right() - 8.0, bottom = box.center().y() + 0.5 * length, top = bottom - length;
+    painter.setPen(QPen(kScale, 2.0));
+    painter.drawLine(QPointF(bx, top), QPointF(bx, bottom));
+    painter.drawLine(QPointF(bx - 4.0, top), QPointF(bx + 4.0, top));
+    painter.drawLine(QPointF(bx - 4.0, bottom), QPointF(bx + 4.0, bottom));
+    const double mid = box.center().y();
+    painter.drawText(QRectF(box.left() + 2.0, mid - 15.0, textW, 14.0), Qt::AlignRight | Qt::AlignVCenter, label);
+    painter.drawText(QRectF(box.left() + 2.0, mid + 1.0, textW, 14.0), Qt::AlignRight | Qt::AlignVCenter, factor);
+    painter.restore();
 }
 
 void ElevationView::wheelEvent(QWheelEvent* event) {

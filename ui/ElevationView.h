@@ -1,15 +1,20 @@
 #pragma once
 // Elevation (side) view of the line for uplift inspection: messenger, contact wires and droppers
-// in their static arrangement (x along the track, z up, in m), the vertical displacement of the
-// shown frame multiplied by an exaggeration factor, supports and span numbers, the pantograph
+// in their static arrangement (x along the track, z up, the axis in true static heights, m), the
+// vertical displacement of the shown frame multiplied by an exaggeration factor (stated, with a
+// scale bar in mm of displacement), every contact wire in its own colour and style with a legend
+// entry (two wires side by side are drawn apart), supports and span numbers, the pantograph
 // heads at their positions, slack droppers of the frame highlighted and the uplift envelope of
 // the contact wires (largest and smallest uz over the run). Wheel: zoom along x about the mouse;
 // left drag: pan; double click: the whole line; a click without dragging reports the position
 // (positionClicked), which the panel turns into the frame where the leading pantograph is there.
 
+#include "AnimationSource.h"
+
 #include "model/Model.h"
 
 #include <QImage>
+#include <QPen>
 #include <QWidget>
 
 #include <memory>
@@ -21,9 +26,16 @@ struct JobResult;
 
 namespace catenary::ui {
 
-class ElevationView : public QWidget {
+class ElevationView : public QWidget, public AnimationSource {
     Q_OBJECT
 public:
+    // One entry of the legend: a wire role or one contact wire, the slack droppers, the envelope.
+    struct Key {
+        QString name;
+        QColor colour;
+        Qt::PenStyle style = Qt::SolidLine;
+    };
+
     explicit ElevationView(QWidget* parent = nullptr);
 
     // Shows `result` (static positions, frames, envelope) or, when null, the design geometry of
@@ -31,8 +43,8 @@ public:
     void setScene(const Model& model, std::shared_ptr<const JobResult> result);
     bool hasScene() const;
 
-    int frameCount() const;
-    double frameTime(int frame) const; // s
+    int frameCount() const override;
+    double frameTime(int frame) const override; // s
     int frame() const;
     void setFrame(int frame);          // -1 = static state
     void setExaggeration(double factor);
@@ -41,6 +53,20 @@ public:
     // dropper, the exaggerated shortening of the dropper stays below half its static height:
     // the contact wire is then never drawn above its messenger. 1 without frames.
     static double defaultExaggeration(const JobResult& result);
+
+    // The frame of the largest uplift of a contact wire within the model's analysis section (the
+    // whole line without one), that uplift in `upliftM` (m); -1 without frames.
+    int largestUpliftFrame(double* upliftM = nullptr) const;
+    // The legend shown: the roles present, each contact wire by name when there are several.
+    std::vector<Key> legendKeys() const;
+    // Pen of mesh wire `wire` (index into Mesh::wires): its role's colour; contact wires apart.
+    QPen wirePen(int wire) const;
+    // The scale bar of the exaggerated displacements on a widget of `size`: its length in mm of
+    // displacement (a 1-2-5 value drawn at most a quarter of the plot's height), 0 for none.
+    double scaleBarMm(const QSize& size) const;
+    // Pixels per mm of displacement as drawn on a widget of `size`.
+    double pixelsPerMm(const QSize& size) const;
+    static QString heightAxisTitle();
 
     // Horizontal window (m along the track); follow: a window of `followWidth` m centred on the
     // leading pantograph at every frame.
@@ -62,7 +88,7 @@ public:
     int pantographCount() const;
 
     // The view at `frame` rendered off screen into an image of `size` (animation export).
-    QImage renderFrame(int frame, const QSize& size) const;
+    QImage renderFrame(int frame, const QSize& size) override;
 
 Q_SIGNALS:
     void positionClicked(double x); // m along the track
@@ -85,6 +111,7 @@ private:
     void paintWires(QPainter& painter, const QSize& size, int frame) const;
     void paintPantographs(QPainter& painter, const QSize& size, int frame) const;
     void paintLegend(QPainter& painter, const QSize& size, int frame) const;
+    void paintScaleBar(QPainter& painter, const QSize& size) const;
     double staticContactHeight(double x, double fallback) const;
 
     std::shared_ptr<const Scene> m_scene;

@@ -168,6 +168,10 @@ QSize LineView3D::pixelSize() const {
 
 QImage LineView3D::renderImage() { return grabFramebuffer(); }
 
+QString LineView3D::frameCaption() const {
+    return m_impl->captionText->GetVisibility() ? QString::fromUtf8(m_impl->captionText->GetInput()) : QString();
+}
+
 QImage LineView3D::renderFrame(int frame, const QSize& size) {
     Impl& d = *m_impl;
     if (!d.initialized || !isValid() || size.isEmpty()) {

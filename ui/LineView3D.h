@@ -63,6 +63,9 @@ public:
     // Keeps the leading pantograph (largest offset) in the centre of the picture while playing.
     void setFollowLeadingPantograph(bool on);
     bool followsLeadingPantograph() const;
+    // The line at the top right of the picture: the time and the leading pantograph's position
+    // and span (FrameCaption) of the shown frame; empty in the static state.
+    QString frameCaption() const;
     QImage renderImage(); // the current picture (grabFramebuffer)
     // Frame `frame` drawn off screen at `size` (device pixels) with the current settings and camera;
     // the view keeps showing its own frame. A null image before the view was first shown.

@@ -86,6 +86,7 @@ struct LineView3D::Impl {
     vtkNew<vtkPolyDataMapper> contactMapper;
     vtkNew<vtkActor> contactActor;
     vtkNew<vtkTextActor> scaleText; // "displacements × N", the axis scales when not 1
+    vtkNew<vtkTextActor> captionText; // the frame's time and the leading pantograph's place, top right
     double halfWidth = 0.8;           // m, head half-width of the first pantograph model
     std::vector<double> headX, headZ; // drawn (unscaled) head positions at the current frame
     int leading = -1;                 // pantograph with the largest offset

@@ -2,6 +2,8 @@
 // droppers, supports, span numbers, pantographs, legend and scale text).
 #include "LineView3DImpl.h"
 
+#include "FrameCaption.h"
+
 namespace catenary::ui {
 
 LineView3D::Impl::Impl() {
@@ -80,6 +82,14 @@ LineView3D::Impl::Impl() {
     scaleText->SetDisplayPosition(10, 10);
     renderer->AddActor(contactActor);
     renderer->AddViewProp(scaleText);
+    captionText->GetTextProperty()->SetFontSize(16);
+    captionText->GetTextProperty()->SetBold(true);
+    captionText->GetTextProperty()->SetColor(0.05, 0.05, 0.05);
+    captionText->GetTextProperty()->SetJustificationToRight();
+    captionText->GetTextProperty()->SetVerticalJustificationToTop();
+    captionText->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+    captionText->GetTextProperty()->SetBackgroundOpacity(0.8);
+    renderer->AddViewProp(captionText);
     renderer->AddActor(stripActor);
     renderer->AddActor(frameActor);
     pantographLabel->SetInput("pantograph");
@@ -131,6 +141,7 @@ void LineView3D::Impl::updateLegend() {
             legend[r]->SetDisplayPosition(10, height - 24 - 18 * line++);
         }
     }
+    captionText->SetDisplayPosition(std::max(10, window->GetSize()[0] - 10), height - 8);
 }
 
 void LineView3D::Impl::updatePoints() {
@@ -158,6 +169,9 @@ void LineView3D::Impl::updatePoints() {
     updateLegend();
     updatePantographs();
     updateScaleText();
+    const QString caption = hasFrames() && frame >= 0 ? catenary::ui::frameCaption(*result, frame) : QString();
+    captionText->SetInput(caption.toUtf8().constData());
+    captionText->SetVisibility(!caption.isEmpty());
 }
 
 // Static height of the (first) contact wire at x; the head height itself when off the wire.

@@ -13,6 +13,7 @@
 #include "RunController.h"
 #include "TimeCursor.h"
 #include "StudyPanel.h"
+#include "ViewExport.h"
 #include "ViewPanel.h"
 #include "WorkEstimateLabel.h"
 #include "ImageFile.h"
@@ -327,6 +328,8 @@ void MainWindow::createActions() {
     addCompareFileActions(file);
     m_animationAction = file->addAction(tr("Export &animation…"), this, &MainWindow::exportAnimationInteractive);
     m_animationAction->setObjectName(QStringLiteral("exportAnimationAction"));
+    file->addAction(tr("Export all &views…"), this, [this] { exportAllViewsInteractive(*this); })
+        ->setObjectName(QStringLiteral("exportAllViewsAction"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);

@@ -83,10 +83,11 @@ public:
     // file cannot be written). The report includes a 3D picture when OpenGL can render.
     bool exportReport(const QString& pdfPath);
     bool exportDxf(const QString& dxfPath);
-    // Saves the 3D view's animation frames (the extension chooses the format, see AnimationExport)
-    // at `size` (empty: the view's size); with `progress` a progress dialog that can cancel it.
-    // Errors are reported; a cancelled export writes no file.
-    AnimationExportResult exportAnimation(const QString& path, const QSize& size = QSize(), bool progress = false);
+    // Saves the animation frames of the 3D view or the elevation (the extension chooses the format,
+    // see AnimationExport) at `size` (empty: the view's size); with `progress` a progress dialog
+    // that can cancel it. Errors are reported; a cancelled export writes no file.
+    AnimationExportResult exportAnimation(const QString& path, const QSize& size = QSize(), bool progress = false,
+                                          AnimationView view = AnimationView::View3D);
     // Shows a central tab by name: "3d", "results", "assessment", "problems", "study"; or a results chart:
     // "displacement", "velocity", "heights", "lengths", "forces", "contact", "histogram", "spectrum",
     // "uplift". False for an unknown name.

@@ -1,5 +1,7 @@
-// MainWindow: File > Export animation… and its unattended form (catenary-studio --animation).
+// MainWindow: File > Export animation… and its unattended form (catenary-studio --animation), of
+// the 3D view or the elevation.
 #include "AnimationExportDialog.h"
+#include "ElevationView.h"
 #include "LineView3D.h"
 #include "MainWindow.h"
 #include "ViewPanel.h"
@@ -12,16 +14,20 @@
 
 namespace catenary::ui {
 
-AnimationExportResult MainWindow::exportAnimation(const QString& path, const QSize& size, bool progress) {
+AnimationExportResult MainWindow::exportAnimation(const QString& path, const QSize& size, bool progress,
+                                                  AnimationView which) {
     LineView3D* view = m_view->view();
+    ElevationView* elevation = m_view->elevation();
+    AnimationSource& source = which == AnimationView::Elevation ? static_cast<AnimationSource&>(*elevation)
+                                                                : static_cast<AnimationSource&>(*view);
     AnimationExportResult result;
     AnimationFormat format = AnimationFormat::Gif;
     if (!animationFormatFor(path, format)) {
         result.error = unsupportedAnimationFormatMessage(path);
-    } else if (view->frameCount() <= 0) {
+    } else if (source.frameCount() <= 0) {
         result.error = tr("There are no animation frames: make a dynamic run first.");
     } else {
-        if (!view->isValid()) {
+        if (which == AnimationView::View3D && !view->isValid()) {
             // the view draws only once it has been shown: bring the 3D tab forward for a moment
             m_tabs->setCurrentWidget(m_view);
             QElapsedTimer clock;
@@ -30,10 +36,10 @@ AnimationExportResult MainWindow::exportAnimation(const QString& path, const QSi
                 QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
             }
         }
-        const qreal ratio = view->devicePixelRatioF();
-        const QSize frameSize = size.isEmpty() ? (QSizeF(view->size()) * ratio).toSize() : size;
-        result = progress ? exportAnimationWithProgress(this, *view, path, frameSize)
-                          : catenary::ui::exportAnimation(*view, path, frameSize);
+        QWidget* shown = which == AnimationView::Elevation ? static_cast<QWidget*>(elevation) : view;
+        const QSize frameSize = size.isEmpty() ? (QSizeF(shown->size()) * shown->devicePixelRatioF()).toSize() : size;
+        result = progress ? exportAnimationWithProgress(this, source, path, frameSize)
+                          : catenary::ui::exportAnimation(source, path, frameSize);
     }
     if (result.status == AnimationExportResult::Failed) {
         reportError(tr("Cannot export the animation"), result.error);
@@ -60,9 +66,10 @@ void MainWindow::exportAnimationInteractive() {
     }
     QString path;
     QSize size;
+    AnimationView which = AnimationView::View3D;
     const QSize viewSize = (QSizeF(view->size()) * view->devicePixelRatioF()).toSize();
-    if (askAnimationExport(this, *view, viewSize, path, size)) {
-        exportAnimation(path, size, true);
+    if (askAnimationExport(this, *view, viewSize, path, size, which)) {
+        exportAnimation(path, size, true, which);
     }
 }
 

@@ -173,15 +173,24 @@ void ViewPanel::updateScene() {
     m_elevation->setFollowPantograph(m_followElevation); // the elevation's own default: the whole line
     m_exaggeration->setValue(m_elevation->exaggeration()); // the default of the run (both views)
     const int frames = m_view->frameCount();
-    const QSignalBlocker blocker(m_slider);
-    m_slider->setRange(0, std::max(0, frames - 1));
-    m_slider->setValue(0);
+    // after a run: the frame of the largest uplift in the analysis section, what one looks for first
+    const int shown = frames > 0 ? std::max(0, m_elevation->largestUpliftFrame()) : -1;
+    {
+        const QSignalBlocker blocker(m_slider);
+        m_slider->setRange(0, std::max(0, frames - 1));
+        m_slider->setValue(std::max(0, shown));
+    }
     m_slider->setEnabled(frames > 0);
     m_follow->setEnabled(m_view->pantographCount() > 0);
     m_play->setEnabled(frames > 0);
-    m_playTime = 0.0;
-    m_time->setText(frames > 0 ? tr("t = %1 s").arg(0.0, 0, 'f', 3) : tr("static"));
-    Q_EMIT frameShown(-1, 0.0);
+    if (shown >= 0) {
+        m_playTime = m_view->frameTime(shown);
+        showFrame(shown);
+    } else {
+        m_playTime = 0.0;
+        m_time->setText(tr("static"));
+        Q_EMIT frameShown(-1, 0.0);
+    }
 }
 
 void ViewPanel::setFrame(int frame) {

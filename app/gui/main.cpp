@@ -2,7 +2,8 @@
 //                 [--study STUDY.json] [--tab NAME] [--select ITEM] [--frame F] [--follow]
 //                 [--size WxH] [--screenshot FILE.png] [--screenshot-during-run SECONDS]
 //                 [--error-estimate] [--report FILE.pdf] [--dxf FILE.dxf]
-//                 [--animation FILE.gif|FILE.mp4|FILE.webm|FILE.ogv]
+//                 [--animation FILE.gif|FILE.mp4|FILE.webm|FILE.ogv] [--animation-view 3d|elevation]
+//                 [--export-views DIR]
 #include "AnimationExport.h"
 #include "LineView3D.h"
 #include "MainWindow.h"
@@ -11,11 +12,13 @@
 #include "ModelTree.h"
 #include "ReportWriter.h"
 #include "StudyPanel.h"
+#include "ViewExport.h"
 #include "ViewPanel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QMap>
 #include <QMessageBox>
@@ -138,10 +141,20 @@ struct Options {
         QStringLiteral("RESULTS_FOLDER")};
     QCommandLineOption animation{
         QStringLiteral("animation"),
-        QStringLiteral("Save the 3D view's animation (File > Export animation) after --run, then exit; the extension "
-                       "chooses the format: .%1; the frames take the --size")
+        QStringLiteral("Save the animation of the 3D view or the elevation (--animation-view; File > Export "
+                       "animation) after --run, then exit; the extension chooses the format: .%1; the frames take "
+                       "the --size and carry the time and the leading pantograph's position and span")
             .arg(catenary::ui::animationExtensions().join(QStringLiteral(", ."))),
         QStringLiteral("FILE")};
+    QCommandLineOption animationView{
+        QStringLiteral("animation-view"),
+        QStringLiteral("The view of --animation: 3d (default) or elevation"), QStringLiteral("VIEW")};
+    QCommandLineOption exportViews{
+        QStringLiteral("export-views"),
+        QStringLiteral("Export every view (File > Export all views: each chart as PNG and CSV, the statistics and "
+                       "assessment tables as CSV and PNG, the 3D view and the elevation as PNG, index.csv) of the run "
+                       "shown (--run or a results folder) into DIR at the --size (default 1600x900), then exit"),
+        QStringLiteral("DIR")};
     QCommandLineOption study{
         QStringLiteral("study"),
         QStringLiteral("Run the parameter study of a study file (catenary-cli sweep) on the Study page: on MODEL.json "
@@ -150,7 +163,8 @@ struct Options {
 
     void addTo(QCommandLineParser& parser) const {
         for (const QCommandLineOption* o : {&compare, &modelProblem, &study, &run, &duringRun, &errorEstimate, &tab,
-                                            &select, &frame, &follow, &size, &screenshot, &report, &dxf, &animation}) {
+                                            &select, &frame, &follow, &size, &screenshot, &report, &dxf, &animation,
+                                            &animationView, &exportViews}) {
             parser.addOption(*o);
         }
     }
@@ -260,13 +274,14 @@ int solveModelProblem(catenary::ui::MainWindow& window, const QString& text) {
 }
 
 // --animation FILE: the 3D view's frames written; 0 on success, else 2 (the reason printed).
-int exportAnimation(catenary::ui::MainWindow& window, const QString& file, const QSize& frameSize) {
+int exportAnimation(catenary::ui::MainWindow& window, const QString& file, const QSize& frameSize,
+                    catenary::ui::AnimationView view) {
     if (window.viewPanel()->view()->frameCount() <= 0) {
         std::fprintf(stderr, "catenary-studio: --animation needs animation frames: add --run with a "
                              "dynamic run (dynamics enabled, frame_rate_Hz > 0)\n");
         return 2;
     }
-    const catenary::ui::AnimationExportResult written = window.exportAnimation(file, frameSize);
+    const catenary::ui::AnimationExportResult written = window.exportAnimation(file, frameSize, false, view);
     if (written.status != catenary::ui::AnimationExportResult::Written) {
         return 2; // the reason is printed
     }
@@ -303,8 +318,21 @@ int writeBatchOutputs(catenary::ui::MainWindow& window, const QCommandLineParser
     if (parser.isSet(o.dxf) && !window.exportDxf(parser.value(o.dxf))) {
         return 2;
     }
-    if (parser.isSet(o.animation) && exportAnimation(window, parser.value(o.animation), frameSize) != 0) {
+    catenary::ui::AnimationView view = catenary::ui::AnimationView::View3D;
+    catenary::ui::animationViewFor(parser.value(o.animationView), view); // checked before the run
+    if (parser.isSet(o.animation) && exportAnimation(window, parser.value(o.animation), frameSize, view) != 0) {
         return 2;
+    }
+    if (parser.isSet(o.exportViews)) {
+        const QString dir = parser.value(o.exportViews);
+        const catenary::ui::ViewExportResult written =
+            catenary::ui::exportAllViews(window, dir, frameSize.isEmpty() ? QSize(1600, 900) : frameSize);
+        if (!written.ok) {
+            std::fprintf(stderr, "catenary-studio: %s\n", qPrintable(written.error));
+            return 2;
+        }
+        std::printf("catenary-studio: %s: %d files (index.csv lists them)\n", qPrintable(dir),
+                    static_cast<int>(written.files.size()));
     }
     return ok ? 0 : 1;
 }
@@ -314,7 +342,7 @@ int writeBatchOutputs(catenary::ui::MainWindow& window, const QCommandLineParser
 int openAndRun(catenary::ui::MainWindow& window, const QCommandLineParser& parser, const Options& o,
                const bool& errorPrinted) {
     const bool batch = parser.isSet(o.screenshot) || parser.isSet(o.report) || parser.isSet(o.dxf) ||
-                       parser.isSet(o.animation);
+                       parser.isSet(o.animation) || parser.isSet(o.exportViews);
     window.setInteractive(!batch);
     QSize frameSize;
     if (parser.isSet(o.size)) {
@@ -407,6 +435,22 @@ int main(int argc, char* argv[]) {
             std::fprintf(stderr, "catenary-studio: %s\n",
                          qPrintable(catenary::ui::unsupportedAnimationFormatMessage(parser.value(options.animation))));
             return 2; // before any run
+        }
+        catenary::ui::AnimationView animationView = catenary::ui::AnimationView::View3D;
+        if (parser.isSet(options.animationView) &&
+            !catenary::ui::animationViewFor(parser.value(options.animationView), animationView)) {
+            std::fprintf(stderr, "catenary-studio: --animation-view '%s': expected %s\n",
+                         qPrintable(parser.value(options.animationView)),
+                         qPrintable(catenary::ui::animationViewNames().join(QStringLiteral(" or "))));
+            return 2;
+        }
+        if (parser.isSet(options.exportViews)) {
+            const QFileInfo dir(parser.value(options.exportViews));
+            if (dir.exists() && !dir.isDir()) {
+                std::fprintf(stderr, "catenary-studio: --export-views %s: it is a file, not a folder\n",
+                             qPrintable(parser.value(options.exportViews)));
+                return 2; // before any run
+            }
         }
         catenary::ui::MainWindow window;
         // Errors go to the terminal too, on one line: in batch use there is no message box to read them in.

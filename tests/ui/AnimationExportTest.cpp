@@ -1,6 +1,9 @@
 // Animation export: the GIF encoder against Qt's GIF reader (offscreen), and the 3D view's
 // animation written as GIF, MP4, WebM and Ogg Theora, decoded with Qt and FFmpeg (under xvfb-run).
 #include "AnimationExport.h"
+#include "ElevationView.h"
+#include "FrameCaption.h"
+#include "PantographTrack.h"
 #include "GifEncoder.h"
 #include "LineView3D.h"
 #include "MainWindow.h"
@@ -9,6 +12,7 @@
 #include "ViewPanel.h"
 
 #include "io/ModelIO.h"
+#include "run/Job.h"
 
 #include <QBuffer>
 #include <QDir>
@@ -19,6 +23,7 @@
 #include <QProgressDialog>
 #include <QProcess>
 #include <QRandomGenerator>
+#include <QSlider>
 #include <QTabWidget>
 #include <QTemporaryDir>
 
@@ -326,4 +331,77 @@ TEST(CommandLineAnimationTest, StudioSavesTheAnimationUnattended) {
     EXPECT_EQ(none.exitCode(), 2);
     EXPECT_TRUE(QString::fromUtf8(none.readAllStandardError()).contains(QStringLiteral("add --run")));
     EXPECT_FALSE(QFileInfo::exists(gif + QStringLiteral(".gif")));
+}
+
+// Dark pixels (text) in the top right strip of a picture, where the 3D view writes the caption.
+static int darkPixelsTopRight(const QImage& image) {
+    int count = 0;
+    for (int y = 0; y < 26; ++y) {
+        for (int x = image.width() * 3 / 5; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            count += qRed(p) + qGreen(p) + qBlue(p) < 200 ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+TEST(View3DAnimationTest, FramesCarryTheTimeAndTheLeadingPantographsPlace) {
+    QTemporaryDir dir;
+    MainWindow window;
+    runShortModel(window, dir);
+    ViewPanel* panel = window.viewPanel();
+    LineView3D* view = panel->view();
+    ElevationView* elevation = panel->elevation();
+    const auto result = window.document()->results();
+    ASSERT_TRUE(result && result->dynamics);
+    // after the run the slider shows the frame of the largest uplift in the analysis section
+    EXPECT_EQ(panel->timeSlider()->value(), elevation->largestUpliftFrame());
+    EXPECT_EQ(view->frame(), elevation->largestUpliftFrame());
+    const int k = view->frameCount() / 2;
+    panel->setFrame(k);
+    // the caption: the time of the frame and where the leading pantograph is, with its span
+    const catenary::DynamicResult& d = *result->dynamics;
+    const double t = d.frameTimes[static_cast<std::size_t>(k)];
+    const double x = pantographAt(d, leadingPantograph(d), t).x;
+    int span = 0; // supports every 65 m from x = 0 m in the reference model's only section
+    const std::vector<double>& supports = result->mesh.sectionSupportX.front();
+    for (std::size_t i = 0; i + 1 < supports.size(); ++i) {
+        span = x >= supports[i] && x <= supports[i + 1] && span == 0 ? static_cast<int>(i) + 1 : span;
+    }
+    ASSERT_GT(span, 0);
+    const QString expected = QStringLiteral("t = %1 s   leading pantograph at x = %2 m, span %3")
+                                 .arg(t, 0, 'f', 3)
+                                 .arg(x, 0, 'f', 1)
+                                 .arg(span);
+    EXPECT_EQ(frameCaption(*result, k), expected);
+    EXPECT_EQ(view->frameCaption(), expected);
+    // drawn on the exported frame: text in the top right strip, none there in the static state
+    const QImage withCaption = view->renderFrame(k, QSize(640, 360));
+    const QImage staticState = view->renderFrame(-1, QSize(640, 360));
+    ASSERT_FALSE(withCaption.isNull());
+    const int text = darkPixelsTopRight(withCaption);
+    EXPECT_GT(text, 150) << "caption pixels";
+    EXPECT_LT(darkPixelsTopRight(staticState), text / 4);
+    EXPECT_EQ(view->frameCaption(), expected); // the view keeps its own frame
+
+    // the elevation as an animation: every frame, each with the caption in its title line
+    const QString gif = dir.filePath(QStringLiteral("elevation.gif"));
+    const AnimationExportResult g = window.exportAnimation(gif, QSize(800, 450), false, AnimationView::Elevation);
+    ASSERT_EQ(g.status, AnimationExportResult::Written) << g.error.toStdString();
+    EXPECT_EQ(g.frames, elevation->frameCount());
+    const QList<QImage> frames = readGifFrames(readAll(gif));
+    ASSERT_EQ(frames.size(), elevation->frameCount());
+    EXPECT_EQ(frames[0].size(), QSize(800, 450));
+    // the title line (y < 16 px) changes from frame to frame: the time is written on every frame
+    const auto titleDiffers = [](const QImage& a, const QImage& b) {
+        int n = 0;
+        for (int y = 0; y < 16; ++y) {
+            for (int px = 0; px < a.width(); ++px) {
+                n += a.pixel(px, y) != b.pixel(px, y) ? 1 : 0;
+            }
+        }
+        return n;
+    };
+    EXPECT_GT(titleDiffers(frames[1], frames[2]), 10);
+    EXPECT_GT(titleDiffers(frames[0], frames[frames.size() - 1]), 10);
 }

@@ -156,3 +156,84 @@ TEST(ElevationViewTest, ShowsTheDesignGeometryWithoutResults) {
     const QImage image = view.renderFrame(-1, QSize(800, 300));
     EXPECT_GT(distinctColours(image), 10);
 }
+
+TEST(ElevationViewTest, ScaleBarInMmAndTheLargestUpliftFrameOfTheAnalysisSection) {
+    catenary::Model model = coarseCopy(samplePath("en50318-2002-250.json"));
+    model.analysis.from = 30.0; // m, a part of the line the pantograph crosses in the run
+    model.analysis.to = 80.0;
+    auto result = std::make_shared<const catenary::JobResult>(catenary::runJob(model, true));
+    ElevationView view;
+    view.setScene(model, result);
+    ASSERT_GT(view.frameCount(), 10);
+    // the axis is in true static heights, the displacement has its own scale in mm
+    EXPECT_TRUE(ElevationView::heightAxisTitle().startsWith(QStringLiteral("static height"))) ;
+    const QSize size(1280, 720);
+    const double perMm = view.pixelsPerMm(size);
+    const double z0 = result->statics.positions[0].z();
+    // 1 mm of displacement, exaggerated, on the pixels of the plot (toPixel is linear in z)
+    EXPECT_NEAR(view.toPixel(0.0, z0, size).y() - view.toPixel(0.0, z0 + view.exaggeration() * 1e-3, size).y(), perMm,
+                1e-9);
+    const double mm = view.scaleBarMm(size);
+    ASSERT_GT(mm, 0.0);
+    EXPECT_LE(mm * perMm, 0.25 * (720 - 30 - 34) + 1e-9); // at most a quarter of the plot's height
+    EXPECT_GT(mm * perMm, 0.25 * (720 - 30 - 34) / 2.5 - 1e-9); // the longest 1-2-5 value that fits
+    // the largest uplift frame: a brute-force search over the contact-wire nodes in [30, 80] m
+    double best = -1.0;
+    int bestFrame = -1;
+    const catenary::DynamicResult& d = *result->dynamics;
+    const std::size_t nodes = result->statics.positions.size();
+    for (const catenary::MeshWire& wire : result->mesh.wires) {
+        if (wire.role != catenary::WireRole::Contact) {
+            continue;
+        }
+        for (int node : wire.nodes) {
+            const double x = result->statics.positions[static_cast<std::size_t>(node)].x();
+            for (std::size_t f = 0; x >= 30.0 && x <= 80.0 && f < d.frameTimes.size(); ++f) {
+                const double uz = d.frameUz[f * nodes + static_cast<std::size_t>(node)];
+                if (uz > best) {
+                    best = uz;
+                    bestFrame = static_cast<int>(f);
+                }
+            }
+        }
+    }
+    double uplift = 0.0;
+    EXPECT_EQ(view.largestUpliftFrame(&uplift), bestFrame);
+    EXPECT_NEAR(uplift, best, 1e-12);
+    EXPECT_GT(uplift, 0.005); // m: the pantograph lifts the wire by millimetres
+    EXPECT_GT(bestFrame, 0);
+}
+
+TEST(ElevationViewTest, TwoContactWiresAreTwoSeriesWithTheirOwnLegendEntries) {
+    const catenary::Model model = catenary::loadModel(samplePath("dc-two-contact-wires.json").toStdString());
+    ElevationView view;
+    view.setScene(model, nullptr);
+    ASSERT_TRUE(view.hasScene());
+    std::vector<ElevationView::Key> contact;
+    for (const ElevationView::Key& key : view.legendKeys()) {
+        if (key.name.startsWith(QStringLiteral("contact wire"))) {
+            contact.push_back(key);
+        }
+    }
+    ASSERT_EQ(contact.size(), 2u);
+    EXPECT_EQ(contact[0].name, QStringLiteral("contact wire CW1"));
+    EXPECT_EQ(contact[1].name, QStringLiteral("contact wire CW2"));
+    EXPECT_NE(contact[0].colour, contact[1].colour);
+    EXPECT_NE(contact[0].style, contact[1].style);
+    // both drawn: the second wire's colour is on the picture along the line
+    const QColor second = contact[1].colour;
+    const QImage image = view.renderFrame(-1, QSize(1280, 720));
+    const int pixels = countPixels(image, [&second](QRgb p) {
+        return std::abs(qRed(p) - second.red()) < 30 && std::abs(qGreen(p) - second.green()) < 30 &&
+               std::abs(qBlue(p) - second.blue()) < 30;
+    });
+    EXPECT_GT(pixels, 300); // dashes along 1,2 km of line at 1280 px, beside the legend's 18 px
+    // one contact wire: one plain entry
+    ElevationView single;
+    single.setScene(catenary::loadModel(samplePath("simple-catenary.json").toStdString()), nullptr);
+    int entries = 0;
+    for (const ElevationView::Key& key : single.legendKeys()) {
+        entries += key.name == QStringLiteral("contact wire") ? 1 : 0;
+    }
+    EXPECT_EQ(entries, 1);
+}
