@@ -3,6 +3,7 @@
 
 #include "io/ModelError.h"
 #include "run/DeviationOutput.h"
+#include "run/DynamicsFile.h"
 #include "io/ModelIO.h"
 #include "model/DiscretizationRule.h"
 #include "post/ElasticityUniformity.h"
@@ -442,13 +443,28 @@ json runJson(const Model& model, const DynamicResult& d) {
 }
 
 // The output contract: every file a result folder may hold (docs/output-format.md).
-constexpr std::array<std::string_view, 19> kResultFiles = {
+constexpr std::array<std::string_view, 20> kResultFiles = {
     "summary.json",        "model.json",            "static_nodes.csv",    "static_droppers.csv",
     "static_spans.csv",
     "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
     "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
     "assessment.md",       "uplift_envelope.csv",   "deviations.csv",      "elasticity_uniformity.csv",
-    "design_assessment.json", "design_assessment.csv"};
+    "design_assessment.json", "design_assessment.csv", kDynamicsFileName};
+
+// Data rows of a CSV text written by CsvWriter (records end with LF; a quoted field may hold
+// line breaks, so the records are counted outside quotes).
+std::size_t csvRows(const std::string& text) {
+    std::size_t records = 0;
+    bool quoted = false;
+    for (char c : text) {
+        if (c == '"') {
+            quoted = !quoted;
+        } else if (c == '\n' && !quoted) {
+            ++records;
+        }
+    }
+    return records > 0 ? records - 1 : 0; // without the header
+}
 
 } // namespace
 
@@ -512,6 +528,7 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         files.push_back({"probes.csv", probesCsv(d)});
         files.push_back({"snapshots.csv", snapshotsCsv(d)});
         files.push_back({"uplift_envelope.csv", envelopeCsv(d)});
+        files.push_back({kDynamicsFileName, dynamicsFileContent(d)}); // the run reopens without running it again
     }
     summary["warnings"] = json::array(); // always present: an empty list says none was found
     for (const RunWarning& w : result.warnings) {
@@ -526,6 +543,13 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
         }
         files.push_back(f);
     }
+    // The size of every file, so that a reader refuses a file cut at a row boundary.
+    json sizes = json::object();
+    for (const FolderFile& f : files) {
+        sizes[f.name] = f.name.ends_with(".csv") ? json{{"bytes", f.content.size()}, {"rows", csvRows(f.content)}}
+                                                 : json{{"bytes", f.content.size()}};
+    }
+    summary["files"] = sizes;
     // The summary goes last: its presence marks a complete set of results. Result files of an
     // earlier job that this one does not write are not carried into the new folder.
     files.push_back({"summary.json", summary.dump(2) + "\n"});

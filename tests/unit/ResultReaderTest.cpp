@@ -9,6 +9,7 @@
 #include "util/CsvReader.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -121,6 +122,12 @@ TEST(ResultReader, ReadsBackTheNumbersAndTheModelOfAWrittenRun) {
 TEST(ResultReader, ReadsTheUpliftEnvelopeWhenTheFolderHasOne) {
     const fs::path dir = copyOf("with-envelope");
     std::ofstream(dir / "uplift_envelope.csv") << "wire,x,max_uz_m,min_uz_m\nCW,0,0,0\nCW,25.5,0.031,-0.012\n";
+    {   // a folder of a version that did not list the files' rows in summary.json
+        std::ifstream in(dir / "summary.json");
+        nlohmann::json summary = nlohmann::json::parse(in);
+        summary.erase("files");
+        std::ofstream(dir / "summary.json", std::ios::trunc) << summary.dump(2);
+    }
     const RunRecord r = readResultFolder(dir);
     ASSERT_TRUE(r.hasEnvelope);
     ASSERT_EQ(r.envelope.size(), 2u);
