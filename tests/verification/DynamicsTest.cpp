@@ -187,9 +187,10 @@ TEST(Dynamics, GeneralizedAlphaConvergesWithSecondOrder) {
     EXPECT_NEAR(observedOrder(generalizedAlphaIntegrator(0.1)), 2.0, 0.2);
 }
 
-// The less dissipative members of the family (rho_inf 0.5 to 0.9), the candidates for the
+// The less dissipative members of the family (rho_inf 0.3 to 0.9), the candidates for the
 // default scheme (docs/validation.md, "Second-order default scheme"), keep the second order.
 TEST(Dynamics, GeneralizedAlphaCandidatesConvergeWithSecondOrder) {
+    EXPECT_NEAR(observedOrder(generalizedAlphaIntegrator(0.3)), 2.0, 0.15);
     EXPECT_NEAR(observedOrder(generalizedAlphaIntegrator(0.5)), 2.0, 0.15);
     EXPECT_NEAR(observedOrder(generalizedAlphaIntegrator(0.8)), 2.0, 0.15);
     EXPECT_NEAR(observedOrder(generalizedAlphaIntegrator(0.9)), 2.0, 0.15);
