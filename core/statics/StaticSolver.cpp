@@ -337,12 +337,69 @@ void correctDropperLengths(Mesh& mesh, const std::vector<Vector3d>& u, const std
     }
 }
 
+// The outer corrections converge linearly: every error shrinks by about the same ratio per
+// iteration. On a stitched line that ratio is near 0.9 (a stitch wire gives way under its
+// droppers and its tension follows its length softly, so each correction reaches only a tenth of
+// its target), which takes over a hundred iterations. When the ratio has held steady for three
+// iterations, the remaining corrections form a geometric series: the rest lengths jump to its
+// sum, L + dL rho / (1 - rho) (Aitken's extrapolation), and the plain corrections resume from
+// there, so the final state is still an equilibrium of the final rest lengths within the
+// tolerances.
+struct OuterAcceleration {
+    std::vector<double> previous; // rest lengths before the last correction
+    double lastError = 0.0, lastRatio = 0.0;
+    int steady = 0; // iterations with a steady ratio
+
+    // a ratio of at most 0.95 (a jump of at most 19 corrections), steady to 2 %
+    static constexpr double kMinRatio = 0.5, kMaxRatio = 0.95, kSteady = 0.02;
+
+    void remember(const Mesh& mesh) {
+        previous.resize(mesh.elements.size());
+        for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+            previous[e] = mesh.elements[e].restLength;
+        }
+    }
+
+    // After a correction with the error measure `error` before it: extrapolates when steady.
+    void extrapolate(Mesh& mesh, double error) {
+        const double ratio = lastError > 0.0 ? error / lastError : 0.0;
+        const bool steadyNow = ratio > kMinRatio && ratio < kMaxRatio && std::abs(ratio - lastRatio) < kSteady * ratio;
+        steady = steadyNow ? steady + 1 : 0;
+        lastError = error;
+        lastRatio = ratio;
+        if (steady < 2) {
+            return;
+        }
+        const double gain = ratio / (1.0 - ratio);
+        for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+            double& l = mesh.elements[e].restLength;
+            l = std::max(l + gain * (l - previous[e]), 1e-4);
+        }
+        steady = 0;
+        lastError = 0.0; // the next ratios start afresh
+    }
+};
+
+// The largest relative tension error of the automatically tensioned wires.
+double tensionError(const Mesh& mesh, const std::vector<Vector3d>& u, const std::vector<double>& forces) {
+    double worst = 0.0;
+    for (const MeshWire& w : mesh.wires) {
+        if (w.spec->tensioning == Tensioning::Automatic) {
+            if (const std::optional<double> h = meanHorizontalTension(mesh, w, u, forces)) {
+                worst = std::max(worst, std::abs(*h - w.spec->tension) / w.spec->tension);
+            }
+        }
+    }
+    return worst;
+}
+
 // Equilibrium with the outer corrections (balance-weight tensions, dropper form-finding).
 // Corrections are applied only while some target is missed, so that the final state is an
 // equilibrium of the final rest lengths.
 bool equilibrate(const Equilibrium& eq, bool formFinding, const StaticsSpec& spec, Mesh& mesh,
                  std::vector<Vector3d>& u, StaticResult& result, ProgressObserver* observer, std::stop_token stop) {
     bool done = false;
+    OuterAcceleration acceleration;
     for (int outer = 0; outer < spec.maxFormIterations && !done; ++outer) {
         ++result.formIterations;
         if (observer) {
@@ -372,6 +429,7 @@ bool equilibrate(const Equilibrium& eq, bool formFinding, const StaticsSpec& spe
         if (done) {
             break;
         }
+        acceleration.remember(mesh);
         for (const auto& [wi, factor] : wireFactors) {
             for (int ei : mesh.wires[static_cast<std::size_t>(wi)].elements) {
                 mesh.elements[static_cast<std::size_t>(ei)].restLength *= factor;
@@ -380,6 +438,10 @@ bool equilibrate(const Equilibrium& eq, bool formFinding, const StaticsSpec& spe
         if (formFinding) {
             correctDropperLengths(mesh, u, forces, spec.heightTolerance);
         }
+        // the errors in their tolerances' units (that of balanceWeightFactors, 1e-7): both shrink
+        // by the same ratio while the series holds
+        acceleration.extrapolate(mesh, std::max(tensionError(mesh, u, forces) / 1e-7,
+                                                formFinding ? maxError / spec.heightTolerance : 0.0));
     }
     if (!done) {
         result.message = "form-finding did not reach the design heights and tensions within " +
