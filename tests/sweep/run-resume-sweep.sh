@@ -33,6 +33,13 @@ log=$("$cli" sweep "$study" --out "$out/part" --jobs 2 --resume 2>&1)
 echo "$log" | grep -q "5 of 5 cases taken from the records in .*, 0 to run" || { echo "$log"; fail "a complete folder ran again"; }
 same_tables "$out/whole" "$out/part"
 
+# Criteria given later judge the taken cases from their records: nothing runs again.
+cp -r "$out/part" "$out/judged"
+log=$("$cli" sweep "$study" --out "$out/judged" --jobs 2 --resume --criteria en50367-design 2>&1)
+echo "$log" | grep -q "5 of 5 cases taken from the records in .*, 0 to run" || { echo "$log"; fail "criteria made cases run again"; }
+grep -q "^design_verdict\|,design_verdict," "$out/judged/sweep.csv" && [ -s "$out/judged/distribution_criteria.csv" ] ||
+  fail "the taken cases were not judged"
+
 # A different study (another seed) in the same folder is refused with exit code 1.
 sed -e "s|\"seed\": *[0-9]*|\"seed\": 4711|" -e "s|\"model\": *\"|\"model\": \"$(dirname "$study")/|" "$study" > "$out/other.json"
 set +e
