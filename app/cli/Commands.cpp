@@ -197,7 +197,9 @@ bool prepareOutputFolder(const std::filesystem::path& dir) {
     std::error_code ec;
     const fs::file_status status = fs::status(dir, ec);
     if (fs::exists(status) && !fs::is_directory(status)) {
-        throw IoError("output folder " + dir.string() + " exists and is not a folder");
+        const std::string kind = specialFileKind(dir);
+        throw IoError("output folder " + dir.string() + " exists and is not a folder (it is " +
+                      (kind.empty() ? "a file" : kind) + "; left untouched)");
     }
     fs::create_directories(dir, ec);
     if (ec) {
@@ -222,6 +224,7 @@ void checkOutputFile(const std::filesystem::path& file) {
     if (::access(dir.c_str(), W_OK | X_OK) != 0) {
         throw IoError("cannot write " + file.string() + ": " + std::strerror(errno));
     }
+    writableTarget(file); // a device or FIFO is refused before the run, not after it
 }
 
 namespace {

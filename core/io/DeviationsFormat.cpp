@@ -84,6 +84,9 @@ std::vector<HeightProfilePoint> parseSurveyCsv(const std::string& text, const st
                                                const std::string& path) {
     std::vector<HeightProfilePoint> points;
     std::string_view rest(text);
+    if (rest.starts_with("\xEF\xBB\xBF")) {
+        rest.remove_prefix(3); // the UTF-8 byte-order mark spreadsheets write before the header
+    }
     for (std::size_t line = 1; !rest.empty(); ++line) {
         const std::size_t end = rest.find('\n');
         const std::string_view content = trimmed(rest.substr(0, end));

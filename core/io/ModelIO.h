@@ -22,6 +22,10 @@ Model parseModel(const std::string& jsonText, const std::filesystem::path& baseD
 Model loadModel(const std::filesystem::path& file);
 std::string serializeModel(const Model& model); // canonical JSON text, round-trips through parseModel
 void saveModel(const Model& model, const std::filesystem::path& file); // atomic
+// The autosave of a model being edited, which may have problems (an empty name, a dropper off its
+// span): written and read back without validateModel; each key's own checks still apply.
+std::string serializeModelUnvalidated(const Model& model);
+Model parseModelUnvalidated(const std::string& jsonText, const std::filesystem::path& baseDirectory);
 
 // Checks cross-field consistency (dropper inside its span, probes on existing wires, ...).
 // parseModel calls it; editors can call it on a model built in memory.

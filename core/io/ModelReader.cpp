@@ -365,7 +365,7 @@ AnalysisSpec readAnalysis(const Node& node) {
 
 } // namespace
 
-Model parseModel(const std::string& jsonText, const std::filesystem::path& baseDirectory) {
+Model parseModelUnvalidated(const std::string& jsonText, const std::filesystem::path& baseDirectory) {
     const Json root = parseStrictJson(jsonText);
     const ObjectReader r(Node(root, ""));
     Model model;
@@ -445,7 +445,11 @@ Model parseModel(const std::string& jsonText, const std::filesystem::path& baseD
     if (const auto n = r.find("geometry_deviations")) {
         model.geometryDeviations = readGeometryDeviations(*n, baseDirectory);
     }
+    return model;
+}
 
+Model parseModel(const std::string& jsonText, const std::filesystem::path& baseDirectory) {
+    Model model = parseModelUnvalidated(jsonText, baseDirectory);
     validateModel(model);
     return model;
 }

@@ -308,6 +308,10 @@ void printPretty(std::string& out, const Json& value, std::size_t indent, std::s
 
 std::string serializeModel(const Model& model) {
     validateModel(model); // the text must load again
+    return serializeModelUnvalidated(model);
+}
+
+std::string serializeModelUnvalidated(const Model& model) {
     const Json root = writeModel(model);
     std::string text;
     try {

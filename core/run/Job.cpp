@@ -49,7 +49,11 @@ JobResult runJob(const Model& model, bool withDynamics, ProgressObserver* observ
         result.mesh = buildMesh(model);
         result.statics = solveStatics(model, result.mesh, observer, stop);
         if (!result.statics.converged) {
-            throw Error("static analysis failed: " + result.statics.message);
+            std::string why; // a span too long for its messenger is the usual cause: say so with the failure
+            for (const RunWarning& w : spanWarnings(model)) {
+                why += (why.empty() ? " (" : "; ") + w.message;
+            }
+            throw Error("static analysis failed: " + result.statics.message + (why.empty() ? "" : why + ")"));
         }
         result.elasticity = staticElasticity(model, result.mesh, result.statics);
     }

@@ -120,6 +120,133 @@ void plausibilityWarnings(const Model& model, bool dynamics, std::vector<RunWarn
     }
 }
 
+// A surveyed height profile that lies entirely off the contact wires changes nothing: most often
+// its x is a chainage and not the model's position along the line.
+void surveyWarnings(const Model& model, std::vector<RunWarning>& out) {
+    if (!model.geometryDeviations) {
+        return;
+    }
+    const std::vector<HeightProfilePoint>& profile = model.geometryDeviations->contactHeightProfile;
+    if (profile.size() < 2) {
+        return;
+    }
+    const double a = profile.front().x, b = profile.back().x; // m, increasing
+    double lo = 0.0, hi = 0.0;
+    bool any = false;
+    for (const SectionSpec& s : model.sections) {
+        if (!hasContactWire(s)) {
+            continue;
+        }
+        const auto [s0, s1] = sectionExtent(s);
+        if (b >= s0 && a <= s1) {
+            return; // it reaches a contact wire
+        }
+        lo = any ? std::min(lo, s0) : s0;
+        hi = any ? std::max(hi, s1) : s1;
+        any = true;
+    }
+    if (any) {
+        out.push_back({"/geometry_deviations",
+                       "the surveyed contact-wire height profile lies at x = " + number(a, "%.10g") + ".." +
+                           number(b, "%.10g") + " m, entirely off the contact wires at x = " + number(lo, "%.10g") +
+                           ".." + number(hi, "%.10g") +
+                           " m: it changes no height. Its x is the position along the model's line (the "
+                           "origin of the sections' start_m), not a chainage"});
+    }
+}
+
+// The messenger's mid-span sag in a span of `length` m of section `s` (m): the weight of all the
+// section's wires hangs from it; 0 without a messenger.
+double messengerSag(const Model& model, const SectionSpec& s, double length) {
+    const WireSpec* messenger = nullptr;
+    double weight = 0.0; // N/m
+    for (const WireSpec& w : s.wires) {
+        weight += w.massPerLength * model.gravity;
+        if (w.role == WireRole::Messenger) {
+            messenger = &w;
+        }
+    }
+    if (messenger == nullptr || !(messenger->tension > 0.0) || s.droppers.empty()) {
+        return 0.0;
+    }
+    return weight * length * length / (8.0 * messenger->tension);
+}
+
+// The room the messenger has to sag in at mid-span (m): the encumbrance plus the contact wire's presag.
+double sagRoom(const SectionSpec& s) {
+    double presag = 0.0;
+    for (const WireSpec& w : s.wires) {
+        if (w.role == WireRole::Contact) {
+            presag = std::max(presag, w.presag);
+        }
+    }
+    return s.encumbrance + presag;
+}
+
+// Pantographs at one position, and stages held by no spring.
+void pantographWarnings(const Model& model, std::vector<RunWarning>& out) {
+    const std::vector<PantographSpec>& ps = model.train.pantographs;
+    for (std::size_t j = 1; j < ps.size(); ++j) {
+        for (std::size_t i = 0; i < j; ++i) {
+            if (std::abs(ps[j].offset - ps[i].offset) < kCoincidentPantographs_m) {
+                out.push_back({"/train/pantographs/" + std::to_string(j) + "/offset_m",
+                               "pantographs '" + ps[i].name + "' and '" + ps[j].name + "' are at the same position (" +
+                                   "offset_m " + number(ps[i].offset) + " and " + number(ps[j].offset) +
+                                   "): both press on one point of the contact wire, which then carries the sum "
+                                   "of their forces; give each its own offset_m"});
+                break;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < model.pantographModels.size(); ++i) {
+        const PantographModel& p = model.pantographModels[i];
+        const bool used = std::any_of(ps.begin(), ps.end(), [&](const PantographSpec& s) { return s.model == p.name; });
+        for (std::size_t k = 0; used && k < p.stages.size(); ++k) {
+            if (!(p.stages[k].stiffness > 0.0)) {
+                const bool last = k + 1 == p.stages.size();
+                out.push_back({"/pantograph_models/" + std::to_string(i) + "/stages/" + std::to_string(k) +
+                                   "/stiffness_N_per_m",
+                               "stage " + std::to_string(k) + " of pantograph model " + p.name +
+                                   " has no spring (0 N/m) to the " + (last ? "roof" : "stage below") +
+                                   ": only damping and friction hold it, so it has no position of rest and "
+                                   "drifts under any force; give it a stiffness"});
+            }
+        }
+    }
+}
+
+// The analysis section against the pantographs' paths: statistics over the part travelled only.
+void analysisCoverWarnings(const Model& model, std::vector<RunWarning>& out) {
+    const AnalysisSpec& a = model.analysis;
+    if (!a.from && !a.to) {
+        return;
+    }
+    for (const PantographSpec& p : model.train.pantographs) {
+        const double x0 = model.train.start + p.offset; // m at t = 0
+        const double x1 = x0 + model.train.speed * model.dynamics.duration;
+        const double lo = std::min(x0, x1), hi = std::max(x0, x1);
+        const double from = a.from.value_or(lo), to = a.to.value_or(hi);
+        const double coveredFrom = std::max(from, lo), coveredTo = std::min(to, hi);
+        const double tolerance = 1e-6 * std::max(1.0, to - from);
+        if (!(coveredTo > coveredFrom) || (coveredFrom <= from + tolerance && coveredTo >= to - tolerance)) {
+            continue; // not covered at all: checkAnalysisSection refuses the run
+        }
+        std::string fix = "move analysis.from_m or train.start_m";
+        const char* key = "/analysis/from_m";
+        if (coveredTo < to - tolerance) {
+            key = "/analysis/to_m";
+            fix = model.train.speed > 0.0
+                      ? "a run of dynamics.duration_s = " + number((to - x0) / model.train.speed) + " s reaches " +
+                            number(to) + " m, or shorten analysis.to_m"
+                      : "shorten analysis.to_m";
+        }
+        out.push_back({key, "the analysis section " + number(from) + ".." + number(to) + " m is travelled only over " +
+                                number(coveredFrom) + ".." + number(coveredTo) + " m by pantograph '" + p.name +
+                                "' (its path in the run): its statistics are over " + number(coveredFrom) + ".." +
+                                number(coveredTo) + " m; " + fix});
+    }
+}
+
 // Pantograph path during the run and the parts of it under no contact wire (m).
 struct PathCover {
     double from = 0.0, to = 0.0; // m, travelled
@@ -164,6 +291,43 @@ void pathWarnings(const Model& model, std::vector<RunWarning>& out) {
 
 } // namespace
 
+std::vector<RunWarning> spanWarnings(const Model& model) {
+    std::vector<RunWarning> out;
+    for (std::size_t s = 0; s < model.sections.size(); ++s) {
+        const SectionSpec& section = model.sections[s];
+        std::vector<double> seen; // one warning per distinct length
+        for (std::size_t i = 0; i < section.spanLengths.size(); ++i) {
+            const double length = section.spanLengths[i];
+            if (std::find(seen.begin(), seen.end(), length) != seen.end()) {
+                continue;
+            }
+            seen.push_back(length);
+            const long count = std::count(section.spanLengths.begin(), section.spanLengths.end(), length);
+            const std::string which = "span " + number(length) + " m (" +
+                                      (count == 1 ? "span " + std::to_string(i + 1)
+                                                  : std::to_string(count) + " spans") +
+                                      " of section " + section.name + ")";
+            const double sag = messengerSag(model, section, length), room = sagRoom(section);
+            if (sag > room) {
+                out.push_back({sectionKey(s) + "/spans",
+                               which + ": the messenger would sag " + number(sag, "%.2g") +
+                                   " m under the weight of the wires, the encumbrance is " + number(section.encumbrance) +
+                                   (room > section.encumbrance
+                                        ? " m (" + number(room) + " m with the contact wire's presag)"
+                                        : std::string(" m")) +
+                                   ": the droppers at mid-span would need a length below zero, so the "
+                                   "form-finding cannot hold the contact wire; shorten the span or raise the "
+                                   "messenger tension or the encumbrance"});
+            } else if (length < kSpanLengthMin_m || length > kSpanLengthMax_m) {
+                out.push_back({sectionKey(s) + "/spans",
+                               which + " is outside the plausible span lengths " + number(kSpanLengthMin_m) + "-" +
+                                   number(kSpanLengthMax_m) + " m of real lines; check the value and its unit"});
+            }
+        }
+    }
+    return out;
+}
+
 void checkTrainOnLine(const Model& model) {
     const auto standsOnLine = [&](double x) { // a train at rest
         return std::any_of(model.sections.begin(), model.sections.end(), [&](const SectionSpec& s) {
@@ -184,13 +348,16 @@ void checkTrainOnLine(const Model& model) {
 }
 
 std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics) {
-    std::vector<RunWarning> out;
+    std::vector<RunWarning> out = spanWarnings(model);
     plausibilityWarnings(model, dynamics, out);
+    surveyWarnings(model, out);
     if (!dynamics || !model.dynamics.enabled) {
         return out;
     }
     speedWarnings(model, out);
     pathWarnings(model, out);
+    pantographWarnings(model, out);
+    analysisCoverWarnings(model, out);
     if (model.discretization.accuracy && model.train.pantographs.size() > 1) {
         // The errors of the waves between the pantographs grow over their travel (docs/validation.md,
         // "Two pantographs: the trailing one"); a dissipative scheme's damping grows most.

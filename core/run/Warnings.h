@@ -37,6 +37,18 @@ constexpr double kStageMassMax_kg = 200.0;
 constexpr double kWireMassMin_kg_per_m = 0.05; // contact wires and messengers 0.3-1.5 kg/m
 constexpr double kWireMassMax_kg_per_m = 10.0;
 
+// Spans outside this range of lengths are implausible for an overhead line (m); a catenary's
+// span is also too long when its messenger would sag below the contact wire (spanWarnings).
+constexpr double kSpanLengthMin_m = 10.0; // the shortest spans of overlaps and tramways: 15-25 m
+constexpr double kSpanLengthMax_m = 100.0; // main lines: 45-80 m
+// Pantographs closer than this (m) press on the same point of the contact wire.
+constexpr double kCoincidentPantographs_m = 0.1;
+
+// The spans of each section against the plausible lengths and, in a catenary, the messenger's
+// sag under the weight of the wires q L^2 / (8 T) against the room the encumbrance gives it: a
+// longer span cannot be form-found. Part of modelWarnings; also named when the statics fail.
+std::vector<RunWarning> spanWarnings(const Model& model);
+
 // Before a run, from the model alone (the desktop application shows them while editing).
 // `dynamics` false: only those that concern the static analysis.
 std::vector<RunWarning> modelWarnings(const Model& model, bool dynamics = true);

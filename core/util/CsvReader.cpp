@@ -73,7 +73,8 @@ bool readRow(std::string_view text, std::size_t& pos, std::vector<std::string>& 
 
 CsvTable parseCsv(std::string_view text, const std::string& fileName) {
     CsvTable table;
-    std::size_t pos = 0, line = 1;
+    // a UTF-8 byte-order mark (spreadsheets write one) is no part of the first column's name
+    std::size_t pos = text.starts_with("\xEF\xBB\xBF") ? 3 : 0, line = 1;
     if (!readRow(text, pos, table.header, line, fileName)) {
         throw IoError(fileName + ": the file is empty (no header row)");
     }

@@ -233,7 +233,9 @@ void checkReplaceableFolder(const fs::path& dir, const OwnedName& owned) {
         return;
     }
     if (!fs::is_directory(status)) {
-        throw IoError("output folder " + dir.string() + " exists and is not a folder");
+        const std::string kind = specialFileKind(dir);
+        throw IoError("output folder " + dir.string() + " exists and is not a folder (it is " +
+                      (kind.empty() ? "a file" : kind) + "; left untouched)");
     }
     std::string foreign;
     for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {

@@ -79,10 +79,13 @@ TEST(Warnings, ImplausibleInputsNameTheirKey) {
         withKey(w, "/pantograph_models/0/static_force_N")[0].message.find("3000 N is outside the plausible "
                                                                           "range 20-400 N"),
         std::string::npos);
-    // The static analysis alone keeps the wire's warning and drops the pantograph's.
+    // The static analysis alone keeps the wire's warnings and drops the pantograph's: the heavy
+    // wire's own, and the messenger's sag under it, (1.07 + 13.5) x 9.81 x 60^2 / (8 x 16000) = 4.0 m
     const auto statics = modelWarnings(m, false);
-    ASSERT_EQ(statics.size(), 1u);
-    EXPECT_EQ(statics[0].key, "/sections/0/wires/1/mass_kg_per_m");
+    ASSERT_EQ(statics.size(), 2u);
+    EXPECT_EQ(statics[0].key, "/sections/0/spans");
+    EXPECT_NE(statics[0].message.find("the messenger would sag 4 m"), std::string::npos) << statics[0].message;
+    EXPECT_EQ(statics[1].key, "/sections/0/wires/1/mass_kg_per_m");
 }
 
 TEST(Warnings, TrainEntirelyOffTheLineIsRefused) {
