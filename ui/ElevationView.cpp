@@ -51,9 +51,9 @@ struct ContactStyle {
     double width; // px
 };
 const ContactStyle kContactStyles[] = {{kContact, Qt::SolidLine, 2.8},
-                                       {QColor(240, 140, 0), Qt::DashLine, 1.6},
-                                       {QColor(200, 0, 160), Qt::DotLine, 1.6},
-                                       {QColor(0, 120, 200), Qt::DashDotLine, 1.6}};
+                                       {QColor(210, 0, 170), Qt::DashLine, 1.6}, // not the slack droppers' orange
+                                       {QColor(0, 150, 220), Qt::DotLine, 1.6},
+                                       {QColor(120, 120, 0), Qt::DashDotLine, 1.6}};
 
 QRectF plotRect(const QSize& size) {
     return QRectF(kLeft, kTop, std::max(10, size.width() - kLeft - kRight), std::max(10, size.height() - kTop - kBottom));
@@ -355,8 +355,8 @@ void ElevationView::fitHeights() {
         hi += m_exaggeration * up;
     }
     const double range = std::max(0.5, hi - lo);
-    m_zLow = lo - 0.25 * range;
-    m_zHigh = hi + 0.15 * range;
+    m_zLow = lo - 0.15 * range;  // the pantograph's frame below the lowest wire
+    m_zHigh = hi + 0.08 * range; // the span numbers above the highest
 }
 
 double ElevationView::drawnZ(int node, int frame) const {
@@ -484,7 +484,7 @@ void ElevationView::paintGrid(QPainter& painter, const QSize& size) const {
         painter.drawLine(QPointF(r.left(), y), QPointF(r.right(), y));
         painter.setPen(Qt::black);
         painter.drawText(QRectF(0, y - 8, kLeft - 4, 16), Qt::AlignRight | Qt::AlignVCenter,
-                         QString::number(z, 'f', zStep < 0.1 ? 2 : 1));
+                         QString::number(z, 'f', std::max(0, static_cast<int>(-std::floor(std::log10(zStep) + 1e-9)))));
     }
     const double xStep = niceStep(m_x1 - m_x0, std::max(2, static_cast<int>(r.width() / 90)));
     for (double x = std::ceil(m_x0 / xStep) * xStep; x <= m_x1; x += xStep) {
@@ -596,7 +596,9 @@ void ElevationView::paintPantographs(QPainter& painter, const QSize& size, int f
         const QString name = QString::fromStdString(m_scene->dynamics()->pantographs[static_cast<std::size_t>(i)].name);
         const double w = painter.fontMetrics().horizontalAdvance(name) + 4.0;
         const double left = std::clamp(head.x() - 0.5 * w, r.left(), std::max(r.left(), r.right() - w));
-        painter.drawText(QRectF(left, head.y() + 6, w, 14), Qt::AlignCenter, name);
+        const QRectF label(left, head.y() + 6, w, 14);
+        painter.fillRect(label, QColor(255, 255, 255, 210)); // readable over the wires
+        painter.drawText(label, Qt::AlignCenter, name);
     }
 }
 

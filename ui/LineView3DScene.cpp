@@ -141,7 +141,9 @@ void LineView3D::Impl::updateLegend() {
             legend[r]->SetDisplayPosition(10, height - 24 - 18 * line++);
         }
     }
-    captionText->SetDisplayPosition(std::max(10, window->GetSize()[0] - 10), height - 8);
+    const int width = window->GetSize()[0];
+    captionText->SetDisplayPosition(std::max(10, width - 10), height - 8);
+    captionText->GetTextProperty()->SetFontSize(std::clamp(width / 30, 10, 16)); // fits a narrow export
 }
 
 void LineView3D::Impl::updatePoints() {
