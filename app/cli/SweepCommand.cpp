@@ -188,9 +188,11 @@ void clearStrayCases(const SweepOptions& options, const study::PreparedStudy& pr
     if (survey.strayCases.empty()) {
         return;
     }
-    std::fprintf(stderr, "sweep: removing %zu case folder%s of %s from %s (%s%s), not cases of this study of %zu\n",
-                 survey.strayCases.size(), survey.strayCases.size() > 1 ? "s" : "",
-                 survey.otherStudy ? "the other study" : "an earlier run with more cases", options.outDir.c_str(),
+    const char* whose = survey.otherStudy       ? " of the other study"
+                        : !survey.described.empty() ? " of an earlier run with more cases"
+                                                    : ""; // a folder without a study marker
+    std::fprintf(stderr, "sweep: removing %zu case folder%s%s from %s (%s%s), not cases of this study of %zu\n",
+                 survey.strayCases.size(), survey.strayCases.size() > 1 ? "s" : "", whose, options.outDir.c_str(),
                  survey.strayCases.front().filename().c_str(),
                  survey.strayCases.size() > 1 ? (" ... " + survey.strayCases.back().filename().string()).c_str() : "",
                  prepared.cases.size());
