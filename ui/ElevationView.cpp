@@ -344,15 +344,19 @@ void ElevationView::fitHeights() {
         hi = std::max(hi, p.z());
     }
     if (const DynamicResult* d = m_scene->dynamics()) {
-        double down = 0.0, up = 0.0;
+        // the envelope as drawn: each node's static height plus its exaggerated extremes
         for (const WireEnvelope& e : d->envelopes) {
+            const int w = m_scene->mesh->findWire(e.wire);
+            if (w < 0 || m_scene->mesh->wires[static_cast<std::size_t>(w)].nodes.size() != e.x.size()) {
+                continue;
+            }
+            const std::vector<int>& nodes = m_scene->mesh->wires[static_cast<std::size_t>(w)].nodes;
             for (std::size_t i = 0; i < e.x.size(); ++i) {
-                down = std::min(down, e.minUz[i]);
-                up = std::max(up, e.maxUz[i]);
+                const double z = m_scene->positions[static_cast<std::size_t>(nodes[i])].z();
+                lo = std::min(lo, z + m_exaggeration * e.minUz[i]);
+                hi = std::max(hi, z + m_exaggeration * e.maxUz[i]);
             }
         }
-        lo += m_exaggeration * down;
-        hi += m_exaggeration * up;
     }
     const double range = std::max(0.5, hi - lo);
     m_zLow = lo - 0.15 * range;  // the pantograph's frame below the lowest wire
@@ -634,7 +638,7 @@ std::vector<ElevationView::Key> ElevationView::legendKeys() const {
 // The scale statement, the instant shown and the key of the colours above the plot.
 void ElevationView::paintLegend(QPainter& painter, const QSize& size, int frame) const {
     const QRectF r = plotRect(size);
-    QString text = tr("Elevation: heights to scale, vertical displacements × %1 (bar in mm)").arg(m_exaggeration, 0, 'g', 4);
+    QString text = tr("Elevation, displacements × %1 (bar in mm)").arg(m_exaggeration, 0, 'g', 4);
     if (frame >= 0 && frame < frameCount()) {
         text += QStringLiteral("   ") + frameCaption(*m_scene->result, frame);
         text += tr("   slack droppers: %1").arg(slackDroppers(frame).size());

@@ -144,6 +144,8 @@ void LineView3D::Impl::updateLegend() {
     const int width = window->GetSize()[0];
     captionText->SetDisplayPosition(std::max(10, width - 10), height - 8);
     captionText->GetTextProperty()->SetFontSize(std::clamp(width / 30, 10, 16)); // fits a narrow export
+    // the colour bar below the caption line, however short the view
+    scalarBar->SetHeight(std::clamp(0.9 - 40.0 / height, 0.2, 0.8));
 }
 
 void LineView3D::Impl::updatePoints() {
