@@ -48,6 +48,10 @@ public:
     // unsaved changes are discarded without asking and errors go to the status bar and the
     // `errorReported` signal.
     void setInteractive(bool on) { m_interactive = on; }
+    // Persistent (default): the session keeps an autosave of unsaved edits and the recent files.
+    // Unattended runs (--screenshot, --dxf, ...) are not: they leave both as they found them, so a
+    // crashed session's autosave is still offered at the next interactive start.
+    void setPersistent(bool on) { m_persistent = on; }
 
     ModelDocument* document() const { return m_document; }
     RunController* runner() const { return m_runner; }
@@ -63,8 +67,9 @@ public:
 
     bool openFile(const QString& path); // false (and a reported error) when it cannot be loaded
     // Comparison of runs (MainWindowCompare.cpp). A results folder opens its model (model.json)
-    // and shows its run on the Compare tab without running again; false and a reported error
-    // when it is not a result folder or has no model.
+    // and its run (run/ResultReopen: every chart, table and view) without running again, what an
+    // older folder lacks in the status bar; false and a reported error when it is not a result
+    // folder or has no model.
     bool openResultsFolder(const QString& folder);
     bool addComparison(const QString& folder); // adds a results folder to the Compare tab
     // The last two runs of the document (kept across model edits) on the Compare tab; false when
@@ -78,7 +83,7 @@ public:
     // Dynamic runs followed by a second run at twice h and dt (JobResult::errorEstimate).
     void setErrorEstimate(bool on);
     bool errorEstimate() const;
-    bool saveScreenshot(const QString& path);
+    bool saveScreenshot(const QString& path, QString* error = nullptr);
     // Exports of the current results (false and a reported error when there are none or the
     // file cannot be written). The report includes a 3D picture when OpenGL can render.
     bool exportReport(const QString& pdfPath);
@@ -94,10 +99,15 @@ public:
     bool showTab(const QString& name);
     static QStringList tabNames();
 
-    // Autosave: the file the unsaved model is written to, and the recovery offer at start.
+    // Autosave: the file the unsaved model is written to (valid or not), and the recovery offer
+    // at start (true when the autosave was recovered into the window).
     static QString autosavePath();
     void autosaveNow();
-    void offerRecovery();
+    bool offerRecovery();
+    // The file named on the command line at start. After a recovery of that same file the
+    // recovered edits stay (the file is not read over them); another file is opened once the
+    // recovered edits are saved or discarded (asked). False when it cannot be opened.
+    bool openAtStart(const QString& path);
     void setAutosaveInterval(int milliseconds);
 
     static Model newModelTemplate();
@@ -178,6 +188,9 @@ private:
     QAction* m_removeAction = nullptr;
 
     bool m_interactive = true;
+    bool m_persistent = true;
+    QString m_recoveredFrom; // the model file a recovered autosave belongs to ("" for a new model)
+    bool m_recovered = false;
     int m_runGeneration = -1; // model generation the running job was started from
     int m_generation = 0;     // incremented on every model change
 };

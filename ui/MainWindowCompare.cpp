@@ -6,12 +6,14 @@
 
 #include "run/Job.h"
 #include "run/ResultReader.h"
+#include "run/ResultReopen.h"
 
 #include <QAction>
 #include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QMenu>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -74,13 +76,17 @@ bool MainWindow::compareWithPreviousRun() {
 }
 
 bool MainWindow::openResultsFolder(const QString& folder) {
-    std::shared_ptr<RunRecord> record;
+    ReopenedFolder reopened;
     try {
-        record = std::make_shared<RunRecord>(readResultFolder(folder.toStdString()));
+        QGuiApplication::setOverrideCursor(Qt::WaitCursor); // the statics are computed again (< 1 s for the samples)
+        reopened = reopenResultFolder(folder.toStdString());
+        QGuiApplication::restoreOverrideCursor();
     } catch (const std::exception& e) {
+        QGuiApplication::restoreOverrideCursor();
         reportError(tr("Cannot open results"), QString::fromUtf8(e.what()));
         return false;
     }
+    auto record = std::make_shared<RunRecord>(std::move(reopened.record));
     if (!record->model) {
         reportError(tr("Cannot open results"),
                     tr("%1 has no model.json (written by an earlier version): open its model and use "
@@ -90,14 +96,22 @@ bool MainWindow::openResultsFolder(const QString& folder) {
     removeAutosave();
     // The model is not tied to a file: Save asks where, so that the results folder is left alone.
     m_document->reset(*record->model, QString());
+    m_document->setResults(reopened.result); // every chart, table and view as the run showed them
     forgetRuns();
     m_lastRun = record; // the next run in the GUI is compared with it in one click
     m_compare->clearRuns();
     m_compare->addRun(record);
     addRecentFile(QFileInfo(folder).absoluteFilePath());
-    showTab(QStringLiteral("compare"));
-    statusBar()->showMessage(tr("Opened the results in %1 (the model and its saved run; run it again for the "
-                                "other charts)").arg(folder), 8000);
+    showTab(reopened.result && reopened.result->dynamics ? QStringLiteral("results") : QStringLiteral("compare"));
+    QStringList missing;
+    for (const std::string& m : reopened.missing) {
+        missing << QString::fromStdString(m);
+    }
+    if (missing.isEmpty()) {
+        statusBar()->showMessage(tr("Opened the results in %1 (the model and its saved run)").arg(folder), 8000);
+    } else {
+        statusBar()->showMessage(tr("Opened the results in %1; missing: %2").arg(folder, missing.join(QStringLiteral("; "))));
+    }
     return true;
 }
 
@@ -134,7 +148,8 @@ void MainWindow::addComparisonInteractive() {
 
 bool MainWindow::showCompareTab(const QString& key) {
     static const QStringList pages = {QStringLiteral("compare"), QStringLiteral("compare-statistics"),
-                                      QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope")};
+                                      QStringLiteral("compare-uplift"), QStringLiteral("compare-envelope"),
+                                      QStringLiteral("compare-inputs")};
     const qsizetype page = pages.indexOf(key);
     if (page < 0) {
         return false;

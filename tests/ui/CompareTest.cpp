@@ -8,6 +8,7 @@
 #include "ComparePanel.h"
 #include "MainWindow.h"
 #include "ModelDocument.h"
+#include "ResultsPanel.h"
 #include "UiTestSupport.h"
 
 #include "io/ModelIO.h"
@@ -63,7 +64,9 @@ const TwoFolders& twoFolders() {
 QStringList lineSeriesNames(ChartView* chart) {
     QStringList names;
     for (QAbstractSeries* s : chart->chart()->series()) {
-        if (qobject_cast<QLineSeries*>(s) && s->type() == QAbstractSeries::SeriesTypeLine) {
+        // the data, not the marks of the line (supports, droppers)
+        if (qobject_cast<QLineSeries*>(s) && s->type() == QAbstractSeries::SeriesTypeLine &&
+            !s->property("overlay").toBool()) {
             names << s->name();
         }
     }
@@ -80,7 +83,11 @@ TEST(Compare, TwoResultFoldersGiveASeriesAndAColumnPerRunAndTheDifferences) {
     ASSERT_TRUE(panel.addFolder(f.fast));
     ASSERT_EQ(panel.runCount(), 2);
     EXPECT_EQ(panel.run(0).name, "compare test (slow)");
-    const QString slowName = QStringLiteral("1. slow"), fastName = QStringLiteral("2. fast");
+    // each run named by its folder and the input that changed
+    const QString slowName = QStringLiteral("1. slow · train speed 144 km/h");
+    const QString fastName = QStringLiteral("2. fast · train speed 252 km/h");
+    EXPECT_EQ(panel.runName(0), slowName);
+    EXPECT_EQ(panel.runName(1), fastName);
 
     const QStringList force = lineSeriesNames(panel.chart(ComparePanel::ContactForce));
     EXPECT_TRUE(force.contains(slowName)) << force.join(QLatin1Char('|')).toStdString();
@@ -117,7 +124,7 @@ TEST(Compare, TwoResultFoldersGiveASeriesAndAColumnPerRunAndTheDifferences) {
     EXPECT_EQ(lineSeriesNames(panel.chart(ComparePanel::ContactForce)).size(), 3);
     panel.removeRun(0);
     EXPECT_EQ(table->columnCount(), 4);
-    EXPECT_EQ(table->horizontalHeaderItem(0)->text(), QStringLiteral("1. fast"));
+    EXPECT_EQ(table->horizontalHeaderItem(0)->text(), QStringLiteral("1. fast · train speed 252 km/h"));
     EXPECT_NEAR(table->item(0, 2)->text().toDouble(), m1 - m2, 0.11);
 }
 
@@ -137,7 +144,7 @@ TEST(Compare, OpeningAResultsFolderRestoresItsModelAndShowsItsRunThenComparesThe
     ASSERT_TRUE(window.openFile(f.slow)); // a folder: the results and their model
     EXPECT_EQ(window.document()->canonicalText(), serializeModel(shortTrainModel(40.0)));
     EXPECT_TRUE(window.document()->filePath().isEmpty()); // Save asks where: the folder is left alone
-    EXPECT_EQ(window.centralTabs()->currentWidget(), window.comparePanel());
+    EXPECT_EQ(window.centralTabs()->currentWidget(), window.results()); // the run as it was shown
     ASSERT_EQ(window.comparePanel()->runCount(), 1);
     EXPECT_FALSE(window.hasPreviousRun());
 
