@@ -96,12 +96,13 @@ void ChartView::clearSeries(const QString& title, const QString& xTitle, const Q
     chart()->addAxis(m_axisX, Qt::AlignBottom);
     connect(m_axisX, &QValueAxis::rangeChanged, this, &ChartView::placeTopLabels);
     connect(m_axisX, &QValueAxis::rangeChanged, this, &ChartView::placeCursor);
+    connect(m_axisX, &QValueAxis::rangeChanged, this, &ChartView::xRangeChanged);
     m_axisY = nullptr;
     m_logAxisY = nullptr;
     if (logY) {
         m_logAxisY = new QLogValueAxis;
         m_logAxisY->setTitleText(yTitle);
-        m_logAxisY->setLabelFormat(QStringLiteral("%.0e"));
+        m_logAxisY->setLabelFormat(QStringLiteral("%g")); // 0.01, 1, 100, 1e+04: no "1e+02" for 100
         m_logAxisY->setMinorTickCount(8);
         chart()->addAxis(m_logAxisY, Qt::AlignLeft);
     } else {
@@ -411,7 +412,11 @@ bool ChartView::shows(const QRectF& extent) const {
 void ChartView::applyRange(const QRectF& range) {
     m_axisX->setRange(range.left(), range.right());
     if (!m_preferredX || m_showAll || m_xNice) {
+        m_axisX->setTickType(QValueAxis::TicksFixed);
+        m_axisX->setLabelFormat(QString());
         m_axisX->applyNiceNumbers();
+    } else {
+        setXTicks();
     }
     if (m_axisY) {
         m_axisY->setRange(range.top(), range.bottom());
@@ -433,12 +438,52 @@ void ChartView::applyRange(const QRectF& range) {
             m_axisY->setLabelFormat(QStringLiteral("%.0f"));
         } else {
             m_axisY->setTickType(QValueAxis::TicksFixed);
-            m_axisY->setLabelFormat(QString());
+            // as many decimals as the tick step needs: 0, 200, 400 N, not 0.0, 200.0, 400.0
+            const double step = (m_axisY->max() - m_axisY->min()) / std::max(1, m_axisY->tickCount() - 1);
+            int decimals = 0; // the fewest that write the step exactly (2.5 needs one)
+            while (decimals < 6 && step > 0.0 &&
+                   std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) >
+                       1e-6 * step * std::pow(10.0, decimals)) {
+                ++decimals;
+            }
+            m_axisY->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
         }
     } else if (m_logAxisY) {
         m_logAxisY->setRange(range.top(), range.bottom());
     }
     updateOverlays();
+}
+
+std::pair<double, double> ChartView::xRange() const {
+    return m_axisX ? std::pair(m_axisX->min(), m_axisX->max()) : std::pair(0.0, 1.0);
+}
+
+void ChartView::setXRange(double lo, double hi) {
+    if (!m_axisX || hi <= lo || (m_axisX->min() == lo && m_axisX->max() == hi)) {
+        return;
+    }
+    m_axisX->setRange(lo, hi);
+}
+
+void ChartView::setXTicks() {
+    const double span = m_axisX->max() - m_axisX->min();
+    if (!(span > 0.0)) {
+        return;
+    }
+    // the smallest step of 1, 2 or 5 times a power of ten giving at most ten intervals
+    const double decade = std::pow(10.0, std::floor(std::log10(span / 10.0)));
+    double step = 10.0 * decade;
+    for (const double m : {1.0, 2.0, 5.0}) {
+        if (span / (m * decade) <= 10.0) {
+            step = m * decade;
+            break;
+        }
+    }
+    m_axisX->setTickType(QValueAxis::TicksDynamic);
+    m_axisX->setTickAnchor(0.0);
+    m_axisX->setTickInterval(step);
+    const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+    m_axisX->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
 }
 
 QImage ChartView::renderImage(const QSize& size) {

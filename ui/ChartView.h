@@ -82,10 +82,14 @@ public:
     // frame shown by the 3D and elevation views); nullopt: none. Kept by clearSeries.
     void setCursorX(std::optional<double> x);
     std::optional<double> cursorX() const { return m_cursorX; }
+    // The x axis shown now (data units); setXRange shows [lo, hi] (panels sharing one x axis).
+    std::pair<double, double> xRange() const;
+    void setXRange(double lo, double hi);
 
 Q_SIGNALS:
     void readoutChanged(const QString& text);
     void clicked(double x); // left click without dragging inside the plot, x in data units
+    void xRangeChanged(double lo, double hi); // by zoom, pan, reset or setXRange
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
@@ -104,6 +108,7 @@ private:
     void placeTopLabels();
     void placeCursor();
     void applyRange(const QRectF& range);
+    void setXTicks(); // round tick values on an x range kept exactly (the line's extent)
     QAbstractSeries* addOverlay(QAbstractSeries* series, bool inLegend);
 
     struct Band {

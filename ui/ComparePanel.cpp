@@ -1,6 +1,11 @@
 #include "ComparePanel.h"
 
+#include "AssessmentRun.h"
 #include "ChartView.h"
+#include "CompareInputs.h"
+#include "ResultCharts.h"
+
+#include "fem/Mesh.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -24,11 +29,6 @@ namespace catenary::ui {
 namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
-
-// The short name of run `index` in legends and column titles: "2. folder".
-QString runLabel(const std::vector<std::shared_ptr<const RunRecord>>& runs, std::size_t index) {
-    return QStringLiteral("%1. %2").arg(index + 1).arg(qs(runs[index]->label.empty() ? runs[index]->name : runs[index]->label));
-}
 
 QList<QPointF> curve(const std::vector<double>& x, const std::vector<double>& y) {
     QList<QPointF> points;
@@ -123,12 +123,17 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
     bar->addStretch(1);
     mainLayout->addLayout(bar);
     m_tabs = new QTabWidget;
+    m_inputs = new QTableWidget;
+    m_inputs->setObjectName(QStringLiteral("compareInputs"));
+    m_inputs->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_inputs->setWordWrap(true);
     m_force = new ChartView;
     m_table = new QTableWidget;
     m_table->setObjectName(QStringLiteral("compareStatistics"));
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_uplift = new ChartView;
     m_envelope = new ChartView;
+    m_tabs->addTab(m_inputs, tr("Inputs && verdicts"));
     m_tabs->addTab(m_force, tr("Contact force"));
     m_tabs->addTab(m_table, tr("Statistics"));
     m_tabs->addTab(m_uplift, tr("Uplift at supports"));
@@ -183,7 +188,10 @@ void ComparePanel::setPantograph(int index) { m_pantograph->setCurrentIndex(std:
 
 void ComparePanel::setRawForce(bool on) { m_raw->setChecked(on); }
 
-void ComparePanel::showPage(Page page) { m_tabs->setCurrentIndex(static_cast<int>(page)); }
+void ComparePanel::showPage(Page page) {
+    QWidget* pages[PageCount] = {m_force, m_table, m_uplift, m_envelope, m_inputs};
+    m_tabs->setCurrentWidget(pages[page]);
+}
 
 ChartView* ComparePanel::chart(Page page) const {
     switch (page) {
@@ -195,12 +203,22 @@ ChartView* ComparePanel::chart(Page page) const {
 }
 
 void ComparePanel::update() {
+    std::vector<study::InputDifference> differences;
+    try {
+        differences = runDifferences(m_runs);
+    } catch (const std::exception&) {
+        differences.clear(); // a model that does not serialize: the runs keep their plain names
+    }
+    m_names = runNames(m_runs, differences);
     m_list->clear();
     for (std::size_t i = 0; i < m_runs.size(); ++i) {
         const RunRecord& r = *m_runs[i];
-        auto* item = new QListWidgetItem(QStringLiteral("%1. %2").arg(i + 1).arg(qs(r.name)), m_list);
-        item->setToolTip(r.folder.empty() ? tr("a run of the open document") : qs(r.folder));
+        auto* item = new QListWidgetItem(m_names[static_cast<qsizetype>(i)], m_list);
+        item->setToolTip(QStringLiteral("%1\n%2").arg(qs(r.name), r.folder.empty() ? tr("a run of the open document")
+                                                                                     : qs(r.folder)));
     }
+    static const post::RangeSpec ranges = bundledRanges();
+    fillInputsTable(m_inputs, m_runs, m_names, differences, ranges, qs(ranges.name));
     m_remove->setEnabled(!m_runs.empty());
     m_hint->setText(m_runs.size() < 2 ? tr("Add a second run to compare: File > Compare with results folder…, "
                                            "or Run > Compare with the previous run after a run.")
@@ -242,13 +260,14 @@ void ComparePanel::fillForce() {
                 from = p.from;
                 to = p.to;
             }
-            const QString name = withPantograph ? QStringLiteral("%1: %2").arg(runLabel(m_runs, i), qs(p.name))
-                                                : runLabel(m_runs, i);
+            const QString name = withPantograph ? QStringLiteral("%1: %2").arg(m_names[static_cast<qsizetype>(i)], qs(p.name))
+                                                : m_names[static_cast<qsizetype>(i)];
             const QList<QPointF> points = curve(p.position, m_raw->isChecked() ? p.rawForce : p.filteredForce);
             m_force->addSeries(name, points);
             shown.push_back(points);
         }
     }
+    markRunLine(m_force);
     if (to > from) {
         // x and y of the analysis section by default (not the spikes at the ends of the line)
         double lo = 1e300, hi = -1e300;
@@ -276,7 +295,7 @@ void ComparePanel::fillForce() {
 void ComparePanel::fillTable() {
     QStringList header;
     for (std::size_t i = 0; i < m_runs.size(); ++i) {
-        header << runLabel(m_runs, i);
+        header << m_names[static_cast<qsizetype>(i)];
         if (i > 0) {
             header << tr("%1. − 1. ").arg(i + 1) << tr("%1. − 1. [%]").arg(i + 1);
         }
@@ -345,37 +364,52 @@ void ComparePanel::fillUplift() {
         }
         for (auto& [wire, points] : byWire) {
             std::sort(points.begin(), points.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
-            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(runLabel(m_runs, i), qs(wire))
-                                                   : runLabel(m_runs, i);
+            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(m_names[static_cast<qsizetype>(i)], qs(wire))
+                                                   : m_names[static_cast<qsizetype>(i)];
             m_uplift->addSeries(name, points);
             m_uplift->addScatter(tr("%1 supports").arg(name), points);
         }
         if (!run->pantographs.empty()) {
-            notes << tr("%1: largest in the section %2 mm").arg(runLabel(m_runs, i)).arg(1000.0 * run->maxUpliftAtSupports, 0, 'f', 1);
+            notes << tr("%1: largest in the section %2 mm").arg(m_names[static_cast<qsizetype>(i)]).arg(1000.0 * run->maxUpliftAtSupports, 0, 'f', 1);
         }
     }
+    markRunLine(m_uplift);
     m_uplift->setNote(notes.join(QLatin1Char('\n')));
     m_uplift->finish();
 }
 
+void ComparePanel::markRunLine(ChartView* chart) {
+    for (const auto& run : m_runs) {
+        if (!run->model) {
+            continue;
+        }
+        try {
+            markLine(chart, buildMesh(*run->model)); // the mesh alone, no statics: cheap
+        } catch (const std::exception&) {
+            // a line that cannot be meshed has no marks
+        }
+        return;
+    }
+}
+
 void ComparePanel::fillEnvelope() {
     m_envelope->clearSeries(tr("Uplift envelope of the contact wires"), tr("position x [m]"),
-                            tr("vertical displacement uz [m]"));
+                            tr("vertical displacement uz [mm]"));
     QStringList missing;
     for (std::size_t i = 0; i < m_runs.size(); ++i) {
         const auto& run = m_runs[i];
         if (!run->hasEnvelope) {
-            missing << runLabel(m_runs, i);
+            missing << m_names[static_cast<qsizetype>(i)];
             continue;
         }
         std::map<std::string, std::pair<QList<QPointF>, QList<QPointF>>> byWire;
         for (const RunEnvelopePoint& e : run->envelope) {
-            byWire[e.wire].first.append(QPointF(e.x, e.maxUz));
-            byWire[e.wire].second.append(QPointF(e.x, e.minUz));
+            byWire[e.wire].first.append(QPointF(e.x, 1000.0 * e.maxUz)); // mm, as the uplift at supports
+            byWire[e.wire].second.append(QPointF(e.x, 1000.0 * e.minUz));
         }
         for (auto& [wire, curves] : byWire) {
-            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(runLabel(m_runs, i), qs(wire))
-                                                   : runLabel(m_runs, i);
+            const QString name = byWire.size() > 1 ? QStringLiteral("%1: %2").arg(m_names[static_cast<qsizetype>(i)], qs(wire))
+                                                   : m_names[static_cast<qsizetype>(i)];
             QLineSeries* up = m_envelope->addSeries(tr("%1 max").arg(name), curves.first);
             QLineSeries* down = m_envelope->addSeries(tr("%1 min").arg(name), curves.second);
             QPen pen = down->pen();
@@ -384,6 +418,7 @@ void ComparePanel::fillEnvelope() {
             down->setPen(pen);
         }
     }
+    markRunLine(m_envelope);
     if (!missing.isEmpty()) {
         m_envelope->setNote(tr("no envelope in this result: %1").arg(missing.join(QStringLiteral(", "))));
     }

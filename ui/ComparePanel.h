@@ -1,5 +1,7 @@
 #pragma once
 // Comparison of runs: saved result folders (run/ResultReader) and runs of the open document.
+// Each run is named by its model and its changed inputs; a page lists the inputs that differ
+// and each run's verdict against the bundled EN 50318 ranges (CompareInputs).
 // The contact force of each run over position, overlaid (all pantographs or one), with a legend
 // naming the runs; the statistics with one column per run and the differences to the first run
 // (absolute and %); the uplift at the supports and the uplift envelope of each run.
@@ -28,7 +30,8 @@ class ComparePanel : public QWidget {
 public:
     explicit ComparePanel(QWidget* parent = nullptr);
 
-    enum Page { ContactForce, Statistics, Uplift, Envelope, PageCount };
+    // Inputs: the changed inputs and each run's verdict (the first page shown).
+    enum Page { ContactForce, Statistics, Uplift, Envelope, Inputs, PageCount };
 
     // The first run is the reference of the differences.
     void addRun(std::shared_ptr<const RunRecord> run);
@@ -46,6 +49,8 @@ public:
 
     ChartView* chart(Page page) const; // null for Statistics
     QTableWidget* table() const { return m_table; }
+    QTableWidget* inputsTable() const { return m_inputs; }
+    QString runName(int index) const { return m_names.value(index); } // as in legends and columns
     QTabWidget* tabs() const { return m_tabs; }
     QListWidget* runList() const { return m_list; }
 
@@ -60,6 +65,7 @@ private:
     void fillTable();
     void fillUplift();
     void fillEnvelope();
+    void markRunLine(ChartView* chart); // supports, span numbers and droppers of the first run's line
 
     std::vector<std::shared_ptr<const RunRecord>> m_runs;
     QListWidget* m_list = nullptr;
@@ -71,7 +77,9 @@ private:
     ChartView* m_uplift = nullptr;
     ChartView* m_envelope = nullptr;
     QTableWidget* m_table = nullptr;
+    QTableWidget* m_inputs = nullptr;
     QLabel* m_hint = nullptr;
+    QStringList m_names; // of the runs, with their changed inputs
 };
 
 } // namespace catenary::ui

@@ -171,18 +171,19 @@ void EditorPanel::buildDropper(QFormLayout* form) {
     addDouble(form, tr("Clamp mass, lower"), QStringLiteral("dropper.clampLower"), p + "/clamp_mass_lower_kg",
               4, [dropper](const Model& m) { return dropper(m).clampMassLower; },
               [dropperRef](Model& m, double v) { dropperRef(m).clampMassLower = v; });
-    addList(form, tr("Spans (0-based, empty = all)"), QStringLiteral("dropper.spans"), p + "/spans", QString(),
+    // spans counted from 1 as on every chart; the file keeps its 0-based indices
+    addList(form, tr("Spans (1 = first, empty = all)"), QStringLiteral("dropper.spans"), p + "/spans", QString(),
             [dropper](const Model& m) {
                 std::vector<double> v;
                 for (int span : dropper(m).spans) {
-                    v.push_back(span);
+                    v.push_back(span + 1);
                 }
                 return v;
             },
             [dropperRef](Model& m, const std::vector<double>& v) {
                 dropperRef(m).spans.clear();
                 for (double span : v) {
-                    dropperRef(m).spans.push_back(static_cast<int>(std::lround(span)));
+                    dropperRef(m).spans.push_back(static_cast<int>(std::lround(span)) - 1);
                 }
             });
 }

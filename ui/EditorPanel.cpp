@@ -14,8 +14,11 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QAbstractTextDocumentLayout>
+#include <QEvent>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
+#include <QTextDocument>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -355,25 +358,75 @@ void EditorPanel::addName(QFormLayout* form, const QString& label, const QString
                           }});
 }
 
+namespace {
+
+// Calls `done` when the watched widget loses the focus (a multi-line field has no editingFinished).
+class FocusOutWatcher : public QObject {
+public:
+    FocusOutWatcher(QObject* parent, std::function<void()> done) : QObject(parent), m_done(std::move(done)) {}
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() == QEvent::FocusOut) {
+            m_done();
+        }
+        return QObject::eventFilter(watched, event);
+    }
+
+private:
+    std::function<void()> m_done;
+};
+
+// A list field wraps its values, so it needs no more width than a short number field.
+class ListEdit : public QPlainTextEdit {
+public:
+    QSize sizeHint() const override { return {120, QPlainTextEdit::sizeHint().height()}; }
+    QSize minimumSizeHint() const override { return {80, QPlainTextEdit::minimumSizeHint().height()}; }
+};
+
+// The height of a list field: every line of its wrapped text, at least two and at most eight.
+void fitListHeight(QPlainTextEdit* edit) {
+    const int lines = std::clamp(static_cast<int>(edit->document()->size().height()), 2, 8);
+    const QMargins m = edit->contentsMargins();
+    edit->setFixedHeight(lines * edit->fontMetrics().lineSpacing() +
+                         static_cast<int>(2.0 * edit->document()->documentMargin()) + m.top() + m.bottom() + 2);
+}
+
+} // namespace
+
+// A list of numbers in a field of several lines that wraps, so that every value shows (a dropper
+// pattern's ten positions are read without scrolling).
 void EditorPanel::addList(QFormLayout* form, const QString& label, const QString& key, const QString& path,
                           const QString& unit, std::function<std::vector<double>(const Model&)> get,
                           std::function<void(Model&, const std::vector<double>&)> set) {
-    auto* edit = new QLineEdit;
+    auto* edit = new ListEdit;
     edit->setObjectName(key);
-    edit->setPlaceholderText(tr("comma-separated values"));
+    edit->setPlaceholderText(tr("values separated by commas"));
+    edit->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+    edit->setTabChangesFocus(true);
+    edit->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     form->addRow(unit.isEmpty() ? label : QStringLiteral("%1 [%2]").arg(label, unit), edit);
-    connect(edit, &QLineEdit::editingFinished, this, [this, edit, get, set, label] {
+    connect(edit->document()->documentLayout(), &QAbstractTextDocumentLayout::documentSizeChanged, edit,
+            [edit] { fitListHeight(edit); });
+    auto commit = [this, edit, get, set, label] {
         std::vector<double> values;
-        if (!parseNumberList(edit->text(), values)) {
+        if (!parseNumberList(edit->toPlainText(), values)) {
             edit->setStyleSheet(QStringLiteral("background-color: #ffd6d6;"));
             edit->setToolTip(tr("not a list of numbers"));
             return;
         }
+        edit->setStyleSheet(QString());
+        edit->setToolTip(QString());
         if (values != get(m_document->model())) {
             apply(tr("Change %1").arg(label), [set, values](Model& m) { set(m, values); });
         }
-    });
-    m_bindings.push_back({edit, path, [this, edit, get] { edit->setText(formatNumberList(get(m_document->model()))); }});
+    };
+    edit->installEventFilter(new FocusOutWatcher(edit, commit));
+    m_bindings.push_back({edit, path, [this, edit, get] {
+                              const QString text = formatNumberList(get(m_document->model()));
+                              if (edit->toPlainText() != text) {
+                                  edit->setPlainText(text);
+                              }
+                              fitListHeight(edit);
+                          }});
 }
 
 void EditorPanel::addTable(QFormLayout* form, const QString& label, const QString& key, const QString& path,

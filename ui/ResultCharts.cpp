@@ -20,6 +20,7 @@ namespace catenary::ui {
 namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("ResultCharts", text); }
+std::optional<std::pair<double, double>> lineExtent(const Mesh& mesh);
 QString qs(const std::string& text) { return QString::fromStdString(text); }
 
 void fillProbes(ChartView* chart, const JobResult* result, bool velocity) {
@@ -68,6 +69,7 @@ void fillWireHeights(ChartView* chart, const JobResult* result) {
             marker->setVisible(false);
         }
     }
+    chart->setPreferredRange(lineExtent(result->mesh), std::nullopt);
 }
 
 void fillDroppers(ChartView* chart, const JobResult* result, bool forces) {
@@ -89,9 +91,9 @@ void fillDroppers(ChartView* chart, const JobResult* result, bool forces) {
     for (const auto& [wire, points] : groups) {
         chart->addScatter(tr("droppers on %1").arg(qs(mesh.wires[wire].name)), points);
     }
+    chart->setPreferredRange(lineExtent(mesh), std::nullopt);
 }
 
-void markLine(ChartView* chart, const Mesh& mesh);
 
 // The uniformity of the elasticity over the analysis spans, and the least uniform span.
 QString uniformityText(const post::ElasticityUniformity& u) {
@@ -158,6 +160,16 @@ double median(std::vector<double> values) {
     return values[values.size() / 2];
 }
 
+// The line from its first to its last support (m): the x range of the charts along the track,
+// not widened to round numbers (1210 m stays 1210 m, not 1500 m).
+std::optional<std::pair<double, double>> lineExtent(const Mesh& mesh) {
+    const std::vector<double> supports = supportPositions(mesh);
+    if (supports.size() < 2) {
+        return std::nullopt;
+    }
+    return std::pair(supports.front(), supports.back());
+}
+
 // Typical dropper spacing (m): the median distance between neighbouring droppers on one wire.
 double dropperSpacing(const Mesh& mesh) {
     std::map<int, std::vector<double>> byWire;
@@ -176,6 +188,8 @@ double dropperSpacing(const Mesh& mesh) {
     return median(gaps);
 }
 
+} // namespace
+
 // Span numbers between the supports on the top edge, dropper ticks on the bottom edge.
 void markLine(ChartView* chart, const Mesh& mesh) {
     const std::vector<double> supports = supportPositions(mesh);
@@ -189,7 +203,10 @@ void markLine(ChartView* chart, const Mesh& mesh) {
         droppers.push_back(d.x);
     }
     chart->addBottomTicks(tr("droppers"), droppers, QColor(70, 70, 70));
+    chart->setPreferredRange(lineExtent(mesh), std::nullopt);
 }
+
+namespace {
 
 // Low and high end of the y range to show by default: the values inside the analysis section
 // (without the spikes where a pantograph reaches an anchor) or, for a whole-run section, the
@@ -214,6 +231,13 @@ std::pair<double, double> robustRange(const std::vector<QList<QPointF>>& curves,
     };
     const double lo = std::min(0.0, at(q));
     return {lo, at(1.0 - q) + 0.1 * (at(1.0 - q) - lo)}; // room above the highest peak
+}
+
+// One colour per pantograph on every contact chart, whether in its own panel or all in one.
+QColor pantographColour(std::size_t k) {
+    static const QColor colours[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44),
+                                     QColor(148, 103, 189), QColor(140, 86, 75)};
+    return colours[k % std::size(colours)];
 }
 
 void fillContactForce(ChartView* chart, const Model& model, const JobResult* result, const ChartOptions& options) {
@@ -241,6 +265,7 @@ void fillContactForce(ChartView* chart, const Model& model, const JobResult* res
             QLineSeries* raw = chart->addSeries(tr("%1 raw").arg(qs(p.name)), shown.back());
             QPen pen = raw->pen();
             pen.setWidthF(1.0);
+            pen.setColor(pantographColour(k).lighter(150));
             raw->setPen(pen);
         }
     }
@@ -256,6 +281,7 @@ void fillContactForce(ChartView* chart, const Model& model, const JobResult* res
             tr("%1 %2-%3 Hz").arg(qs(p.name)).arg(band.band.low).arg(band.band.high), shown.back());
         QPen pen = series->pen();
         pen.setWidthF(2.0);
+        pen.setColor(pantographColour(k));
         series->setPen(pen);
     }
     markLine(chart, result->mesh);
@@ -270,7 +296,7 @@ void fillContactForce(ChartView* chart, const Model& model, const JobResult* res
     if (limited && to > from) {
         chart->addBand(tr("analysis section %1-%2 m").arg(from).arg(to), from, to);
     }
-    chart->setPreferredRange(std::nullopt, robustRange(shown, from, to, limited && to > from));
+    chart->setPreferredRange(lineExtent(result->mesh), robustRange(shown, from, to, limited && to > from));
 }
 
 void fillHistogram(ChartView* chart, const JobResult* result) {
@@ -343,14 +369,40 @@ void fillUplift(ChartView* chart, const Model& model, const JobResult* result) {
     if (!result || !result->contact) {
         return;
     }
+    const bool several = result->contact->pantographs.size() > 1;
     std::map<std::string, QList<QPointF>> byWire;
     for (const SupportUplift& uplift : result->contact->supportUplift) {
         byWire[uplift.wire].append(QPointF(uplift.x, 1000.0 * uplift.maxUplift));
     }
     for (auto& [wire, points] : byWire) {
         std::sort(points.begin(), points.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
-        chart->addSeries(qs(wire), points);
-        chart->addScatter(tr("%1 supports").arg(qs(wire)), points);
+        const QString name = several ? tr("%1, largest of all pantographs").arg(qs(wire)) : qs(wire);
+        QLineSeries* line = chart->addSeries(name, points);
+        if (several) {
+            QPen pen = line->pen();
+            pen.setColor(QColor(60, 60, 60));
+            pen.setWidthF(2.5);
+            line->setPen(pen);
+        } else {
+            chart->addScatter(tr("%1 supports").arg(qs(wire)), points);
+        }
+    }
+    QStringList notes;
+    if (several) {
+        // each pantograph's own uplift as it passes each support
+        for (const PantographSupportUplift& p : supportUpliftPerPantograph(model, *result)) {
+            std::map<std::string, QList<QPointF>> wires;
+            for (const SupportPassUplift& u : p.supports) {
+                wires[u.wire].append(QPointF(u.x, 1000.0 * u.uplift));
+            }
+            for (auto& [wire, points] : wires) {
+                std::sort(points.begin(), points.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+                chart->addScatter(byWire.size() > 1 ? tr("%1 passing, %2").arg(qs(p.pantograph), qs(wire))
+                                                    : tr("%1 passing").arg(qs(p.pantograph)),
+                                  points);
+            }
+            notes << tr("%1: %2 mm").arg(qs(p.pantograph)).arg(1000.0 * p.maxInSection, 0, 'f', 1);
+        }
     }
     const bool limited = model.analysis.from.has_value() || model.analysis.to.has_value();
     if (limited && !result->contact->pantographs.empty()) {
@@ -359,11 +411,79 @@ void fillUplift(ChartView* chart, const Model& model, const JobResult* result) {
             chart->addBand(tr("analysis section"), first.from, first.to);
         }
     }
-    chart->setNote(tr("largest uplift at a support in the section: %1 mm")
-                       .arg(1000.0 * result->contact->maxUpliftAtSupports, 0, 'f', 1));
+    chart->setYFromZero(true);
+    chart->setPreferredRange(lineExtent(result->mesh), std::nullopt);
+    QString note = tr("largest uplift at a support in the section: %1 mm")
+                       .arg(1000.0 * result->contact->maxUpliftAtSupports, 0, 'f', 1);
+    if (!notes.isEmpty()) {
+        note += tr("\nas each pantograph passes: ") + notes.join(QStringLiteral(", "));
+    }
+    chart->setNote(note);
+}
+
+// The static height (m) of wire `name` at x, or NaN off the wire.
+double staticHeight(const JobResult& result, const std::string& name, double x) {
+    const Mesh& mesh = result.mesh;
+    const int wire = mesh.findWire(name, x);
+    int segment = 0;
+    double w2 = 0.0;
+    if (wire < 0 || !mesh.locate(wire, x, segment, w2)) {
+        return std::nan("");
+    }
+    const std::vector<int>& nodes = mesh.wires[static_cast<std::size_t>(wire)].nodes;
+    const auto z = [&](int i) { return result.statics.positions[static_cast<std::size_t>(nodes[static_cast<std::size_t>(i)])].z(); };
+    return (1.0 - w2) * z(segment) + w2 * z(segment + 1);
 }
 
 } // namespace
+
+std::vector<PantographSupportUplift> supportUpliftPerPantograph(const Model& model, const JobResult& result) {
+    std::vector<PantographSupportUplift> out;
+    if (!result.contact) {
+        return out;
+    }
+    for (std::size_t k = 0; k < result.contact->pantographs.size(); ++k) {
+        const post::PantographAnalysis& p = result.contact->pantographs[k];
+        double kc = 50000.0; // N/m, the default penalty stiffness when the model is not found
+        if (k < model.train.pantographs.size()) {
+            for (const PantographModel& m : model.pantographModels) {
+                if (m.name == model.train.pantographs[k].model) {
+                    kc = m.contactStiffness;
+                }
+            }
+        }
+        PantographSupportUplift entry{p.name, {}, 0.0};
+        const std::size_t n = std::min({p.position.size(), p.headHeight.size(), p.rawForce.size()});
+        for (const SupportUplift& u : result.contact->supportUplift) {
+            const auto wireIt = std::find(p.wireNames.begin(), p.wireNames.end(), u.wire);
+            const std::vector<double>* force = &p.rawForce;
+            if (wireIt != p.wireNames.end()) {
+                force = &p.wireForce[static_cast<std::size_t>(wireIt - p.wireNames.begin())];
+            }
+            // the two samples around the support, interpolated linearly in position
+            for (std::size_t i = 1; i < n && i < force->size(); ++i) {
+                const double a = p.position[i - 1], b = p.position[i];
+                if ((u.x - a) * (u.x - b) > 0.0 || a == b) {
+                    continue;
+                }
+                const double w = (u.x - a) / (b - a);
+                const double f = (1.0 - w) * (*force)[i - 1] + w * (*force)[i];
+                const double head = (1.0 - w) * p.headHeight[i - 1] + w * p.headHeight[i];
+                const double z = staticHeight(result, u.wire, u.x);
+                if (f > 0.0 && std::isfinite(z)) {
+                    const bool in = u.x >= p.from && u.x <= p.to;
+                    entry.supports.push_back({u.wire, u.x, head - f / kc - z, in});
+                    if (in) {
+                        entry.maxInSection = std::max(entry.maxInSection, head - f / kc - z);
+                    }
+                }
+                break;
+            }
+        }
+        out.push_back(std::move(entry));
+    }
+    return out;
+}
 
 QString chartTabName(ResultChart which) {
     switch (which) {
@@ -450,11 +570,19 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
         chart->clearSeries(tr("Static elasticity (uplift per unit force)"), tr("x [m]"), tr("elasticity [mm/N]"));
         fillElasticity(chart, result);
         break;
-    case ResultChart::ContactForce:
-        chart->clearSeries(tr("Contact force along the track"), tr("pantograph position x [m]"),
-                           tr("contact force [N]"));
+    case ResultChart::ContactForce: {
+        QString title = tr("Contact force along the track");
+        if (result && result->contact && result->contact->pantographs.size() > 1 && options.pantograph >= 0 &&
+            static_cast<std::size_t>(options.pantograph) < result->contact->pantographs.size()) {
+            title = tr("Contact force of %1 (%2 of %3)")
+                        .arg(qs(result->contact->pantographs[static_cast<std::size_t>(options.pantograph)].name))
+                        .arg(options.pantograph + 1)
+                        .arg(result->contact->pantographs.size());
+        }
+        chart->clearSeries(title, tr("pantograph position x [m]"), tr("contact force [N]"));
         fillContactForce(chart, model, result, options);
         break;
+    }
     case ResultChart::ForceHistogram:
         chart->clearSeries(tr("Contact force histogram (filtered, analysis section)"), tr("contact force [N]"),
                            tr("share of samples [%]"));

@@ -4,8 +4,12 @@
 
 #include <QString>
 
+#include <string>
+#include <vector>
+
 namespace catenary {
 struct JobResult;
+struct Mesh;
 struct Model;
 }
 
@@ -37,6 +41,26 @@ void fillChart(ChartView* chart, ResultChart which, const Model& model, const Jo
 // True when the result has data for the chart (static charts: always; probes: a dynamic run with
 // probes; contact charts: a run with pantographs).
 bool chartHasData(ResultChart which, const JobResult& result);
+// The marks of the line on a chart along the track: support lines with the span numbers (from 1)
+// between them, dropper ticks along the bottom, and the x range from the first to the last support.
+void markLine(ChartView* chart, const Mesh& mesh);
+
+// The uplift of the contact wire at each contact-wire support as one pantograph passes it: the
+// head's height there less its penetration F/k_c and the wire's static height (the line's own
+// uplift at a support is the largest over all pantographs, JobResult::contact->supportUplift).
+struct SupportPassUplift {
+    std::string wire;
+    double x = 0.0;      // m, the support
+    double uplift = 0.0; // m, from the static state; supports passed without contact are left out
+    bool inSection = false; // inside the analysis section
+};
+struct PantographSupportUplift {
+    std::string pantograph;
+    std::vector<SupportPassUplift> supports;
+    double maxInSection = 0.0; // m, the largest inside the analysis section
+};
+std::vector<PantographSupportUplift> supportUpliftPerPantograph(const Model& model, const JobResult& result);
+
 // The statistics of the analysis section, one line per pantograph (also used in the report).
 QString contactStatisticsText(const JobResult& result);
 

@@ -15,6 +15,7 @@
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QAbstractAxis>
 #include <QLineSeries>
 #include <QLabel>
 #include <QMessageBox>
@@ -80,20 +81,43 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
     m_tabs = new QTabWidget;
     m_tabs->setObjectName(QStringLiteral("resultsTabs"));
     layout->addWidget(m_tabs, 1);
+    const QString groupNames[GroupCount] = {tr("Contact force"), tr("Line"), tr("Probes"),
+                                            tr("Statistics && assessment")};
+    for (int g = 0; g < GroupCount; ++g) {
+        m_groups[g] = new QTabWidget;
+        m_groups[g]->setObjectName(QStringLiteral("resultsGroup%1").arg(g));
+        m_groups[g]->setDocumentMode(true);
+        m_tabs->addTab(m_groups[g], groupNames[g]);
+    }
     for (int i = 0; i < ChartCount; ++i) {
         m_charts[i] = new ChartView;
         m_charts[i]->setObjectName(QStringLiteral("chart%1").arg(i));
-        m_tabs->addTab(m_charts[i], chartTabName(static_cast<ResultChart>(i)));
         connect(m_charts[i], &ChartView::readoutChanged, m_readout, &QLabel::setText);
+    }
+    // the contact-force panels: the first pantograph's is chart(ContactForce), the others follow
+    m_contactPage = new QWidget;
+    auto* contactLayout = new QVBoxLayout(m_contactPage);
+    contactLayout->setContentsMargins(0, 0, 0, 0);
+    contactLayout->setSpacing(0);
+    contactLayout->addWidget(m_charts[ContactForce], 1);
+    m_groups[ContactGroup]->addTab(m_contactPage, chartTabName(ResultChart::ContactForce));
+    for (int i : {ForceHistogram, ForceSpectrum, SupportUplift}) {
+        addChartPage(m_groups[ContactGroup], i);
+    }
+    for (int i : {WireHeights, DropperLengths, DropperForces, Elasticity}) {
+        addChartPage(m_groups[LineGroup], i);
+    }
+    for (int i : {ProbeDisplacement, ProbeVelocity}) {
+        addChartPage(m_groups[ProbeGroup], i);
     }
     m_statistics = new QTableWidget;
     m_statistics->setObjectName(QStringLiteral("statisticsTable"));
     m_statistics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_statistics->setToolTip(tr("Contact-force statistics over the analysis section: every filter band, and every "
                                 "span of the section on the first band"));
-    m_tabs->addTab(m_statistics, tr("Statistics"));
+    m_groups[AssessmentGroup]->addTab(m_statistics, tr("Statistics"));
     m_assessment = new AssessmentPanel(m_document);
-    m_tabs->addTab(m_assessment, tr("Assessment"));
+    m_groups[AssessmentGroup]->addTab(m_assessment, tr("Assessment"));
     auto enableChartButtons = [this, reset, png, csv] {
         ChartView* chart = currentChart();
         reset->setEnabled(chart);
@@ -105,6 +129,9 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
         updateContactControls();
     };
     connect(m_tabs, &QTabWidget::currentChanged, this, enableChartButtons);
+    for (QTabWidget* group : m_groups) {
+        connect(group, &QTabWidget::currentChanged, this, enableChartButtons);
+    }
     connect(m_showAll, &QCheckBox::toggled, this, [this](bool checked) {
         if (ChartView* chart = currentChart()) {
             chart->setShowAll(checked);
@@ -115,7 +142,7 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
     });
     connect(m_pantograph, &QComboBox::currentIndexChanged, this, [this](int index) {
         if (index >= 0) {
-            setContactOptions(m_options.rawForce, index - 1);
+            setContactOptions(m_options.rawForce, index <= 1 ? -1 - index : index - 2);
         }
     });
     connect(all, &QPushButton::clicked, this, [this] {
@@ -140,13 +167,54 @@ ResultsPanel::ResultsPanel(ModelDocument* document, QWidget* parent) : QWidget(p
     updateCharts();
 }
 
-ChartView* ResultsPanel::currentChart() const { return qobject_cast<ChartView*>(m_tabs->currentWidget()); }
+void ResultsPanel::addChartPage(QTabWidget* group, int chart) {
+    group->addTab(m_charts[chart], chartTabName(static_cast<ResultChart>(chart)));
+}
 
-void ResultsPanel::showChart(Chart which) { m_tabs->setCurrentIndex(which); }
+QTabWidget* ResultsPanel::groupOf(int chart) const {
+    switch (chart) {
+    case ContactForce:
+    case ForceHistogram:
+    case ForceSpectrum:
+    case SupportUplift: return m_groups[ContactGroup];
+    case ProbeDisplacement:
+    case ProbeVelocity: return m_groups[ProbeGroup];
+    default: return m_groups[LineGroup];
+    }
+}
 
-void ResultsPanel::showAssessment() { m_tabs->setCurrentWidget(m_assessment); }
+std::vector<ChartView*> ResultsPanel::contactPanels() const {
+    std::vector<ChartView*> panels{m_charts[ContactForce]};
+    panels.insert(panels.end(), m_morePanels.begin(), m_morePanels.end());
+    return panels;
+}
 
-void ResultsPanel::showStatistics() { m_tabs->setCurrentWidget(m_statistics); }
+ChartView* ResultsPanel::currentChart() const {
+    auto* group = qobject_cast<QTabWidget*>(m_tabs->currentWidget());
+    if (!group) {
+        return nullptr;
+    }
+    if (group->currentWidget() == m_contactPage) {
+        return m_charts[ContactForce];
+    }
+    return qobject_cast<ChartView*>(group->currentWidget());
+}
+
+void ResultsPanel::showChart(Chart which) {
+    QTabWidget* group = groupOf(which);
+    m_tabs->setCurrentWidget(group);
+    group->setCurrentWidget(which == ContactForce ? m_contactPage : static_cast<QWidget*>(m_charts[which]));
+}
+
+void ResultsPanel::showAssessment() {
+    m_tabs->setCurrentWidget(m_groups[AssessmentGroup]);
+    m_groups[AssessmentGroup]->setCurrentWidget(m_assessment);
+}
+
+void ResultsPanel::showStatistics() {
+    m_tabs->setCurrentWidget(m_groups[AssessmentGroup]);
+    m_groups[AssessmentGroup]->setCurrentWidget(m_statistics);
+}
 
 void ResultsPanel::setContactOptions(bool rawForce, int pantograph) {
     m_options.rawForce = rawForce;
@@ -154,9 +222,60 @@ void ResultsPanel::setContactOptions(bool rawForce, int pantograph) {
     const QSignalBlocker rawBlocker(m_raw);
     m_raw->setChecked(rawForce);
     const QSignalBlocker comboBlocker(m_pantograph);
-    m_pantograph->setCurrentIndex(std::clamp(pantograph + 1, 0, std::max(0, m_pantograph->count() - 1)));
-    fillChart(m_charts[ContactForce], ResultChart::ContactForce, m_document->model(), m_document->results().get(),
-              m_options);
+    m_pantograph->setCurrentIndex(
+        std::clamp(pantograph < 0 ? -1 - pantograph : pantograph + 2, 0, std::max(0, m_pantograph->count() - 1)));
+    fillContactPanels();
+}
+
+// One panel per pantograph (the trailing one no longer hides the leading one), their x axes
+// kept together; or one chart with all or one pantograph.
+void ResultsPanel::fillContactPanels() {
+    for (ChartView* panel : m_morePanels) {
+        delete panel;
+    }
+    m_morePanels.clear();
+    const Model& model = m_document->model();
+    const std::shared_ptr<const JobResult> result = m_document->results();
+    const int count = result && result->contact ? static_cast<int>(result->contact->pantographs.size()) : 0;
+    ChartOptions options = m_options;
+    const bool panels = m_options.pantograph == -1 && count > 1;
+    options.pantograph = panels ? 0 : std::max(-1, m_options.pantograph);
+    fillChart(m_charts[ContactForce], ResultChart::ContactForce, model, result.get(), options);
+    m_charts[ContactForce]->chart()->legend()->setVisible(!panels); // the panels' legend: below the last
+    if (!panels) {
+        return;
+    }
+    auto* layout = static_cast<QVBoxLayout*>(m_contactPage->layout());
+    for (int k = 1; k < count; ++k) {
+        auto* panel = new ChartView;
+        panel->setObjectName(QStringLiteral("contactPanel%1").arg(k + 1));
+        options.pantograph = k;
+        fillChart(panel, ResultChart::ContactForce, model, result.get(), options);
+        connect(panel, &ChartView::readoutChanged, m_readout, &QLabel::setText);
+        panel->chart()->legend()->setVisible(k + 1 == count);
+        layout->addWidget(panel, 1);
+        m_morePanels.push_back(panel);
+    }
+    const std::vector<ChartView*> all = contactPanels();
+    for (ChartView* panel : all) {
+        // short titles and margins: several panels share the height of one chart
+        panel->chart()->setMargins(QMargins(2, 0, 2, 0));
+        for (QAbstractAxis* axis : panel->chart()->axes(Qt::Vertical)) {
+            axis->setTitleText(tr("force [N]"));
+        }
+        if (panel != all.back()) {
+            for (QAbstractAxis* axis : panel->chart()->axes(Qt::Horizontal)) {
+                axis->setTitleVisible(false); // the x axis is named below the last panel
+            }
+        }
+    }
+    for (ChartView* from : all) {
+        for (ChartView* to : all) {
+            if (from != to) {
+                connect(from, &ChartView::xRangeChanged, to, &ChartView::setXRange);
+            }
+        }
+    }
 }
 
 void ResultsPanel::beginLiveContact(const Model& model) {
@@ -178,7 +297,11 @@ void ResultsPanel::beginLiveContact(const Model& model) {
     }
     chart->setYFromZero(true);
     chart->finish();
-    m_tabs->setTabVisible(ContactForce, true);
+    for (ChartView* panel : m_morePanels) {
+        delete panel;
+    }
+    m_morePanels.clear();
+    m_tabs->setTabVisible(ContactGroup, true);
 }
 
 void ResultsPanel::appendLiveContact(const ProgressObserver::PartialContact& partial) {
@@ -237,7 +360,8 @@ void ResultsPanel::endLiveContact() {
 }
 
 void ResultsPanel::updateContactControls() {
-    m_contactBar->setVisible(m_tabs->currentIndex() == ContactForce);
+    m_contactBar->setVisible(m_tabs->currentIndex() == ContactGroup &&
+                             m_groups[ContactGroup]->currentWidget() == m_contactPage);
 }
 
 int ResultsPanel::exportAllCharts(const QString& folder, const QSize& size, QString* error) {
@@ -263,14 +387,19 @@ int ResultsPanel::exportAllCharts(const QString& folder, const QSize& size, QStr
         QString name = chartTabName(static_cast<ResultChart>(i)).toLower();
         name.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
         const QString base = dir.filePath(QStringLiteral("%1-%2").arg(i + 1, 2, 10, QLatin1Char('0')).arg(name));
-        if (!m_charts[i]->exportPng(base + QStringLiteral(".png"), size) ||
-            !m_charts[i]->exportCsv(base + QStringLiteral(".csv"))) {
-            if (error) {
-                *error = tr("Could not write %1.png or .csv.").arg(base);
+        // the contact force of a train of several pantographs: one picture per panel
+        const std::vector<ChartView*> charts = i == ContactForce ? contactPanels() : std::vector{m_charts[i]};
+        for (std::size_t k = 0; k < charts.size(); ++k) {
+            const QString file = charts.size() > 1 ? QStringLiteral("%1-%2").arg(base).arg(k + 1) : base;
+            if (!charts[k]->exportPng(file + QStringLiteral(".png"), size) ||
+                !charts[k]->exportCsv(file + QStringLiteral(".csv"))) {
+                if (error) {
+                    *error = tr("Could not write %1.png or .csv.").arg(file);
+                }
+                return -1;
             }
-            return -1;
+            ++written;
         }
-        ++written;
     }
     return written;
 }
@@ -283,26 +412,31 @@ void ResultsPanel::updateCharts() {
         // the pantograph choice of the contact-force chart follows the train
         const QSignalBlocker blocker(m_pantograph);
         m_pantograph->clear();
-        m_pantograph->addItem(tr("all"));
+        m_pantograph->addItem(tr("each in its own panel"));
+        m_pantograph->addItem(tr("all in one chart"));
         for (const PantographSpec& p : m_document->model().train.pantographs) {
             m_pantograph->addItem(QString::fromStdString(p.name));
         }
-        if (m_options.pantograph + 1 >= m_pantograph->count()) {
+        if (m_options.pantograph + 2 >= m_pantograph->count()) {
             m_options.pantograph = -1;
         }
-        m_pantograph->setCurrentIndex(m_options.pantograph + 1);
+        m_pantograph->setCurrentIndex(m_options.pantograph < 0 ? -1 - m_options.pantograph : m_options.pantograph + 2);
     }
     for (int i = 0; i < ChartCount; ++i) {
-        fillChart(m_charts[i], static_cast<ResultChart>(i), m_document->model(), result.get(), m_options);
+        if (i != ContactForce) {
+            fillChart(m_charts[i], static_cast<ResultChart>(i), m_document->model(), result.get(), m_options);
+        }
     }
+    fillContactPanels();
     updateContactControls();
-    // the contact charts are shown only for runs with a train
+    // the contact charts, statistics and assessment only for runs with a train; probes only when recorded
     const bool contact = result && result->contact && !result->contact->pantographs.empty();
-    for (int i = ContactForce; i <= SupportUplift; ++i) {
-        m_tabs->setTabVisible(i, contact);
+    m_tabs->setTabVisible(ContactGroup, contact);
+    m_tabs->setTabVisible(AssessmentGroup, contact);
+    m_tabs->setTabVisible(ProbeGroup, !result || chartHasData(ResultChart::ProbeDisplacement, *result));
+    if (contact && !m_tabs->isTabVisible(m_tabs->currentIndex())) {
+        m_tabs->setCurrentIndex(ContactGroup);
     }
-    m_tabs->setTabVisible(m_tabs->indexOf(m_assessment), contact);
-    m_tabs->setTabVisible(m_tabs->indexOf(m_statistics), contact);
     fillStatisticsTable(m_statistics, result.get());
 }
 

@@ -43,20 +43,28 @@ public:
         ContactForce, ForceHistogram, ForceSpectrum, SupportUplift, ChartCount
     };
     ChartView* chart(Chart which) const { return m_charts[which]; }
-    ChartView* currentChart() const; // null on the assessment tab
+    // The contact-force panels: one per pantograph when the train has several (the first is
+    // chart(ContactForce)), sharing the x axis; one panel with "all in one chart" or one pantograph.
+    std::vector<ChartView*> contactPanels() const;
+    ChartView* currentChart() const; // null on the statistics and assessment tabs
     void showChart(Chart which);
     void showAssessment();
     void showStatistics();
     QTableWidget* statistics() const { return m_statistics; }
     AssessmentPanel* assessment() const { return m_assessment; }
+    // Two levels: the groups (Contact force, Line, Probes, Statistics & assessment) and the
+    // pages of each group.
+    enum Group { ContactGroup, LineGroup, ProbeGroup, AssessmentGroup, GroupCount };
     QTabWidget* tabs() const { return m_tabs; }
+    QTabWidget* groupTabs(Group group) const { return m_groups[group]; }
 
     void exportCurrentPng();  // asks for file and size
     void exportCurrentCsv();  // asks for file
     // Every chart with data as NN-name.png (at `size`) and NN-name.csv into `folder`; the number
     // of charts written, or -1 with `error` set.
     int exportAllCharts(const QString& folder, const QSize& size, QString* error = nullptr);
-    // Contact-force chart: the unfiltered force too; one pantograph (-1: all).
+    // Contact-force chart: the unfiltered force too; one pantograph (-1: each in its own panel,
+    // -2: all in one chart).
     void setContactOptions(bool rawForce, int pantograph);
 
     // The contact-force chart while a dynamic run goes: the unfiltered force of each pantograph
@@ -69,10 +77,16 @@ public:
 private:
     void updateCharts();
     void updateContactControls();
+    void fillContactPanels();
+    void addChartPage(QTabWidget* group, int chart);
+    QTabWidget* groupOf(int chart) const;
 
     ModelDocument* m_document;
     QTabWidget* m_tabs = nullptr;
+    QTabWidget* m_groups[GroupCount] = {};
     ChartView* m_charts[ChartCount] = {};
+    QWidget* m_contactPage = nullptr;          // the contact-force panels, stacked
+    std::vector<ChartView*> m_morePanels;      // panels of the second and further pantographs
     AssessmentPanel* m_assessment = nullptr;
     QTableWidget* m_statistics = nullptr; // of every pantograph, band and span
     QLabel* m_readout = nullptr;

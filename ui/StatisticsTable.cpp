@@ -27,7 +27,7 @@ std::vector<StatisticsRow> statisticsRows(const JobResult& result) {
         const post::PantographAnalysis& p = result.contact->pantographs[k];
         const QString name = QString::fromStdString(p.name);
         for (std::size_t b = 0; b < p.bands.size() && b < p.bandStatistics.size(); ++b) {
-            rows.push_back({name, bandName(p.bands[b].band), p.bandStatistics[b], std::nullopt});
+            rows.push_back({name, bandName(p.bands[b].band), p.bandStatistics[b], std::nullopt, p.bands[b].band.low > 0.0});
             // the estimate compares the statistics of the first band (PantographAnalysis::statistics)
             if (b == 0 && result.errorEstimate && k < result.errorEstimate->pantographs.size()) {
                 rows.back().error = result.errorEstimate->pantographs[k].error;
@@ -56,6 +56,11 @@ QStringList statisticsCells(const StatisticsRow& row) {
     auto pm = [&n, &e](double v, double error, int decimals = 1) {
         return e ? QStringLiteral("%1 ± %2").arg(n(v, decimals), n(error, decimals)) : n(v, decimals);
     };
+    if (row.bandPass) {
+        const QString none = QStringLiteral("—");
+        return {row.pantograph, row.part, none, n(s.std), none, none, n(s.max), n(s.min),
+                QString::number(s.samples), n(s.contactLossPercent, 2)};
+    }
     if (!e) {
         return {row.pantograph, row.part,  n(s.mean), n(s.std),
                 n(s.statMax),   n(s.statMin), n(s.max), n(s.min),
@@ -87,6 +92,10 @@ void fillStatisticsTable(QTableWidget* table, const JobResult* result) {
             item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
             if (c >= 2) {
                 item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            }
+            if (rows[static_cast<std::size_t>(r)].bandPass && cells[c] == QStringLiteral("—")) {
+                item->setToolTip(tr("A band-pass signal fluctuates about 0 N: it has no mean force, and Fm ± 3σ "
+                                    "is no force level. σ, max and min are those of the fluctuation."));
             }
             table->setItem(r, c, item);
         }

@@ -24,6 +24,9 @@ struct StatisticsRow {
     QString part;              // "0-20 Hz", or "span 240-300 m" (on the first band)
     post::ForceStatistics s;
     std::optional<post::ForceStatistics> error; // estimated discretization error (analysis section row)
+    // A band-pass band (e.g. 5-20 Hz): the signal fluctuates about 0 N, so its mean and Fm ± 3σ
+    // are no force levels and show as "—"; σ, max and min are those of the fluctuation.
+    bool bandPass = false;
 };
 
 std::vector<StatisticsRow> statisticsRows(const JobResult& result);

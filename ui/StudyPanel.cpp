@@ -1,4 +1,5 @@
 #include "StudyPanel.h"
+#include "StudyPanelParts.h"
 
 #include "AssessmentRun.h"
 #include "ChartView.h"
@@ -40,38 +41,8 @@
 #include <thread>
 
 namespace catenary::ui {
-namespace {
 
-QString qs(const std::string& text) { return QString::fromStdString(text); }
-
-enum RangesChoice { NoRanges = 0, BundledRanges = 1, RangesFromFile = 2 };
-enum ValueKind { ListOfValues = 0, RangeOfValues = 1 };
-enum ModeChoice { GridMode = 0, ZipMode = 1, RandomMode = 2 };
-enum ViewChoice { AgainstKey = 0, Histogram = 1 };
-constexpr int kMaxRangeCount = 1000;
-constexpr int kMaxSamples = 100000;
-// Rows of a key's form: key, its value, kind, list, range (from, to, count), distribution.
-constexpr int kKindRow = 2, kRangeRow = 4, kDistributionRow = 5;
-
-// A parameter value of the study: the number as the shortest JSON text that reads back the same.
-study::ParameterValue numberValue(double value) {
-    std::array<char, 32> buffer{};
-    // 12 digits drop the rounding of an evenly spaced range (0.1 + 2 * 0.1 -> 0.3), as the core does
-    auto written = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, 12);
-    std::from_chars(buffer.data(), written.ptr, value);
-    written = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return study::ParameterValue{std::string(buffer.data(), written.ptr), value};
-}
-
-QDoubleSpinBox* numberBox() {
-    auto* box = new QDoubleSpinBox;
-    box->setDecimals(6);
-    box->setRange(-1e12, 1e12);
-    box->setMinimumWidth(110);
-    return box;
-}
-
-} // namespace
+using namespace studypanel;
 
 StudyPanel::StudyPanel(ModelDocument* document, QWidget* parent) : QWidget(parent), m_document(document) {
     setObjectName(QStringLiteral("studyPanel"));
@@ -101,53 +72,12 @@ StudyPanel::StudyPanel(ModelDocument* document, QWidget* parent) : QWidget(paren
     connect(m_document, &ModelDocument::modelChanged, this, &StudyPanel::updateKeys);
     updateKeys();
     setParameter(0, QStringLiteral("/train/speed_km_h"), {});
+    updateModelLabel();
     updateCases();
     updateButtons();
 }
 
 StudyPanel::~StudyPanel() = default;
-
-QWidget* StudyPanel::createParameterBox(int index) {
-    ParameterRow& row = m_rows[index];
-    row.box = new QGroupBox(index == 0 ? tr("Key (x axis)") : tr("Second key (one curve per value)"));
-    auto* form = new QFormLayout(row.box);
-    row.key = new QComboBox;
-    row.key->setObjectName(QStringLiteral("studyKey%1").arg(index + 1));
-    row.key->setEditable(true); // a JSON pointer may be typed
-    row.key->setInsertPolicy(QComboBox::NoInsert);
-    row.key->setMinimumContentsLength(28);
-    row.key->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    row.key->setToolTip(tr("A numeric key of the model, or a JSON pointer such as /train/speed_km_h"));
-    row.current = new QLabel;
-    row.current->setWordWrap(true);
-    row.kind = new QComboBox;
-    row.kind->addItems({tr("List of values"), tr("Range: from, to, count")});
-    row.list = new QLineEdit;
-    row.list->setObjectName(QStringLiteral("studyValues%1").arg(index + 1));
-    row.list->setPlaceholderText(tr("e.g. 250, 275, 300"));
-    row.from = numberBox();
-    row.to = numberBox();
-    row.count = new QSpinBox;
-    row.count->setRange(1, kMaxRangeCount);
-    row.count->setValue(5);
-    auto* range = new QHBoxLayout;
-    range->addWidget(row.from);
-    range->addWidget(new QLabel(tr("to")));
-    range->addWidget(row.to);
-    range->addWidget(new QLabel(tr("count")));
-    range->addWidget(row.count);
-    form->addRow(tr("Key"), row.key);
-    form->addRow(QString(), row.current);
-    form->addRow(tr("Values"), row.kind);
-    form->addRow(tr("List"), row.list);
-    form->addRow(tr("Range"), range);
-    row.distribution = new StudyDistributionEditor(index);
-    form->addRow(tr("Distribution"), row.distribution);
-    connect(row.key, &QComboBox::currentTextChanged, this, [this, index] { updateKeyInfo(index); });
-    connect(row.kind, &QComboBox::currentIndexChanged, this, [this, index] { updateKindVisibility(index); });
-    updateKindVisibility(index);
-    return row.box;
-}
 
 QWidget* StudyPanel::createRunOptions() {
     auto* options = new QGroupBox(tr("Run"));
@@ -167,8 +97,9 @@ QWidget* StudyPanel::createRunOptions() {
     grid->addRow(tr("Samples"), m_samples);
     grid->addRow(tr("Seed"), m_seed);
     const auto showMode = [this] {
-        updateKindVisibility(0);
-        updateKindVisibility(1);
+        for (int i = 0; i < static_cast<int>(m_rows.size()); ++i) {
+            updateKindVisibility(i);
+        }
     };
     connect(m_mode, &QComboBox::currentIndexChanged, this, showMode);
     m_rangesChoice = new QComboBox;
@@ -222,13 +153,45 @@ QWidget* StudyPanel::createForm() {
         }
     });
     layout->addWidget(load);
+    m_modelLabel = new QLabel;
+    m_modelLabel->setObjectName(QStringLiteral("studyModel"));
+    m_modelLabel->setWordWrap(true);
+    m_useOpenModel = new QPushButton(tr("Use the open model"));
+    m_useOpenModel->setObjectName(QStringLiteral("studyUseOpenModel"));
+    auto* modelRow = new QHBoxLayout;
+    modelRow->addWidget(m_modelLabel, 1);
+    modelRow->addWidget(m_useOpenModel);
+    layout->addLayout(modelRow);
+    connect(m_useOpenModel, &QPushButton::clicked, this, &StudyPanel::useOpenModel);
+    m_rows.resize(2);
     layout->addWidget(createParameterBox(0));
     m_second = new QCheckBox(tr("Second key"));
     m_second->setObjectName(QStringLiteral("studySecondKey"));
     layout->addWidget(m_second);
     layout->addWidget(createParameterBox(1));
-    connect(m_second, &QCheckBox::toggled, this, [this](bool on) { m_rows[1].box->setEnabled(on); });
+    m_keyLayout = new QVBoxLayout;
+    m_keyLayout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(m_keyLayout);
+    m_addKey = new QPushButton(tr("Add a key"));
+    m_addKey->setObjectName(QStringLiteral("studyAddKey"));
+    m_removeKey = new QPushButton(tr("Remove the last key"));
+    m_removeKey->setObjectName(QStringLiteral("studyRemoveKey"));
+    m_removeKey->setEnabled(false);
+    auto* keyButtons = new QHBoxLayout;
+    keyButtons->addWidget(m_addKey);
+    keyButtons->addWidget(m_removeKey);
+    keyButtons->addStretch(1);
+    layout->addLayout(keyButtons);
+    connect(m_addKey, &QPushButton::clicked, this, &StudyPanel::addKeyRow);
+    connect(m_removeKey, &QPushButton::clicked, this, &StudyPanel::removeKeyRow);
+    connect(m_second, &QCheckBox::toggled, this, [this](bool on) {
+        for (std::size_t i = 1; i < m_rows.size(); ++i) {
+            m_rows[i].box->setEnabled(on);
+        }
+        m_addKey->setEnabled(on && static_cast<int>(m_rows.size()) < kMaxKeys);
+    });
     m_rows[1].box->setEnabled(false);
+    m_addKey->setEnabled(false);
 
     layout->addWidget(createRunOptions());
 
@@ -283,7 +246,7 @@ QWidget* StudyPanel::createResults() {
     bar->addWidget(m_pantograph);
     m_view = new QComboBox;
     m_view->setObjectName(QStringLiteral("studyView"));
-    m_view->addItems({tr("against key 1"), tr("histogram")});
+    m_view->addItems({tr("against key 1"), tr("histogram")}); // the keys of the study once it runs
     bar->addWidget(m_view);
     bar->addStretch(1);
     bar->addWidget(png);
@@ -369,118 +332,17 @@ void StudyPanel::connectRunner() {
     connect(m_runner, &StudyRunner::stopped, this, &StudyPanel::updateButtons);
 }
 
-// The canonical JSON of the model; empty while it is invalid (no keys to offer then).
-std::string canonicalOrEmpty(const Model& model) {
-    try {
-        return serializeModel(model);
-    } catch (const std::exception&) {
-        return {};
-    }
-}
-
-void StudyPanel::updateKeys() {
-    const std::string canonical = canonicalOrEmpty(m_document->model());
-    const std::vector<study::NumericKey> keys =
-        canonical.empty() ? std::vector<study::NumericKey>{} : study::numericKeys(canonical);
-    for (ParameterRow& row : m_rows) {
-        const QString text = row.key->currentText();
-        const QSignalBlocker block(row.key);
-        row.key->clear();
-        for (const study::NumericKey& k : keys) {
-            row.key->addItem(QStringLiteral("%1  —  %2").arg(qs(k.label), qs(k.pointer)), qs(k.pointer));
-        }
-        row.key->setCurrentIndex(-1);
-        row.key->setEditText(text);
-    }
-    updateKeyInfo(0);
-    updateKeyInfo(1);
-    m_pantograph->clear();
-    for (const PantographSpec& p : m_document->model().train.pantographs) {
-        m_pantograph->addItem(qs(p.name));
-    }
-}
-
-std::string StudyPanel::pointerOf(int index) const {
-    const QComboBox* key = m_rows[index].key;
-    const QString text = key->currentText().trimmed();
-    const int item = key->findText(text);
-    return (item >= 0 ? key->itemData(item).toString() : text).toStdString();
-}
-
-void StudyPanel::updateKeyInfo(int index) {
-    const std::string pointer = pointerOf(index);
-    if (pointer.empty()) {
-        m_rows[index].current->setText(tr("Choose a key or type a JSON pointer."));
-        return;
-    }
-    const std::optional<double> value = study::numberAt(canonicalOrEmpty(m_document->model()), pointer);
-    m_rows[index].current->setText(
-        value ? tr("%1, now %2 in the model").arg(qs(study::parameterLabel(pointer))).arg(*value, 0, 'g', 8)
-              : tr("\"%1\" names no number of the model").arg(qs(pointer)));
-    if (value) {
-        m_rows[index].distribution->suggestAround(*value);
-    }
-}
-
-bool StudyPanel::isRandom() const { return m_mode && m_mode->currentIndex() == RandomMode; }
-
-void StudyPanel::updateKindVisibility(int index) {
-    ParameterRow& row = m_rows[index];
-    const bool random = isRandom();
-    const bool range = row.kind->currentIndex() == RangeOfValues;
-    auto* form = qobject_cast<QFormLayout*>(row.box->layout());
-    form->setRowVisible(kKindRow, !random);
-    form->setRowVisible(row.list, !random && !range);
-    form->setRowVisible(kRangeRow, !random && range);
-    form->setRowVisible(kDistributionRow, random);
-    auto* box = qobject_cast<QGroupBox*>(row.box);
-    box->setTitle(index == 0 ? (random ? tr("Key") : tr("Key (x axis)"))
-                             : (random ? tr("Second key") : tr("Second key (one curve per value)")));
-    if (auto* grid = m_samples ? qobject_cast<QFormLayout*>(m_samples->parentWidget()->layout()) : nullptr) {
-        grid->setRowVisible(m_samples, random);
-        grid->setRowVisible(m_seed, random);
-    }
-}
-
-std::vector<study::ParameterValue> StudyPanel::valuesOf(int index) const {
-    const ParameterRow& row = m_rows[index];
-    const QString which = tr("key %1").arg(index + 1);
-    std::vector<study::ParameterValue> values;
-    if (row.kind->currentIndex() == RangeOfValues) {
-        const double from = row.from->value(), to = row.to->value();
-        const int count = row.count->value();
-        for (int i = 0; i < count; ++i) {
-            values.push_back(numberValue(count == 1 ? from : from + (to - from) * i / (count - 1)));
-        }
-        return values;
-    }
-    const QStringList parts =
-        row.list->text().split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts);
-    if (parts.isEmpty()) {
-        throw Error(tr("%1: no values (give a list such as 250, 275, 300 or a range)").arg(which).toStdString());
-    }
-    for (const QString& part : parts) {
-        bool ok = false;
-        const double v = part.toDouble(&ok);
-        if (!ok || !std::isfinite(v)) {
-            throw Error(tr("%1: '%2' is not a number").arg(which, part).toStdString());
-        }
-        values.push_back(numberValue(v));
-    }
-    return values;
-}
-
 study::StudySpec StudyPanel::buildSpec() const {
     study::StudySpec spec;
-    const QString file = m_document->filePath();
+    const QString file = m_studyModel ? m_studyModelPath : m_document->filePath();
     spec.model = (file.isEmpty() ? QStringLiteral("untitled.json") : file).toStdString();
     spec.mode = isRandom() ? study::StudyMode::Random
                 : m_mode->currentIndex() == ZipMode ? study::StudyMode::Zip
                                                     : study::StudyMode::Grid;
     spec.samples = isRandom() ? static_cast<std::size_t>(m_samples->value()) : 0;
     spec.seed = isRandom() ? static_cast<std::uint64_t>(m_seed->value()) : 0;
-    const std::string canonical = serializeModel(m_document->model());
-    const int keys = m_second->isChecked() ? 2 : 1;
+    const std::string canonical = serializeModel(studyModel());
+    const int keys = keyCount();
     for (int i = 0; i < keys; ++i) {
         const std::string pointer = pointerOf(i);
         if (pointer.empty()) {
@@ -490,12 +352,15 @@ study::StudySpec StudyPanel::buildSpec() const {
             throw Error(tr("key %1: \"%2\" names no number of the model (a JSON pointer such as /train/speed_km_h)")
                             .arg(i + 1).arg(qs(pointer)).toStdString());
         }
-        if (i == 1 && pointer == spec.parameters.front().path) {
-            throw Error(tr("key 2: \"%1\" is key 1 already").arg(qs(pointer)).toStdString());
+        for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
+            if (pointer == spec.parameters[j].path) {
+                throw Error(tr("key %1: \"%2\" is key %3 already").arg(i + 1).arg(qs(pointer)).arg(j + 1).toStdString());
+            }
         }
         if (isRandom()) {
             const std::string where = "key " + std::to_string(i + 1) + " distribution";
-            spec.parameters.push_back({pointer, {}, study::parseDistribution(m_rows[i].distribution->json(), where)});
+            spec.parameters.push_back(
+                {pointer, {}, study::parseDistribution(m_rows[static_cast<std::size_t>(i)].distribution->json(), where)});
         } else {
             spec.parameters.push_back({pointer, valuesOf(i), std::nullopt});
         }
@@ -512,7 +377,7 @@ bool StudyPanel::run() {
     std::shared_ptr<const study::PreparedStudy> prepared;
     std::filesystem::path outDir;
     try {
-        prepared = std::make_shared<const study::PreparedStudy>(study::prepareStudy(buildSpec(), m_document->model()));
+        prepared = std::make_shared<const study::PreparedStudy>(study::prepareStudy(buildSpec(), studyModel()));
         outDir = m_outDir->text().trimmed().toStdString();
         if (!outDir.empty()) {
             std::error_code ec;
@@ -531,6 +396,7 @@ bool StudyPanel::run() {
     m_error.clear();
     m_study = prepared;
     m_results.clear();
+    updateViewChoices();
     updateResults();
     return m_runner->start(prepared, static_cast<unsigned>(m_threads->value()), outDir);
 }
@@ -564,10 +430,11 @@ void StudyPanel::updateResults() {
     ranges.ranges = m_ranges.get();
     ranges.caseName = m_case->currentIndex() > 0 ? m_case->currentText().toStdString() : std::string();
     const auto statistic = static_cast<StudyStatistic>(m_statistic->currentIndex());
-    if (m_view->currentIndex() == Histogram) {
+    if (histogramShown()) {
         fillStudyHistogram(m_chart, *m_study, m_results, pantograph, statistic, ranges);
     } else {
-        fillStudyChart(m_chart, *m_study, m_results, pantograph, statistic, ranges);
+        const int key = std::clamp(m_view->currentIndex(), 0, static_cast<int>(m_study->spec.parameters.size()) - 1);
+        fillStudyChart(m_chart, *m_study, m_results, pantograph, statistic, ranges, static_cast<std::size_t>(key));
     }
     fillStudyTable(m_table, *m_study, m_results, pantograph);
 }
@@ -644,37 +511,6 @@ void StudyPanel::exportCsv() {
     }
 }
 
-void StudyPanel::setParameter(int index, const QString& pointer, const std::vector<double>& values) {
-    ParameterRow& row = m_rows[index];
-    const int item = row.key->findData(pointer);
-    if (item >= 0) {
-        row.key->setCurrentIndex(item);
-    } else {
-        row.key->setEditText(pointer);
-    }
-    QStringList texts;
-    for (double v : values) {
-        texts << QString::number(v, 'g', 12);
-    }
-    row.list->setText(texts.join(QStringLiteral(", ")));
-    row.kind->setCurrentIndex(ListOfValues);
-    if (index == 1) {
-        m_second->setChecked(true);
-    }
-    updateKeyInfo(index);
-}
-
-void StudyPanel::setParameterRange(int index, const QString& pointer, double from, double to, int count) {
-    setParameter(index, pointer, {});
-    ParameterRow& row = m_rows[index];
-    row.from->setValue(from);
-    row.to->setValue(to);
-    row.count->setValue(count);
-    row.kind->setCurrentIndex(RangeOfValues);
-}
-
-void StudyPanel::setSecondParameterEnabled(bool on) { m_second->setChecked(on); }
-
 void StudyPanel::setZip(bool zip) { m_mode->setCurrentIndex(zip ? ZipMode : GridMode); }
 
 void StudyPanel::setRandom(int samples, int seed) {
@@ -696,7 +532,25 @@ bool StudyPanel::setDistribution(int index, const QString& pointer, const QStrin
     return true;
 }
 
-void StudyPanel::setHistogram(bool histogram) { m_view->setCurrentIndex(histogram ? Histogram : AgainstKey); }
+void StudyPanel::setHistogram(bool histogram) { m_view->setCurrentIndex(histogram ? m_view->count() - 1 : 0); }
+
+void StudyPanel::setPlotKey(int index) { m_view->setCurrentIndex(std::clamp(index, 0, m_view->count() - 2)); }
+
+bool StudyPanel::histogramShown() const { return m_view->currentIndex() == m_view->count() - 1; }
+
+// The chart against any key of the study (the user chooses which), or the histogram.
+void StudyPanel::updateViewChoices() {
+    const bool histogram = histogramShown();
+    const int key = m_view->currentIndex();
+    const QSignalBlocker block(m_view);
+    m_view->clear();
+    for (const study::ParameterSpec& p : m_study->spec.parameters) {
+        const std::string label = study::parameterLabel(p.path);
+        m_view->addItem(tr("against %1").arg(qs(label.substr(0, label.find(" [")))), qs(p.path));
+    }
+    m_view->addItem(tr("histogram"));
+    m_view->setCurrentIndex(histogram ? m_view->count() - 1 : std::clamp(key, 0, m_view->count() - 2));
+}
 
 void StudyPanel::setThreads(int threads) { m_threads->setValue(threads); }
 
@@ -705,53 +559,5 @@ void StudyPanel::setOutputFolder(const QString& folder) { m_outDir->setText(fold
 void StudyPanel::setStatistic(StudyStatistic statistic) { m_statistic->setCurrentIndex(static_cast<int>(statistic)); }
 
 void StudyPanel::setPantograph(int index) { m_pantograph->setCurrentIndex(index); }
-
-bool StudyPanel::loadStudyFile(const QString& path) {
-    study::StudySpec spec;
-    try {
-        spec = study::loadStudy(path.toStdString());
-        if (spec.parameters.size() > 2) {
-            throw Error("the study has " + std::to_string(spec.parameters.size()) +
-                        " parameters; this page shows one or two (run it with catenary-cli sweep)");
-        }
-        for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
-            for (const study::ParameterValue& v : spec.parameters[p].values) {
-                if (!v.number) {
-                    throw Error("/parameters/" + std::to_string(p) + ": the value " + v.json +
-                                " is not a number; this page studies numeric keys");
-                }
-            }
-        }
-    } catch (const std::exception& e) {
-        reportError(QString::fromUtf8(e.what()));
-        return false;
-    }
-    m_second->setChecked(spec.parameters.size() > 1);
-    if (spec.mode == study::StudyMode::Random) {
-        if (spec.seed > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
-            reportError(tr("the seed %1 is beyond what this page takes (%2); run the study with catenary-cli sweep")
-                            .arg(spec.seed).arg(std::numeric_limits<int>::max()));
-            return false;
-        }
-        for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
-            setParameter(static_cast<int>(p), qs(spec.parameters[p].path), {});
-            m_rows[p].distribution->setDistribution(*spec.parameters[p].distribution);
-        }
-        setRandom(static_cast<int>(spec.samples), static_cast<int>(spec.seed));
-        m_status->setText(tr("Keys of %1 loaded; the study runs on the open model.").arg(QFileInfo(path).fileName()));
-        return true;
-    }
-    for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
-        std::vector<double> values;
-        for (const study::ParameterValue& v : spec.parameters[p].values) {
-            values.push_back(*v.number);
-        }
-        setParameter(static_cast<int>(p), qs(spec.parameters[p].path), values);
-    }
-    setZip(spec.mode == study::StudyMode::Zip);
-    setHistogram(false);
-    m_status->setText(tr("Keys of %1 loaded; the study runs on the open model.").arg(QFileInfo(path).fileName()));
-    return true;
-}
 
 } // namespace catenary::ui

@@ -30,9 +30,20 @@ const study::PantographRow* rowOf(const study::CaseResult& r, const std::string&
     return nullptr;
 }
 
-// A value for display: numbers with up to 12 digits (100000, not the JSON text 1e+05).
-QString valueText(const study::ParameterValue& v) {
-    return v.number ? QString::number(*v.number, 'g', 12) : qs(v.label());
+QString valueText(const study::ParameterSpec& p, const study::ParameterValue& v) { return studyValueText(p, v); }
+
+// The decimals a value of this unit is shown with; -1: as given (up to 12 digits).
+int decimalsOfUnit(const std::string& unit) {
+    if (unit == "N" || unit == "km/h" || unit == "%" || unit == "mm") {
+        return 1;
+    }
+    if (unit == "m") {
+        return 3;
+    }
+    if (unit == "Hz" || unit == "kg/m" || unit == "kg") {
+        return 3;
+    }
+    return -1;
 }
 
 double xOf(const study::ParameterSpec& param, std::size_t index) {
@@ -42,7 +53,7 @@ double xOf(const study::ParameterSpec& param, std::size_t index) {
 
 // The accepted-range bands: one per case of the ranges file, over the x values of the points it
 // applies to (widened by half the spacing of the values, so that a single point shows a band).
-void addRangeBands(ChartView* chart, const study::PreparedStudy& study, const std::vector<double>& xsOfCase,
+void addRangeBands(ChartView* chart, const study::ParameterSpec& xParam, const std::vector<double>& xsOfCase,
                    const std::vector<std::string>& caseOfCase, StudyStatistic statistic, const StudyRanges& ranges) {
     const std::string quantity = studyStatisticQuantity(statistic);
     std::map<std::string, std::pair<double, double>> extent; // case name -> x range of its points
@@ -55,7 +66,7 @@ void addRangeBands(ChartView* chart, const study::PreparedStudy& study, const st
         it->second.second = std::max(it->second.second, xsOfCase[k]);
     }
     std::vector<double> xs;
-    for (const study::ParameterValue& v : study.spec.parameters.front().values) {
+    for (const study::ParameterValue& v : xParam.values) {
         xs.push_back(v.number.value_or(static_cast<double>(xs.size())));
     }
     std::sort(xs.begin(), xs.end());
@@ -81,6 +92,23 @@ void addRangeBands(ChartView* chart, const study::PreparedStudy& study, const st
 }
 
 } // namespace
+
+QString studyValueText(const study::ParameterSpec& parameter, const study::ParameterValue& value) {
+    if (!value.number) {
+        return qs(value.label());
+    }
+    const double v = *value.number;
+    const bool seed = parameter.distribution && parameter.distribution->kind == study::DistributionKind::Seed;
+    if (seed || (std::abs(v) < 1e15 && v == std::round(v) && !parameter.distribution)) {
+        return QString::number(v, 'f', 0); // a seed, a count or a whole value of a list
+    }
+    const int decimals = decimalsOfUnit(study::keyUnit(parameter.path.substr(parameter.path.rfind('/') + 1)));
+    if (decimals < 0) {
+        return QString::number(v, 'g', parameter.distribution ? 4 : 12);
+    }
+    const QString text = QString::number(v, 'f', decimals);
+    return text.toDouble() == 0.0 && text.startsWith(QLatin1Char('-')) ? text.mid(1) : text; // no "-0.0"
+}
 
 QString studyStatisticName(StudyStatistic statistic) {
     static const std::array<QString, kStudyStatisticCount> names = {
@@ -129,15 +157,18 @@ std::optional<double> studyValue(const study::CaseResult& result, const std::str
 
 void fillStudyChart(ChartView* chart, const study::PreparedStudy& study,
                     const std::vector<study::CaseResult>& results, const std::string& pantograph,
-                    StudyStatistic statistic, const StudyRanges& ranges) {
-    const study::ParameterSpec& first = study.spec.parameters.front();
-    const std::string xLabel = study::parameterLabel(first.path);
+                    StudyStatistic statistic, const StudyRanges& ranges, std::size_t xParameter) {
+    const std::size_t xp = std::min(xParameter, study.spec.parameters.size() - 1);
+    const study::ParameterSpec& xParam = study.spec.parameters[xp];
+    const std::string xLabel = study::parameterLabel(xParam.path);
     const QString of = statistic == StudyStatistic::Uplift ? QString() : QObject::tr(" of %1").arg(qs(pantograph));
     chart->clearSeries(QObject::tr("%1%2 against %3")
                            .arg(studyStatisticName(statistic), of, qs(xLabel.substr(0, xLabel.find(" [")))),
                        qs(xLabel), studyStatisticAxisTitle(statistic));
-    // one series per value of the second parameter (a single series for one parameter)
-    const bool second = study.spec.parameters.size() > 1;
+    // a grid or zip of two keys: one curve per value of the other key; else one point per case
+    const bool random = study.spec.mode == study::StudyMode::Random;
+    const bool curves = !random && study.spec.parameters.size() == 2;
+    const std::size_t other = 1 - std::min<std::size_t>(xp, 1);
     std::map<std::size_t, QList<QPointF>> series;
     std::vector<double> xs;
     std::vector<std::string> caseNames;
@@ -150,8 +181,8 @@ void fillStudyChart(ChartView* chart, const study::PreparedStudy& study,
         if (!y) {
             continue;
         }
-        const double x = xOf(first, c.valueIndex[0]);
-        series[second ? c.valueIndex[1] : 0].append(QPointF(x, *y));
+        const double x = xOf(xParam, c.valueIndex[xp]);
+        series[curves ? c.valueIndex[other] : 0].append(QPointF(x, *y));
         xs.push_back(x);
         std::string caseName = ranges.caseName;
         if (ranges.ranges && caseName.empty()) {
@@ -162,19 +193,23 @@ void fillStudyChart(ChartView* chart, const study::PreparedStudy& study,
     for (auto& [index, points] : series) {
         std::sort(points.begin(), points.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
         QString name = studyStatisticName(statistic);
-        if (second) {
-            const study::ParameterSpec& p = study.spec.parameters[1];
+        if (curves) {
+            const study::ParameterSpec& p = study.spec.parameters[other];
             const std::string label = study::parameterLabel(p.path);
             const std::string unit = study::keyUnit(p.path.substr(p.path.rfind('/') + 1));
             name = QStringLiteral("%1 = %2%3")
-                       .arg(qs(label.substr(0, label.find(" ["))), valueText(p.values[index]),
+                       .arg(qs(label.substr(0, label.find(" ["))), valueText(p, p.values[index]),
                             unit.empty() ? QString() : QStringLiteral(" ") + qs(unit));
         }
-        QLineSeries* line = chart->addSeries(name, points);
-        line->setPointsVisible(true);
+        if (curves || study.spec.parameters.size() == 1) {
+            QLineSeries* line = chart->addSeries(name, points);
+            line->setPointsVisible(true);
+        } else {
+            chart->addScatter(QObject::tr("%1, one point per case").arg(name), points); // no order to join them in
+        }
     }
     if (ranges.ranges) {
-        addRangeBands(chart, study, xs, caseNames, statistic, ranges);
+        addRangeBands(chart, xParam, xs, caseNames, statistic, ranges);
     }
     chart->finish();
 }
@@ -217,7 +252,7 @@ void fillStudyTable(QTableWidget* table, const study::PreparedStudy& study,
         int column = 0;
         cell(row, column++, QString::number(r.number));
         for (std::size_t p = 0; p < study.spec.parameters.size(); ++p) {
-            cell(row, column++, valueText(study.spec.parameters[p].values[c.valueIndex[p]]));
+            cell(row, column++, valueText(study.spec.parameters[p], study.spec.parameters[p].values[c.valueIndex[p]]));
         }
         for (int s = 0; s < kStudyStatisticCount; ++s) {
             const auto statistic = static_cast<StudyStatistic>(s);

@@ -34,12 +34,17 @@ struct StudyRanges {
     std::string caseName;                    // empty: the case of each case's train speed
 };
 
-// Replaces the chart's content with `statistic` of `pantograph` against the first parameter of
+// Replaces the chart's content with `statistic` of `pantograph` against parameter `xParameter` of
 // `study` for the finished cases among `results` (any order). Numbers only: a parameter holding
-// strings is plotted at the index of its value.
+// strings is plotted at the index of its value. A grid or zip of two keys gives one curve per
+// value of the other key; random samples, or more keys, give one point per case.
 void fillStudyChart(ChartView* chart, const study::PreparedStudy& study,
                     const std::vector<study::CaseResult>& results, const std::string& pantograph,
-                    StudyStatistic statistic, const StudyRanges& ranges);
+                    StudyStatistic statistic, const StudyRanges& ranges, std::size_t xParameter = 0);
+
+// A parameter's value with the precision of its quantity: N with 1 decimal, m to the mm, km/h
+// with 1, Hz with 2, a count or a seed without decimals ("20479.7", not "20479.7107").
+QString studyValueText(const study::ParameterSpec& parameter, const study::ParameterValue& value);
 
 // One row per case in `results` (sorted by case number): the parameter values, the statistics of
 // `pantograph`, the uplift, the wall time and the status.

@@ -111,7 +111,13 @@ TEST_F(LiveRunTest, ContactChartGrowsDuringTheRunThenTheFinalChartReplacesIt) {
     // the final chart (filtered force, line marks) replaces the live one
     EXPECT_FALSE(m_window->results()->isLive());
     EXPECT_FALSE(chart->chart()->title().contains(QStringLiteral("running")));
-    EXPECT_GT(chart->pointCount(), seenWhileRunning / 2);
+    // one panel per pantograph: the panels together hold the force of both
+    qsizetype finalPoints = 0;
+    for (ChartView* panel : m_window->results()->contactPanels()) {
+        finalPoints += panel->pointCount();
+    }
+    EXPECT_EQ(m_window->results()->contactPanels().size(), 2u);
+    EXPECT_GT(finalPoints, seenWhileRunning / 2);
 }
 
 TEST_F(LiveRunTest, RerunAfterADynamicEditReusesTheStatics) {
