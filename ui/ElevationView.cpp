@@ -357,10 +357,20 @@ void ElevationView::fitHeights() {
                 hi = std::max(hi, z + m_exaggeration * e.maxUz[i]);
             }
         }
+        // every wire in every frame (the messenger rises with the contact wire, beyond its envelope)
+        const std::size_t nodes = m_scene->positions.size();
+        for (int f = 0; f < m_scene->frames(); ++f) {
+            const float* uz = d->frameUz.data() + static_cast<std::size_t>(f) * nodes;
+            for (std::size_t n = 0; n < nodes; ++n) {
+                const double z = m_scene->positions[n].z() + m_exaggeration * static_cast<double>(uz[n]);
+                lo = std::min(lo, z);
+                hi = std::max(hi, z);
+            }
+        }
     }
     const double range = std::max(0.5, hi - lo);
     m_zLow = lo - 0.15 * range;  // the pantograph's frame below the lowest wire
-    m_zHigh = hi + 0.08 * range; // the span numbers above the highest
+    m_zHigh = hi + 0.1 * range; // the span numbers and the pantograph's head above the highest
 }
 
 double ElevationView::drawnZ(int node, int frame) const {
@@ -510,7 +520,7 @@ void ElevationView::paintGrid(QPainter& painter, const QSize& size) const {
     for (const std::vector<double>& xs : m_scene->mesh->sectionSupportX) {
         for (std::size_t i = 0; i < xs.size(); ++i) {
             const double px = toPixel(xs[i], m_zLow, size).x();
-            painter.setPen(QPen(QColor(200, 110, 30), 1.0, Qt::DashLine));
+            painter.setPen(QPen(QColor(165, 150, 130), 1.0, Qt::DashLine)); // not the slack droppers' orange
             painter.drawLine(QPointF(px, r.top()), QPointF(px, r.bottom()));
             if (i + 1 < xs.size()) {
                 const double mid = toPixel(0.5 * (xs[i] + xs[i + 1]), m_zLow, size).x();
