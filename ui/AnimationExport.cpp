@@ -4,15 +4,18 @@
 #include "GifEncoder.h"
 #include "VideoWriter.h"
 
+#include "util/AtomicFile.h"
+
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QTemporaryFile>
 
-
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <system_error>
 
@@ -203,14 +206,21 @@ AnimationExportResult exportAnimation(AnimationSource& source, const QString& pa
         result.error = QStringLiteral("there are no animation frames: make a dynamic run first");
         return result;
     }
+    QString target; // a symbolic link is written through; a device or FIFO is refused untouched
+    try {
+        target = QFile::decodeName(writableTarget(QFile::encodeName(path).toStdString()).c_str());
+    } catch (const std::exception& e) {
+        result.error = QString::fromUtf8(e.what());
+        return result;
+    }
     result.size = animationFrameSize(format, size);
     const AnimationExportResult written = format == AnimationFormat::Gif
-                                              ? writeGif(source, path, result.size, progress)
-                                              : writeVideo(source, path, result.size, progress);
+                                              ? writeGif(source, target, result.size, progress)
+                                              : writeVideo(source, target, result.size, progress);
     result.status = written.status;
     result.error = written.error;
     result.frames = written.frames;
-    result.bytes = result.status == AnimationExportResult::Written ? QFileInfo(path).size() : 0;
+    result.bytes = result.status == AnimationExportResult::Written ? QFileInfo(target).size() : 0;
     result.seconds = static_cast<double>(clock.elapsed()) / 1000.0;
     return result;
 }

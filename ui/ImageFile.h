@@ -6,7 +6,8 @@
 
 namespace catenary::ui {
 
-// False when the image is null or the file cannot be written.
-bool writePngFile(const QImage& image, const QString& file);
+// False when the image is null or the file cannot be written (`error`, when given, says why: a
+// target that is not a regular file is refused, a symbolic link written through, util/AtomicFile).
+bool writePngFile(const QImage& image, const QString& file, QString* error = nullptr);
 
 } // namespace catenary::ui

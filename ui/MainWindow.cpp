@@ -569,6 +569,9 @@ void MainWindow::saveResults() {
 }
 
 void MainWindow::addRecentFile(const QString& path) {
+    if (!m_persistent) {
+        return; // an unattended run leaves the user's list alone
+    }
     QSettings settings;
     QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
     files.removeAll(path);
@@ -625,8 +628,8 @@ void MainWindow::cancelRun() {
     }
 }
 
-bool MainWindow::saveScreenshot(const QString& path) {
-    return writePngFile(grab().toImage(), path);
+bool MainWindow::saveScreenshot(const QString& path, QString* error) {
+    return writePngFile(grab().toImage(), path, error);
 }
 
 bool MainWindow::exportReport(const QString& pdfPath) {

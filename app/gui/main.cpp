@@ -15,10 +15,13 @@
 #include "ViewExport.h"
 #include "ViewPanel.h"
 
+#include "util/AtomicFile.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
 #include <QFileInfo>
+#include <QFile>
 #include <QGuiApplication>
 #include <QMap>
 #include <QMessageBox>
@@ -301,8 +304,9 @@ int writeBatchOutputs(catenary::ui::MainWindow& window, const QCommandLineParser
     settle.exec();
     if (parser.isSet(o.screenshot) && !shotDuringRun) {
         const QString file = parser.value(o.screenshot);
-        if (!window.saveScreenshot(file)) {
-            std::fprintf(stderr, "catenary-studio: cannot write %s\n", qPrintable(file));
+        QString error;
+        if (!window.saveScreenshot(file, &error)) {
+            std::fprintf(stderr, "catenary-studio: %s\n", qPrintable(error.isEmpty() ? "cannot write " + file : error));
             return 2;
         }
     }
@@ -344,6 +348,17 @@ int openAndRun(catenary::ui::MainWindow& window, const QCommandLineParser& parse
     const bool batch = parser.isSet(o.screenshot) || parser.isSet(o.report) || parser.isSet(o.dxf) ||
                        parser.isSet(o.animation) || parser.isSet(o.exportViews);
     window.setInteractive(!batch);
+    window.setPersistent(!batch); // the autosave and the recent files are the interactive session's
+    for (const QCommandLineOption* output : {&o.screenshot, &o.report, &o.dxf, &o.animation}) {
+        try { // a device, FIFO or folder as an output fails before any run
+            if (parser.isSet(*output)) {
+                catenary::writableTarget(QFile::encodeName(parser.value(*output)).toStdString());
+            }
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "catenary-studio: %s\n", e.what());
+            return 2;
+        }
+    }
     QSize frameSize;
     if (parser.isSet(o.size)) {
         if (!parseSize(parser.value(o.size), frameSize)) {
@@ -358,7 +373,7 @@ int openAndRun(catenary::ui::MainWindow& window, const QCommandLineParser& parse
     bool ok = true;
     const QStringList files = parser.positionalArguments();
     if (!files.isEmpty()) {
-        ok = window.openFile(files.front());
+        ok = window.openAtStart(files.front()); // keeps recovered edits of that file
         if (!ok && batch) {
             return 1; // the error is printed; a picture or report of the empty model would mislead
         }
