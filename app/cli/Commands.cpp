@@ -139,12 +139,11 @@ JobResult runWithWarnings(const Model& model, bool withDynamics, ConsoleProgress
     return result;
 }
 
-// The model as the command runs it: the CLI writes no animation frames, so it stores none.
+// The model as the command runs it; its animation frames go to dynamics.bin, so that the folder
+// reopens in the desktop application with the animation.
 Model loadJobModel(const std::string& file) {
     setPhase("reading the model");
-    Model model = loadModel(file);
-    model.dynamics.frameRate = 0.0;
-    return model;
+    return loadModel(file);
 }
 
 // Refuses a job beyond the memory limit before anything else, then prints the estimate.
