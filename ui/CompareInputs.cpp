@@ -126,7 +126,7 @@ void fillInputsTable(QTableWidget* table, const RunList& runs, const QStringList
     if (differences.empty() && runs.size() > 1) {
         rows << tr("changed inputs");
     }
-    rows << tr("verdict (%1)").arg(rangesName);
+    rows << tr("verdict (EN 50318 ranges)");
     table->setRowCount(runs.empty() ? 0 : static_cast<int>(rows.size()));
     table->setVerticalHeaderLabels(rows);
     auto cell = [](const QString& text, const QString& tip = QString()) {
@@ -148,6 +148,9 @@ void fillInputsTable(QTableWidget* table, const RunList& runs, const QStringList
         }
     }
     const int verdictRow = table->rowCount() - 1;
+    if (verdictRow >= 0) {
+        table->verticalHeaderItem(verdictRow)->setToolTip(rangesName);
+    }
     for (std::size_t i = 0; verdictRow >= 0 && i < runs.size(); ++i) {
         const QString verdict = runVerdict(*runs[i], ranges);
         QTableWidgetItem* item = cell(verdict);
@@ -158,11 +161,9 @@ void fillInputsTable(QTableWidget* table, const RunList& runs, const QStringList
         }
         table->setItem(verdictRow, static_cast<int>(i), item);
     }
-    table->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
-    table->resizeColumnsToContents();
-    for (int c = 0; c < table->columnCount(); ++c) {
-        table->setColumnWidth(c, std::min(std::max(table->columnWidth(c), 140), 420));
-    }
+    // the runs share the width, long verdicts wrap: no horizontal scrolling at 1280 px
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table->resizeRowsToContents();
 }
 
 } // namespace catenary::ui
