@@ -16,9 +16,15 @@ else()
   set(fuzz_limits --timeout 60 --memory-mb 4096)
   set(fuzz_env "")
 endif()
+# Damaged result folders (opened by catenary-studio on an Xvfb display of the script's own) and
+# study records (resumed by catenary-cli sweep): about 40 s more.
+set(fuzz_folders --record-mutants 40)
+if(CATENARY_BUILD_GUI)
+  list(APPEND fuzz_folders --studio $<TARGET_FILE:catenary-studio> --folder-mutants 40)
+endif()
 add_test(NAME fuzz.cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli-fuzz.py
           --cli $<TARGET_FILE:catenary-cli> --samples ${PROJECT_SOURCE_DIR}/samples
-          --mutants ${CATENARY_FUZZ_MUTANTS} ${fuzz_limits}
+          --mutants ${CATENARY_FUZZ_MUTANTS} ${fuzz_limits} ${fuzz_folders}
           --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work)
 set_tests_properties(fuzz.cli PROPERTIES LABELS fuzz TIMEOUT 1800 ENVIRONMENT "${fuzz_env}")

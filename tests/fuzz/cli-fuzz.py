@@ -14,6 +14,10 @@ memory limit. The oracle:
     null numbers, every CSV file reads back with Python's csv module with as many fields in
     every row as in its header, and every numeric field is a finite number.
 The seed is fixed, so a failure repeats; the failing mutant is kept in the work folder.
+
+With --folder-mutants and --record-mutants it also damages a result folder (opened with
+`catenary-studio FOLDER --screenshot` on an Xvfb display of its own, given --studio) and the case
+records of a study (resumed with `catenary-cli sweep --resume`), tests/fuzz/folder_fuzz.py.
 """
 
 import argparse
@@ -31,6 +35,9 @@ import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import folder_fuzz  # noqa: E402
 
 HOSTILE_NUMBERS = [0, -1, 1e-300, -1e-300, 1e-11, 1e308, -1e308, 1e9, 1e20, 2147483648, 4294967296,
                    -2147483649, 1e-320, 3.9e9, 1e6]
@@ -266,6 +273,70 @@ def run_one(cli, command, model_file, out, timeout_s, memory):
         return 0, err, True
 
 
+def fuzz_folders(args, work, rng, failures):
+    """Damaged result folders and study records (folder_fuzz.py); the number of cases run."""
+    if args.folder_mutants <= 0 and args.record_mutants <= 0:
+        return 0
+    start = time.monotonic()
+    with open(os.path.join(args.samples, "en50318-2002-250.json"), encoding="utf-8") as f:
+        model = cheap(json.load(f))
+    model_file = os.path.join(work, "base-model.json")
+    with open(model_file, "w", encoding="utf-8") as f:
+        json.dump(model, f, indent=1)
+    memory = args.memory_mb * 1024 * 1024
+    cases = []  # (kind, name, what was damaged, problem, outcome)
+
+    def collect(kind, futures):
+        for name, done, problem, outcome in futures:
+            cases.append((kind, name, done, problem, outcome))
+
+    if args.folder_mutants > 0 and args.studio:
+        base = os.path.join(work, "base-results")
+        rc, err, _ = run_one(args.cli, "run", model_file, base, args.timeout, memory)
+        xvfb, display = folder_fuzz.start_xvfb()
+        if rc != 0 or display is None:
+            failures.append(f"result folders: no base folder or no Xvfb (exit {rc}: {err.strip()[-200:]})")
+        else:
+            try:
+                jobs = folder_fuzz.folder_cases(base, args.folder_mutants, rng, mutate_once)
+                seeds = [rng.randrange(2**31) for _ in jobs]
+                with concurrent.futures.ThreadPoolExecutor(max_workers=args.workers) as pool:
+                    collect("folder", pool.map(lambda j: folder_fuzz.check_folder_case(
+                        j[0], base, work, args.studio, display, args.timeout, j[1], mutate_once),
+                        zip(jobs, seeds)))
+            finally:
+                xvfb.terminate()
+                xvfb.wait()
+    if args.record_mutants > 0:
+        study = os.path.join(work, "base-study.json")
+        with open(study, "w", encoding="utf-8") as f:
+            json.dump({"format": "catenary-studio-study", "version": 1, "name": "fuzz", "model": "base-model.json",
+                       "parameters": [{"path": "/train/speed_km_h", "values": [200, 250]}], "mode": "grid"}, f)
+        base = os.path.join(work, "base-study")
+        rc, err, _ = folder_fuzz.run([args.cli, "sweep", study, "--out", base, "--quiet"], args.timeout * 4)
+        if rc != 0:
+            failures.append(f"study records: the base sweep failed (exit {rc}: {err.strip()[-200:]})")
+        else:
+            jobs = folder_fuzz.record_targets(base, rng, args.record_mutants)
+            seeds = [rng.randrange(2**31) for _ in jobs]
+            with concurrent.futures.ThreadPoolExecutor(max_workers=args.workers) as pool:
+                collect("record", pool.map(lambda j: folder_fuzz.check_record_case(
+                    j[0], base, work, args.cli, study, args.timeout, memory, j[1], mutate_once), zip(jobs, seeds)))
+    for kind, name, done, problem, _ in cases:
+        if problem:
+            failures.append(f"{name} ({done}): {problem}")
+    bad = sum(1 for c in cases if c[3])
+
+    def count(kind, outcome):
+        return sum(1 for c in cases if c[0] == kind and c[4] == outcome and not c[3])
+    print(f"{sum(1 for c in cases if c[0] == 'folder')} damaged result folders given to catenary-studio "
+          f"({count('folder', 'opened')} opened, {count('folder', 'refused')} clear refusals), "
+          f"{sum(1 for c in cases if c[0] == 'record')} damaged study folders resumed "
+          f"({count('record', 'resumed')} resumed, {count('record', 'refused')} clear refusals), in "
+          f"{time.monotonic() - start:.0f} s: {bad} failures")
+    return len(cases)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cli", required=True)
@@ -276,6 +347,9 @@ def main():
     ap.add_argument("--memory-mb", type=int, default=4096, help="address-space limit (0: none, e.g. ASan)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--work", default=None, help="folder for the mutants (kept: the failing ones)")
+    ap.add_argument("--studio", default=None, help="catenary-studio, to open damaged result folders")
+    ap.add_argument("--folder-mutants", type=int, default=0, help="damaged result folders (needs --studio, Xvfb)")
+    ap.add_argument("--record-mutants", type=int, default=0, help="damaged study folders resumed")
     args = ap.parse_args()
 
     work = args.work or tempfile.mkdtemp(prefix="catenary-fuzz-")
@@ -330,6 +404,7 @@ def main():
           f"{counts['ok']} results, {counts['refused']} clear refusals, {counts['long']} long jobs stopped at the "
           f"time limit, {len(failures)} failures "
           f"(seed {args.seed}, work folder {work})")
+    total += fuzz_folders(args, work, rng, failures)
     for f in failures:
         print("FAIL", f)
     if not failures and not args.work:
