@@ -442,14 +442,36 @@ json runJson(const Model& model, const DynamicResult& d) {
                           {"output", d.phases.output}}}};
 }
 
+// A survey profile of more points than this goes to a file beside model.json: inlined, a survey of
+// 57 MB made a model.json beyond the model reader's 64 MiB, and the folder could not reopen.
+constexpr std::size_t kInlineProfilePoints = 10000;
+constexpr char kSurveyFileName[] = "contact_height_profile.csv";
+
+// model.json; a long survey profile as contact_height_file (read from the folder by the reader).
+std::string modelJson(const Model& model, std::vector<FolderFile>& files) {
+    if (!model.geometryDeviations || model.geometryDeviations->contactHeightProfile.size() <= kInlineProfilePoints) {
+        return serializeModel(model);
+    }
+    CsvWriter csv({"x_m", "dz_m"});
+    for (const HeightProfilePoint& p : model.geometryDeviations->contactHeightProfile) {
+        csv.field(p.x).field(p.dz).endRow();
+    }
+    files.push_back({kSurveyFileName, csv.take()});
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(serializeModel(model));
+    nlohmann::ordered_json& g = j["geometry_deviations"];
+    g.erase("contact_height_profile");
+    g["contact_height_file"] = kSurveyFileName;
+    return j.dump(2) + "\n";
+}
+
 // The output contract: every file a result folder may hold (docs/output-format.md).
-constexpr std::array<std::string_view, 20> kResultFiles = {
+constexpr std::array<std::string_view, 21> kResultFiles = {
     "summary.json",        "model.json",            "static_nodes.csv",    "static_droppers.csv",
     "static_spans.csv",
     "static_supports.csv", "static_elasticity.csv", "probes.csv",          "snapshots.csv",
     "contact.csv",         "uplift.csv",            "psd.csv",             "assessment.json",
     "assessment.md",       "uplift_envelope.csv",   "deviations.csv",      "elasticity_uniformity.csv",
-    "design_assessment.json", "design_assessment.csv", kDynamicsFileName};
+    "design_assessment.json", "design_assessment.csv", kDynamicsFileName, kSurveyFileName};
 
 // Data rows of a CSV text written by CsvWriter (records end with LF; a quoted field may hold
 // line breaks, so the records are counted outside quotes).
@@ -488,12 +510,13 @@ void writeResults(const Model& model, const JobResult& result, const std::filesy
                        {"droppers", result.mesh.droppers.size()}};
     summary["static"] = staticJson(model, result);
     // The model the results were computed from: the folder reopens on its own (run/ResultReader).
-    std::vector<FolderFile> files = {{"model.json", serializeModel(model)},
-                                     {"static_nodes.csv", nodesCsv(result)},
+    std::vector<FolderFile> files;
+    files.push_back({"model.json", modelJson(model, files)});
+    files.insert(files.end(), {{"static_nodes.csv", nodesCsv(result)},
                                      {"static_droppers.csv", droppersCsv(model, result)},
                                      {"static_spans.csv", spansCsv(model, result)},
                                      {"static_supports.csv", supportsCsv(model, result)},
-                                     {"static_elasticity.csv", elasticityCsv(result)}};
+                                     {"static_elasticity.csv", elasticityCsv(result)}});
     const post::ElasticityUniformity uniformity =
         result.uniformity ? *result.uniformity
                           : post::uniformityOfStatics(model, result.mesh, result.statics, result.elasticity);
