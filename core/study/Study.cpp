@@ -575,9 +575,13 @@ CaseResult runCase(const PreparedStudy& study, const StudyCase& studyCase, const
         if (!outDir.empty()) {
             removeCaseRecord(study, studyCase, outDir); // a record never outlives the results it describes
         }
-        const JobResult job = runJob(studyCase.model, true, nullptr, stop);
+        // A case keeps no animation frames: its dynamics.bin would hold them (about 9 MB per case of
+        // the 2002 model, 10 GB for a 1000-sample study); the statistics do not depend on them.
+        Model caseModel = studyCase.model;
+        caseModel.dynamics.frameRate = 0.0;
+        const JobResult job = runJob(caseModel, true, nullptr, stop);
         if (!outDir.empty()) {
-            writeResults(studyCase.model, job, outDir / caseFolder(study, studyCase.number));
+            writeResults(caseModel, job, outDir / caseFolder(study, studyCase.number));
         }
         if (job.contact) {
             for (const post::PantographAnalysis& p : job.contact->pantographs) {
