@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -203,6 +204,16 @@ json pantographsJson(const post::ContactAnalysis& c) {
                              {"min_N", bs.min}});
         }
         json hist = {{"start_N", p.histogram.start}, {"bin_N", p.histogram.binWidth}, {"counts", p.histogram.counts}};
+        // Where the pantograph's samples in the section lie: less than the section when the run ends
+        // (or starts) inside it (a warning says so, run/Warnings).
+        std::pair<double, double> covered{std::numeric_limits<double>::quiet_NaN(),
+                                          std::numeric_limits<double>::quiet_NaN()};
+        for (const double x : p.position) {
+            if (x >= p.from && x <= p.to) {
+                covered.first = std::isnan(covered.first) ? x : std::min(covered.first, x);
+                covered.second = std::isnan(covered.second) ? x : std::max(covered.second, x);
+            }
+        }
         list.push_back({{"name", p.name},
                         {"mean_N", s.mean},
                         {"std_N", s.std},
@@ -217,6 +228,8 @@ json pantographsJson(const post::ContactAnalysis& c) {
                         {"working_uplift_m", p.workingUplift},
                         {"analysis_from_m", p.from},
                         {"analysis_to_m", p.to},
+                        {"covered_from_m", finiteOr(covered.first, p.from)},
+                        {"covered_to_m", finiteOr(covered.second, p.from)},
                         {"filter_Hz", p.bands.empty() ? json(nullptr)
                                                       : json::array({p.bands.front().band.low,
                                                                      p.bands.front().band.high})},

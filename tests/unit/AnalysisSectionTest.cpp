@@ -94,3 +94,28 @@ TEST(AnalysisSection, StatisticsOfEveryBand) {
     }
     std::filesystem::remove_all(dir);
 }
+
+// A section the run covers in part: summary.json says over which positions the statistics were
+// taken (covered_from_m..covered_to_m), not only the section asked for.
+TEST(AnalysisSection, SummaryStatesTheSpanTheStatisticsCover) {
+    Model m = catenary::loadModel(CATENARY_SOURCE_DIR "/samples/en50318-2002-250.json");
+    m.discretization.maxElementLength = 0.5; // m: a coarse mesh is enough for this bookkeeping
+    m.dynamics.timeStep = 1e-3;              // s
+    m.dynamics.duration = 3.0;               // s: the pantograph reaches 208.3 m (250 km/h from x = 0)
+    m.dynamics.frameRate = 0.0;
+    m.analysis.from = 60.0;                  // m
+    m.analysis.to = 290.0;                   // m, beyond the run's reach
+    const catenary::JobResult r = catenary::runJob(m, true);
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("catenary-covered-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    catenary::writeResults(m, r, dir);
+    std::ifstream in(dir / "summary.json");
+    const nlohmann::json p = nlohmann::json::parse(in)["pantographs"][0];
+    EXPECT_EQ(p["analysis_from_m"].get<double>(), 60.0);
+    EXPECT_EQ(p["analysis_to_m"].get<double>(), 290.0);
+    const double step = m.train.speed / m.analysis.sampleRate; // m between samples (0.35 m)
+    EXPECT_NEAR(p["covered_from_m"].get<double>(), 60.0, step);
+    EXPECT_NEAR(p["covered_to_m"].get<double>(), m.train.speed * 3.0, step); // 208.3 m
+    std::filesystem::remove_all(dir);
+}
