@@ -147,8 +147,8 @@ QString uniformityTable(const JobResult& result, int& tables) {
     }
     html += QStringLiteral("</table>");
     html += QStringLiteral("<p>%1</p>")
-                .arg(tr("Uniformity u = (e max − e min) / (e max + e min): mean %1, largest %2 over %3 spans. "
-                        "The definition is the usual one, not confirmed against a standard.")
+                .arg(tr("Uniformity u = (e max − e min) / (e max + e min), the ratio commonly used to compare "
+                        "line designs: mean %1, largest %2 over the %3 spans of the analysis section.")
                          .arg(num(u.meanU, 3), num(u.worstU, 3))
                          .arg(u.assessedSpans));
     return html;

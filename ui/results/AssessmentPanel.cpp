@@ -50,6 +50,7 @@ AssessmentPanel::AssessmentPanel(ModelDocument* document, QWidget* parent) : QWi
     m_design = new DesignCriteriaPanel(document);
     m_pages->addWidget(m_design);
     connect(m_mode, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+    connect(m_mode, &QComboBox::activated, this, [this] { m_modeChosen = true; });
     auto* layout = new QVBoxLayout(rangesPage);
     layout->setContentsMargins(0, 0, 0, 0);
     auto* bar = new QHBoxLayout;
@@ -122,7 +123,10 @@ void AssessmentPanel::setCase(const QString& caseName) {
     }
 }
 
-void AssessmentPanel::showDesignCriteria(bool design) { m_mode->setCurrentIndex(design ? 1 : 0); }
+void AssessmentPanel::showDesignCriteria(bool design) {
+    m_modeChosen = true;
+    m_mode->setCurrentIndex(design ? 1 : 0);
+}
 
 bool AssessmentPanel::showsDesignCriteria() const { return m_mode->currentIndex() == 1; }
 
@@ -161,6 +165,13 @@ void AssessmentPanel::updateTable() {
                              &why);
     if (!m_assessment) {
         m_summary->setText(why);
+        // The validation ranges hold no case for this speed (e.g. 320 km/h against the 2002 ranges'
+        // 250 and 300): what a designer asks of such a run is whether the line meets its criteria.
+        const bool fromSpeed = m_case->currentIndex() == kCaseFromSpeed;
+        if (fromSpeed && !m_modeChosen &&
+            !post::caseForSpeed(m_ranges, kmPerHourFromMetresPerSecond(m_document->model().train.speed))) {
+            m_mode->setCurrentIndex(1);
+        }
         return;
     }
     const post::Assessment& a = *m_assessment;

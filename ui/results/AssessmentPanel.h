@@ -59,6 +59,7 @@ private:
     QTableWidget* m_table = nullptr;
     std::optional<post::Assessment> m_assessment;
     bool m_updating = false;
+    bool m_modeChosen = false; // the user picked what to judge against: never switched for them
 };
 
 } // namespace catenary::ui

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace catenary::ui {
@@ -211,12 +212,15 @@ namespace {
 // Low and high end of the y range to show by default: the values inside the analysis section
 // (without the spikes where a pantograph reaches an anchor) or, for a whole-run section, the
 // 0.5 % and 99.5 % quantiles; never above 0 at the low end, so that contact loss (0 N) shows.
-std::pair<double, double> robustRange(const std::vector<QList<QPointF>>& curves, double from, double to,
-                                      bool limited) {
+// The force axis over the whole line, not only the analysis section (peaks outside it are
+// shown too): from 0 N (contact loss) to the 99.5 % quantile of the samples in view with room
+// above it, so that the few samples where the pantograph runs onto a fixed anchor at the line's
+// end (up to several times Fm over the last metre or two) do not flatten the rest of the curve.
+std::pair<double, double> forceRange(const std::vector<QList<QPointF>>& curves) {
     std::vector<double> values;
     for (const QList<QPointF>& curve : curves) {
         for (const QPointF& p : curve) {
-            if (!limited || (p.x() >= from && p.x() <= to)) {
+            if (std::isfinite(p.y())) {
                 values.push_back(p.y());
             }
         }
@@ -225,12 +229,12 @@ std::pair<double, double> robustRange(const std::vector<QList<QPointF>>& curves,
         return {0.0, 1.0};
     }
     std::sort(values.begin(), values.end());
-    const double q = limited ? 0.0 : 0.005;
     const auto at = [&](double share) {
         return values[static_cast<std::size_t>(share * static_cast<double>(values.size() - 1))];
     };
-    const double lo = std::min(0.0, at(q));
-    return {lo, at(1.0 - q) + 0.1 * (at(1.0 - q) - lo)}; // room above the highest peak
+    const double lo = std::min(0.0, values.front());
+    const double hi = at(0.995);
+    return {lo, hi + 0.1 * (hi - lo)};
 }
 
 // One colour per pantograph on every contact chart, whether in its own panel or all in one.
@@ -296,7 +300,7 @@ void fillContactForce(ChartView* chart, const Model& model, const JobResult* res
     if (limited && to > from) {
         chart->addBand(tr("analysis section %1-%2 m").arg(from).arg(to), from, to);
     }
-    chart->setPreferredRange(lineExtent(result->mesh), robustRange(shown, from, to, limited && to > from));
+    chart->setPreferredRange(lineExtent(result->mesh), forceRange(shown));
 }
 
 void fillHistogram(ChartView* chart, const JobResult* result) {

@@ -737,7 +737,9 @@ bool MainWindow::showTab(const QString& name) {
     if (key == QLatin1String("assessment") || key == QLatin1String("design")) {
         m_tabs->setCurrentWidget(m_results);
         m_results->showAssessment();
-        m_results->assessment()->showDesignCriteria(key == QLatin1String("design"));
+        if (key == QLatin1String("design")) { // "assessment" keeps the page the panel chose
+            m_results->assessment()->showDesignCriteria(true);
+        }
         return true;
     }
     if (key == QLatin1String("study")) {
