@@ -65,26 +65,33 @@ QLineSeries* seriesNamed(ChartView& chart, const QString& prefix) {
 
 } // namespace
 
-TEST(ResultCharts, ContactForceRangeFollowsTheAnalysisSectionNotTheEndSpike) {
+TEST(ResultCharts, ContactForceRangeShowsTheWholeLineButNotTheEndSpike) {
     const SampleRun& run = en50318Run();
     ChartView chart;
     chart.resize(1000, 600);
     fillChart(&chart, ResultChart::ContactForce, run.model, run.result.get());
     QValueAxis* y = axis(chart, Qt::Vertical);
     ASSERT_NE(y, nullptr);
-    EXPECT_LT(y->max(), 300.0) << "the default range is set by the analysis section";
     EXPECT_GE(y->max(), run.result->contact->pantographs.front().statistics.max) << "the section's maximum shows";
     EXPECT_DOUBLE_EQ(y->min(), 0.0) << "a force chart starts at 0 N (contact loss)";
-    // the end spike where the pantograph reaches the anchor is there with "show all"
-    double largest = 0.0;
+    // every peak along the line shows (the sample has 215 N at x = 49 m, outside the 240-360 m
+    // section), except the spike where the pantograph runs onto the anchor in the last metres
+    double largest = 0.0, beforeAnchor = 0.0;
     for (const QPointF& p : seriesNamed(chart, QStringLiteral("pantograph 0-20"))->points()) {
         largest = std::max(largest, p.y());
+        if (p.x() < 580.0) { // m, the line ends at 600 m
+            beforeAnchor = std::max(beforeAnchor, p.y());
+        }
     }
     ASSERT_GT(largest, 400.0) << "the sample has its spike at the anchor";
+    ASSERT_GT(beforeAnchor, 205.0) << "the sample's peak outside the section";
+    EXPECT_GE(y->max(), beforeAnchor) << "no peak before the anchor is cut off";
+    EXPECT_LE(y->max(), 0.75 * largest) << "the anchor spike does not flatten the curve";
     chart.setShowAll(true);
     EXPECT_GE(y->max(), largest);
     chart.setShowAll(false);
-    EXPECT_LT(y->max(), 300.0);
+    EXPECT_GE(y->max(), beforeAnchor);
+    EXPECT_LE(y->max(), 0.75 * largest);
     // the raw force only when asked for, behind the filtered curve
     EXPECT_EQ(seriesNamed(chart, QStringLiteral("pantograph raw")), nullptr);
     ChartOptions options;
