@@ -12,7 +12,8 @@ function(catenary_test_tier name dir)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CATENARY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    CATENARY_CLI_PATH="$<TARGET_FILE:catenary-cli>")
+    CATENARY_CLI_PATH="$<TARGET_FILE:catenary-cli>"
+    $<$<BOOL:${CATENARY_BUILD_GUI}>:CATENARY_CLI_HAS_REPORT>) # the CLI's report command needs the GUI libraries
   add_dependencies(${name} catenary-cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
 endfunction()

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <string>
+#include <vector>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -136,8 +138,11 @@ TEST(SpecialTarget, TheCliRefusesAFifoAsReportOrResultFolder) {
     ASSERT_EQ(::mkfifo((dir / "report.pdf").c_str(), 0644), 0);
     ASSERT_EQ(::mkfifo((dir / "results").c_str(), 0644), 0);
     const std::string model = std::string(CATENARY_SOURCE_DIR) + "/samples/model-problem-1.json";
-    for (const std::string& args : {"report " + model + " --out " + (dir / "report.pdf").string(),
-                                    "static " + model + " --out " + (dir / "results").string()}) {
+    std::vector<std::string> commands = {"static " + model + " --out " + (dir / "results").string()};
+#ifdef CATENARY_CLI_HAS_REPORT // a build without the desktop application has no report command
+    commands.push_back("report " + model + " --out " + (dir / "report.pdf").string());
+#endif
+    for (const std::string& args : commands) {
         const auto [code, out] = cli(args);
         EXPECT_NE(code, 0) << args;
         EXPECT_NE(out.find("FIFO"), std::string::npos) << args << ": " << out;
