@@ -1,6 +1,7 @@
 // readResultFolder: a folder written by writeResults reads back with the same numbers and the
 // same model; folders that are not complete results are refused with the reason.
 #include "TestModels.h"
+#include "WrittenRun.h"
 
 #include "io/ModelError.h"
 #include "io/ModelIO.h"
@@ -30,23 +31,10 @@ Model trainModel() {
     return model;
 }
 
-struct Written {
-    Model model;
-    JobResult job;
-    fs::path dir;
-};
+using Written = test::WrittenRun;
 
 const Written& written() {
-    static const Written w = [] {
-        Written r;
-        r.model = trainModel();
-        r.job = runJob(r.model, true);
-        r.dir = fs::temp_directory_path() / ("catenary-reader-test-" + std::to_string(::getpid())) / "run-a";
-        fs::remove_all(r.dir.parent_path());
-        fs::create_directories(r.dir.parent_path());
-        writeResults(r.model, r.job, r.dir);
-        return r;
-    }();
+    static const Written w = test::writeRun(trainModel(), "catenary-reader-test", "run-a");
     return w;
 }
 
